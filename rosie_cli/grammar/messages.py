@@ -1,0 +1,96 @@
+"""Messages: the meaning of one instructor sentence, as frozen data.
+
+The transformer builds these from a parse; nothing here knows the world. Referring
+expressions stay unresolved (:class:`NounPhrase`); the interaction layer resolves them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import Enum
+
+
+class Determiner(str, Enum):
+    """The form of a referring expression, which fixes its cognitive status (Table 5.3)."""
+
+    THE = "the"  # uniquely identifiable
+    A = "a"  # type identifiable
+    IT = "it"  # in focus
+    THIS = "this"  # activated
+    NAME = "name"  # a proper name ("Mary")
+
+
+@dataclass(frozen=True)
+class RelationPhrase:
+    """A relation to another referent: ``onto the table`` is ``RelationPhrase("on", the table)``."""
+
+    relation: str
+    target: NounPhrase
+
+
+@dataclass(frozen=True)
+class NounPhrase:
+    """A referring expression: determiner, adjectives, head noun, optional restrictive relation.
+
+    ``adjectives`` are canonical property words (``green``, ``closed``, ``preferred``);
+    ``head`` is a category word (``mug``) or None for ``it`` and proper names.
+    """
+
+    determiner: Determiner
+    head: str | None = None
+    adjectives: tuple[str, ...] = ()
+    name: str | None = None
+    restriction: RelationPhrase | None = None
+    text: str = ""
+
+    def describe(self) -> str:
+        return self.text or " ".join(
+            w for w in (self.determiner.value, *self.adjectives, self.head or self.name or "") if w
+        )
+
+
+@dataclass(frozen=True)
+class Command:
+    """An imperative: ``verb`` is the canonical task word (``move``, ``pick-up``, ``turn-on``)."""
+
+    verb: str
+    object: NounPhrase | None = None
+    destination: RelationPhrase | None = None
+    text: str = ""
+
+
+@dataclass(frozen=True)
+class GoalPredicate:
+    """One conjunct of a goal: ``name(subject[, object])``; ``object`` None for a property."""
+
+    name: str
+    subject: NounPhrase
+    object: NounPhrase | None = None
+    negated: bool = False
+
+
+@dataclass(frozen=True)
+class GoalDescription:
+    """``The [only] goal is that ...``: a conjunction of predicates."""
+
+    predicates: tuple[GoalPredicate, ...]
+    only: bool = False
+    text: str = ""
+
+
+@dataclass(frozen=True)
+class Done:
+    """``You are done.``"""
+
+    text: str = ""
+
+
+@dataclass(frozen=True)
+class YesNo:
+    """``Yes.`` / ``No.``"""
+
+    value: bool
+    text: str = ""
+
+
+Message = Command | GoalDescription | Done | YesNo

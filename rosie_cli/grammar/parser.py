@@ -1,0 +1,168 @@
+"""Parsing one sentence into a message, with errors that point at the offending word."""
+
+from __future__ import annotations
+
+import difflib
+import re
+from importlib import resources
+
+from lark import Lark, Token, Tree, UnexpectedEOF, UnexpectedInput
+from lark.visitors import CollapseAmbiguities
+
+from rosie_cli.errors import ParseError, Span, UnknownWordError
+from rosie_cli.grammar.lexicon import TERMINAL_CLASSES, Lexicon, WordClass
+from rosie_cli.grammar.messages import Message
+from rosie_cli.grammar.transformer import MessageBuilder
+
+WORD = re.compile(r"[a-z0-9][a-z0-9'-]*")
+ALLOWED = re.compile(r"""[a-z0-9'\s.,!?-]""")
+
+COMMAND_EXAMPLES = ("Move the fork onto the table.", "Pick up the green mug.", "Open the fridge.")
+GOAL_EXAMPLES = (
+    "The goal is that the cup is in the garbage.",
+    "The only goal is that the soda is in the fridge and the fridge is closed.",
+)
+ALL_EXAMPLES = (*COMMAND_EXAMPLES, *GOAL_EXAMPLES, "You are done.")
+
+
+def _grammar_text() -> str:
+    return resources.files("rosie_cli.grammar").joinpath("rosie.lark").read_text("utf-8")
+
+
+def _terminal_block(lexicon: Lexicon) -> str:
+    lines = [f"{c.terminal}: /{lexicon.terminal_regex(c)}/" for c in TERMINAL_CLASSES]
+    return "\n".join(lines) + "\n"
+
+
+_PARSERS: dict[str, tuple[Lark, frozenset[str]]] = {}
+
+
+def _build(lexicon: Lexicon) -> tuple[Lark, frozenset[str]]:
+    """The Lark parser for this lexicon (built once per distinct lexicon in a process)."""
+    cached = _PARSERS.get(lexicon.fingerprint)
+    if cached is not None:
+        return cached
+    grammar = _grammar_text()
+    literals = frozenset(re.findall(r'"([a-z\']+)"', grammar))
+    parser = Lark(
+        grammar + "\n" + _terminal_block(lexicon),
+        parser="earley",
+        lexer="dynamic",
+        ambiguity="explicit",
+        propagate_positions=True,
+    )
+    _PARSERS[lexicon.fingerprint] = (parser, literals | lexicon.words())
+    return _PARSERS[lexicon.fingerprint]
+
+
+class SentenceParser:
+    """Turns one instructor sentence into a :data:`Message`, or raises an :class:`InputError`."""
+
+    def __init__(self, lexicon: Lexicon) -> None:
+        self.lexicon = lexicon
+        self._lark, self._known = _build(lexicon)
+
+    def parse(self, text: str) -> Message:
+        """The preferred reading of the sentence."""
+        return self.readings(text)[0]
+
+    def readings(self, text: str) -> list[Message]:
+        """Every reading of the sentence, preferred first (at least one, or an error)."""
+        sentence = text.strip()
+        lowered = sentence.lower()
+        self._check_characters(sentence, lowered)
+        self._check_words(sentence, lowered)
+        try:
+            tree = self._lark.parse(lowered)
+        except UnexpectedInput as error:
+            raise self._grammar_error(sentence, error) from None
+        messages: list[Message] = []
+        for reading in _ranked(tree):
+            message = MessageBuilder(self.lexicon, sentence).build(reading)
+            if message not in messages:
+                messages.append(message)
+        return messages
+
+    def _check_characters(self, sentence: str, lowered: str) -> None:
+        if not sentence:
+            raise ParseError("There is nothing to understand in an empty line.", text=sentence)
+        for i, ch in enumerate(lowered):
+            if not ALLOWED.match(ch):
+                raise ParseError(
+                    f"I can't read the character {sentence[i]!r} here.",
+                    text=sentence, span=Span(i, i + 1), examples=ALL_EXAMPLES[:2],
+                )
+
+    def _check_words(self, sentence: str, lowered: str) -> None:
+        for match in WORD.finditer(lowered):
+            word = match.group()
+            if word in self._known:
+                continue
+            close = difflib.get_close_matches(word, sorted(self._known), n=3, cutoff=0.75)
+            hint = f"Did you mean {_or_list(close)}?" if close else ""
+            raise UnknownWordError(
+                f'I don\'t know the word "{sentence[match.start():match.end()]}".',
+                hint=hint, text=sentence, span=Span(match.start(), match.end()), word=word,
+                examples=_examples_for(lowered, self.lexicon),
+            )
+
+    def _grammar_error(self, sentence: str, error: UnexpectedInput) -> ParseError:
+        examples = _examples_for(sentence.lower(), self.lexicon)
+        if isinstance(error, UnexpectedEOF) or _at_end(sentence, error):
+            end = len(sentence)
+            return ParseError(
+                "The sentence ends before I could understand it.",
+                text=sentence, span=Span(max(0, end - 1), end), examples=examples,
+            )
+        start = getattr(error, "pos_in_stream", None)
+        span = _word_span(sentence, int(start) if start is not None and start >= 0 else 0)
+        word = sentence[span.start:span.end]
+        return ParseError(
+            f'I don\'t understand the sentence from "{word}" on.',
+            text=sentence, span=span, examples=examples,
+        )
+
+
+def _at_end(sentence: str, error: UnexpectedInput) -> bool:
+    pos = getattr(error, "pos_in_stream", None)
+    return pos is not None and sentence[int(pos):].strip(" .!?") == ""
+
+
+def _word_span(sentence: str, pos: int) -> Span:
+    pos = min(max(pos, 0), max(len(sentence) - 1, 0))
+    while pos < len(sentence) and sentence[pos].isspace():
+        pos += 1
+    end = pos
+    while end < len(sentence) and not sentence[end].isspace() and sentence[end] not in ".,!?":
+        end += 1
+    return Span(pos, max(end, pos + 1))
+
+
+def _examples_for(lowered: str, lexicon: Lexicon) -> tuple[str, ...]:
+    first = lowered.split()[0] if lowered.split() else ""
+    if first == "the":
+        return GOAL_EXAMPLES
+    if first in lexicon.classes[WordClass.VERB]:
+        return COMMAND_EXAMPLES
+    return ALL_EXAMPLES
+
+
+def _or_list(words: list[str]) -> str:
+    quoted = [f'"{w}"' for w in words]
+    return quoted[0] if len(quoted) == 1 else ", ".join(quoted[:-1]) + " or " + quoted[-1]
+
+
+def _ranked(tree: Tree) -> list[Tree]:
+    """Every reading of an ambiguous parse, preferred first (see :func:`_reading_cost`)."""
+    readings = CollapseAmbiguities().transform(tree)
+    return sorted(readings, key=_reading_cost)
+
+
+def _reading_cost(tree: Tree) -> tuple[int, int, int]:
+    """Prefer a relation phrase attached to the verb (a destination) over one inside a noun
+    phrase, a destination's own noun phrase unrestricted, and phrasal-verb readings."""
+    nested = sum(1 for d in tree.find_data("destination") for _ in d.find_data("restriction"))
+    restrictions = sum(1 for _ in tree.find_data("restriction"))
+    particles = sum(1 for _ in tree.scan_values(lambda v: isinstance(v, Token)
+                                                 and v.type == "PARTICLE"))
+    return (nested, restrictions, -particles)

@@ -1,0 +1,172 @@
+"""From a parse tree to a message: one method per construction, each returning frozen data."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from lark import Token, Transformer, Tree, v_args
+from lark.tree import Meta
+
+from rosie_cli.errors import ParseError, Span
+from rosie_cli.grammar.lexicon import Lexicon, WordClass
+from rosie_cli.grammar.messages import (
+    Command,
+    Determiner,
+    Done,
+    GoalDescription,
+    GoalPredicate,
+    Message,
+    NounPhrase,
+    RelationPhrase,
+    YesNo,
+)
+
+_DETERMINERS = {"the": Determiner.THE, "a": Determiner.A, "this": Determiner.THIS}
+
+
+class _Please:
+    """Marker for a leading "please"; carries no meaning."""
+
+
+@v_args(meta=True)
+class MessageBuilder(Transformer[Token, Any]):
+    """Builds the message of one sentence; ``sentence`` is the original text (for spans)."""
+
+    def __init__(self, lexicon: Lexicon, sentence: str) -> None:
+        super().__init__()
+        self.lexicon = lexicon
+        self.sentence = sentence
+
+    def build(self, tree: Tree) -> Message:
+        message = self.transform(tree)
+        if not isinstance(message, Command | GoalDescription | Done | YesNo):
+            raise ParseError("I could not make sense of that sentence.", text=self.sentence)
+        return message
+
+    # ---- helpers ------------------------------------------------------------------------
+    def _text(self, meta: Meta) -> str:
+        if getattr(meta, "empty", True):
+            return ""
+        return self.sentence[meta.start_pos:meta.end_pos]
+
+    def _word(self, word_class: WordClass, token: Token) -> str:
+        return self.lexicon.meaning(word_class, str(token))
+
+    @staticmethod
+    def _strip(children: list[Any]) -> list[Any]:
+        return [c for c in children if not isinstance(c, _Please)]
+
+    def _verb(self, token: Token, particle: Token | None = None) -> str:
+        if particle is None:
+            return self._word(WordClass.VERB, token)
+        phrase = f"{str(token).lower()} {str(particle).lower()}"
+        if phrase not in self.lexicon.phrasal_verbs:
+            start = particle.start_pos or 0
+            raise ParseError(
+                f'I don\'t know the verb "{phrase}".',
+                text=self.sentence, span=Span(start, start + len(particle)),
+                examples=("Pick up the green mug.", "Turn on the light switch."),
+            )
+        return self.lexicon.phrasal_verbs[phrase]
+
+    # ---- sentences ----------------------------------------------------------------------
+    def start(self, meta: Meta, children: list[Any]) -> Message:
+        return children[0]  # type: ignore[no-any-return]
+
+    def please(self, meta: Meta, children: list[Any]) -> _Please:
+        return _Please()
+
+    def bare_command(self, meta: Meta, children: list[Any]) -> Command:
+        (verb,) = self._strip(children)
+        return Command(self._verb(verb), text=self.sentence)
+
+    def object_command(self, meta: Meta, children: list[Any]) -> Command:
+        verb, obj = self._strip(children)
+        return Command(self._verb(verb), obj, text=self.sentence)
+
+    def destination_command(self, meta: Meta, children: list[Any]) -> Command:
+        verb, obj, dest = self._strip(children)
+        return Command(self._verb(verb), obj, dest, text=self.sentence)
+
+    def particle_first_command(self, meta: Meta, children: list[Any]) -> Command:
+        verb, particle, obj, *rest = self._strip(children)
+        return Command(self._verb(verb, particle), obj, rest[0] if rest else None,
+                       text=self.sentence)
+
+    def particle_last_command(self, meta: Meta, children: list[Any]) -> Command:
+        verb, obj, particle, *rest = self._strip(children)
+        return Command(self._verb(verb, particle), obj, rest[0] if rest else None,
+                       text=self.sentence)
+
+    def object(self, meta: Meta, children: list[Any]) -> NounPhrase:
+        return children[0]  # type: ignore[no-any-return]
+
+    def destination(self, meta: Meta, children: list[Any]) -> RelationPhrase:
+        relation, target = children
+        word_class = WordClass.DIRECTION if relation.type == "DIRECTION" else WordClass.RELATION
+        return RelationPhrase(self._word(word_class, relation), target)
+
+    def goal_description(self, meta: Meta, children: list[Any]) -> GoalDescription:
+        only = any(isinstance(c, Token) and c.type == "ONLY" for c in children)
+        clauses = tuple(c for c in children if isinstance(c, GoalPredicate))
+        return GoalDescription(clauses, only=only, text=self.sentence)
+
+    def relation_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
+        negated = _has(children, "NOT")
+        subject, relation, target = [c for c in children if not _is(c, "NOT")]
+        return GoalPredicate(self._word(WordClass.RELATION, relation), subject, target, negated)
+
+    def state_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
+        negated = _has(children, "NOT")
+        subject, state = [c for c in children if not _is(c, "NOT")]
+        return GoalPredicate(self._word(WordClass.STATE, state), subject, None, negated)
+
+    def switch_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
+        negated = _has(children, "NOT")
+        subject, state = [c for c in children if not _is(c, "NOT")]
+        return GoalPredicate(self._word(WordClass.SWITCH_STATE, state), subject, None, negated)
+
+    def done(self, meta: Meta, children: list[Any]) -> Done:
+        return Done(text=self.sentence)
+
+    def yes_no(self, meta: Meta, children: list[Any]) -> YesNo:
+        return YesNo(children[0].type == "YES", text=self.sentence)
+
+    # ---- referring expressions ----------------------------------------------------------
+    def described_np(self, meta: Meta, children: list[Any]) -> NounPhrase:
+        det, *middle = children
+        restriction = middle.pop() if middle and isinstance(middle[-1], RelationPhrase) else None
+        noun = middle.pop()
+        return NounPhrase(
+            _DETERMINERS[self._word(WordClass.DET, det)],
+            head=self._word(WordClass.NOUN, noun),
+            adjectives=tuple(middle),
+            restriction=restriction,
+            text=self._text(meta),
+        )
+
+    def pronoun_np(self, meta: Meta, children: list[Any]) -> NounPhrase:
+        return NounPhrase(Determiner.IT, text=self._text(meta))
+
+    def name_np(self, meta: Meta, children: list[Any]) -> NounPhrase:
+        (name,) = children
+        return NounPhrase(Determiner.NAME, name=self._word(WordClass.NAME, name),
+                          text=self._text(meta))
+
+    def adjective(self, meta: Meta, children: list[Any]) -> str:
+        (token,) = children
+        word_class = {"COLOR": WordClass.COLOR, "MODIFIER": WordClass.MODIFIER,
+                      "STATE": WordClass.STATE}[token.type]
+        return self._word(word_class, token)
+
+    def restriction(self, meta: Meta, children: list[Any]) -> RelationPhrase:
+        relation, target = children
+        return RelationPhrase(self._word(WordClass.RELATION, relation), target)
+
+
+def _is(child: Any, token_type: str) -> bool:
+    return isinstance(child, Token) and child.type == token_type
+
+
+def _has(children: list[Any], token_type: str) -> bool:
+    return any(_is(c, token_type) for c in children)
