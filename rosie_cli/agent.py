@@ -1,0 +1,112 @@
+"""The agent: its memories, body, task execution and dialogue, wired together.
+
+The agent hears one sentence at a time. It parses it, interprets it in the current discourse
+context (both may reject it, and then nothing has changed), commits it, and runs its tasks until
+it is done, needs the instructor, or is stopped.
+"""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Callable
+
+from rosie_cli.events import AgentSaid, EventLog
+from rosie_cli.grammar.lexicon import Lexicon, WordClass
+from rosie_cli.grammar.parser import SentenceParser
+from rosie_cli.interaction import templates
+from rosie_cli.interaction.discourse import DiscourseStack, Purpose, Satisfaction, Segment
+from rosie_cli.interaction.interpret import Interpreter
+from rosie_cli.interaction.reference import Dialogue, Resolver
+from rosie_cli.memory.anchoring import Anchoring
+from rosie_cli.memory.ontology import Ontology
+from rosie_cli.memory.procedural import Rule, RuleKind, RuleStore
+from rosie_cli.memory.schema import Op, unify_op
+from rosie_cli.memory.working import WorkingMemory
+from rosie_cli.tasks.body import Body, Robot, Sensors
+from rosie_cli.tasks.compile import subtask_rule
+from rosie_cli.tasks.executor import Executor, PauseKind
+from rosie_cli.tasks.innate import INNATE_TASKS
+from rosie_cli.tasks.innate.base import build_rules, build_tcn
+from rosie_cli.tasks.runtime import AgentConfig, Runtime
+from rosie_cli.tasks.tcn import TaskConceptNetwork
+
+
+class Agent:
+    def __init__(self, robot: Robot, sensors: Sensors, lexicon: Lexicon, ontology: Ontology,
+                 config: AgentConfig, rng: random.Random, events: EventLog,
+                 interrupted: Callable[[], bool]) -> None:
+        self.config = config
+        self.events = events
+        self.lexicon = lexicon
+        self.parser = SentenceParser(lexicon)
+        self.memory = WorkingMemory(ontology)
+        self.body = Body(robot, sensors, self.memory, Anchoring(self.memory, ontology))
+        self.rules = RuleStore()
+        self.tcns: dict[str, TaskConceptNetwork] = {}
+        for task in INNATE_TASKS:
+            self.tcns[task.handle] = build_tcn(task)
+            self.rules.extend(build_rules(task, config.variant))
+        self.describer = templates.Describer(self.memory, lexicon.classes[WordClass.COLOR].values())
+        runtime = Runtime(self.memory, self.rules, self.tcns, self.body, events,
+                          self.describer.op, config, rng)
+        self.runtime = runtime
+        self.executor = Executor(runtime, interrupted)
+        self.discourse = DiscourseStack()
+        self.dialogue = Dialogue()
+        self.resolver = Resolver(self.memory, self.dialogue, rng, self.describer.entity)
+        self.interpreter = Interpreter(self)
+
+    def wake(self) -> None:
+        """Look around once, so what is in the open is confirmed."""
+        self.body.look_around()
+
+    def hear(self, text: str) -> None:
+        """Take in one instructor sentence. Raises InputError (nothing changed) if it can't."""
+        readings = self.parser.readings(text)
+        commit = self.interpreter.interpret(readings)
+        commit()
+        self.resume()
+
+    def resume(self) -> None:
+        pause = self.executor.run()
+        if pause.kind is PauseKind.IDLE:
+            if any(s.purpose is Purpose.EXECUTE_TASK for s in self.discourse):
+                self.discourse.clear()
+                self.events.emit(AgentSaid(templates.READY))
+            return
+        if pause.kind in (PauseKind.STOPPED, PauseKind.GAVE_UP):
+            task = pause.segment.task if pause.segment else ""
+            self.discourse.clear()
+            text = templates.STOPPED if pause.kind is PauseKind.STOPPED else \
+                templates.gave_up(task)
+            self.events.emit(AgentSaid(text))
+            return
+        segment = pause.segment
+        assert segment is not None
+        purpose, text = (
+            (Purpose.LEARN_NEXT_GOAL, templates.next_goal_question(segment.task))
+            if pause.kind is PauseKind.ASK_NEXT_GOAL
+            else (Purpose.LEARN_NEXT_SUBTASK, templates.next_subtask_question(segment.task)))
+        question = Segment(purpose, Satisfaction.LEARNING_EVENT, segment.op, segment.depth)
+        self.discourse.push(question)
+        self.events.emit(AgentSaid(text, question.question))
+
+    def compile_subtask(self, tcn: TaskConceptNetwork, node: str, ground: Op) -> None:
+        """Learn the proposal rule of a subtask the instructor gave (ch. 6.4.2)."""
+        self.runtime.learn(subtask_rule(tcn, node, self._matching_proposal(ground)))
+
+    def _matching_proposal(self, ground: Op) -> Rule | None:
+        state = self.memory.state()
+        for rule in self.rules.of_kind(RuleKind.TASK_PROPOSAL):
+            if rule.op is None or unify_op(rule.op, ground) is None:
+                continue
+            if next(rule.matches(state, ground), None) is not None:
+                return rule
+        return None
+
+    def stop(self) -> None:
+        """Stop every task (used when the person interrupts)."""
+        if len(self.executor.stack):
+            self.executor.abandon()
+            self.discourse.clear()
+            self.events.emit(AgentSaid(templates.STOPPED))

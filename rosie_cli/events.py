@@ -1,0 +1,111 @@
+"""Events: everything the session reports happening, as data for the faces to show.
+
+The core never prints; it emits these to an :class:`EventLog`, and the faces render them (a
+plain trace line each, or styled in the REPL).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from enum import Enum
+
+
+class Event:
+    """Base of all events."""
+
+
+@dataclass(frozen=True)
+class InstructorSaid(Event):
+    text: str
+
+
+class QuestionKind(str, Enum):
+    """Why the agent asks the instructor; every kind counts in the report's ``questions``."""
+
+    NEXT_GOAL_OR_SUBTASK = "next-goal-or-subtask"
+    NEXT_SUBTASK = "next-subtask"
+    FIND_HELP = "find-help"
+    CLARIFICATION = "clarification"
+
+
+@dataclass(frozen=True)
+class AgentSaid(Event):
+    text: str
+    question: QuestionKind | None = None
+
+
+@dataclass(frozen=True)
+class TaskStarted(Event):
+    depth: int
+    label: str
+
+
+@dataclass(frozen=True)
+class TaskEnded(Event):
+    depth: int
+    label: str
+    failed: bool = False
+
+
+@dataclass(frozen=True)
+class Note(Event):
+    """Informational, always shown (e.g. which referent an ambiguous phrase was taken as)."""
+
+    text: str
+
+
+@dataclass(frozen=True)
+class Learned(Event):
+    """A rule was learned (shown with --verbose)."""
+
+    kind: str
+    name: str
+
+
+@dataclass(frozen=True)
+class Searched(Event):
+    """The planner searched for the next subtask (shown with --verbose)."""
+
+    task: str
+    outcome: str
+    expanded: int
+    elapsed_s: float
+    plan: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class ExperimenterDid(Event):
+    command: str
+    result: str
+
+
+@dataclass(frozen=True)
+class ExperimenterFailed(Event):
+    command: str
+    message: str
+
+
+@dataclass(frozen=True)
+class Rejected(Event):
+    """Input the agent could not take in; nothing changed."""
+
+    text: str
+    message: str
+    marked: str = ""
+    hint: str = ""
+
+
+@dataclass
+class EventLog:
+    """An append-only list of events, with a cursor for the caller of each request."""
+
+    events: list[Event] = field(default_factory=list)
+    _cursor: int = 0
+
+    def emit(self, event: Event) -> None:
+        self.events.append(event)
+
+    def since_last(self) -> list[Event]:
+        out = self.events[self._cursor:]
+        self._cursor = len(self.events)
+        return out

@@ -1,0 +1,83 @@
+"""The discourse stack (ch. 4.2): segments with a purpose and the event that satisfies it.
+
+Giving a command pushes a segment whose purpose is to execute the task, satisfied by the
+action event of that task. When the agent asks for what it lacks, a segment is pushed above it
+whose purpose is to learn that knowledge, satisfied by the learning event; the instructor's next
+message is interpreted in the context of the top segment.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass
+from enum import Enum
+
+from rosie_cli.events import QuestionKind
+from rosie_cli.memory.schema import Op
+
+
+class Purpose(str, Enum):
+    EXECUTE_TASK = "execute-task"
+    LEARN_NEXT_GOAL = "learn-next-goal-or-subtask"
+    LEARN_NEXT_SUBTASK = "learn-next-subtask"
+
+
+class Satisfaction(str, Enum):
+    ACTION_EVENT = "action-event"
+    LEARNING_EVENT = "learning-event"
+
+
+_QUESTIONS = {
+    Purpose.LEARN_NEXT_GOAL: QuestionKind.NEXT_GOAL_OR_SUBTASK,
+    Purpose.LEARN_NEXT_SUBTASK: QuestionKind.NEXT_SUBTASK,
+}
+
+
+@dataclass(frozen=True)
+class Segment:
+    purpose: Purpose
+    satisfaction: Satisfaction
+    task: Op | None = None
+    #: Depth of the task segment the question is about (for questions).
+    depth: int | None = None
+
+    @property
+    def question(self) -> QuestionKind | None:
+        return _QUESTIONS.get(self.purpose)
+
+
+class DiscourseStack:
+    def __init__(self) -> None:
+        self._segments: list[Segment] = []
+
+    def push(self, segment: Segment) -> None:
+        self._segments.append(segment)
+
+    def pop(self) -> Segment:
+        return self._segments.pop()
+
+    @property
+    def top(self) -> Segment | None:
+        return self._segments[-1] if self._segments else None
+
+    def satisfy(self, satisfaction: Satisfaction) -> None:
+        """Pop segments satisfied by an event of this kind, from the top."""
+        while self._segments and self._segments[-1].satisfaction is satisfaction:
+            self._segments.pop()
+            if satisfaction is Satisfaction.LEARNING_EVENT:
+                break
+
+    def clear(self) -> None:
+        self._segments.clear()
+
+    def __iter__(self) -> Iterator[Segment]:
+        return iter(self._segments)
+
+    def __len__(self) -> int:
+        return len(self._segments)
+
+    @property
+    def waiting(self) -> Segment | None:
+        """The question the agent is waiting on, if any."""
+        top = self.top
+        return top if top is not None and top.question is not None else None

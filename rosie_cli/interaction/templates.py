@@ -1,0 +1,53 @@
+"""The agent's words: utterance templates and descriptions of entities and tasks."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+from rosie_cli.memory.schema import Op
+from rosie_cli.memory.working import WorkingMemory
+
+
+def task_word(handle: str) -> str:
+    """``move1`` -> ``move``; ``!pick-up`` -> ``pick-up``."""
+    return handle.lstrip("!").rstrip("0123456789") or handle
+
+
+def next_goal_question(task: str) -> str:
+    return f"What is the next goal or subtask of {task_word(task)}?"
+
+
+def next_subtask_question(task: str) -> str:
+    return f"What do I do next for {task_word(task)}?"
+
+
+READY = "I'm ready for a new task."
+STOPPED = "I stopped."
+
+
+def gave_up(task: str) -> str:
+    return f"I gave up on {task_word(task)}: it took too many steps."
+
+
+def could_not(task: str) -> str:
+    return f"I couldn't {task_word(task)}."
+
+
+class Describer:
+    """Descriptions of believed entities and task operators, as the trace shows them."""
+
+    def __init__(self, memory: WorkingMemory, colors: Iterable[str]) -> None:
+        self.memory = memory
+        self.colors = frozenset(colors)
+
+    def entity(self, handle: str) -> str:
+        if handle not in self.memory:
+            return handle
+        return self.memory.describe(handle, self.colors)
+
+    def op(self, op: Op) -> str:
+        parts = []
+        for arg in op.args:
+            described = self.entity(arg.value)
+            parts.append(f"{arg.relation}1({described})" if arg.relation else described)
+        return f"{op.task}({', '.join(parts)})"

@@ -1,0 +1,162 @@
+"""Bottom-up anchoring: folding perceptual updates into the belief world (ch. 5.2).
+
+Each update compares what perception reports now with what the agent believes:
+- a percept with a known anchor updates that entity (pose, state words) and confirms it;
+- a new percept anchors to a described-but-unanchored entity whose description it matches
+  ("Fetch a stapler" before the stapler was seen), or creates a new entity;
+- a believed entity not perceived now stays believed where it was last seen (object
+  permanence), unless the place it should be is in plain view, in which case it is no longer
+  there: its location becomes unknown and it is no longer confirmed.
+Spatial relations and reachability are then recomputed from the believed boxes, the way SVS
+filters compute them (ch. 5.2.2), never from the simulator's ground truth.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+from rosie_cli.memory.facts import SELF, Fact
+from rosie_cli.memory.ontology import Affordance, Ontology
+from rosie_cli.memory.vocabulary import SpatialRelation, StateWord
+from rosie_cli.memory.working import BeliefEntity, EntityKind, Origin, WorkingMemory
+from rosie_cli.world import geometry
+from rosie_cli.world.types import Box, Percept, PerceptFrame, RobotState
+
+LINE_OF_SIGHT_MISSING = 0.5
+
+Sight = Callable[[Box], float]
+InView = Callable[[Box], bool]
+
+
+@dataclass
+class AnchorReport:
+    """What one update changed: newly anchored handles, and handles found missing."""
+
+    new: list[str] = field(default_factory=list)
+    missing: list[str] = field(default_factory=list)
+
+
+class Anchoring:
+    def __init__(self, memory: WorkingMemory, ontology: Ontology) -> None:
+        self.memory = memory
+        self.ontology = ontology
+        self.robot: RobotState | None = None
+
+    def update(self, frame: PerceptFrame, line_of_sight: Sight, in_view: InView) -> AnchorReport:
+        report = AnchorReport()
+        self.robot = frame.robot
+        seen: set[str] = set()
+        for percept in sorted(frame.percepts, key=lambda p: p.id):
+            entity = self._anchor(percept, report)
+            self._refresh(entity, percept, frame.time_s)
+            seen.add(entity.handle)
+        for entity in self.memory.physical():
+            if entity.handle not in seen:
+                self._unseen(entity, line_of_sight, in_view, report)
+        self._proprioception(frame.robot)
+        self.recompute_spatial()
+        return report
+
+    # ---- anchors ------------------------------------------------------------------------
+    def _anchor(self, percept: Percept, report: AnchorReport) -> BeliefEntity:
+        known = self.memory.by_anchor(percept.id)
+        if known is not None:
+            return known
+        words = self.percept_words(percept)
+        for candidate in self.memory.entities():
+            if candidate.anchor is None and candidate.origin is not Origin.PERCEIVED and \
+                    candidate.physical and self._describes(candidate, words, percept):
+                self.memory.anchor(candidate.handle, percept.id)
+                for word in words:
+                    self.memory.add_fact(Fact(word, (candidate.handle,)))
+                report.new.append(candidate.handle)
+                return candidate
+        kind = EntityKind.PERSON if self.ontology.is_a(percept.category, "person") \
+            else EntityKind.OBJECT
+        entity = self.memory.new_entity(kind, Origin.PERCEIVED, words, anchor=percept.id)
+        if percept.name:
+            self.memory.add_fact(Fact("name", (entity.handle, percept.name)))
+        report.new.append(entity.handle)
+        return entity
+
+    def percept_words(self, percept: Percept) -> list[str]:
+        """Unary predicates a percept gives: categories, affordances, colour, shape, modifiers."""
+        words = [*self.ontology.lineage(percept.category),
+                 *self.ontology.affordances(percept.category)]
+        words += [w for w in (percept.color, percept.shape) if w]
+        words += sorted(percept.modifiers)
+        return words
+
+    def _describes(self, entity: BeliefEntity, words: list[str], percept: Percept) -> bool:
+        wanted = self.memory.properties(entity.handle) - _STATE_WORDS
+        name = self.memory.name_of(entity.handle)
+        if name is not None and name != percept.name:
+            return False
+        return bool(wanted) and wanted <= set(words) | set(percept.states)
+
+    # ---- per-entity updates -------------------------------------------------------------
+    def _refresh(self, entity: BeliefEntity, percept: Percept, time_s: float) -> None:
+        entity.box = percept.box
+        entity.room = percept.room
+        entity.last_seen_s = time_s
+        for word in percept.states:
+            self.memory.set_state(word, entity.handle)
+        self.memory.set_state(StateWord.VISIBLE.value, entity.handle)
+        self.memory.set_state(StateWord.CONFIRMED.value, entity.handle)
+
+    def _unseen(self, entity: BeliefEntity, line_of_sight: Sight, in_view: InView,
+                report: AnchorReport) -> None:
+        self.memory.set_state(StateWord.NOT_VISIBLE.value, entity.handle)
+        if entity.box is None:
+            if not self.memory.has(StateWord.CONFIRMED.value, entity.handle):
+                self.memory.set_state(StateWord.NOT_CONFIRMED.value, entity.handle)
+            return
+        if in_view(entity.box) and line_of_sight(entity.box) >= LINE_OF_SIGHT_MISSING:
+            entity.box = None
+            self.memory.set_state(StateWord.NOT_CONFIRMED.value, entity.handle)
+            report.missing.append(entity.handle)
+
+    def _proprioception(self, robot: RobotState) -> None:
+        held = self.memory.by_anchor(robot.grabbed) if robot.grabbed else None
+        word = StateWord.HOLDING_OBJECT if held else StateWord.NOT_HOLDING_OBJECT
+        self.memory.set_state(word.value, SELF)
+        for entity in self.memory.physical():
+            if self.memory.has(Affordance.GRABBABLE.value, entity.handle):
+                state = StateWord.GRABBED if held is entity else StateWord.NOT_GRABBED
+                self.memory.set_state(state.value, entity.handle)
+
+    # ---- spatial filters ----------------------------------------------------------------
+    def recompute_spatial(self) -> None:
+        """Relations and reachability from believed boxes (SVS-style filters)."""
+        placed = [e for e in self.memory.physical() if e.box is not None]
+        held = {e.handle for e in placed if self.memory.has(StateWord.GRABBED.value, e.handle)}
+        relations: list[Fact] = []
+        for a in placed:
+            if a.handle in held or a.kind is EntityKind.PERSON:
+                continue
+            relation = self._support(a, placed)
+            if relation is not None:
+                relations.append(relation)
+        self.memory.set_relations(relations)
+        for e in self.memory.physical():
+            reach = e.box is not None and self.robot is not None and \
+                (e.handle in held or geometry.is_reachable(self.robot, e.box))
+            word = StateWord.REACHABLE if reach else StateWord.NOT_REACHABLE
+            self.memory.set_state(word.value, e.handle)
+
+    def _support(self, a: BeliefEntity, placed: list[BeliefEntity]) -> Fact | None:
+        assert a.box is not None
+        for b in placed:
+            if b is a or b.box is None or b.kind is EntityKind.PERSON:
+                continue
+            if self.memory.has(Affordance.RECEPTACLE.value, b.handle) and \
+                    geometry.is_in(a.box, b.box):
+                return Fact(SpatialRelation.IN.value, (a.handle, b.handle))
+        for b in placed:
+            if b is not a and b.box is not None and geometry.is_on(a.box, b.box):
+                return Fact(SpatialRelation.ON.value, (a.handle, b.handle))
+        return None
+
+
+_STATE_WORDS = frozenset(w.value for w in StateWord)

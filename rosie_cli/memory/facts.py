@@ -1,0 +1,122 @@
+"""Facts and states: the agent's symbolic world, as immutable data (pyperplan style).
+
+A fact is ``name(arg, ...)``: ``fork(e3)``, ``closed(e9)``, ``on(e3, e7)``. A state is a frozen set
+of facts with an index by predicate name, so matching looks only at the facts that can match.
+In patterns (rule conditions, model effects), an argument or predicate name beginning with ``?``
+is a variable.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Iterator, Mapping
+from typing import NamedTuple
+
+Bindings = Mapping[str, str]
+
+#: The agent's own entity handle; a constant in every rule (never variablized).
+SELF = "robot"
+
+
+class Fact(NamedTuple):
+    name: str
+    args: tuple[str, ...]
+
+    def __str__(self) -> str:
+        return f"{self.name}({','.join(self.args)})"
+
+    @property
+    def arity(self) -> int:
+        return len(self.args)
+
+    def substitute(self, bindings: Bindings) -> Fact:
+        return Fact(
+            bindings.get(self.name, self.name) if is_var(self.name) else self.name,
+            tuple(bindings.get(a, a) if is_var(a) else a for a in self.args),
+        )
+
+    def variables(self) -> Iterator[str]:
+        if is_var(self.name):
+            yield self.name
+        yield from (a for a in self.args if is_var(a))
+
+    def is_ground(self) -> bool:
+        return next(self.variables(), None) is None
+
+
+def fact(name: str, *args: str) -> Fact:
+    return Fact(name, tuple(args))
+
+
+def is_var(term: str) -> bool:
+    return term.startswith("?")
+
+
+def parse_fact(text: str) -> Fact:
+    """``on(e1,e2)`` -> Fact("on", ("e1", "e2")); the inverse of ``str(fact)``."""
+    name, _, rest = text.partition("(")
+    inner = rest.rstrip(")")
+    return Fact(name, tuple(a.strip() for a in inner.split(",")) if inner else ())
+
+
+class State:
+    """An immutable set of facts, indexed by predicate name and by (name, first argument)."""
+
+    __slots__ = ("facts", "_by_name", "_by_first", "_hash")
+
+    def __init__(self, facts: Iterable[Fact] = ()) -> None:
+        self.facts: frozenset[Fact] = frozenset(facts)
+        self._by_name: dict[str, tuple[Fact, ...]] | None = None
+        self._by_first: dict[tuple[str, str], tuple[Fact, ...]] | None = None
+        self._hash: int | None = None
+
+    def __contains__(self, item: object) -> bool:
+        return item in self.facts
+
+    def __iter__(self) -> Iterator[Fact]:
+        return iter(self.facts)
+
+    def __len__(self) -> int:
+        return len(self.facts)
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, State) and self.facts == other.facts
+
+    def __hash__(self) -> int:
+        if self._hash is None:
+            self._hash = hash(self.facts)
+        return self._hash
+
+    def changed(self, add: Iterable[Fact] = (), delete: Iterable[Fact] = ()) -> State:
+        """A new state: this one minus ``delete`` plus ``add``."""
+        return State((self.facts - frozenset(delete)) | frozenset(add))
+
+    def named(self, name: str) -> tuple[Fact, ...]:
+        if self._by_name is None:
+            self._index()
+        assert self._by_name is not None
+        return self._by_name.get(name, ())
+
+    def named_first(self, name: str, first: str) -> tuple[Fact, ...]:
+        if self._by_first is None:
+            self._index()
+        assert self._by_first is not None
+        return self._by_first.get((name, first), ())
+
+    def names(self) -> Iterable[str]:
+        if self._by_name is None:
+            self._index()
+        assert self._by_name is not None
+        return self._by_name.keys()
+
+    def sorted(self) -> list[Fact]:
+        return sorted(self.facts)
+
+    def _index(self) -> None:
+        by_name: dict[str, list[Fact]] = {}
+        by_first: dict[tuple[str, str], list[Fact]] = {}
+        for f in self.facts:
+            by_name.setdefault(f.name, []).append(f)
+            if f.args:
+                by_first.setdefault((f.name, f.args[0]), []).append(f)
+        self._by_name = {k: tuple(v) for k, v in by_name.items()}
+        self._by_first = {k: tuple(v) for k, v in by_first.items()}

@@ -1,0 +1,118 @@
+"""Matching conjunctions of fact patterns against a state: a backtracking join.
+
+Variables are bound left to right, always extending the most selective pattern next (the one
+with the fewest candidate facts under the current bindings), so a rule with a dozen conditions
+still looks at only a handful of facts. Negated conjunctions are tested by absence once every
+positive pattern is bound.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass
+
+from rosie_cli.memory.facts import Bindings, Fact, State, is_var
+
+
+@dataclass(frozen=True)
+class Condition:
+    """A conjunction of patterns, negated conjunctions that must not match, and variable
+    pairs that must bind different values."""
+
+    positive: tuple[Fact, ...] = ()
+    negated: tuple[tuple[Fact, ...], ...] = ()
+    distinct: tuple[tuple[str, str], ...] = ()
+
+    def variables(self) -> set[str]:
+        out = {v for p in self.positive for v in p.variables()}
+        out.update(v for conj in self.negated for p in conj for v in p.variables())
+        return out
+
+    def substitute(self, bindings: Bindings) -> Condition:
+        return Condition(
+            tuple(p.substitute(bindings) for p in self.positive),
+            tuple(tuple(p.substitute(bindings) for p in conj) for conj in self.negated),
+            self.distinct,
+        )
+
+
+def match(condition: Condition, state: State, bindings: Bindings | None = None) -> Iterator[
+        dict[str, str]]:
+    """Every extension of ``bindings`` under which the condition holds in ``state``."""
+    start = dict(bindings or {})
+    for found in _join(list(condition.positive), state, start):
+        if _distinct_ok(condition.distinct, found) and not any(
+            _exists(conj, state, found) for conj in condition.negated
+        ):
+            yield found
+
+
+def holds(condition: Condition, state: State, bindings: Bindings | None = None) -> bool:
+    return next(match(condition, state, bindings), None) is not None
+
+
+def match_all(patterns: Sequence[Fact], state: State,
+              bindings: Bindings | None = None) -> Iterator[dict[str, str]]:
+    """Shorthand for a purely positive conjunction."""
+    return match(Condition(tuple(patterns)), state, bindings)
+
+
+def unify(pattern: Fact, ground: Fact, bindings: Bindings) -> dict[str, str] | None:
+    """Extend ``bindings`` so that ``pattern`` equals ``ground``, or None."""
+    if len(pattern.args) != len(ground.args):
+        return None
+    out = dict(bindings)
+    for term, value in zip((pattern.name, *pattern.args), (ground.name, *ground.args),
+                           strict=True):
+        if is_var(term):
+            bound = out.get(term)
+            if bound is None:
+                out[term] = value
+            elif bound != value:
+                return None
+        elif term != value:
+            return None
+    return out
+
+
+def candidates(pattern: Fact, state: State) -> Sequence[Fact]:
+    """Facts of ``state`` that could match ``pattern`` (already substituted)."""
+    if is_var(pattern.name):
+        return [f for name in state.names() for f in state.named(name)
+                if len(f.args) == len(pattern.args)]
+    if pattern.args and not is_var(pattern.args[0]):
+        return state.named_first(pattern.name, pattern.args[0])
+    return state.named(pattern.name)
+
+
+def _join(pending: list[Fact], state: State, bindings: dict[str, str]) -> Iterator[
+        dict[str, str]]:
+    if not pending:
+        yield bindings
+        return
+    options = []
+    for index, pattern in enumerate(pending):
+        concrete = pattern.substitute(bindings)
+        if concrete.is_ground():
+            if concrete not in state:
+                return
+            options.append((0, index, concrete, (concrete,)))
+            break
+        found = candidates(concrete, state)
+        if not found:
+            return
+        options.append((len(found), index, concrete, found))
+    _, index, concrete, found = min(options, key=lambda o: (o[0], o[1]))
+    rest = pending[:index] + pending[index + 1:]
+    for ground in found:
+        extended = unify(concrete, ground, bindings)
+        if extended is not None:
+            yield from _join(rest, state, extended)
+
+
+def _exists(conjunction: tuple[Fact, ...], state: State, bindings: dict[str, str]) -> bool:
+    return next(_join(list(conjunction), state, bindings), None) is not None
+
+
+def _distinct_ok(pairs: tuple[tuple[str, str], ...], bindings: dict[str, str]) -> bool:
+    return all(bindings.get(a, a) != bindings.get(b, b) for a, b in pairs)

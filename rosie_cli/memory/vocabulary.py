@@ -1,0 +1,60 @@
+"""Closed vocabularies of predicate names the agent's own machinery relies on."""
+
+from __future__ import annotations
+
+from enum import Enum
+
+
+class StateWord(str, Enum):
+    """Unary state predicates; each has a complement and exactly one of a pair holds."""
+
+    OPEN = "open"
+    CLOSED = "closed"
+    GRABBED = "grabbed"
+    NOT_GRABBED = "not-grabbed"
+    ACTIVATED = "activated"
+    NOT_ACTIVATED = "not-activated"
+    VISIBLE = "visible"
+    NOT_VISIBLE = "not-visible"
+    REACHABLE = "reachable"
+    NOT_REACHABLE = "not-reachable"
+    CONFIRMED = "confirmed"
+    NOT_CONFIRMED = "not-confirmed"
+    HOLDING_OBJECT = "holding-object"
+    NOT_HOLDING_OBJECT = "not-holding-object"
+
+
+_PAIRS = (
+    (StateWord.OPEN, StateWord.CLOSED),
+    (StateWord.GRABBED, StateWord.NOT_GRABBED),
+    (StateWord.ACTIVATED, StateWord.NOT_ACTIVATED),
+    (StateWord.VISIBLE, StateWord.NOT_VISIBLE),
+    (StateWord.REACHABLE, StateWord.NOT_REACHABLE),
+    (StateWord.CONFIRMED, StateWord.NOT_CONFIRMED),
+    (StateWord.HOLDING_OBJECT, StateWord.NOT_HOLDING_OBJECT),
+)
+
+COMPLEMENT: dict[str, str] = {}
+for _a, _b in _PAIRS:
+    COMPLEMENT[_a.value] = _b.value
+    COMPLEMENT[_b.value] = _a.value
+
+
+class SpatialRelation(str, Enum):
+    """Binary relations computed from (believed) geometry."""
+
+    ON = "on"
+    IN = "in"
+
+
+class ContextPredicate(str, Enum):
+    """Predicates that describe the current task context, never the world. A rule's conditions
+    test them like world facts: ``^arg1(e3)``, ``^arg2(on, e7)``, ``^goal(on, e3, e7)``."""
+
+    ARG1 = "^arg1"
+    ARG2 = "^arg2"
+    GOAL = "^goal"
+
+
+def is_context(name: str) -> bool:
+    return name.startswith("^")

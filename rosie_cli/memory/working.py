@@ -1,0 +1,175 @@
+"""Working memory: the belief world, a set of entities and the facts believed about them.
+
+Entities have stable handles (``e1``, ``e2``... in order of first appearance); an entity seen by
+perception carries the percept's id as its *anchor*, and a believed box (its last seen pose).
+Entities created from language ("a stapler") have no anchor until perception confirms them.
+The facts are the single source of truth for what the agent believes; the state snapshot used
+for matching and planning is cached until the next change.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass
+from enum import Enum
+
+from rosie_cli.memory.facts import SELF, Fact, State
+from rosie_cli.memory.ontology import Ontology
+from rosie_cli.memory.vocabulary import COMPLEMENT, SpatialRelation, StateWord
+from rosie_cli.world.types import Box
+
+
+class EntityKind(str, Enum):
+    OBJECT = "object"
+    PERSON = "person"
+    LOCATION = "location"
+    MESSAGE = "message"
+    SELF = "self"
+
+
+class Origin(str, Enum):
+    """How the agent came to believe in an entity."""
+
+    PERCEIVED = "perceived"
+    DESCRIBED = "described"  # from a referring expression with nothing to anchor to
+    IMPLICIT = "implicit"  # an implicit task argument's default description
+
+
+@dataclass
+class BeliefEntity:
+    handle: str
+    kind: EntityKind
+    origin: Origin
+    anchor: str | None = None
+    box: Box | None = None
+    room: str | None = None
+    last_seen_s: float | None = None
+
+    @property
+    def physical(self) -> bool:
+        return self.kind in (EntityKind.OBJECT, EntityKind.PERSON)
+
+
+class WorkingMemory:
+    """The belief world."""
+
+    def __init__(self, ontology: Ontology) -> None:
+        self.ontology = ontology
+        self._entities: dict[str, BeliefEntity] = {}
+        self._facts: set[Fact] = set()
+        self._by_anchor: dict[str, str] = {}
+        self._counter = 0
+        self._state: State | None = None
+        self._entities[SELF] = BeliefEntity(SELF, EntityKind.SELF, Origin.PERCEIVED)
+        self.add_fact(Fact(StateWord.NOT_HOLDING_OBJECT.value, (SELF,)))
+
+    # ---- entities -----------------------------------------------------------------------
+    def new_entity(self, kind: EntityKind, origin: Origin, words: Iterable[str] = (),
+                   anchor: str | None = None) -> BeliefEntity:
+        self._counter += 1
+        entity = BeliefEntity(f"e{self._counter}", kind, origin, anchor=anchor)
+        self._entities[entity.handle] = entity
+        if anchor is not None:
+            self._by_anchor[anchor] = entity.handle
+        for word in words:
+            self.add_fact(Fact(word, (entity.handle,)))
+        return entity
+
+    def anchor(self, handle: str, anchor: str) -> None:
+        entity = self._entities[handle]
+        entity.anchor = anchor
+        entity.origin = Origin.PERCEIVED
+        self._by_anchor[anchor] = handle
+
+    def by_anchor(self, anchor: str) -> BeliefEntity | None:
+        handle = self._by_anchor.get(anchor)
+        return self._entities.get(handle) if handle else None
+
+    def entity(self, handle: str) -> BeliefEntity:
+        return self._entities[handle]
+
+    def __contains__(self, handle: object) -> bool:
+        return handle in self._entities
+
+    def entities(self) -> Iterator[BeliefEntity]:
+        return iter(sorted(self._entities.values(), key=lambda e: _handle_key(e.handle)))
+
+    def physical(self) -> list[BeliefEntity]:
+        return [e for e in self.entities() if e.physical]
+
+    def remove_entity(self, handle: str) -> None:
+        entity = self._entities.pop(handle)
+        if entity.anchor:
+            self._by_anchor.pop(entity.anchor, None)
+        self._facts = {f for f in self._facts if handle not in f.args}
+        self._state = None
+
+    # ---- facts --------------------------------------------------------------------------
+    def add_fact(self, f: Fact) -> None:
+        if f not in self._facts:
+            self._facts.add(f)
+            self._state = None
+
+    def remove_fact(self, f: Fact) -> None:
+        if f in self._facts:
+            self._facts.discard(f)
+            self._state = None
+
+    def set_state(self, word: str, handle: str) -> None:
+        """Believe ``word(handle)`` and not its complement."""
+        self.remove_fact(Fact(COMPLEMENT[word], (handle,)))
+        self.add_fact(Fact(word, (handle,)))
+
+    def has(self, word: str, handle: str) -> bool:
+        return Fact(word, (handle,)) in self._facts
+
+    def properties(self, handle: str) -> set[str]:
+        return {f.name for f in self._facts if f.args == (handle,)}
+
+    def set_relations(self, relations: Iterable[Fact]) -> None:
+        """Replace every spatial relation fact with ``relations``."""
+        spatial = {r.value for r in SpatialRelation}
+        kept = {f for f in self._facts if f.name not in spatial}
+        new = kept | set(relations)
+        if new != self._facts:
+            self._facts = new
+            self._state = None
+
+    def relations_of(self, handle: str) -> list[Fact]:
+        spatial = {r.value for r in SpatialRelation}
+        return sorted(f for f in self._facts if f.name in spatial and handle in f.args)
+
+    def facts(self) -> list[Fact]:
+        return sorted(self._facts)
+
+    def state(self) -> State:
+        if self._state is None:
+            self._state = State(self._facts)
+        return self._state
+
+    # ---- descriptions -------------------------------------------------------------------
+    def category(self, handle: str) -> str | None:
+        return self.ontology.most_specific(self.properties(handle))
+
+    def describe(self, handle: str, color_words: frozenset[str]) -> str:
+        """The agent's own description: colour + most specific category, or a proper name."""
+        if handle == SELF:
+            return "me"
+        props = self.properties(handle)
+        name = self.name_of(handle)
+        if name:
+            return name
+        category = self.ontology.most_specific(props) or "thing"
+        colors = sorted(props & color_words)
+        return " ".join([*colors[:1], category])
+
+    def name_of(self, handle: str) -> str | None:
+        for f in self._facts:
+            if f.name == "name" and f.args[:1] == (handle,) and len(f.args) == 2:
+                return f.args[1]
+        return None
+
+
+def _handle_key(handle: str) -> tuple[int, str]:
+    digits = handle.lstrip("e")
+    return (int(digits), handle) if handle.startswith("e") and digits.isdigit() else (-1, handle)

@@ -1,0 +1,79 @@
+"""The Session: the one API every face (REPL, script runner, dump, bench) drives.
+
+A session is one simulated world, one agent and its knowledge. The same world, seed and sequence
+of calls give the same events, byte for byte: every random choice comes from the session's
+seeded generator, and simulated time never depends on the wall clock.
+"""
+
+from __future__ import annotations
+
+import random
+import threading
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from rosie_cli.agent import Agent
+from rosie_cli.events import Event, EventLog, ExperimenterDid, InstructorSaid
+from rosie_cli.grammar.lexicon import Lexicon
+from rosie_cli.memory.ontology import default_ontology
+from rosie_cli.tasks.runtime import AgentConfig
+from rosie_cli.world.simulation import Simulation
+
+
+@dataclass(frozen=True)
+class SessionConfig:
+    world: str | None = None
+    knowledge: Path | None = None
+    seed: int = 0
+    agent: AgentConfig = field(default_factory=AgentConfig)
+
+
+class Session:
+    def __init__(self, config: SessionConfig | None = None) -> None:
+        self.config = config or SessionConfig()
+        self.started = time.perf_counter()
+        self.events = EventLog()
+        self._stop = threading.Event()
+        self.sim = Simulation.load(self.config.world, seed=self.config.seed)
+        names = {str(o["name"]): str(o["name"]) for o in self.sim.objects() if o.get("name")}
+        lexicon = Lexicon.load().with_names(names)
+        self.agent = Agent(self.sim.robot, self.sim.perception, lexicon, default_ontology(),
+                           self.config.agent, random.Random(self.config.seed), self.events,
+                           self._stop.is_set)
+        if self.config.knowledge is not None and self.config.knowledge.exists():
+            from rosie_cli.memory.persistence import load_knowledge
+
+            load_knowledge(self.config.knowledge).install(self.agent)
+        self.agent.wake()
+        self.events.since_last()
+
+    # ---- talking to the agent -----------------------------------------------------------
+    def say(self, text: str) -> list[Event]:
+        """The instructor says ``text``. Raises InputError (nothing changed) if the agent can't
+        take it in; the events up to then (the instructor's line) are in ``pending()``."""
+        self._stop.clear()
+        self.events.emit(InstructorSaid(text.strip()))
+        self.agent.hear(text)
+        return self.events.since_last()
+
+    def experiment(self, line: str) -> list[Event]:
+        """An experimenter's action on the world (``place fork1 on table1``)."""
+        result = self.sim.experiment(line)
+        self.events.emit(ExperimenterDid(line.strip(), result))
+        return self.events.since_last()
+
+    def pending(self) -> list[Event]:
+        return self.events.since_last()
+
+    def interrupt(self) -> None:
+        """Ask the running task to stop at its next decision (safe from another thread)."""
+        self._stop.set()
+
+    @property
+    def waiting(self) -> bool:
+        """True when the agent has asked the instructor something."""
+        return self.agent.discourse.waiting is not None
+
+    def close(self) -> None:
+        self.sim.close()

@@ -1,0 +1,143 @@
+"""Compiling the declarative TCN into rules (ch. 6.4.1, 6.4.2, 6.4.5).
+
+The first time the agent needs a learned goal, next-goal edge or subtask, it interprets the TCN
+deliberately; the result is compiled into a rule that does the same next time. Slots become
+variables: explicit ones are tied to the task's arguments (``^arg1(?o)``), implicit ones keep
+their default description (``garbage(?i1)``) and are bound by top-down anchoring.
+"""
+
+from __future__ import annotations
+
+from rosie_cli.memory.facts import Fact
+from rosie_cli.memory.matcher import Condition
+from rosie_cli.memory.procedural import Rule, RuleKind
+from rosie_cli.memory.schema import Arg, Effect, Op
+from rosie_cli.tasks.innate.base import executed_fact
+from rosie_cli.tasks.tcn import START, TERMINAL, NodeKind, SlotType, TaskConceptNetwork, is_slot
+
+
+class SlotVariables:
+    """Variable names for a TCN's slots, and the conditions that bind them."""
+
+    def __init__(self, tcn: TaskConceptNetwork) -> None:
+        self.tcn = tcn
+        self.var: dict[str, str] = {}
+        implicit = 0
+        for slot in tcn.slots():
+            if slot.role == "arg1":
+                self.var[slot.id] = "?o"
+            elif slot.role is not None:
+                self.var[slot.id] = "?r" if slot.slot_type is SlotType.RELATION else "?d"
+            else:
+                implicit += 1
+                self.var[slot.id] = f"?i{implicit}"
+
+    def term(self, term: str) -> str:
+        return self.var.get(term, term) if is_slot(term) else term
+
+    def fact(self, f: Fact) -> Fact:
+        return Fact(self.term(f.name), tuple(self.term(a) for a in f.args))
+
+    def op(self, template: Op) -> Op:
+        return Op(template.task, tuple(Arg(a.role, self.term(a.value), self.term(a.relation))
+                                       for a in template.args))
+
+    def binding(self, terms: set[str]) -> tuple[Fact, ...]:
+        """Conditions that bind the slots among ``terms``: task arguments and defaults."""
+        out: list[Fact] = []
+        slots = {s.id: s for s in self.tcn.slots()}
+        roles_done: set[str] = set()
+        for term in sorted(terms):
+            slot = slots.get(term)
+            if slot is None:
+                continue
+            if slot.role is None:
+                out += [Fact(word, (self.var[slot.id],)) for word in slot.default]
+            elif slot.role not in roles_done:
+                roles_done.add(slot.role)
+                out.append(self._arg_fact(slot.role))
+        return tuple(out)
+
+    def _arg_fact(self, role: str) -> Fact:
+        terms = [self.var[s.id] for s in self.tcn.slots() if s.role == role]
+        return Fact("^" + role, tuple(terms))
+
+
+def goal_rule(tcn: TaskConceptNetwork, goal: str) -> Rule:
+    """The goal-elaboration rule of a goal node."""
+    sv = SlotVariables(tcn)
+    predicates = tcn.predicates(goal)
+    desired = [sv.fact(p) for p in predicates]
+    terms = {t for p in predicates for t in (p.name, *p.args)}
+    for node in tcn.steps(goal):
+        template = tcn.subtask(node)
+        desired.append(executed_fact(sv.op(template)))
+        terms |= {t for a in template.args for t in (a.value, a.relation)}
+    return Rule(RuleKind.GOAL_ELABORATION, f"elaborate*{tcn.goal_handle(goal)}*1",
+                Condition(sv.binding(terms)), task=tcn.handle, goal=tcn.goal_handle(goal),
+                desired=tuple(desired))
+
+
+def next_goal_rules(tcn: TaskConceptNetwork, node: str) -> list[Rule]:
+    """One select-next-goal rule per ``next`` edge leaving ``node``."""
+    rules = []
+    for target, _condition in tcn.successors(node):
+        rules.append(Rule(RuleKind.SELECT_NEXT_GOAL,
+                          f"select*{tcn.goal_handle(node)}*{tcn.goal_handle(target)}*1",
+                          task=tcn.handle, goal=tcn.goal_handle(node),
+                          next_goal=tcn.goal_handle(target)))
+    return rules
+
+
+def subtask_rule(tcn: TaskConceptNetwork, node: str, preconditions: Rule | None) -> Rule:
+    """A subtask-proposal rule for a subtask description; includes the subtask's own
+    preconditions when one of its task proposals matched (ch. 6.4.2)."""
+    sv = SlotVariables(tcn)
+    template = tcn.subtask(node)
+    op = sv.op(template)
+    terms = {t for a in template.args for t in (a.value, a.relation)}
+    positive = sv.binding(terms)
+    negated: tuple[tuple[Fact, ...], ...] = ()
+    if preconditions is not None and preconditions.op is not None:
+        renaming = _rename_to(preconditions.op, op)
+        positive += tuple(p.substitute(renaming) for p in preconditions.condition.positive)
+        negated = tuple(tuple(p.substitute(renaming) for p in c)
+                        for c in preconditions.condition.negated)
+    return Rule(RuleKind.SUBTASK_PROPOSAL, f"propose*{tcn.handle}*{op.task}*1",
+                Condition(tuple(dict.fromkeys(positive)), negated), task=tcn.handle, op=op)
+
+
+def _rename_to(source: Op, target: Op) -> dict[str, str]:
+    out: dict[str, str] = {}
+    for s, t in zip(source.args, target.args, strict=False):
+        out[s.value] = t.value
+        if s.relation:
+            out[s.relation] = t.relation
+    return out
+
+
+def model_rule(tcn: TaskConceptNetwork) -> Rule | None:
+    """The action model of a learned one-goal task: its goal, as postconditions (6.4.5)."""
+    goals = [n for n in tcn.nodes_of(NodeKind.GOAL)]
+    if len(goals) != 1 or not tcn.predicates(goals[0]) or tcn.steps(goals[0]):
+        return None
+    goal = goals[0]
+    if [t for t, _ in tcn.successors(START)] != [goal] or \
+            [t for t, _ in tcn.successors(goal)] != [TERMINAL]:
+        return None
+    sv = SlotVariables(tcn)
+    template = Op(tcn.handle, tuple(
+        Arg(role, sv.var[slots["value"]], sv.var.get(slots.get("relation", ""), ""))
+        for role, slots in _roles(tcn).items()))
+    implicit = tuple(Fact(w, (sv.var[s.id],)) for s in tcn.slots() if s.implicit
+                     for w in s.default)
+    effects = (Effect(add=tuple(sv.fact(p) for p in tcn.predicates(goal))),)
+    return Rule(RuleKind.ACTION_MODEL, f"model*{tcn.handle}*1", Condition(implicit),
+                op=template, effects=effects)
+
+
+def _roles(tcn: TaskConceptNetwork) -> dict[str, dict[str, str]]:
+    out: dict[str, dict[str, str]] = {}
+    for (role, part), slot in sorted(tcn.role_slots().items()):
+        out.setdefault(role, {})[part] = slot
+    return out

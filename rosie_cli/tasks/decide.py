@@ -1,0 +1,92 @@
+"""Choosing the next subtask (Algorithm 1, line 14): policy, then plan, then search.
+
+Innate policies (perform the motor command once its preconditions hold) come first, then
+learned policy rules; if nothing is preferred, the rest of a plan found earlier is followed while
+its next step is still proposed; otherwise the planner searches over action models. When that
+fails too, there is no choice and the agent must ask.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import Enum
+
+from rosie_cli.events import Searched
+from rosie_cli.memory.facts import State
+from rosie_cli.memory.schema import Op
+from rosie_cli.tasks.operators import OperatorSpace, Proposed, project, relevant_entities
+from rosie_cli.tasks.planner import SEARCHES, Outcome, Problem
+from rosie_cli.tasks.runtime import Runtime
+from rosie_cli.tasks.stack import TaskSegment
+
+
+class How(str, Enum):
+    INNATE = "innate"
+    POLICY = "policy"
+    PLAN = "plan"
+    SEARCH = "search"
+    INSTRUCTED = "instructed"
+
+
+@dataclass(frozen=True)
+class Choice:
+    op: Op
+    how: How
+
+
+class Decider:
+    def __init__(self, runtime: Runtime) -> None:
+        self.rt = runtime
+
+    def space(self, segment: TaskSegment) -> OperatorSpace:
+        return OperatorSpace(self.rt.rules, segment.task, segment.goal_handle, segment.outer)
+
+    def choose(self, segment: TaskSegment) -> Choice | None:
+        state = self.rt.state_with(segment.context())
+        space = self.space(segment)
+        limit = self.rt.config.max_failures
+        candidates = [c for c in space.proposals(state) if segment.failures.get(c.op, 0) < limit]
+        preferred = space.preferred(state, candidates)
+        if preferred:
+            innate = [p for p, rule in preferred if rule.innate]
+            chosen, rule = next(((p, r) for p, r in preferred if p in innate), preferred[0])
+            self.rt.rules.note_fired(rule)
+            return Choice(chosen.op, How.INNATE if rule.innate else How.POLICY)
+        ops = {c.op for c in candidates}
+        if segment.plan and segment.plan[0] in ops:
+            return Choice(segment.plan.pop(0), How.PLAN)
+        segment.plan.clear()
+        plan = self.search(segment, space, state, candidates)
+        if plan:
+            segment.plan = list(plan[1:])
+            return Choice(plan[0], How.SEARCH)
+        return None
+
+    def search(self, segment: TaskSegment, space: OperatorSpace, state: State,
+               candidates: list[Proposed]) -> tuple[Op, ...]:
+        seeds = {a for d in segment.desired for a in d.args} | set(segment.op.entities())
+        handles = self.rt.entity_handles()
+        focus = relevant_entities(state, (s for s in seeds if s in handles))
+        start = project(state, focus, handles)
+        failed = {op for op, n in segment.failures.items() if n >= self.rt.config.max_failures}
+
+        def successors(s: State) -> list[tuple[Op, State]]:
+            out = []
+            for p in space.proposals(s):
+                if p.op in failed:
+                    continue
+                modelled = space.model(s, p.op)
+                if modelled is not None:
+                    out.append((p.op, modelled.application.state))
+            return out
+
+        def prefer(s: State, ops: list[Op]) -> set[Op]:
+            proposed = [p for p in space.proposals(s) if p.op in ops]
+            return {p.op for p, _ in space.preferred(s, proposed)}
+
+        problem = Problem(start, segment.desired, successors, prefer)
+        result = SEARCHES[self.rt.config.search](problem, self.rt.config.limits)
+        self.rt.search_stats.record(result.expanded, result.elapsed_s)
+        self.rt.events.emit(Searched(segment.task, result.outcome.value, result.expanded,
+                                     result.elapsed_s, tuple(str(o) for o in result.plan)))
+        return result.plan if result.outcome is Outcome.FOUND else ()

@@ -1,0 +1,174 @@
+"""The execution cycle (Algorithm 1, ch. 6.2.3) over an explicit task stack.
+
+Each cycle makes one decision for the task on top of the stack: if its goal is satisfied, select
+the next goal (learning retrospectively about the one just achieved); otherwise choose a subtask
+and either send it to the motor system (a primitive) or push it. The cycle runs until the stack
+is empty, the agent needs the instructor, or it is stopped. Every decision can be interrupted,
+and an instruction has a bounded number of decisions, so no task runs forever.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from enum import Enum
+
+from rosie_cli.events import Note, TaskEnded, TaskStarted
+from rosie_cli.memory.schema import Op
+from rosie_cli.tasks.decide import Choice, Decider, How
+from rosie_cli.tasks.goals import GoalGraph
+from rosie_cli.tasks.innate import is_primitive
+from rosie_cli.tasks.innate.base import executed_fact
+from rosie_cli.tasks.learning import Episode
+from rosie_cli.tasks.retrospect import Retrospection
+from rosie_cli.tasks.runtime import Runtime
+from rosie_cli.tasks.stack import TaskSegment, TaskStack
+from rosie_cli.tasks.tcn import START, TERMINAL
+
+
+class PauseKind(str, Enum):
+    IDLE = "idle"
+    ASK_NEXT_GOAL = "ask-next-goal"
+    ASK_NEXT_SUBTASK = "ask-next-subtask"
+    STOPPED = "stopped"
+    GAVE_UP = "gave-up"
+
+
+@dataclass(frozen=True)
+class Pause:
+    kind: PauseKind
+    segment: TaskSegment | None = None
+
+
+class Executor:
+    def __init__(self, runtime: Runtime, interrupted: Callable[[], bool]) -> None:
+        self.rt = runtime
+        self.stack = TaskStack()
+        self.goals = GoalGraph(runtime)
+        self.decider = Decider(runtime)
+        self.retro = Retrospection(runtime, self.decider)
+        self.interrupted = interrupted
+
+    # ---- entry points -------------------------------------------------------------------
+    def start(self, op: Op) -> TaskSegment:
+        segment = self.stack.push(op)
+        self.rt.events.emit(TaskStarted(segment.depth, self.rt.label(op)))
+        return segment
+
+    def run(self) -> Pause:
+        budget = self.rt.config.max_decisions
+        while True:
+            top = self.stack.top
+            if top is None:
+                return Pause(PauseKind.IDLE)
+            if self.interrupted():
+                self.abandon()
+                return Pause(PauseKind.STOPPED, top)
+            if budget <= 0:
+                self.abandon()
+                return Pause(PauseKind.GAVE_UP, self._outermost(top))
+            budget -= 1
+            top.decisions += 1
+            pause = self._cycle(top)
+            if pause is not None:
+                return pause
+
+    def _outermost(self, top: TaskSegment) -> TaskSegment:
+        return next(iter(self.stack), top)
+
+    def abandon(self) -> list[TaskSegment]:
+        """Stop every task on the stack, innermost first."""
+        popped = self.stack.clear()
+        for segment in popped:
+            self.rt.events.emit(TaskEnded(segment.depth, self.rt.label(segment.op), failed=True))
+        return popped
+
+    # ---- the cycle ----------------------------------------------------------------------
+    def _cycle(self, segment: TaskSegment) -> Pause | None:
+        if self._satisfied(segment):
+            return self._advance(segment)
+        choice = self.decider.choose(segment)
+        if choice is None:
+            return Pause(PauseKind.ASK_NEXT_SUBTASK, segment)
+        self.perform(segment, choice)
+        return None
+
+    def _satisfied(self, segment: TaskSegment) -> bool:
+        if segment.goal == START:
+            return True
+        state = self.rt.state_with(segment.context())
+        return all(d in state for d in segment.desired)
+
+    def _advance(self, segment: TaskSegment) -> Pause | None:
+        self.retro.after_goal(segment)
+        node = self.goals.next_goal(segment)
+        if node is None:
+            return Pause(PauseKind.ASK_NEXT_GOAL, segment)
+        if node == TERMINAL:
+            self.finish(segment)
+            return None
+        self.select_goal(segment, node)
+        return None
+
+    def select_goal(self, segment: TaskSegment, node: str) -> None:
+        desired = self.goals.elaborate(segment, node)
+        segment.new_goal(node, desired)
+        if segment.start_state is None:
+            segment.start_state = self.rt.state_with(segment.context())
+
+    def perform(self, segment: TaskSegment, choice: Choice) -> None:
+        """Do a subtask: remember the decision, then act or push it."""
+        state = self.rt.state_with(segment.context())
+        chosen_by_rule = choice.how in (How.INNATE, How.POLICY)
+        segment.episodes.append(Episode(state, choice.op, chosen_by_rule))
+        if is_primitive(choice.op.task):
+            self._primitive(segment, choice.op)
+        else:
+            self.start(choice.op)
+
+    def _primitive(self, segment: TaskSegment, op: Op) -> None:
+        result = self.rt.body.execute(op)
+        if result.ok and segment.executed.count(op) + 1 >= self.rt.config.max_repeats:
+            segment.episodes.pop()
+            self._failed(segment, op, "doing it again changed nothing", final=True)
+        elif result.ok:
+            self._completed(segment, op)
+        else:
+            segment.episodes.pop()
+            self._failed(segment, op, result.detail or (result.failure.value
+                                                         if result.failure else "failed"))
+
+    def finish(self, segment: TaskSegment, failed: bool = False) -> None:
+        """Pop a task that reached its terminal goal (or failed) and tell its parent."""
+        self.stack.pop()
+        if not failed:
+            self.retro.after_task(segment)
+        self.rt.events.emit(TaskEnded(segment.depth, self.rt.label(segment.op), failed))
+        parent = self.stack.top
+        if parent is None:
+            return
+        if failed:
+            parent.episodes.pop()
+            self._failed(parent, segment.op, "the subtask failed")
+        else:
+            self._completed(parent, segment.op)
+
+    def _completed(self, segment: TaskSegment, op: Op) -> None:
+        segment.executed.append(op)
+        segment.all_executed.append(op)
+        segment.done.add(executed_fact(op))
+
+    def _failed(self, segment: TaskSegment, op: Op, why: str, final: bool = False) -> None:
+        count = segment.failures.get(op, 0) + 1
+        if final:
+            count = max(count, self.rt.config.max_failures)
+        segment.failures[op] = count
+        segment.plan.clear()
+        self.rt.events.emit(Note(f"{self.rt.label(op)} did not succeed: {why}"))
+        if count >= self.rt.config.max_failures and is_primitive(op.task):
+            self.finish(segment, failed=True)
+
+    # ---- instructions that change the current task --------------------------------------
+    def instructed_subtask(self, segment: TaskSegment, op: Op) -> None:
+        """The instructor named the next subtask: do it now."""
+        self.perform(segment, Choice(op, How.INSTRUCTED))

@@ -1,0 +1,137 @@
+"""Explanations: why a subtask, taken in a remembered state, leads to the goal (ch. 6.4, 7.4.3).
+
+:func:`simulate` replays a subtask with its action model in the episode's state, then goes on
+with what the policy already learned prefers (or, failing that, with the subtask actually done
+next), until the goal holds. Every application records which facts it depended on. Then
+:func:`backtrace` walks back from the facts that satisfy the goal: a fact present in the start
+state is *support*; a fact added by a step pulls in what that step depended on (its model's
+conditions, and for every step but the first, the conditions of the rule that proposed it).
+The support is all a learned rule needs to test, which is why learned rules transfer.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+from rosie_cli.memory.facts import Fact, State, is_var
+from rosie_cli.memory.schema import Op, Why
+from rosie_cli.tasks.operators import Modelled, OperatorSpace, Proposed
+
+Chooser = Callable[[State, list[Proposed], int], Proposed | None]
+
+
+@dataclass(frozen=True)
+class Step:
+    op: Op
+    modelled: Modelled
+    proposal: Proposed | None  # None for the first step (the candidate being explained)
+
+
+@dataclass
+class Explanation:
+    steps: list[Step]
+    support: list[Fact] = field(default_factory=list)
+    absent: list[tuple[Fact, ...]] = field(default_factory=list)
+    literal: set[str] = field(default_factory=set)
+
+
+def simulate(space: OperatorSpace, start: State, first: Op, goal: Sequence[Fact],
+             choose: Chooser, max_steps: int, include_first_proposal: bool = False
+             ) -> list[Step] | None:
+    """Steps from ``start`` beginning with ``first`` until ``goal`` holds, or None."""
+    state = start
+    steps: list[Step] = []
+    first_proposal = _proposal_of(space, start, first) if include_first_proposal else None
+    if include_first_proposal and first_proposal is None:
+        return None
+    modelled = space.model(state, first)
+    if modelled is None:
+        return None
+    steps.append(Step(first, modelled, first_proposal))
+    state = modelled.application.state
+    while not all(g in state for g in goal):
+        if len(steps) >= max_steps:
+            return None
+        candidates = [p for p in space.proposals(state) if space.has_model(p.op)]
+        chosen = choose(state, candidates, len(steps))
+        if chosen is None:
+            return None
+        modelled = space.model(state, chosen.op)
+        if modelled is None or modelled.application.state == state:
+            return None
+        steps.append(Step(chosen.op, modelled, chosen))
+        state = modelled.application.state
+    return steps
+
+
+def _proposal_of(space: OperatorSpace, state: State, op: Op) -> Proposed | None:
+    return next((p for p in space.proposals(state) if p.op == op), None)
+
+
+def backtrace(start: State, steps: list[Step], goal: Sequence[Fact],
+              goal_context: dict[Fact, Fact]) -> Explanation:
+    """The support in ``start`` of the goal facts reached by ``steps``.
+
+    ``goal_context`` maps each goal fact to the context fact that stated it (``^goal(...)``),
+    which joins the support: the learned rule must test that this is the goal.
+    """
+    explanation = Explanation(steps)
+    origin: dict[Fact, int] = {}
+    for index, step in enumerate(steps):
+        for f in step.modelled.application.added:
+            origin[f] = index
+    pending: list[Fact] = []
+    for g in goal:
+        pending.append(g)
+        if g in goal_context:
+            pending.append(goal_context[g])
+    done_steps: set[int] = set()
+    seen: set[Fact] = set()
+    while pending:
+        f = pending.pop()
+        if f in seen:
+            continue
+        seen.add(f)
+        index = origin.get(f)
+        if index is None:
+            if f in start:
+                explanation.support.append(f)
+            continue
+        why = steps[index].modelled.application.added[f]
+        pending.extend(why.present)
+        explanation.absent.extend(why.absent)
+        if index not in done_steps:
+            done_steps.add(index)
+            pending.extend(_step_dependencies(steps[index], explanation))
+    explanation.support.sort()
+    return explanation
+
+
+def _step_dependencies(step: Step, explanation: Explanation) -> list[Fact]:
+    why = step.modelled.why
+    if step.proposal is not None:
+        why = why + step.proposal.why
+        explanation.literal.update(_constants_matched(step.proposal.rule.op, step.op))
+    explanation.absent.extend(why.absent)
+    return list(why.present)
+
+
+def _constants_matched(template: Op | None, ground: Op) -> set[str]:
+    """Relation names a rule's template fixed as constants (so they must stay constants)."""
+    if template is None:
+        return set()
+    return {t.relation for t, g in zip(template.args, ground.args, strict=False)
+            if t.relation and not is_var(t.relation) and t.relation == g.relation}
+
+
+def why_of_goal_context(context: list[Fact]) -> dict[Fact, Fact]:
+    """Map each ``^goal(name, args...)`` context fact to the goal fact it states."""
+    out: dict[Fact, Fact] = {}
+    for c in context:
+        if c.name == "^goal" and c.args:
+            out[Fact(c.args[0], c.args[1:])] = c
+    return out
+
+
+__all__ = ["Explanation", "Step", "Why", "backtrace", "simulate", "why_of_goal_context"]

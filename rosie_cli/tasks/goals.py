@@ -1,0 +1,71 @@
+"""Selecting the next goal in the goal graph and elaborating it onto the state (ch. 6.3.2, 6.4.1).
+
+Rules first; when none exists for a goal node yet, the TCN is interpreted and the result is
+compiled into rules (so the next time, the rule does it). Implicit arguments are anchored top
+down: to an entity that has the slot's default description, or to a new one (ch. 5.3.3).
+"""
+
+from __future__ import annotations
+
+from rosie_cli.memory.facts import Fact
+from rosie_cli.memory.procedural import RuleKind
+from rosie_cli.memory.working import EntityKind, Origin
+from rosie_cli.tasks.compile import goal_rule, next_goal_rules
+from rosie_cli.tasks.runtime import Runtime
+from rosie_cli.tasks.stack import TaskSegment
+from rosie_cli.tasks.tcn import START, TaskConceptNetwork
+
+
+class GoalGraph:
+    def __init__(self, runtime: Runtime) -> None:
+        self.rt = runtime
+
+    def tcn(self, task: str) -> TaskConceptNetwork:
+        return self.rt.tcns[task]
+
+    def next_goal(self, segment: TaskSegment) -> str | None:
+        """The local id of the next goal node, or None when the graph does not say."""
+        tcn = self.tcn(segment.task)
+        if not tcn.innate:
+            for rule in next_goal_rules(tcn, segment.goal):
+                self.rt.learn(rule)
+        state = self.rt.state_with(segment.context())
+        for rule in self.rt.rules.get(RuleKind.SELECT_NEXT_GOAL, segment.task,
+                                      segment.goal_handle):
+            if next(rule.matches(state), None) is not None and rule.next_goal:
+                self.rt.rules.note_fired(rule)
+                return rule.next_goal[len(segment.task):]
+        return None
+
+    def elaborate(self, segment: TaskSegment, node: str) -> tuple[Fact, ...]:
+        """The desired facts of goal ``node`` for this task instance."""
+        if node == START:
+            return ()
+        handle = f"{segment.task}{node}"
+        tcn = self.tcn(segment.task)
+        if not self.rt.rules.get(RuleKind.GOAL_ELABORATION, segment.task, handle):
+            self.rt.learn(goal_rule(tcn, node))
+        desired = self._match(segment, handle)
+        if desired is None:
+            self.anchor_implicit(tcn)
+            desired = self._match(segment, handle)
+        return desired or ()
+
+    def _match(self, segment: TaskSegment, handle: str) -> tuple[Fact, ...] | None:
+        state = self.rt.state_with(segment.op.context_facts())
+        for rule in self.rt.rules.get(RuleKind.GOAL_ELABORATION, segment.task, handle):
+            for bindings in rule.matches(state):
+                self.rt.rules.note_fired(rule)
+                return tuple(d.substitute(bindings) for d in rule.desired)
+        return None
+
+    def anchor_implicit(self, tcn: TaskConceptNetwork) -> None:
+        """Make sure each implicit argument's description matches some believed entity."""
+        state = self.rt.memory.state()
+        for slot in tcn.slots():
+            if not slot.implicit or not slot.default:
+                continue
+            words = slot.default
+            matches = set.intersection(*({f.args[0] for f in state.named(w)} for w in words))
+            if not matches:
+                self.rt.memory.new_entity(EntityKind.OBJECT, Origin.IMPLICIT, words)

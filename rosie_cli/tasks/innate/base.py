@@ -1,0 +1,205 @@
+"""What an innate task is, and how it becomes the same TCN + rules a learned task has (ch. 7.2).
+
+An innate task is declared as data: its argument variants (each with the proposal conditions
+of the normal agent, the extra ones of the strict agent, and the stricter conditions of the
+motor command that actually performs it), its goals, and its action model. From that we build
+its Task Concept Network and its rules. Nothing downstream can tell innate from learned, except
+that an innate task's rules also propose and prefer its *primitive*: the motor command, shown as
+``!pick-up`` on the stack but never in the trace.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from enum import Enum
+
+from rosie_cli.memory.facts import Fact
+from rosie_cli.memory.matcher import Condition
+from rosie_cli.memory.procedural import Rule, RuleKind
+from rosie_cli.memory.schema import Arg, Effect, Op
+from rosie_cli.tasks.tcn import START, TERMINAL, SlotType, TaskConceptNetwork
+from rosie_cli.world.types import MotorCommand
+
+MOTOR_PREFIX = "!"
+EXECUTED = "^executed"
+
+
+class Family(str, Enum):
+    MANIPULATION = "manipulation"
+    MOVEMENT = "movement"
+    PERCEPTION = "perception"
+    COMMUNICATION = "communication"
+    MENTAL = "mental"
+
+
+class AgentVariant(str, Enum):
+    """Innate preconditions of the 'normal' and the 'strict' agent (ch. 7.5)."""
+
+    NORMAL = "normal"
+    STRICT = "strict"
+
+
+@dataclass(frozen=True)
+class Variant:
+    """One argument pattern of a task with its proposal conditions."""
+
+    op: Op
+    normal: tuple[Fact, ...]
+    strict_extra: tuple[Fact, ...] = ()
+    motor: tuple[Fact, ...] = ()
+    motor_negated: tuple[tuple[Fact, ...], ...] = ()
+
+
+@dataclass(frozen=True)
+class GoalSpec:
+    """A goal node: predicates over the op's variables, selected when ``when`` holds of the
+    task's arguments; ``executes_motor`` makes it the procedural goal of running the command."""
+
+    predicates: tuple[Fact, ...] = ()
+    when: Condition = field(default_factory=Condition)
+    executes_motor: bool = False
+
+
+@dataclass(frozen=True)
+class InnateTask:
+    word: str
+    family: Family
+    variants: tuple[Variant, ...]
+    goals: tuple[GoalSpec, ...]
+    effects: tuple[Effect, ...] = ()
+    motor: MotorCommand | None = None
+    modelled: bool = True
+
+    @property
+    def handle(self) -> str:
+        return f"{self.word}1"
+
+    @property
+    def primitive(self) -> str:
+        return f"{MOTOR_PREFIX}{self.word}"
+
+
+def executed_fact(op: Op) -> Fact:
+    """The context fact that ``op`` has been executed in the current task instance."""
+    flat: list[str] = [op.task]
+    for a in op.args:
+        flat += [a.role, a.relation, a.value]
+    return Fact(EXECUTED, tuple(flat))
+
+
+def primitive_op(task: InnateTask, op: Op) -> Op:
+    return Op(task.primitive, op.args)
+
+
+def build_tcn(task: InnateTask) -> TaskConceptNetwork:
+    tcn = TaskConceptNetwork(task.handle, task.word, innate=True)
+    widest = _model_ops(task)[-1]
+    slot_of: dict[str, str] = {}
+    for arg in widest.args:
+        if arg.relation:
+            slot_of[arg.relation] = tcn.add_slot(SlotType.RELATION, arg.role).id
+        slot_of[arg.value] = tcn.add_slot(SlotType.OBJECT, arg.role).id
+    for spec in task.goals:
+        preds = tuple(Fact(slot_of.get(p.name, p.name),
+                           tuple(slot_of.get(a, a) for a in p.args)) for p in spec.predicates)
+        goal = tcn.add_goal(START, preds, condition=_condition_data(spec.when))
+        if spec.executes_motor:
+            template = Op(task.primitive, tuple(
+                Arg(a.role, slot_of[a.value], slot_of.get(a.relation, a.relation))
+                for a in widest.args))
+            tcn.add_steps(goal, (tcn.add_subtask(goal, template),))
+        tcn.add_next(goal, TERMINAL)
+    return tcn
+
+
+def build_rules(task: InnateTask, variant: AgentVariant) -> list[Rule]:
+    rules: list[Rule] = []
+    stem = task.handle
+    for number, v in enumerate(task.variants, start=1):
+        if task.modelled:
+            extra = v.strict_extra if variant is AgentVariant.STRICT else ()
+            rules.append(Rule(RuleKind.TASK_PROPOSAL, f"innate*propose*{stem}*{number}",
+                              Condition(v.normal + extra), op=v.op, innate=True))
+        if task.motor is not None:
+            own_args = tuple(_arg_pattern(a) for a in v.op.args)
+            given = {a.role for a in v.op.args}
+            missing = tuple((_arg_pattern(a),) for a in _model_ops(task)[-1].args
+                            if a.role not in given)
+            rules.append(Rule(
+                RuleKind.SUBTASK_PROPOSAL, f"innate*propose*{task.primitive}*{number}",
+                Condition(own_args + v.motor, v.motor_negated + missing), task=stem,
+                op=primitive_op(task, v.op), innate=True))
+    for v in _model_ops(task):
+        if task.modelled:
+            rules.append(Rule(RuleKind.ACTION_MODEL, f"innate*model*{stem}*{len(v.args)}",
+                              op=v, effects=task.effects, innate=True))
+        if task.motor is not None:
+            rules.append(Rule(RuleKind.ACTION_MODEL,
+                              f"innate*model*{task.primitive}*{len(v.args)}",
+                              op=primitive_op(task, v), effects=task.effects, innate=True))
+    rules += _goal_rules(task)
+    if task.motor is not None:
+        rules += _motor_policies(task)
+    return rules
+
+
+def _motor_policies(task: InnateTask) -> list[Rule]:
+    """Innate policy: once the motor command is proposed (its preconditions hold), do it."""
+    out = []
+    for number, _spec in enumerate(task.goals, start=1):
+        goal = f"{task.handle}goal{number}"
+        for v in _model_ops(task):
+            out.append(Rule(RuleKind.POLICY, f"innate*prefer*{task.primitive}*{number}*"
+                            f"{len(v.args)}", task=task.handle, goal=goal,
+                            op=primitive_op(task, v), innate=True))
+    return out
+
+
+def _arg_pattern(arg: Arg) -> Fact:
+    """The context fact binding an argument of the task itself (``^arg1(?o)``)."""
+    return arg.context_fact()
+
+
+def _model_ops(task: InnateTask) -> list[Op]:
+    """One model template per arity (the relation stays a variable)."""
+    seen: dict[int, Op] = {}
+    for v in task.variants:
+        seen.setdefault(len(v.op.args), Op(v.op.task, tuple(
+            Arg(a.role, a.value, "?r" if a.relation else "") for a in v.op.args)))
+    return [seen[k] for k in sorted(seen)]
+
+
+def _goal_rules(task: InnateTask) -> list[Rule]:
+    rules: list[Rule] = []
+    stem = task.handle
+    widest = _model_ops(task)[-1]
+    for number, spec in enumerate(task.goals, start=1):
+        goal = f"{stem}goal{number}"
+        args = tuple(a.context_fact() for a in widest.args if _mentioned(a, spec))
+        desired = spec.predicates
+        if spec.executes_motor:
+            desired = (executed_fact(Op(task.primitive, widest.args)),)
+        condition = Condition(args + spec.when.positive, spec.when.negated)
+        rules.append(Rule(RuleKind.GOAL_ELABORATION, f"innate*elaborate*{goal}", condition,
+                          task=stem, goal=goal, desired=desired, innate=True))
+        rules.append(Rule(RuleKind.SELECT_NEXT_GOAL, f"innate*select*{goal}",
+                          Condition(spec.when.positive, spec.when.negated), task=stem,
+                          goal=f"{stem}{START}", next_goal=goal, innate=True))
+        rules.append(Rule(RuleKind.SELECT_NEXT_GOAL, f"innate*select*{stem}{TERMINAL}*{number}",
+                          task=stem, goal=goal, next_goal=f"{stem}{TERMINAL}", innate=True))
+    return rules
+
+
+def _mentioned(arg: Arg, spec: GoalSpec) -> bool:
+    if spec.executes_motor:
+        return True
+    terms = {t for p in spec.predicates for t in (p.name, *p.args)}
+    return arg.value in terms or arg.relation in terms
+
+
+def _condition_data(condition: Condition) -> list[str] | None:
+    if not condition.positive and not condition.negated:
+        return None
+    parts = [str(p) for p in condition.positive]
+    parts += ["not " + " and ".join(str(p) for p in conj) for conj in condition.negated]
+    return parts

@@ -1,0 +1,99 @@
+"""Innate manipulation tasks (Table B.1): pick-up, put-down, open, close, turn-on, turn-off.
+
+Proposal conditions are those of the 'normal' agent: the objects involved need only be
+confirmed; the motor command that performs the task needs them visible and reachable, so inside
+the task the agent plans (approach, view, open) to meet them. The 'strict' agent's proposals
+also require visible and reachable (ch. 7.5).
+"""
+
+from __future__ import annotations
+
+from rosie_cli.memory.facts import SELF, fact
+from rosie_cli.memory.matcher import Condition
+from rosie_cli.memory.schema import Arg, Effect, Op, becomes
+from rosie_cli.memory.vocabulary import StateWord as S
+from rosie_cli.tasks.innate.base import Family, GoalSpec, InnateTask, Variant
+from rosie_cli.world.types import MotorCommand
+
+O, R, D = "?o", "?r", "?d"
+HAND_FREE = fact(S.NOT_HOLDING_OBJECT.value, SELF)
+SEEN_REACHABLE_O = (fact(S.VISIBLE.value, O), fact(S.REACHABLE.value, O))
+SEEN_REACHABLE_D = (fact(S.VISIBLE.value, D), fact(S.REACHABLE.value, D))
+
+
+def _one(task: str) -> Op:
+    return Op(task, (Arg("arg1", O),))
+
+
+def _relations_of(entity: str) -> tuple[Effect, ...]:
+    return tuple(
+        Effect(delete=(fact(rel, entity, "?y"),), when=Condition((fact(rel, entity, "?y"),)))
+        for rel in ("on", "in"))
+
+
+PICK_UP_PRE = (fact("grabbable", O), fact(S.NOT_GRABBED.value, O), fact(S.CONFIRMED.value, O),
+               HAND_FREE)
+PICK_UP = InnateTask(
+    "pick-up", Family.MANIPULATION,
+    (Variant(_one("pick-up1"), PICK_UP_PRE, SEEN_REACHABLE_O, PICK_UP_PRE + SEEN_REACHABLE_O),),
+    (GoalSpec((fact(S.GRABBED.value, O),)),),
+    (becomes(S.GRABBED.value, O), becomes(S.HOLDING_OBJECT.value, SELF), *_relations_of(O)),
+    MotorCommand.PICK_UP,
+)
+
+def _put_variant(relation: str, *destination: str) -> Variant:
+    pre = (fact(S.GRABBED.value, O), *(fact(w, D) for w in destination),
+           fact(S.CONFIRMED.value, D))
+    return Variant(Op("put-down1", (Arg("arg1", O), Arg("arg2", D, relation))), pre,
+                   SEEN_REACHABLE_D, pre + SEEN_REACHABLE_D)
+
+
+PUT_DOWN = InnateTask(
+    "put-down", Family.MANIPULATION,
+    (
+        _put_variant("on", "surface"),
+        _put_variant("in", "receptacle", S.OPEN.value),
+        _put_variant("in", "receptacle", "always-open"),
+        Variant(_one("put-down1"), (fact(S.GRABBED.value, O),), (),
+                (fact(S.GRABBED.value, O),)),
+    ),
+    (
+        GoalSpec((fact(R, O, D),), Condition((fact("^arg2", R, D),))),
+        GoalSpec((fact(S.NOT_GRABBED.value, O),), Condition((), ((fact("^arg2", R, D),),))),
+    ),
+    (becomes(S.NOT_GRABBED.value, O), becomes(S.NOT_HOLDING_OBJECT.value, SELF),
+     Effect(add=(fact(R, O, D),))),
+    MotorCommand.PUT_DOWN,
+)
+
+
+def _state_change(word: str, before: str, after: str, affordance: str,
+                  command: MotorCommand, hand_free: bool, *extra: Effect) -> InnateTask:
+    pre = (fact(affordance, O), fact(before, O), fact(S.CONFIRMED.value, O))
+    pre += (HAND_FREE,) if hand_free else ()
+    return InnateTask(
+        word, Family.MANIPULATION,
+        (Variant(_one(f"{word}1"), pre, SEEN_REACHABLE_O, pre + SEEN_REACHABLE_O),),
+        (GoalSpec((fact(after, O),)),),
+        (becomes(after, O), *extra),
+        command,
+    )
+
+
+_INSIDE = Condition((fact("in", "?x", O),))
+OPEN = _state_change(
+    "open", S.CLOSED.value, S.OPEN.value, "openable", MotorCommand.OPEN, True,
+    Effect(add=(fact(S.VISIBLE.value, "?x"),), delete=(fact(S.NOT_VISIBLE.value, "?x"),),
+           when=_INSIDE),
+)
+CLOSE = _state_change(
+    "close", S.OPEN.value, S.CLOSED.value, "openable", MotorCommand.CLOSE, True,
+    Effect(add=(fact(S.NOT_VISIBLE.value, "?x"),), delete=(fact(S.VISIBLE.value, "?x"),),
+           when=_INSIDE),
+)
+TURN_ON = _state_change("turn-on", S.NOT_ACTIVATED.value, S.ACTIVATED.value, "activatable",
+                        MotorCommand.TURN_ON, False)
+TURN_OFF = _state_change("turn-off", S.ACTIVATED.value, S.NOT_ACTIVATED.value, "activatable",
+                         MotorCommand.TURN_OFF, False)
+
+TASKS = (PICK_UP, PUT_DOWN, OPEN, CLOSE, TURN_ON, TURN_OFF)

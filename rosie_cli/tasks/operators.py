@@ -1,0 +1,118 @@
+"""The operator space of one task context: which subtasks are proposed in a state, which a
+policy prefers, and how an action model changes a state. Execution, search and explanation
+all decide through this one place, so they can never disagree about what is possible."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+
+from rosie_cli.memory.facts import SELF, Fact, State
+from rosie_cli.memory.procedural import Rule, RuleKind, RuleStore
+from rosie_cli.memory.schema import Application, Op, Why, apply_effects, why_of
+from rosie_cli.memory.vocabulary import SpatialRelation, is_context
+from rosie_cli.tasks.innate.base import executed_fact
+
+
+@dataclass(frozen=True)
+class Proposed:
+    """A proposed subtask, the rule that proposed it and what that rule matched."""
+
+    op: Op
+    rule: Rule
+    why: Why
+
+
+@dataclass(frozen=True)
+class Modelled:
+    """The result of simulating an op: the rule used and the application with dependencies."""
+
+    rule: Rule
+    application: Application
+    why: Why
+
+
+class OperatorSpace:
+    """Proposals, preferences and models for subtasks of ``task`` under goal ``goal``."""
+
+    def __init__(self, rules: RuleStore, task: str, goal: str | None,
+                 exclude: Iterable[str] = ()) -> None:
+        self.rules = rules
+        self.task = task
+        self.goal = goal
+        self.exclude = frozenset(exclude) | {task}
+        self._proposal_rules = [
+            r for r in rules.get(RuleKind.SUBTASK_PROPOSAL, task)
+        ] + [r for r in rules.of_kind(RuleKind.TASK_PROPOSAL) if r.op and r.op.task != task]
+
+    def proposals(self, state: State) -> list[Proposed]:
+        """Every proposed subtask in ``state``, deduplicated, in a deterministic order."""
+        found: dict[Op, Proposed] = {}
+        for rule in self._proposal_rules:
+            assert rule.op is not None
+            if rule.op.task in self.exclude:
+                continue
+            for bindings in rule.matches(state):
+                op = rule.op.substitute(bindings)
+                if op.variables() or op in found:
+                    continue
+                found[op] = Proposed(op, rule, why_of(rule.condition, bindings))
+        return [found[op] for op in sorted(found)]
+
+    def preferred(self, state: State, candidates: list[Proposed]) -> list[tuple[Proposed, Rule]]:
+        """Candidates some policy rule of this context prefers, with the rule."""
+        if self.goal is None:
+            return []
+        policies = self.rules.get(RuleKind.POLICY, self.task, self.goal)
+        out: list[tuple[Proposed, Rule]] = []
+        for candidate in candidates:
+            for rule in policies:
+                if next(rule.matches(state, candidate.op), None) is not None:
+                    out.append((candidate, rule))
+                    break
+        return out
+
+    def model(self, state: State, op: Op) -> Modelled | None:
+        """Simulate ``op`` with the first action model that applies, or None if none does."""
+        for rule in _models_for(self.rules, op.task):
+            for bindings in rule.matches(state, op):
+                application = apply_effects(state, rule.effects, bindings)
+                done = executed_fact(op)
+                application.state = application.state.changed(add=(done,))
+                application.added.setdefault(done, Why())
+                return Modelled(rule, application, why_of(rule.condition, bindings))
+        return None
+
+    def has_model(self, op: Op) -> bool:
+        return bool(_models_for(self.rules, op.task))
+
+
+def _models_for(rules: RuleStore, task: str) -> list[Rule]:
+    return rules.get(RuleKind.ACTION_MODEL, task)
+
+
+def relevant_entities(state: State, seeds: Iterable[str]) -> frozenset[str]:
+    """The seeds, what holds them (transitively: the surface or receptacle they are on or in),
+    and the object in the robot's hand: the entities worth planning about."""
+    spatial = {r.value for r in SpatialRelation}
+    out = set(seeds) | {SELF}
+    out.update(f.args[0] for f in state.named("grabbed"))
+    frontier = list(out)
+    while frontier:
+        entity = frontier.pop()
+        for name in spatial:
+            for f in state.named_first(name, entity):
+                if f.args[1] not in out:
+                    out.add(f.args[1])
+                    frontier.append(f.args[1])
+    return frozenset(out)
+
+
+def project(state: State, entities: frozenset[str], symbols: frozenset[str]) -> State:
+    """The part of ``state`` about ``entities``: facts whose entity arguments are all in it.
+    ``symbols`` are every entity handle (other arguments are constants and always kept)."""
+    def keep(f: Fact) -> bool:
+        if is_context(f.name):
+            return True
+        return all(a in entities or a not in symbols for a in f.args)
+    return State(f for f in state if keep(f))

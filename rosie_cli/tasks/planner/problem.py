@@ -1,0 +1,53 @@
+"""A planning problem over action models, and the result of a search (one search per file in
+this package, named in the registry of ``rosie_cli.tasks.planner``)."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from enum import Enum
+
+from rosie_cli.memory.facts import Fact, State
+from rosie_cli.memory.schema import Op
+
+
+@dataclass(frozen=True)
+class Limits:
+    """Bounds on one search: plan depth, wall time and expanded nodes."""
+
+    max_depth: int = 6
+    time_s: float = 1.0
+    max_nodes: int = 50_000
+
+
+@dataclass(frozen=True)
+class Problem:
+    """Find a sequence of ops from ``start`` until every ``goal`` fact holds.
+
+    ``successors(state)`` lists the applicable ops with the state each leads to (the action
+    model's prediction); ops without a model are not listed. ``prefer(state, ops)`` returns the
+    ops learned policies already suggest, tried first.
+    """
+
+    start: State
+    goal: tuple[Fact, ...]
+    successors: Callable[[State], list[tuple[Op, State]]]
+    prefer: Callable[[State, list[Op]], set[Op]] = field(default=lambda s, ops: set())
+
+    def satisfied(self, state: State) -> bool:
+        return all(g in state for g in self.goal)
+
+
+class Outcome(str, Enum):
+    FOUND = "found"
+    EXHAUSTED = "exhausted"
+    TIMEOUT = "timeout"
+
+
+@dataclass(frozen=True)
+class Result:
+    outcome: Outcome
+    plan: tuple[Op, ...] = ()
+    expanded: int = 0
+    elapsed_s: float = 0.0
+    depth: int = 0

@@ -1,0 +1,74 @@
+"""What every part of task execution shares: memories, body, events, configuration, stats."""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+from rosie_cli.events import EventLog, Learned
+from rosie_cli.memory.facts import State
+from rosie_cli.memory.procedural import Rule, RuleStore
+from rosie_cli.memory.schema import Op
+from rosie_cli.memory.working import WorkingMemory
+from rosie_cli.tasks.body import Body
+from rosie_cli.tasks.innate.base import AgentVariant
+from rosie_cli.tasks.planner import Limits
+from rosie_cli.tasks.tcn import TaskConceptNetwork
+
+
+@dataclass(frozen=True)
+class AgentConfig:
+    variant: AgentVariant = AgentVariant.NORMAL
+    search: str = "iddfs"
+    limits: Limits = field(default_factory=Limits)
+    #: Decisions one instruction may take before the agent gives up (a task that never ends).
+    max_decisions: int = 2000
+    #: How often a subtask may fail in one task before the agent stops trying it.
+    max_failures: int = 2
+    #: How often one primitive may be done under one goal before it counts as not working.
+    max_repeats: int = 3
+    #: Steps an explanation may simulate.
+    max_explanation_steps: int = 12
+
+
+@dataclass
+class SearchStats:
+    searches: int = 0
+    expanded: int = 0
+    total_s: float = 0.0
+    longest_s: float = 0.0
+
+    def record(self, expanded: int, elapsed_s: float) -> None:
+        self.searches += 1
+        self.expanded += expanded
+        self.total_s += elapsed_s
+        self.longest_s = max(self.longest_s, elapsed_s)
+
+
+@dataclass
+class Runtime:
+    memory: WorkingMemory
+    rules: RuleStore
+    tcns: dict[str, TaskConceptNetwork]
+    body: Body
+    events: EventLog
+    label: Callable[[Op], str]
+    config: AgentConfig
+    rng: random.Random
+    search_stats: SearchStats = field(default_factory=SearchStats)
+
+    def state_with(self, context: tuple[object, ...] | list[object]) -> State:
+        """The belief state plus a task context."""
+        base = self.memory.state()
+        return State(base.facts.union(context)) if context else base
+
+    def learn(self, rule: Rule) -> Rule | None:
+        """Add a learned rule (unless an equal one exists) and report it."""
+        added = self.rules.add(rule)
+        if added is not None:
+            self.events.emit(Learned(added.kind.value, added.name))
+        return added
+
+    def entity_handles(self) -> frozenset[str]:
+        return frozenset(e.handle for e in self.memory.entities())

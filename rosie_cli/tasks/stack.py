@@ -1,0 +1,79 @@
+"""The task stack (ch. 6.2.2): one segment per task being executed, outermost first."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+
+from rosie_cli.memory.facts import Fact, State
+from rosie_cli.memory.schema import Op, goal_facts
+from rosie_cli.tasks.learning import Episode
+from rosie_cli.tasks.tcn import START
+
+
+@dataclass
+class TaskSegment:
+    """A task being executed: its operator, current goal and what happened under it."""
+
+    op: Op
+    depth: int
+    goal: str = START
+    desired: tuple[Fact, ...] = ()
+    episodes: list[Episode] = field(default_factory=list)
+    executed: list[Op] = field(default_factory=list)
+    all_executed: list[Op] = field(default_factory=list)
+    done: set[Fact] = field(default_factory=set)
+    plan: list[Op] = field(default_factory=list)
+    failures: dict[Op, int] = field(default_factory=dict)
+    start_state: State | None = None
+    decisions: int = 0
+    outer: tuple[str, ...] = ()
+
+    @property
+    def task(self) -> str:
+        return self.op.task
+
+    @property
+    def goal_handle(self) -> str:
+        return f"{self.op.task}{self.goal}"
+
+    def context(self) -> tuple[Fact, ...]:
+        """Context facts rules match against: arguments, the current goal, what was done."""
+        return (*self.op.context_facts(), *goal_facts(self.desired), *sorted(self.done))
+
+    def new_goal(self, goal: str, desired: tuple[Fact, ...]) -> None:
+        self.goal = goal
+        self.desired = desired
+        self.episodes.clear()
+        self.executed.clear()
+        self.plan.clear()
+        self.done.clear()
+
+
+class TaskStack:
+    def __init__(self) -> None:
+        self._segments: list[TaskSegment] = []
+
+    def push(self, op: Op) -> TaskSegment:
+        outer = tuple(s.task for s in self._segments)
+        segment = TaskSegment(op, len(self._segments), outer=outer)
+        self._segments.append(segment)
+        return segment
+
+    def pop(self) -> TaskSegment:
+        return self._segments.pop()
+
+    @property
+    def top(self) -> TaskSegment | None:
+        return self._segments[-1] if self._segments else None
+
+    def __len__(self) -> int:
+        return len(self._segments)
+
+    def __iter__(self) -> Iterator[TaskSegment]:
+        return iter(self._segments)
+
+    def clear(self) -> list[TaskSegment]:
+        popped = list(reversed(self._segments))
+        self._segments.clear()
+        return popped

@@ -1,0 +1,209 @@
+"""Task Concept Networks (ch. 6.3, Appendix A.3): one networkx graph per task.
+
+Nodes (local ids) and their ``kind``:
+- ``task``: the task itself (``handle`` ``move1``, ``word`` ``move``);
+- ``$1``, ``$2``...: argument *slots*, the shared identity of an argument across the command,
+  its goals and its subtasks (``slot_type`` object or relation; ``role`` arg1 / arg2 / None for
+  an implicit argument, which keeps a ``default`` description such as ``("garbage",)``);
+- ``start``, ``goal1``..., ``terminal``: the goal graph. A goal holds either ``predicates``
+  (templates ``(name, args)`` whose terms are slots ``$n`` or constants) or ``steps``
+  (subtask nodes to execute: a procedural goal);
+- ``subtask1``...: subtask descriptions (``task`` handle, ``args`` templates).
+Edges: ``arg`` (task -> slot), ``next`` (goal -> goal, optional ``condition``), ``subtask``
+(task or goal -> subtask). Handles shown to people follow Rosie: ``move1goal1``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass
+from enum import Enum
+from typing import Any
+
+import networkx as nx
+
+from rosie_cli.memory.facts import Fact
+from rosie_cli.memory.schema import Arg, Op
+
+
+class NodeKind(str, Enum):
+    TASK = "task"
+    SLOT = "slot"
+    START = "start"
+    GOAL = "goal"
+    TERMINAL = "terminal"
+    SUBTASK = "subtask"
+
+
+class SlotType(str, Enum):
+    OBJECT = "object"
+    RELATION = "relation"
+
+
+START, TERMINAL, TASK = "start", "terminal", "task"
+
+
+def is_slot(term: str) -> bool:
+    return term.startswith("$")
+
+
+@dataclass(frozen=True)
+class Slot:
+    id: str
+    slot_type: SlotType
+    role: str | None
+    default: tuple[str, ...] = ()
+
+    @property
+    def implicit(self) -> bool:
+        return self.role is None
+
+
+class TaskConceptNetwork:
+    def __init__(self, handle: str, word: str, innate: bool = False,
+                 graph: nx.DiGraph | None = None) -> None:
+        self.handle = handle
+        self.word = word
+        if graph is None:
+            graph = nx.DiGraph()
+            graph.add_node(TASK, kind=NodeKind.TASK.value, handle=handle, word=word,
+                           innate=innate)
+            graph.add_node(START, kind=NodeKind.START.value)
+        self.graph = graph
+
+    @property
+    def innate(self) -> bool:
+        return bool(self.graph.nodes[TASK].get("innate", False))
+
+    # ---- slots --------------------------------------------------------------------------
+    def add_slot(self, slot_type: SlotType, role: str | None,
+                 default: tuple[str, ...] = ()) -> Slot:
+        number = 1 + sum(1 for _ in self.slots())
+        slot = Slot(f"${number}", slot_type, role, default)
+        self.graph.add_node(slot.id, kind=NodeKind.SLOT.value, slot_type=slot_type.value,
+                            role=role, default=list(default))
+        self.graph.add_edge(TASK, slot.id, kind="arg")
+        return slot
+
+    def slots(self) -> Iterator[Slot]:
+        for node, data in sorted(self.graph.nodes(data=True), key=lambda n: _node_key(n[0])):
+            if data["kind"] == NodeKind.SLOT.value:
+                yield Slot(node, SlotType(data["slot_type"]), data["role"],
+                           tuple(data.get("default", ())))
+
+    def slot(self, slot_id: str) -> Slot:
+        return next(s for s in self.slots() if s.id == slot_id)
+
+    def role_slots(self) -> dict[tuple[str, str], str]:
+        """Slot of each (role, part): ``("arg2", "relation") -> "$2"``."""
+        out = {}
+        for s in self.slots():
+            if s.role is not None:
+                part = "relation" if s.slot_type is SlotType.RELATION else "value"
+                out[(s.role, part)] = s.id
+        return out
+
+    def signature(self) -> tuple[str, ...]:
+        return tuple(sorted({s.role for s in self.slots() if s.role}))
+
+    def bind(self, op: Op) -> dict[str, str]:
+        """Slot -> value for the explicit arguments of a task operator."""
+        slots = self.role_slots()
+        out: dict[str, str] = {}
+        for arg in op.args:
+            if (arg.role, "value") in slots:
+                out[slots[(arg.role, "value")]] = arg.value
+            if arg.relation and (arg.role, "relation") in slots:
+                out[slots[(arg.role, "relation")]] = arg.relation
+        return out
+
+    # ---- goal graph ---------------------------------------------------------------------
+    def add_goal(self, after: str, predicates: tuple[Fact, ...] = (),
+                 steps: tuple[str, ...] = (), condition: Any = None) -> str:
+        number = 1 + sum(1 for _ in self.nodes_of(NodeKind.GOAL))
+        node = f"goal{number}"
+        self.graph.add_node(node, kind=NodeKind.GOAL.value,
+                            predicates=[[p.name, list(p.args)] for p in predicates],
+                            steps=list(steps))
+        self.add_next(after, node, condition)
+        return node
+
+    def add_next(self, after: str, node: str, condition: Any = None) -> None:
+        if node == TERMINAL and TERMINAL not in self.graph:
+            self.graph.add_node(TERMINAL, kind=NodeKind.TERMINAL.value)
+        self.graph.add_edge(after, node, kind="next", condition=condition)
+
+    def add_steps(self, goal: str, steps: tuple[str, ...]) -> None:
+        data = self.graph.nodes[goal]
+        data["steps"] = [*data.get("steps", []), *steps]
+
+    def predicates(self, goal: str) -> tuple[Fact, ...]:
+        data = self.graph.nodes[goal]
+        return tuple(Fact(n, tuple(a)) for n, a in data.get("predicates", []))
+
+    def steps(self, goal: str) -> tuple[str, ...]:
+        return tuple(self.graph.nodes[goal].get("steps", []))
+
+    def successors(self, node: str) -> list[tuple[str, Any]]:
+        edges = [(v, d.get("condition")) for _, v, d in self.graph.out_edges(node, data=True)
+                 if d.get("kind") == "next"]
+        return sorted(edges, key=lambda e: _node_key(e[0]))
+
+    def kind(self, node: str) -> NodeKind:
+        return NodeKind(self.graph.nodes[node]["kind"])
+
+    def nodes_of(self, kind: NodeKind) -> Iterator[str]:
+        for node in sorted(self.graph.nodes, key=_node_key):
+            if self.graph.nodes[node]["kind"] == kind.value:
+                yield node
+
+    def goal_handle(self, node: str) -> str:
+        return f"{self.handle}{node}"
+
+    # ---- subtasks -----------------------------------------------------------------------
+    def add_subtask(self, owner: str, template: Op) -> str:
+        """A subtask description under ``owner`` (``task`` or a goal); args use slot ids."""
+        for node in self.nodes_of(NodeKind.SUBTASK):
+            if self.subtask(node) == template:
+                if not self.graph.has_edge(owner, node):
+                    self.graph.add_edge(owner, node, kind="subtask")
+                return node
+        number = 1 + sum(1 for _ in self.nodes_of(NodeKind.SUBTASK))
+        node = f"subtask{number}"
+        self.graph.add_node(node, kind=NodeKind.SUBTASK.value, task=template.task,
+                            args=[[a.role, a.relation, a.value] for a in template.args])
+        self.graph.add_edge(owner, node, kind="subtask")
+        return node
+
+    def subtask(self, node: str) -> Op:
+        data = self.graph.nodes[node]
+        return Op(data["task"], tuple(Arg(r, v, rel) for r, rel, v in data["args"]))
+
+    def subtasks(self) -> list[tuple[str, Op]]:
+        return [(n, self.subtask(n)) for n in self.nodes_of(NodeKind.SUBTASK)]
+
+    # ---- whole-graph views --------------------------------------------------------------
+    def copy(self) -> TaskConceptNetwork:
+        return TaskConceptNetwork(self.handle, self.word, graph=self.graph.copy())
+
+    def to_data(self) -> dict[str, Any]:
+        data: dict[str, Any] = nx.node_link_data(self.graph, edges="edges")
+        data["nodes"] = sorted(data["nodes"], key=lambda n: _node_key(n["id"]))
+        data["edges"] = sorted(data["edges"], key=lambda e: (_node_key(e["source"]),
+                                                             _node_key(e["target"])))
+        return {"handle": self.handle, "word": self.word, "graph": data}
+
+    @classmethod
+    def from_data(cls, data: dict[str, Any]) -> TaskConceptNetwork:
+        graph = nx.node_link_graph(data["graph"], directed=True, edges="edges")
+        return cls(data["handle"], data["word"], graph=graph)
+
+
+def _node_key(node: str) -> tuple[int, str, int]:
+    order = {TASK: 0, START: 2, TERMINAL: 4}
+    if node in order:
+        return (order[node], node, 0)
+    stem = node.rstrip("0123456789")
+    number = int(node[len(stem):] or 0)
+    rank = {"$": 1, "goal": 3, "subtask": 5}.get(stem, 6)
+    return (rank, stem, number)

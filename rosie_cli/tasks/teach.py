@@ -1,0 +1,89 @@
+"""Extending a Task Concept Network from instruction (ch. 6.3.1-6.3.3).
+
+A new task's structure comes from its first command: each argument becomes a slot. A goal or a
+subtask given later is mapped onto those slots: an entity (or relation) that is also an argument
+of the command shares its slot (an explicit argument); any other entity becomes an implicit slot
+keeping the description the instructor used ("the garbage"), which is never generalized.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+from rosie_cli.memory.facts import Fact
+from rosie_cli.memory.schema import Arg, Op
+from rosie_cli.tasks.tcn import TERMINAL, SlotType, TaskConceptNetwork
+
+
+def new_tcn(word: str, op: Op) -> TaskConceptNetwork:
+    """The TCN of a task first commanded as ``op``: one slot per argument (and relation)."""
+    tcn = TaskConceptNetwork(op.task, word)
+    for arg in op.args:
+        if arg.relation:
+            tcn.add_slot(SlotType.RELATION, arg.role)
+        tcn.add_slot(SlotType.OBJECT, arg.role)
+    return tcn
+
+
+class SlotMapper:
+    """Maps the values of one task instance onto a TCN's slots, adding implicit slots."""
+
+    def __init__(self, tcn: TaskConceptNetwork, op: Op, words: Mapping[str, tuple[str, ...]]):
+        self.tcn = tcn
+        self.words = words
+        self.slot_of: dict[str, str] = {}
+        self.relation_slot: dict[str, str] = {}
+        for slot, value in tcn.bind(op).items():
+            if tcn.slot(slot).slot_type is SlotType.RELATION:
+                self.relation_slot[value] = slot
+            else:
+                self.slot_of[value] = slot
+
+    def entity(self, handle: str) -> str:
+        if handle not in self.slot_of:
+            default = self.words.get(handle, ())
+            self.slot_of[handle] = self.tcn.add_slot(SlotType.OBJECT, None, default).id
+        return self.slot_of[handle]
+
+    def relation(self, name: str) -> str:
+        return self.relation_slot.get(name, name)
+
+    def fact(self, f: Fact, relation: bool) -> Fact:
+        name = self.relation(f.name) if relation else f.name
+        return Fact(name, tuple(self.entity(a) for a in f.args))
+
+    def op(self, sub: Op) -> Op:
+        return Op(sub.task, tuple(Arg(a.role, self.entity(a.value),
+                                      self.relation(a.relation) if a.relation else "")
+                                  for a in sub.args))
+
+
+def learn_goal(tcn: TaskConceptNetwork, after: str, op: Op, predicates: list[Fact],
+               words: Mapping[str, tuple[str, ...]], only: bool) -> str:
+    """Add a goal node after ``after``; with ``only`` it leads to the terminal node."""
+    mapper = SlotMapper(tcn, op, words)
+    templates = tuple(mapper.fact(p, relation=len(p.args) == 2) for p in predicates)
+    node = tcn.add_goal(after, templates)
+    if only:
+        tcn.add_next(node, TERMINAL)
+    return node
+
+
+def learn_procedural_goal(tcn: TaskConceptNetwork, after: str, op: Op, sub: Op,
+                          words: Mapping[str, tuple[str, ...]]) -> tuple[str, str]:
+    """Add a goal node whose goal is to execute ``sub`` (ch. 8.2); returns (goal, subtask)."""
+    mapper = SlotMapper(tcn, op, words)
+    node = tcn.add_goal(after)
+    subtask = tcn.add_subtask(node, mapper.op(sub))
+    tcn.add_steps(node, (subtask,))
+    return node, subtask
+
+
+def learn_subtask(tcn: TaskConceptNetwork, owner: str, op: Op, sub: Op,
+                  words: Mapping[str, tuple[str, ...]]) -> str:
+    """Add ``sub`` as a subtask of the task (for the goal ``owner``)."""
+    return tcn.add_subtask(owner, SlotMapper(tcn, op, words).op(sub))
+
+
+def learn_terminal(tcn: TaskConceptNetwork, after: str) -> None:
+    tcn.add_next(after, TERMINAL)
