@@ -63,6 +63,7 @@ class Agent:
     def hear(self, text: str) -> None:
         """Take in one instructor sentence. Raises InputError (nothing changed) if it can't."""
         readings = self.parser.readings(text)
+        self.body.perceive()
         commit = self.interpreter.interpret(readings)
         commit()
         self.resume()

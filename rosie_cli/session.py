@@ -13,10 +13,14 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from rosie_cli import views
 from rosie_cli.agent import Agent
-from rosie_cli.events import Event, EventLog, ExperimenterDid, InstructorSaid
+from rosie_cli.errors import UsageError
+from rosie_cli.events import AgentSaid, Event, EventLog, ExperimenterDid, InstructorSaid
 from rosie_cli.grammar.lexicon import Lexicon
 from rosie_cli.memory.ontology import default_ontology
+from rosie_cli.memory.persistence import Knowledge, load_knowledge, save_knowledge
+from rosie_cli.tasks.tcn import TaskConceptNetwork
 from rosie_cli.tasks.runtime import AgentConfig
 from rosie_cli.world.simulation import Simulation
 
@@ -42,8 +46,6 @@ class Session:
                            self.config.agent, random.Random(self.config.seed), self.events,
                            self._stop.is_set)
         if self.config.knowledge is not None and self.config.knowledge.exists():
-            from rosie_cli.memory.persistence import load_knowledge
-
             load_knowledge(self.config.knowledge).install(self.agent)
         self.agent.wake()
         self.events.since_last()
@@ -74,6 +76,50 @@ class Session:
     def waiting(self) -> bool:
         """True when the agent has asked the instructor something."""
         return self.agent.discourse.waiting is not None
+
+    # ---- knowledge ----------------------------------------------------------------------
+    def knowledge(self) -> Knowledge:
+        return Knowledge.of(self.agent)
+
+    def save(self, path: Path | None = None) -> Path:
+        """Save what was learned (to ``path``, or the session's knowledge file)."""
+        target = path or self.config.knowledge
+        if target is None:
+            raise UsageError("no knowledge file: give one (:save FILE, or --knowledge FILE)")
+        save_knowledge(self.knowledge(), target)
+        return target
+
+    # ---- views for the faces ------------------------------------------------------------
+    def beliefs(self) -> list[views.BeliefRow]:
+        return views.beliefs(self.agent)
+
+    def tasks(self) -> list[views.TaskRow]:
+        return views.tasks(self.agent)
+
+    def tcn(self, name: str) -> TaskConceptNetwork:
+        found = views.find_tcn(self.agent, name)
+        if found is None:
+            known = ", ".join(sorted(t.word for t in self.agent.tcns.values()))
+            raise UsageError(f"I know no task called {name!r}.", hint=f"Tasks: {known}")
+        return found
+
+    def stack(self) -> list[views.StackRow]:
+        return views.stack(self.agent)
+
+    def outcome(self) -> dict[str, object]:
+        """Outcome figures for reports: questions, world, learned knowledge, time."""
+        questions = sum(1 for e in self.events.events
+                        if isinstance(e, AgentSaid) and e.question is not None)
+        return {
+            "questions": questions,
+            "objects": self.sim.objects(),
+            "facts": self.sim.facts(),
+            "learned": views.learned_counts(self.agent),
+            "time": {"wall_s": round(time.perf_counter() - self.started, 3),
+                     "sim_s": round(self.sim.clock.now_s, 3)},
+            "search": {"searches": self.agent.runtime.search_stats.searches,
+                       "longest_s": round(self.agent.runtime.search_stats.longest_s, 4)},
+        }
 
     def close(self) -> None:
         self.sim.close()

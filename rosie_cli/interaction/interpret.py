@@ -139,7 +139,8 @@ class Interpreter:
             raise DialogueError(f"Where should I {word} it?", text=command.text,
                                 hint=f'Say where, e.g. "{word.capitalize()} the mug onto the '
                                      'table."')
-        raise DialogueError(f'I know "{word}" with other arguments than these.',
+        extra = f" {command.destination.relation} something" if command.destination else ""
+        raise DialogueError(f"I don't know how to {word} something{extra}.",
                             text=command.text)
 
     # ---- answers to questions -----------------------------------------------------------

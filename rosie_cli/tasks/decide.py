@@ -88,5 +88,5 @@ class Decider:
         result = SEARCHES[self.rt.config.search](problem, self.rt.config.limits)
         self.rt.search_stats.record(result.expanded, result.elapsed_s)
         self.rt.events.emit(Searched(segment.task, result.outcome.value, result.expanded,
-                                     result.elapsed_s, tuple(str(o) for o in result.plan)))
+                                     result.elapsed_s, tuple(self.rt.label(o) for o in result.plan)))
         return result.plan if result.outcome is Outcome.FOUND else ()

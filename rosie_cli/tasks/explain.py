@@ -73,37 +73,40 @@ def backtrace(start: State, steps: list[Step], goal: Sequence[Fact],
               goal_context: dict[Fact, Fact]) -> Explanation:
     """The support in ``start`` of the goal facts reached by ``steps``.
 
-    ``goal_context`` maps each goal fact to the context fact that stated it (``^goal(...)``),
-    which joins the support: the learned rule must test that this is the goal.
+    A fact a step needed comes from the last earlier step that added it, or else from the
+    start state. ``goal_context`` maps each goal fact to the context fact that stated it
+    (``^goal(...)``), which joins the support: the learned rule must test that this is the goal.
     """
     explanation = Explanation(steps)
-    origin: dict[Fact, int] = {}
+    adders: dict[Fact, list[int]] = {}
     for index, step in enumerate(steps):
         for f in step.modelled.application.added:
-            origin[f] = index
-    pending: list[Fact] = []
+            adders.setdefault(f, []).append(index)
+    end = len(steps)
+    pending: list[tuple[Fact, int]] = []
     for g in goal:
-        pending.append(g)
+        pending.append((g, end))
         if g in goal_context:
-            pending.append(goal_context[g])
+            pending.append((goal_context[g], end))
     done_steps: set[int] = set()
-    seen: set[Fact] = set()
+    seen: set[tuple[Fact, int]] = set()
     while pending:
-        f = pending.pop()
-        if f in seen:
+        item = pending.pop()
+        if item in seen:
             continue
-        seen.add(f)
-        index = origin.get(f)
+        seen.add(item)
+        f, before = item
+        index = max((i for i in adders.get(f, ()) if i < before), default=None)
         if index is None:
-            if f in start:
+            if f in start and f not in explanation.support:
                 explanation.support.append(f)
             continue
         why = steps[index].modelled.application.added[f]
-        pending.extend(why.present)
+        pending.extend((p, index) for p in why.present)
         explanation.absent.extend(why.absent)
         if index not in done_steps:
             done_steps.add(index)
-            pending.extend(_step_dependencies(steps[index], explanation))
+            pending.extend((p, index) for p in _step_dependencies(steps[index], explanation))
     explanation.support.sort()
     return explanation
 

@@ -34,14 +34,18 @@ class Episode:
 
 
 class Variablizer:
-    """Consistent renaming of entity handles (and free relation names) to variables."""
+    """Consistent renaming of entity handles (and free relation names) to variables.
 
-    def __init__(self, entities: frozenset[str], op: Op, literal: set[str]) -> None:
+    ``seeds`` names the arguments of a task first (``?o``, ``?r``, ``?d`` by role), so rules
+    read the same way as the task: any other entity becomes ``?x``, ``?x2``...
+    """
+
+    def __init__(self, entities: frozenset[str], seeds: Sequence[Arg], free_relations: set[str],
+                 literal: set[str]) -> None:
         self.entities = entities
-        self.literal = literal
         self.names: dict[str, str] = {}
-        self.relations = {a.relation for a in op.args if a.relation} - literal
-        for a in op.args:
+        self.relations = free_relations - literal
+        for a in seeds:
             self._name(a.value, "?o" if a.role == "arg1" else "?d")
             if a.relation in self.relations:
                 self._name(a.relation, "?r")
@@ -57,24 +61,30 @@ class Variablizer:
         self.names[symbol] = name
 
     def term(self, symbol: str) -> str:
-        if symbol in self.names:
-            return self.names[symbol]
-        if symbol in self.entities and symbol != SELF:
-            self._name(symbol, "?x")
-            return self.names[symbol]
-        return symbol
+        if symbol not in self.names and symbol != SELF and (
+                symbol in self.entities or symbol in self.relations):
+            self._name(symbol, "?r" if symbol in self.relations else "?x")
+        return self.names.get(symbol, symbol)
 
     def fact(self, f: Fact) -> Fact:
-        args = tuple(self.term(a) if (a in self.entities or a in self.names) else a
-                     for a in f.args)
-        if is_context(f.name):
-            return Fact(f.name, args)
-        return Fact(f.name, tuple(self.term(a) if a in self.entities else a for a in f.args))
+        """World facts keep their predicate name; arguments (and the relation named inside a
+        context fact) are renamed."""
+        return Fact(f.name, tuple(self.term(a) for a in f.args))
 
     def op(self, op: Op) -> Op:
         return Op(op.task, tuple(Arg(a.role, self.term(a.value),
-                                     self.term(a.relation) if a.relation in self.names
-                                     else a.relation) for a in op.args))
+                                     self.term(a.relation) if a.relation else "")
+                                 for a in op.args))
+
+
+def _context_args(state: State) -> list[Arg]:
+    """The task's own arguments, read back from its context facts."""
+    out = []
+    for f in state.named(ContextPredicate.ARG1.value):
+        out.append(Arg("arg1", f.args[0]))
+    for f in state.named(ContextPredicate.ARG2.value):
+        out.append(Arg("arg2", f.args[1], f.args[0]))
+    return out
 
 
 def explain_subtask(space: OperatorSpace, episode: Episode, goal: Sequence[Fact],
@@ -87,10 +97,12 @@ def explain_subtask(space: OperatorSpace, episode: Episode, goal: Sequence[Fact]
     return backtrace(episode.state, steps, goal, _goal_context(episode.state))
 
 
-def policy_rule(task: str, goal_handle: str, explanation: Explanation,
+def policy_rule(task: str, goal_handle: str, episode: Episode, explanation: Explanation,
                 entities: frozenset[str]) -> Rule:
     first = explanation.steps[0].op
-    v = Variablizer(entities, first, explanation.literal)
+    seeds = _context_args(episode.state)
+    free = {a.relation for a in (*seeds, *first.args) if a.relation}
+    v = Variablizer(entities, seeds, free, explanation.literal)
     op = v.op(first)
     positive = tuple(sorted({v.fact(f) for f in explanation.support}))
     negated = _negations(explanation, v)
@@ -112,8 +124,8 @@ def explain_task(space: OperatorSpace, start: State, goal: Sequence[Fact],
 
 def precondition_rule(task_op: Op, explanation: Explanation, entities: frozenset[str]) -> Rule:
     """A task-proposal rule: the support of the whole task, minus the task's own context."""
-    literal = explanation.literal | _relations_fixed_by(explanation.steps)
-    v = Variablizer(entities, task_op, literal)
+    free = {a.relation for a in task_op.args if a.relation}
+    v = Variablizer(entities, task_op.args, free, explanation.literal)
     op = v.op(task_op)
     positive = tuple(sorted({v.fact(f) for f in explanation.support if not is_context(f.name)}))
     negated = _negations(explanation, v)
@@ -121,21 +133,11 @@ def precondition_rule(task_op: Op, explanation: Explanation, entities: frozenset
                 Condition(positive, negated), op=op)
 
 
-def _relations_fixed_by(steps: Iterable[Step]) -> set[str]:
-    """Relations that the proposal of the first step fixed (it is part of the explanation)."""
-    out: set[str] = set()
-    for step in steps:
-        if step.proposal is not None and step.proposal.rule.op is not None:
-            for t, g in zip(step.proposal.rule.op.args, step.op.args, strict=False):
-                if t.relation and not is_var(t.relation) and t.relation == g.relation:
-                    out.add(t.relation)
-    return out
-
-
 def _negations(explanation: Explanation, v: Variablizer) -> tuple[tuple[Fact, ...], ...]:
     out: list[tuple[Fact, ...]] = []
     for conj in explanation.absent:
-        renamed = tuple(v.fact(f) for f in conj)
+        local = {t: f"?_{t[1:]}" for f in conj for t in f.variables()}
+        renamed = tuple(v.fact(f.substitute(local)) for f in conj)
         if renamed not in out:
             out.append(renamed)
     return tuple(sorted(out))

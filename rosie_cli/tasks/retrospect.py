@@ -40,7 +40,8 @@ class Retrospection:
                 self.rt.events.emit(Note(
                     f"could not explain {self.rt.label(episode.op)} for {segment.task}"))
                 continue
-            self.rt.learn(policy_rule(segment.task, segment.goal_handle, explanation, entities))
+            self.rt.learn(policy_rule(segment.task, segment.goal_handle, episode, explanation,
+                                      entities))
 
     def after_task(self, segment: TaskSegment) -> None:
         """Preconditions and action model of a learned one-goal task."""

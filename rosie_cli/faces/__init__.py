@@ -1,0 +1,1 @@
+"""The faces: thin layers over the Session API (REPL, script runner, dump/diff, bench)."""

@@ -1,0 +1,171 @@
+"""The ``rosie`` command: the REPL, ``run``, ``dump`` and ``diff``.
+
+    rosie [--world W] [--knowledge FILE] [--seed N] [--agent normal|strict]
+    rosie run SCRIPT... [--world W] [--knowledge FILE] [--report FILE.json] [--check GOLDEN]
+    rosie dump [--knowledge FILE] [--format text|json]
+    rosie diff A B
+
+Only this module (and the REPL) catch rosie_cli's errors; they print the message and exit 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from rosie_cli import __version__
+from rosie_cli.errors import FileProblem, RosieError
+
+SUBCOMMANDS = ("run", "dump", "diff")
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = list(sys.argv[1:] if argv is None else argv)
+    try:
+        if args and args[0] in SUBCOMMANDS:
+            command, rest = args[0], args[1:]
+            return _COMMANDS[command](rest)
+        return _repl(args)
+    except RosieError as error:
+        message = error.located() if isinstance(error, FileProblem) else error.message
+        sys.stderr.write(f"rosie: {message}\n")
+        if error.hint:
+            sys.stderr.write(f"  {error.hint}\n")
+        return 2
+    except KeyboardInterrupt:
+        return 130
+
+
+def _session_options(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--world", help="a built-in world name or a world file "
+                        "(.world native, .info Rosie map); default: the kitchen")
+    parser.add_argument("--knowledge", type=Path, help="knowledge file: loaded if it exists, "
+                        "saved at the end")
+    parser.add_argument("--seed", type=int, default=0, help="seed of every random choice")
+    parser.add_argument("--agent", choices=("normal", "strict"), default="normal",
+                        help="innate preconditions: normal (confirmed) or strict (also "
+                             "visible and reachable), as in ch. 7.5")
+
+
+def _session(ns: argparse.Namespace):  # type: ignore[no-untyped-def]
+    from rosie_cli.session import Session, SessionConfig
+    from rosie_cli.tasks.innate.base import AgentVariant
+    from rosie_cli.tasks.runtime import AgentConfig
+
+    config = SessionConfig(ns.world, ns.knowledge, ns.seed,
+                           AgentConfig(variant=AgentVariant(ns.agent)))
+    return Session(config)
+
+
+def _repl(argv: list[str]) -> int:
+    parser = argparse.ArgumentParser(
+        prog="rosie", description="Teach a simulated robot new tasks in restricted English.",
+        epilog="Subcommands: rosie run SCRIPT..., rosie dump, rosie diff A B "
+               "(rosie SUBCOMMAND --help).")
+    _session_options(parser)
+    parser.add_argument("--version", action="version", version=f"rosie_cli {__version__}")
+    ns = parser.parse_args(argv)
+    from rosie_cli.faces.render import make_console
+    from rosie_cli.faces.repl.app import run_repl
+
+    session = _session(ns)
+    try:
+        return run_repl(session, make_console(), knowledge=ns.knowledge, history_path=None)
+    finally:
+        session.close()
+
+
+def _run(argv: list[str]) -> int:
+    parser = argparse.ArgumentParser(prog="rosie run", description="Run scripts, print the "
+                                     "trace; optionally check it against a golden trace.")
+    parser.add_argument("scripts", nargs="+", type=Path)
+    _session_options(parser)
+    parser.add_argument("--report", type=Path, help="write outcomes as JSON to this file")
+    parser.add_argument("--check", type=Path, metavar="GOLDEN",
+                        help="compare the trace with a golden trace; exit 1 if they differ")
+    parser.add_argument("--verbose", action="store_true", help="also print ### lines "
+                        "(rules learned, searches)")
+    ns = parser.parse_args(argv)
+    from rosie_cli.faces.script import ScriptRunner, check, read_script
+
+    scripts = [(path, read_script(path)) for path in ns.scripts]
+    session = _session(ns)
+    try:
+        runner = ScriptRunner(session, ns.verbose, sink=lambda t: sys.stdout.write(t + "\n"))
+        for path, lines in scripts:
+            if len(scripts) > 1:
+                runner.trace.append(f"# script {path}")
+                sys.stdout.write(f"# script {path}\n")
+            runner.run(lines)
+        if ns.knowledge is not None:
+            session.save(ns.knowledge)
+        if ns.report is not None:
+            _write_report(ns.report, {"trace": runner.trace, **session.outcome()})
+        if ns.check is not None:
+            differences = check(runner.trace, ns.check)
+            if differences:
+                sys.stdout.write("\n".join(differences) + "\n")
+                sys.stderr.write(f"rosie: the trace differs from {ns.check}\n")
+                return 1
+        return 0
+    finally:
+        session.close()
+
+
+def _write_report(path: Path, report: dict[str, object]) -> None:
+    from rosie_cli.errors import UsageError
+
+    try:
+        path.write_text(json.dumps(report, indent=1, sort_keys=True) + "\n", encoding="utf-8")
+    except OSError as error:
+        raise UsageError(f"cannot write the report {path}: {error.strerror}") from None
+
+
+def _dump(argv: list[str]) -> int:
+    parser = argparse.ArgumentParser(prog="rosie dump", description="Print learned knowledge "
+                                     "(without --knowledge: the innate knowledge).")
+    parser.add_argument("--knowledge", type=Path)
+    parser.add_argument("--format", choices=("text", "json"), default="text")
+    parser.add_argument("--agent", choices=("normal", "strict"), default="normal",
+                        help="which innate preconditions to show without --knowledge")
+    ns = parser.parse_args(argv)
+    from rosie_cli.faces.dump import dump_text
+    from rosie_cli.memory.persistence import load_knowledge
+
+    knowledge = load_knowledge(ns.knowledge) if ns.knowledge else _innate(ns.agent)
+    sys.stdout.write(knowledge.to_json() if ns.format == "json" else dump_text(knowledge))
+    return 0
+
+
+def _innate(variant: str):  # type: ignore[no-untyped-def]
+    from rosie_cli.memory.persistence import Knowledge
+    from rosie_cli.tasks.innate import INNATE_TASKS
+    from rosie_cli.tasks.innate.base import AgentVariant, build_rules, build_tcn
+
+    rules = [r for t in INNATE_TASKS for r in build_rules(t, AgentVariant(variant))]
+    tasks = {t.handle: build_tcn(t).to_data() for t in INNATE_TASKS}
+    return Knowledge(tasks, rules, variant)
+
+
+def _diff(argv: list[str]) -> int:
+    parser = argparse.ArgumentParser(prog="rosie diff", description="What differs between "
+                                     "two knowledge files, as knowledge changes. Exit 1 if "
+                                     "they differ.")
+    parser.add_argument("a", type=Path)
+    parser.add_argument("b", type=Path)
+    ns = parser.parse_args(argv)
+    from rosie_cli.faces.dump import diff
+    from rosie_cli.memory.persistence import load_knowledge
+
+    changes = diff(load_knowledge(ns.a), load_knowledge(ns.b))
+    if not changes:
+        sys.stdout.write("no differences in learned knowledge\n")
+        return 0
+    sys.stdout.write("\n".join(changes) + "\n")
+    return 1
+
+
+_COMMANDS = {"run": _run, "dump": _dump, "diff": _diff}

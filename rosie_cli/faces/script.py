@@ -1,0 +1,121 @@
+"""Running scripts without a terminal (the original Rosie test-script format).
+
+One instructor utterance per line; ``#`` starts a comment; blank lines are ignored. When the
+agent asks, the next utterance answers it. ``!CMD`` is an experimenter's action on the world,
+done while the agent waits for input; ``!skip`` ignores the agent's next message (it becomes an
+informational line, so a golden check does not compare it).
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Callable
+from dataclasses import dataclass
+from enum import Enum
+from pathlib import Path
+
+from rosie_cli.errors import ExperimenterError, InputError, ScriptFileError
+from rosie_cli.events import AgentSaid, Event, ExperimenterFailed, Note
+from rosie_cli.faces import trace
+from rosie_cli.session import Session
+
+SKIP = "skip"
+
+
+class LineKind(str, Enum):
+    UTTERANCE = "utterance"
+    EXPERIMENTER = "experimenter"
+
+
+@dataclass(frozen=True)
+class ScriptLine:
+    number: int
+    kind: LineKind
+    text: str
+
+
+def parse_script(text: str) -> list[ScriptLine]:
+    out = []
+    for number, raw in enumerate(text.splitlines(), start=1):
+        stripped = raw.strip()
+        if not stripped or stripped.startswith("#"):
+            continue
+        if stripped.startswith("!"):
+            out.append(ScriptLine(number, LineKind.EXPERIMENTER, stripped[1:].strip()))
+        else:
+            out.append(ScriptLine(number, LineKind.UTTERANCE, stripped))
+    return out
+
+
+def read_script(path: Path) -> list[ScriptLine]:
+    try:
+        return parse_script(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise ScriptFileError("no such script", path=str(path)) from None
+    except (OSError, UnicodeDecodeError) as error:
+        raise ScriptFileError(f"cannot read the script: {error}", path=str(path)) from None
+
+
+class ScriptRunner:
+    """Drives a session through script lines, producing trace lines as it goes."""
+
+    def __init__(self, session: Session, verbose: bool = False,
+                 sink: Callable[[str], None] | None = None) -> None:
+        self.session = session
+        self.verbose = verbose
+        self.sink = sink
+        self.trace: list[str] = []
+        self._skip_next = False
+
+    def run(self, lines: list[ScriptLine]) -> list[str]:
+        for line in lines:
+            self.step(line)
+        if self.session.waiting:
+            self._emit([Note("the script ended while the agent was waiting for an answer")])
+        return self.trace
+
+    def step(self, line: ScriptLine) -> None:
+        if line.kind is LineKind.EXPERIMENTER:
+            self._experiment(line)
+            return
+        try:
+            events = self.session.say(line.text)
+        except InputError as error:
+            events = [*self.session.pending(), trace.rejected(error, line.text)]
+        self._emit(events)
+
+    def _experiment(self, line: ScriptLine) -> None:
+        if line.text == SKIP:
+            self._skip_next = True
+            return
+        try:
+            events = self.session.experiment(line.text)
+        except ExperimenterError as error:
+            events = [ExperimenterFailed(line.text, error.message)]
+        self._emit(events)
+
+    def _emit(self, events: list[Event]) -> None:
+        for event in events:
+            if self._skip_next and isinstance(event, AgentSaid):
+                self._skip_next = False
+                event = Note(f"skipped: {trace.line(event)}")
+            text = trace.line(event, self.verbose)
+            if text is None:
+                continue
+            self.trace.append(text)
+            if self.sink is not None:
+                self.sink(text)
+
+
+def check(actual: list[str], golden_path: Path) -> list[str]:
+    """A readable diff of the significant lines, empty if the trace matches the golden file."""
+    try:
+        golden = golden_path.read_text(encoding="utf-8").splitlines()
+    except FileNotFoundError:
+        raise ScriptFileError("no such golden file", path=str(golden_path)) from None
+    expected = trace.significant(golden)
+    got = trace.significant(actual)
+    if expected == got:
+        return []
+    return list(difflib.unified_diff(expected, got, fromfile=str(golden_path),
+                                     tofile="this run", lineterm=""))

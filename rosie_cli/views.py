@@ -1,0 +1,98 @@
+"""Read-only views of the agent's state for the faces: beliefs, tasks, the task stack, counts."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from rosie_cli.agent import Agent
+from rosie_cli.memory.procedural import RuleKind
+from rosie_cli.memory.vocabulary import SpatialRelation
+from rosie_cli.tasks.tcn import NodeKind, TaskConceptNetwork
+
+
+@dataclass(frozen=True)
+class BeliefRow:
+    handle: str
+    description: str
+    anchor: str
+    properties: tuple[str, ...]
+    relations: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class TaskRow:
+    handle: str
+    word: str
+    innate: bool
+    goals: int
+    subtasks: int
+    rules: int
+
+
+@dataclass(frozen=True)
+class StackRow:
+    depth: int
+    label: str
+    goal: str
+    desired: tuple[str, ...]
+    plan: tuple[str, ...]
+
+
+def beliefs(agent: Agent) -> list[BeliefRow]:
+    rows = []
+    spatial = {r.value for r in SpatialRelation}
+    for entity in agent.memory.entities():
+        handle = entity.handle
+        props = tuple(sorted(agent.memory.properties(handle)))
+        relations = tuple(
+            f"{f.name}({agent.describer.entity(f.args[1])})"
+            for f in agent.memory.relations_of(handle)
+            if f.name in spatial and f.args[0] == handle)
+        rows.append(BeliefRow(handle, agent.describer.entity(handle), entity.anchor or "",
+                              props, relations))
+    return rows
+
+
+def tasks(agent: Agent) -> list[TaskRow]:
+    counts: dict[str, int] = {}
+    for rule in agent.rules.learned():
+        owner = rule.task or (rule.op.task if rule.op else "")
+        counts[owner] = counts.get(owner, 0) + 1
+    rows = []
+    for handle in sorted(agent.tcns):
+        tcn = agent.tcns[handle]
+        rows.append(TaskRow(handle, tcn.word, tcn.innate,
+                            sum(1 for _ in tcn.nodes_of(NodeKind.GOAL)),
+                            sum(1 for _ in tcn.nodes_of(NodeKind.SUBTASK)),
+                            counts.get(handle, 0)))
+    return rows
+
+
+def find_tcn(agent: Agent, name: str) -> TaskConceptNetwork | None:
+    """A TCN by handle (``move1``) or word (``move``)."""
+    key = name.strip().lower()
+    if key in agent.tcns:
+        return agent.tcns[key]
+    return next((t for t in agent.tcns.values() if t.word == key), None)
+
+
+def stack(agent: Agent) -> list[StackRow]:
+    rows = []
+    for segment in agent.executor.stack:
+        rows.append(StackRow(segment.depth, agent.describer.op(segment.op), segment.goal_handle,
+                             tuple(str(d) for d in segment.desired),
+                             tuple(agent.describer.op(o) for o in segment.plan)))
+    return rows
+
+
+def learned_counts(agent: Agent) -> dict[str, int]:
+    """Counts of learned knowledge by kind: tasks, goals, and rules of each kind."""
+    learned_tasks = [t for t in agent.tcns.values() if not t.innate]
+    out = {"tasks": len(learned_tasks),
+           "goals": sum(sum(1 for _ in t.nodes_of(NodeKind.GOAL)) for t in learned_tasks)}
+    for kind in RuleKind:
+        out[f"rules.{kind.value}"] = 0
+    for rule in agent.rules.learned():
+        out[f"rules.{rule.kind.value}"] += 1
+    out["rules"] = len(agent.rules.learned())
+    return out
