@@ -1,0 +1,141 @@
+"""The REPL loop: read a line, hand it to the session (or a meta-command, or the
+experimenter), render what happened, go on. Errors are caught here, per line, and shown."""
+
+from __future__ import annotations
+
+import os
+import signal
+import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from types import FrameType
+
+from prompt_toolkit import PromptSession
+from prompt_toolkit.formatted_text import StyleAndTextTuples
+from prompt_toolkit.history import FileHistory, History, InMemoryHistory
+from prompt_toolkit.input import Input
+from prompt_toolkit.output import Output
+from rich.console import Console
+from rich.text import Text
+
+from rosie_cli.errors import RosieError
+from rosie_cli.faces.render import StyleName, render_error, render_events, render_note
+from rosie_cli.faces.repl import meta, style
+from rosie_cli.faces.repl.completer import EXPERIMENT_PREFIX, make_completer
+from rosie_cli.faces.repl.keys import make_key_bindings
+from rosie_cli.faces.repl.state import ReplState
+from rosie_cli.faces.repl.toolbar import make_toolbar
+from rosie_cli.session import Session
+
+PROMPT = "you> "
+APP_DIR = "rosie_cli"
+
+
+def default_history_path() -> Path:
+    """``$XDG_DATA_HOME/rosie_cli/history`` (default ``~/.local/share/rosie_cli/history``)."""
+    data_home = Path(os.environ.get("XDG_DATA_HOME") or "")
+    base = data_home if data_home.is_absolute() else Path.home() / ".local" / "share"
+    return base / APP_DIR / "history"
+
+
+def open_history(path: Path | None, state: ReplState) -> History:
+    """A file history at ``path`` (or the default); in memory if it cannot be created."""
+    target = path or default_history_path()
+    try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+        with target.open("a", encoding="utf-8"):  # can we write it?
+            pass
+    except OSError as exc:
+        render_note(state.console, f"Cannot keep the input history in {target} "
+                                   f"({exc.strerror or exc}); it is kept in memory only.")
+        return InMemoryHistory()
+    return FileHistory(str(target))
+
+
+@contextmanager
+def interruptible(session: Session) -> Iterator[None]:
+    """While inside, SIGINT (Ctrl-C) asks the agent to stop at its next decision."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def _on_sigint(signum: int, frame: FrameType | None) -> None:
+        session.interrupt()
+
+    previous = signal.signal(signal.SIGINT, _on_sigint)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
+def banner(session: Session) -> Text:
+    return Text.assemble(
+        ("rosie_cli", StyleName.BANNER),
+        f": teach the robot in English. World {session.sim.spec.name}, "
+        f"{session.config.agent.variant.value} agent. Type :help.",
+    )
+
+
+def handle_line(state: ReplState, line: str) -> meta.Outcome:
+    """Do one line the person typed; RosieError is shown and the REPL goes on."""
+    session = state.session
+    try:
+        if meta.is_meta(line):
+            return meta.dispatch(state, line)
+        if line.startswith(EXPERIMENT_PREFIX):
+            events = session.experiment(line[len(EXPERIMENT_PREFIX):])
+        else:
+            with interruptible(session):
+                events = session.say(line)
+        render_events(state.console, events, state.verbose)
+    except RosieError as error:
+        render_events(state.console, session.pending(), state.verbose)
+        render_error(state.console, error)
+    return meta.Outcome.CONTINUE
+
+
+def _prompt_message(state: ReplState) -> StyleAndTextTuples:
+    waiting = state.session.waiting
+    return [(style.PROMPT_WAITING if waiting else style.PROMPT, PROMPT)]
+
+
+def _finish(state: ReplState) -> int:
+    """On quitting: save to the knowledge file if one was given. The exit status."""
+    if state.knowledge is None:
+        return 0
+    try:
+        target = state.session.save(state.knowledge)
+    except RosieError as error:
+        render_error(state.console, error)
+        return 1
+    render_note(state.console, f"Saved what the agent learned to {target}.")
+    return 0
+
+
+def run_repl(session: Session, console: Console, *, knowledge: Path | None,
+             history_path: Path | None, input: Input | None = None,
+             output: Output | None = None) -> int:
+    """Run the interactive loop until Ctrl-D or ``:quit``; the exit status (0: fine)."""
+    state = ReplState(session, console, knowledge)
+    console.print(banner(session))
+    render_events(console, session.pending(), state.verbose)
+    prompt: PromptSession[str] = PromptSession(
+        lambda: _prompt_message(state), multiline=False, history=open_history(history_path, state),
+        completer=make_completer(session), complete_while_typing=False,
+        key_bindings=make_key_bindings(state), bottom_toolbar=make_toolbar(state),
+        style=style.make_style(), input=input, output=output)
+    while True:
+        try:
+            line = prompt.prompt().strip()
+        except KeyboardInterrupt:
+            continue
+        except EOFError:
+            break
+        try:
+            if line and handle_line(state, line) is meta.Outcome.QUIT:
+                break
+        except KeyboardInterrupt:  # Ctrl-C outside the agent's work (e.g. while printing)
+            render_note(console, "Interrupted.")
+    return _finish(state)

@@ -1,0 +1,148 @@
+"""Meta-commands (``:help``, ``:world``...): a dispatcher table of small handlers.
+
+Each handler gets the REPL state and the words after the command, prints through the console
+and says whether the REPL goes on. Misuse raises :class:`UsageError`, shown like any error.
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Callable
+from dataclasses import dataclass
+from enum import Enum
+from pathlib import Path
+
+from rich.table import Table
+from rich.text import Text
+
+from rosie_cli.errors import UsageError
+from rosie_cli.faces import render
+from rosie_cli.faces.render import StyleName, render_note
+from rosie_cli.faces.repl.state import ReplState
+
+PREFIX = ":"
+
+
+class Outcome(Enum):
+    CONTINUE = "continue"
+    QUIT = "quit"
+
+
+Handler = Callable[[ReplState, list[str]], Outcome]
+
+
+@dataclass(frozen=True)
+class MetaCommand:
+    name: str
+    usage: str
+    summary: str
+    handler: Handler
+    min_args: int = 0
+    max_args: int = 0
+
+
+def _help(state: ReplState, args: list[str]) -> Outcome:
+    table = Table.grid(padding=(0, 2))
+    table.add_column(no_wrap=True)
+    table.add_column()
+    for key, summary in help_rows():
+        table.add_row(Text(key, style=StyleName.META_KEY), summary)
+    state.console.print(table)
+    return Outcome.CONTINUE
+
+
+def help_rows() -> list[tuple[str, str]]:
+    """What :help lists: every meta-command, then the other kinds of input and keys."""
+    rows = [(command.usage, command.summary) for command in COMMANDS.values()]
+    return rows + [
+        ("!CMD", "an experimenter's action on the world (e.g. !place fork1 on table1)"),
+        ("anything else", "said to the agent (e.g. Move the fork onto the table.)"),
+        ("Ctrl-C", "clear the line; while the agent works: ask it to stop"),
+        ("Ctrl-D", "quit (on an empty line)"),
+        ("F2", "toggle verbose (same as :verbose)"),
+    ]
+
+
+def _world(state: ReplState, args: list[str]) -> Outcome:
+    state.console.print(render.beliefs_table(state.session.beliefs()))
+    return Outcome.CONTINUE
+
+
+def _tasks(state: ReplState, args: list[str]) -> Outcome:
+    state.console.print(render.tasks_table(state.session.tasks()))
+    return Outcome.CONTINUE
+
+
+def _tcn(state: ReplState, args: list[str]) -> Outcome:
+    state.console.print(render.tcn_view(state.session.tcn(args[0])))
+    return Outcome.CONTINUE
+
+
+def _stack(state: ReplState, args: list[str]) -> Outcome:
+    rows = state.session.stack()
+    if not rows:
+        render_note(state.console, "The task stack is empty.")
+    else:
+        state.console.print(render.stack_table(rows))
+    return Outcome.CONTINUE
+
+
+def _save(state: ReplState, args: list[str]) -> Outcome:
+    target = state.session.save(Path(args[0]).expanduser() if args else None)
+    render_note(state.console, f"Saved what the agent learned to {target}.")
+    return Outcome.CONTINUE
+
+
+def _verbose(state: ReplState, args: list[str]) -> Outcome:
+    state.verbose = not state.verbose
+    word = "on" if state.verbose else "off"
+    render_note(state.console, f"Verbose output (### learning and search lines) {word}.")
+    return Outcome.CONTINUE
+
+
+def _quit(state: ReplState, args: list[str]) -> Outcome:
+    return Outcome.QUIT
+
+
+COMMANDS: dict[str, MetaCommand] = {c.name: c for c in (
+    MetaCommand("help", ":help", "list these commands", _help),
+    MetaCommand("world", ":world", "what the agent believes about the world", _world),
+    MetaCommand("tasks", ":tasks", "the tasks the agent knows", _tasks),
+    MetaCommand("tcn", ":tcn TASK", "a task's concept network and goal graph", _tcn, 1, 1),
+    MetaCommand("stack", ":stack", "the task stack now", _stack),
+    MetaCommand("save", ":save [FILE]", "save what was learned (to FILE or --knowledge)",
+                _save, 0, 1),
+    MetaCommand("verbose", ":verbose", "toggle the ### learning and search lines", _verbose),
+    MetaCommand("quit", ":quit", "quit (saving to --knowledge if given)", _quit),
+)}
+
+
+def is_meta(line: str) -> bool:
+    return line.startswith(PREFIX)
+
+
+def known() -> str:
+    return ", ".join(PREFIX + name for name in COMMANDS)
+
+
+def lookup(name: str) -> MetaCommand:
+    """The command called ``name``; UsageError (with a suggestion) if there is none."""
+    command = COMMANDS.get(name.lower())
+    if command is not None:
+        return command
+    close = difflib.get_close_matches(name.lower(), list(COMMANDS), n=1)
+    guess = f"Did you mean {PREFIX}{close[0]}? " if close else ""
+    raise UsageError(f"There is no meta-command {PREFIX}{name}.",
+                     hint=f"{guess}Known: {known()}")
+
+
+def dispatch(state: ReplState, line: str) -> Outcome:
+    """Run the meta-command ``line`` (``:tcn move``). Raises UsageError for misuse."""
+    words = line[len(PREFIX):].split()
+    if not words:
+        raise UsageError("A meta-command needs a name.", hint=f"Known: {known()}")
+    command = lookup(words[0])
+    args = words[1:]
+    if not command.min_args <= len(args) <= command.max_args:
+        raise UsageError(f"usage: {command.usage}", hint=command.summary)
+    return command.handler(state, args)

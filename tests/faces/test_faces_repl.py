@@ -1,0 +1,173 @@
+"""The REPL loop driven through prompt_toolkit's pipe input, with a real session."""
+
+from __future__ import annotations
+
+import signal
+from collections.abc import Callable
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import pytest
+from prompt_toolkit.input import create_pipe_input
+from prompt_toolkit.output import DummyOutput
+
+from rosie_cli.errors import InputError
+from rosie_cli.faces.repl import meta, run_repl
+from rosie_cli.faces.repl.app import default_history_path, interruptible
+from rosie_cli.session import Session, SessionConfig
+
+if TYPE_CHECKING:
+    from conftest import Recorder
+
+ENTER, CTRL_C, CTRL_D = "\r", "\x03", "\x04"
+MOVE = "Move the fork onto the table."
+MOVE_GOAL = "The only goal is that the fork is on the table."
+Drive = Callable[..., int]
+
+
+@pytest.fixture
+def drive(session: Session, recorder: Recorder, tmp_path: Path) -> Drive:
+    """Type ``lines`` (each ended by Enter) and then Ctrl-D into ``run_repl``."""
+
+    def _drive(*lines: str, knowledge: Path | None = None, history: Path | None = None,
+               raw: str = "") -> int:
+        keys = "".join(line + ENTER for line in lines) + raw + CTRL_D
+        with create_pipe_input() as pipe:
+            pipe.send_text(keys)
+            return run_repl(session, recorder.console, knowledge=knowledge,
+                            history_path=history or tmp_path / "history", input=pipe,
+                            output=DummyOutput())
+
+    return _drive
+
+
+def test_banner_then_teaching_a_task(drive: Drive, recorder: Recorder) -> None:
+    assert drive(MOVE, MOVE_GOAL) == 0
+    lines = recorder.lines()
+    assert lines[0].startswith("rosie_cli") and "kitchen" in lines[0] and ":help" in lines[0]
+    assert f'I: "{MOVE}"' in lines
+    assert 'R: "What is the next goal or subtask of move?"' in lines
+    assert lines[-1] == 'R: "I\'m ready for a new task."'
+
+
+def test_bad_input_is_shown_and_the_session_goes_on(drive: Drive, recorder: Recorder) -> None:
+    assert drive("Blorp the zig.", MOVE) == 0
+    lines = recorder.lines()
+    said = lines.index('I: "Blorp the zig."')
+    assert lines[said + 1] == 'I don\'t know the word "Blorp".'
+    assert lines[said + 3] == "  ^^^^^"
+    assert 'R: "What is the next goal or subtask of move?"' in lines
+
+
+def test_pending_events_are_shown_at_start(session: Session, drive: Drive,
+                                           recorder: Recorder) -> None:
+    with pytest.raises(InputError):
+        session.say("Blorp.")
+    drive()
+    assert recorder.lines()[1] == 'I: "Blorp."'
+
+
+def test_empty_lines_are_ignored(session: Session, drive: Drive, recorder: Recorder) -> None:
+    assert drive("", "   ", "") == 0
+    assert len(recorder.lines()) == 1
+    assert session.events.events == []
+
+
+def test_experimenter_lines(drive: Drive, recorder: Recorder) -> None:
+    drive("!place fork1 on counter1", "!place zz on counter1")
+    assert "! place fork1 on counter1  (placed fork1 on counter1)" in recorder.lines()
+    assert "no object 'zz' in this world" in recorder.text
+
+
+def test_help_lists_every_command(drive: Drive, recorder: Recorder) -> None:
+    drive(":help")
+    for command in meta.COMMANDS.values():
+        assert command.usage in recorder.text and command.summary in recorder.text
+
+
+def test_world_tasks_stack_and_tcn(drive: Drive, recorder: Recorder) -> None:
+    drive(":stack", MOVE, ":stack", MOVE_GOAL, ":world", ":tasks", ":tcn move")
+    text = recorder.text
+    assert "The task stack is empty." in text and "move1start" in text
+    assert "Beliefs" in text and "gray fork" in text
+    assert "Tasks" in text and "learned" in text
+    assert "move1  (learned task 'move')" in text and "goal1 (move1goal1): $2($1,$3)" in text
+
+
+def test_meta_misuse_is_shown(drive: Drive, recorder: Recorder) -> None:
+    drive(":tcn nosuch", ":tcn", ":save", ":frobnicate", ":", ":tasks")
+    text = recorder.text
+    assert "I know no task called 'nosuch'." in text
+    assert "usage: :tcn TASK" in text
+    assert "no knowledge file" in text
+    assert "There is no meta-command :frobnicate." in text and f"Known: {meta.known()}" in text
+    assert "A meta-command needs a name." in text
+    assert "pick-up1" in text  # and the session went on
+
+
+def test_verbose_toggles_learning_lines(drive: Drive, recorder: Recorder) -> None:
+    drive(":verbose", MOVE, MOVE_GOAL, ":verbose", "Move the apple onto the table.")
+    lines = recorder.lines()
+    off = lines.index("Verbose output (### learning and search lines) off.")
+    assert any(line.startswith("### learned") for line in lines[:off])
+    assert not any(line.startswith("###") for line in lines[off:])
+
+
+def test_save_to_a_file(drive: Drive, recorder: Recorder, tmp_path: Path) -> None:
+    target = tmp_path / "k.json"
+    drive(MOVE, MOVE_GOAL, f":save {target}")
+    assert target.is_file() and f"Saved what the agent learned to {target}." in recorder.text
+
+
+def test_quit_saves_the_knowledge_file(drive: Drive, recorder: Recorder,
+                                       tmp_path: Path) -> None:
+    knowledge = tmp_path / "knowledge.json"
+    assert drive(MOVE, MOVE_GOAL, ":quit", "Open the fridge.", knowledge=knowledge) == 0
+    assert knowledge.is_file()
+    assert recorder.lines()[-1] == f"Saved what the agent learned to {knowledge}."
+    assert 'I: "Open the fridge."' not in recorder.lines()
+    restored = Session(SessionConfig(knowledge=knowledge))
+    try:
+        assert any(row.word == "move" and not row.innate for row in restored.tasks())
+    finally:
+        restored.close()
+
+
+def test_ctrl_c_clears_the_line(drive: Drive, recorder: Recorder) -> None:
+    assert drive(raw="Move the" + CTRL_C + CTRL_C + ":tasks" + ENTER) == 0
+    assert 'I: "Move the' not in recorder.text
+    assert "Tasks" in recorder.text
+
+
+def test_history_file(drive: Drive, tmp_path: Path) -> None:
+    history = tmp_path / "deep" / "history"
+    drive(":tasks", history=history)
+    assert "+:tasks" in history.read_text(encoding="utf-8")
+
+
+def test_history_falls_back_to_memory(drive: Drive, recorder: Recorder,
+                                      tmp_path: Path) -> None:
+    blocker = tmp_path / "file"
+    blocker.write_text("not a directory", encoding="utf-8")
+    assert drive(":tasks", ":stack", history=blocker / "history") == 0
+    assert recorder.text.count("kept in memory only") == 1
+    assert "Tasks" in recorder.text
+
+
+def test_default_history_path(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
+    monkeypatch.setenv("XDG_DATA_HOME", str(tmp_path / "data"))
+    assert default_history_path() == tmp_path / "data" / "rosie_cli" / "history"
+    monkeypatch.setenv("XDG_DATA_HOME", "relative/is/ignored")
+    monkeypatch.setenv("HOME", str(tmp_path))
+    assert default_history_path() == tmp_path / ".local" / "share" / "rosie_cli" / "history"
+
+
+def test_sigint_while_the_agent_works_stops_it(session: Session) -> None:
+    session.say(MOVE)
+    session.say(MOVE_GOAL)
+    before = signal.getsignal(signal.SIGINT)
+    with interruptible(session):
+        signal.raise_signal(signal.SIGINT)  # no KeyboardInterrupt: the agent is asked to stop
+        session.agent.hear("Move the apple onto the counter.")
+    assert signal.getsignal(signal.SIGINT) is before
+    assert [e.text for e in session.pending() if hasattr(e, "text")][-1] == "I stopped."
