@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from enum import Enum
+from enum import StrEnum
 
 
 @dataclass(frozen=True)
@@ -55,14 +55,14 @@ class Box:
         return Box(x, y, z, self.yaw, self.length, self.width, self.height)
 
 
-class Relation(str, Enum):
+class Relation(StrEnum):
     """Spatial relations that perception-independent geometry can compute."""
 
     ON = "on"
     IN = "in"
 
 
-class MotorCommand(str, Enum):
+class MotorCommand(StrEnum):
     """The primitive commands the robot controller accepts."""
 
     MOVE_TO = "move-to"
@@ -76,7 +76,7 @@ class MotorCommand(str, Enum):
     TURN_OFF = "turn-off"
 
 
-class Failure(str, Enum):
+class Failure(StrEnum):
     """Why a motor command did not succeed."""
 
     UNKNOWN_TARGET = "unknown-target"
@@ -141,7 +141,11 @@ class RobotState:
 
 @dataclass(frozen=True)
 class ViewVolume:
-    """The camera's view region, ignoring occlusion."""
+    """The camera's view region, ignoring occlusion.
+
+    ``pitch`` tilts the optical axis about the horizontal (negative = looking down); the
+    vertical field of view is centred on it.
+    """
 
     x: float
     y: float
@@ -150,6 +154,7 @@ class ViewVolume:
     hfov: float
     vfov: float
     max_range: float
+    pitch: float = 0.0
 
     def contains(self, px: float, py: float, pz: float) -> bool:
         dx, dy, dz = px - self.x, py - self.y, pz - self.z
@@ -162,7 +167,7 @@ class ViewVolume:
         bearing = (bearing + math.pi) % (2 * math.pi) - math.pi
         if abs(bearing) > self.hfov / 2:
             return False
-        return abs(math.atan2(dz, horizontal)) <= self.vfov / 2
+        return abs(math.atan2(dz, horizontal) - self.pitch) <= self.vfov / 2
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,1 @@
+"""Data files of the simulated world (catalogue, built-in worlds)."""

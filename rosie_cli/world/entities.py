@@ -1,0 +1,167 @@
+"""The changing state of the world: entities (built from the spec) and the robot's body."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from rosie_cli.world.catalogue import Catalogue, CategoryInfo, PhysicalKind
+from rosie_cli.world.geometry import IN_MARGIN, to_world
+from rosie_cli.world.spec import ObjectSpec, ObjectState, RobotSpec
+from rosie_cli.world.types import Box
+
+ROBOT_RADIUS = 0.3
+ROBOT_HEIGHT = 1.3
+ROBOT_REACH = 0.9
+HAND_HEIGHT = 1.0
+HAND_GAP = 0.05
+
+
+@dataclass
+class Entity:
+    """One thing in the world (furniture, object or person) with its current state."""
+
+    id: str
+    category: str
+    info: CategoryInfo
+    box: Box
+    color: str | None = None
+    shape: str | None = None
+    name: str | None = None
+    modifiers: frozenset[str] = frozenset()
+    grabbable: bool = False
+    is_open: bool | None = None
+    is_on: bool | None = None
+    properties: dict[str, str] = field(default_factory=dict)
+
+    @property
+    def kind(self) -> PhysicalKind:
+        return self.info.kind
+
+    @property
+    def openable(self) -> bool:
+        return self.is_open is not None
+
+    @property
+    def activatable(self) -> bool:
+        return self.is_on is not None
+
+    @property
+    def accessible(self) -> bool:
+        """Things can be put in or taken out: always-open receptacles, or open ones."""
+        return self.info.receptacle and self.is_open is not False
+
+    def states(self) -> frozenset[str]:
+        """Perceivable state words."""
+        words: set[str] = set()
+        if self.is_open is not None:
+            words.add("open" if self.is_open else "closed")
+        if self.is_on is not None:
+            words.add("activated" if self.is_on else "not-activated")
+        return frozenset(words)
+
+    def slide_offset(self) -> float:
+        """How far a drawer moves along its heading when it opens."""
+        return self.info.slide * self.box.length if self.kind is PhysicalKind.DRAWER else 0.0
+
+    def open_box(self) -> Box:
+        """The box this entity occupies when open (drawers slide out; others stay)."""
+        if self.kind is not PhysicalKind.DRAWER or self.is_open:
+            return self.box
+        dx = math.cos(self.box.yaw) * self.slide_offset()
+        dy = math.sin(self.box.yaw) * self.slide_offset()
+        return self.box.moved_to(self.box.x + dx, self.box.y + dy, self.box.z)
+
+    def visual_box(self) -> Box:
+        """The part perception samples: a closed drawer shows only its front panel."""
+        if self.kind is not PhysicalKind.DRAWER or self.is_open:
+            return self.box
+        b, depth = self.box, min(self.info.wall * 2, self.box.length)
+        x, y = to_world(b.length / 2 - depth / 2, 0.0, b)
+        return Box(x, y, b.z, b.yaw, depth, b.width, b.height)
+
+    def inner_volume(self) -> Box:
+        """Receptacles: the volume things can be put in (the shelf or inner floor up)."""
+        b, wall = self.box, self.info.wall
+        floor = b.bottom + wall
+        top = b.top
+        if self.kind is PhysicalKind.RECEPTACLE:
+            top = b.top - wall
+            if wall < self.info.shelf < b.height - wall - 0.05:
+                floor = b.bottom + self.info.shelf
+        elif self.kind is PhysicalKind.DRAWER:
+            top = b.top - wall
+        elif self.kind is PhysicalKind.BASIN and self.info.depth is not None:
+            floor = max(floor, b.top - self.info.depth)
+        margin = wall + IN_MARGIN / 2
+        return Box(
+            b.x, b.y, (floor + top) / 2, b.yaw,
+            max(b.length - 2 * margin, 0.0), max(b.width - 2 * margin, 0.0), max(top - floor, 0.0),
+        )
+
+    def shelf_level(self) -> float | None:
+        """Height of the inner shelf of a receptacle, if it has one."""
+        inner = self.inner_volume()
+        if self.kind is PhysicalKind.RECEPTACLE and inner.bottom > self.box.bottom + self.info.wall:
+            return inner.bottom
+        return None
+
+
+def make_entity(spec: ObjectSpec, catalogue: Catalogue) -> Entity:
+    """The initial state of an entity described by the world file."""
+    info = catalogue.info(spec.category, person=spec.person)
+    grabbable = info.grabbable if spec.grabbable is None else spec.grabbable
+    if info.kind is PhysicalKind.PERSON:
+        grabbable = False
+    is_open = None
+    if info.openable:
+        is_open = spec.state is ObjectState.OPEN
+    is_on = None
+    if info.activatable:
+        is_on = spec.state is ObjectState.ACTIVATED
+    entity = Entity(
+        id=spec.id,
+        category=spec.category,
+        info=info,
+        box=spec.box,
+        color=spec.color,
+        shape=spec.shape,
+        name=spec.name,
+        modifiers=frozenset(spec.modifiers),
+        grabbable=grabbable,
+        is_open=False if is_open else is_open,
+        is_on=is_on,
+        properties=dict(spec.properties),
+    )
+    if is_open:
+        # an open drawer is described where it stands when closed, then slid out
+        entity.box = entity.open_box()
+        entity.is_open = True
+    return entity
+
+
+@dataclass
+class RobotBody:
+    """The robot's pose and gripper."""
+
+    x: float
+    y: float
+    yaw: float
+    radius: float = ROBOT_RADIUS
+    height: float = ROBOT_HEIGHT
+    reach: float = ROBOT_REACH
+    held: str | None = None
+    held_yaw: float = 0.0
+
+    @classmethod
+    def from_spec(cls, spec: RobotSpec) -> RobotBody:
+        return cls(spec.x, spec.y, spec.yaw)
+
+    def hand_box(self, obj: Box) -> Box:
+        """Where a held object is: in front of the robot, centred ~1.0 m high."""
+        yaw = self.yaw + self.held_yaw
+        c, s = abs(math.cos(self.held_yaw)), abs(math.sin(self.held_yaw))
+        forward = c * obj.length / 2 + s * obj.width / 2
+        probe = Box(self.x, self.y, 0.0, self.yaw, 0.0, 0.0, 0.0)
+        x, y = to_world(self.radius + HAND_GAP + forward, 0.0, probe)
+        return Box(x, y, HAND_HEIGHT, yaw, obj.length, obj.width, obj.height)

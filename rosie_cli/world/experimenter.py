@@ -1,0 +1,244 @@
+"""The experimenter's commands: changes to the world made behind the robot's back.
+
+A command is the text after ``!`` in a session (``place fork1 on table1``). Each returns a
+short past-tense description, or raises :class:`ExperimenterError` with a readable message.
+``teleport OBJ X Y Z [ROOM]``: without ROOM, X Y Z are world coordinates; with ROOM (a
+waypoint id or a room name), X and Y are relative to that room's centre. Z is always the
+height of the object's base above the floor.
+"""
+
+from __future__ import annotations
+
+import difflib
+from enum import StrEnum
+
+from rosie_cli.errors import ExperimenterError
+from rosie_cli.world.catalogue import PhysicalKind
+from rosie_cli.world.clock import SimClock
+from rosie_cli.world.entities import Entity
+from rosie_cli.world.geometry import circle_hits_box, grown, overlaps
+from rosie_cli.world.handling import find_spot, set_open, slide_blocker
+from rosie_cli.world.placement import SPOT_CLEARANCE
+from rosie_cli.world.scene import Scene
+from rosie_cli.world.types import Box, Relation
+
+ROBOT_WORD = "robot"
+
+
+class Verb(StrEnum):
+    """The experimenter's verbs."""
+
+    PLACE = "place"
+    OPEN = "open"
+    CLOSE = "close"
+    ON = "on"
+    OFF = "off"
+    TELEPORT = "teleport"
+    SET_TIME = "set-time"
+    WAIT = "wait"
+
+
+USAGE = {
+    Verb.PLACE: "place OBJ on|in DEST",
+    Verb.OPEN: "open OBJ",
+    Verb.CLOSE: "close OBJ",
+    Verb.ON: "on OBJ",
+    Verb.OFF: "off OBJ",
+    Verb.TELEPORT: "teleport OBJ X Y Z [ROOM]",
+    Verb.SET_TIME: "set-time H M",
+    Verb.WAIT: "wait SECONDS",
+}
+_PLACEABLE = frozenset({PhysicalKind.OBJECT, PhysicalKind.OBSTACLE, PhysicalKind.ACTIVATABLE})
+_TELEPORTABLE = _PLACEABLE | {PhysicalKind.PERSON}
+
+
+def _number(word: str) -> float | None:
+    try:
+        return float(word)
+    except ValueError:
+        return None
+
+
+class Experimenter:
+    """Applies experimenter commands to a scene and a clock."""
+
+    def __init__(self, scene: Scene, clock: SimClock) -> None:
+        self._scene = scene
+        self._clock = clock
+        self._line = ""
+
+    def apply(self, line: str) -> str:
+        """Apply one command; return what happened, in the past tense."""
+        self._line = line.strip().removeprefix("!").strip()
+        words = self._line.split()
+        if not words:
+            raise self._error("empty experimenter command", hint=self._verbs())
+        verb = self._verb(words[0])
+        args = words[1:]
+        if verb is Verb.PLACE:
+            return self._place(args)
+        if verb in (Verb.OPEN, Verb.CLOSE):
+            return self._open_close(verb, args)
+        if verb in (Verb.ON, Verb.OFF):
+            return self._switch(verb, args)
+        if verb is Verb.TELEPORT:
+            return self._teleport(args)
+        if verb is Verb.SET_TIME:
+            return self._set_time(args)
+        return self._wait(args)
+
+    # ------------------------------------------------------------------ parsing
+
+    def _error(self, message: str, hint: str = "") -> ExperimenterError:
+        return ExperimenterError(message, hint=hint, command=self._line)
+
+    @staticmethod
+    def _verbs() -> str:
+        return "verbs: " + ", ".join(USAGE[v] for v in Verb)
+
+    def _verb(self, word: str) -> Verb:
+        try:
+            return Verb(word.lower())
+        except ValueError:
+            close = difflib.get_close_matches(word.lower(), [v.value for v in Verb], n=1)
+            guess = f" (did you mean {close[0]!r}?)" if close else ""
+            raise self._error(f"unknown experimenter verb {word!r}{guess}; {self._verbs()}",
+                              hint=self._verbs()) from None
+
+    def _arity(self, verb: Verb, args: list[str], counts: tuple[int, ...]) -> None:
+        if len(args) not in counts:
+            raise self._error(f"wrong arguments for {verb.value}: expected '{USAGE[verb]}'",
+                              hint=USAGE[verb])
+
+    def _entity(self, word: str) -> Entity:
+        entity = self._scene.entities.get(word)
+        if entity is not None:
+            return entity
+        ids = list(self._scene.entities)
+        close = difflib.get_close_matches(word.lower(), ids, n=3, cutoff=0.5)
+        guess = f"; did you mean {', '.join(close)}?" if close else ""
+        raise self._error(f"no object {word!r} in this world{guess}",
+                          hint="objects are named by their world ids (fork1, table1...)")
+
+    # ------------------------------------------------------------------ verbs
+
+    def _place(self, args: list[str]) -> str:
+        self._arity(Verb.PLACE, args, (3,))
+        obj, word, dest = self._entity(args[0]), args[1].lower(), self._entity(args[2])
+        if word not in ("on", "in"):
+            raise self._error(f"expected 'on' or 'in', got {args[1]!r}", hint=USAGE[Verb.PLACE])
+        relation = Relation(word)
+        if obj.kind not in _PLACEABLE:
+            raise self._error(f"{obj.id} is a {obj.category}: only objects can be placed")
+        if obj.id == dest.id:
+            raise self._error(f"cannot place {obj.id} {word} itself")
+        if relation is Relation.ON and not dest.info.surface:
+            raise self._error(f"{dest.id} is not a surface: nothing can be placed on it")
+        if relation is Relation.IN and not dest.info.receptacle:
+            raise self._error(f"{dest.id} is not a receptacle: nothing can be placed in it")
+        spot = find_spot(self._scene, obj, dest, relation)
+        if spot is None:
+            raise self._error(f"impossible placement: no free spot for {obj.id} {word} {dest.id}")
+        self._put(obj, spot)
+        return f"placed {obj.id} {word} {dest.id}"
+
+    def _put(self, obj: Entity, box: Box) -> None:
+        if self._scene.robot.held == obj.id:
+            self._scene.release(box)
+        else:
+            self._scene.move(obj.id, box)
+
+    def _open_close(self, verb: Verb, args: list[str]) -> str:
+        self._arity(verb, args, (1,))
+        entity = self._entity(args[0])
+        if not entity.openable:
+            raise self._error(f"{entity.id} cannot be opened or closed")
+        want = verb is Verb.OPEN
+        if entity.is_open == want:
+            return f"{entity.id} was already {'open' if want else 'closed'}"
+        if want and entity.kind is PhysicalKind.DRAWER:
+            blocker = slide_blocker(self._scene, entity)
+            if blocker is not None:
+                raise self._error(f"{entity.id} cannot slide out: {blocker} is in the way")
+        set_open(self._scene, entity, want)
+        return f"{'opened' if want else 'closed'} {entity.id}"
+
+    def _switch(self, verb: Verb, args: list[str]) -> str:
+        self._arity(verb, args, (1,))
+        entity = self._entity(args[0])
+        if not entity.activatable:
+            raise self._error(f"{entity.id} cannot be turned on or off")
+        want = verb is Verb.ON
+        if entity.is_on == want:
+            return f"{entity.id} was already {verb.value}"
+        entity.is_on = want
+        return f"turned {verb.value} {entity.id}"
+
+    def _teleport(self, args: list[str]) -> str:
+        if len(args) < 4:
+            raise self._error(f"wrong arguments for teleport: expected '{USAGE[Verb.TELEPORT]}'",
+                              hint=USAGE[Verb.TELEPORT])
+        values = [_number(a) for a in args[1:4]]
+        if any(v is None for v in values):
+            raise self._error(f"expected numbers X Y Z, got {' '.join(args[1:4])!r}",
+                              hint=USAGE[Verb.TELEPORT])
+        x, y, z = (float(v) for v in values if v is not None)
+        room_word = " ".join(args[4:])
+        if room_word:
+            room = self._scene.spec.room_named(room_word)
+            if room is None:
+                rooms = ", ".join(r.id + (f" ({r.name})" if r.name else "")
+                                  for r in self._scene.spec.rooms) or "none"
+                raise self._error(f"no room {room_word!r}; rooms: {rooms}")
+            x, y = room.x + x, room.y + y
+        if args[0].lower() == ROBOT_WORD:
+            return self._teleport_robot(x, y)
+        return self._teleport_entity(self._entity(args[0]), x, y, z)
+
+    def _teleport_robot(self, x: float, y: float) -> str:
+        robot = self._scene.robot
+        if self._scene.robot_collides(x, y):
+            raise self._error(f"impossible placement: the robot would collide at ({x:g}, {y:g})")
+        robot.x, robot.y = x, y
+        self._scene.update_held()
+        return f"teleported the robot to ({x:g}, {y:g}) in {self._scene.robot_room()}"
+
+    def _teleport_entity(self, entity: Entity, x: float, y: float, z: float) -> str:
+        if entity.kind not in _TELEPORTABLE:
+            raise self._error(
+                f"{entity.id} is furniture: only objects, people and the robot can be teleported"
+            )
+        box = entity.box.moved_to(x, y, z + entity.box.height / 2)
+        padded = grown(box, -SPOT_CLEARANCE / 2)
+        for other_id, other in self._scene.entities.items():
+            if other_id not in (entity.id, self._scene.robot.held) and overlaps(padded, other.box):
+                raise self._error(f"impossible placement: {entity.id} would overlap {other_id}")
+        if any(overlaps(padded, wall) for wall in self._scene.wall_boxes):
+            raise self._error(f"impossible placement: {entity.id} would be inside a wall")
+        robot = self._scene.robot
+        if circle_hits_box(robot.x, robot.y, robot.radius, box) and box.bottom < robot.height:
+            raise self._error(f"impossible placement: {entity.id} would overlap the robot")
+        self._put(entity, box)
+        room = self._scene.room_of(entity.id)
+        return f"teleported {entity.id} to ({x:g}, {y:g}, {z:g}) in {room}"
+
+    def _set_time(self, args: list[str]) -> str:
+        if len(args) == 1 and ":" in args[0]:
+            args = args[0].split(":", 1)
+        self._arity(Verb.SET_TIME, args, (2,))
+        if not all(a.isdigit() for a in args) or not (0 <= int(args[0]) < 24 and
+                                                      0 <= int(args[1]) < 60):
+            raise self._error(f"expected a time of day H M (0-23, 0-59), got {' '.join(args)!r}",
+                              hint=USAGE[Verb.SET_TIME])
+        hour, minute = int(args[0]), int(args[1])
+        self._clock.set_time(hour, minute)
+        return f"set the time to {hour:02d}:{minute:02d}"
+
+    def _wait(self, args: list[str]) -> str:
+        self._arity(Verb.WAIT, args, (1,))
+        seconds = _number(args[0])
+        if seconds is None or seconds < 0 or seconds != seconds:
+            raise self._error(f"expected a number of seconds >= 0, got {args[0]!r}",
+                              hint=USAGE[Verb.WAIT])
+        self._clock.advance(seconds)
+        return f"waited {seconds:g} seconds"

@@ -1,0 +1,174 @@
+"""Reader of the original Rosie map format (``.info``) and its ``.names`` sidecar.
+
+The format is line based (see ``shared/rosie-maps/README.md``). Lines are turned into raw
+records first (:mod:`rosie_cli.world.loaders.info_lines`), then into a :class:`WorldSpec`
+here: ids are assigned in file order, ``scale`` is applied to every coordinate and size, and
+room names come from ``name`` lines in the file or in the sidecar.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from rosie_cli.errors import WorldFileError
+from rosie_cli.world.catalogue import Catalogue, default_catalogue
+from rosie_cli.world.loaders.info_lines import (
+    EdgeRecord,
+    ObjectRecord,
+    RegionRecord,
+    parse_lines,
+    parse_name_line,
+)
+from rosie_cli.world.loaders.predicates import PredicateSummary, summarize
+from rosie_cli.world.spec import (
+    EdgeKind,
+    EdgeSpec,
+    ObjectSpec,
+    RobotSpec,
+    RoomSpec,
+    WallSpec,
+    WorldSpec,
+    concept_word,
+    waypoint_id,
+)
+from rosie_cli.world.types import Box
+
+
+@dataclass
+class _IdAllocator:
+    """Gives every entity a unique id, in file order."""
+
+    used: set[str] = field(default_factory=set)
+
+    def exact_or_next(self, name: str) -> str:
+        if name not in self.used:
+            self.used.add(name)
+            return name
+        return self.numbered(concept_word(name))
+
+    def numbered(self, base: str) -> str:
+        number = 1
+        while f"{base}{number}" in self.used:
+            number += 1
+        ident = f"{base}{number}"
+        self.used.add(ident)
+        return ident
+
+
+def read_text(path: Path) -> str:
+    try:
+        return path.read_text(encoding="utf-8")
+    except FileNotFoundError as exc:
+        raise WorldFileError("world file not found", path=str(path)) from exc
+    except (OSError, UnicodeDecodeError) as exc:
+        raise WorldFileError(f"cannot read the world file: {exc}", path=str(path)) from exc
+
+
+def read_names(path: Path) -> dict[str, str]:
+    """Room names from a ``.names`` sidecar (``name wpNN WORDS...`` lines)."""
+    names: dict[str, str] = {}
+    for number, raw in enumerate(read_text(path).splitlines(), start=1):
+        line = raw.strip()
+        if not line or line.startswith("#"):
+            continue
+        waypoint, words = parse_name_line(line.split(), path=str(path), line=number)
+        names[waypoint] = words
+    return names
+
+
+def load_info(path: Path, catalogue: Catalogue | None = None) -> WorldSpec:
+    """Load a ``.info`` map (and the ``.names`` sidecar beside it, if any)."""
+    catalogue = catalogue or default_catalogue()
+    parsed = parse_lines(read_text(path), path=str(path))
+    names = dict(parsed.names)
+    sidecar = path.with_suffix(".names")
+    if sidecar.is_file():
+        names.update(read_names(sidecar))
+    s = parsed.scale
+    rooms = tuple(_room(r, s, names) for r in parsed.regions)
+    robot = RobotSpec(0.0, 0.0, 0.0)
+    if parsed.robot is not None:
+        rx, ry, ryaw = parsed.robot
+        robot = RobotSpec(rx * s, ry * s, ryaw)
+    ids = _IdAllocator()
+    objects = tuple(_object(rec, s, ids, catalogue) for rec in parsed.objects)
+    return WorldSpec(
+        name=path.stem,
+        source=str(path),
+        robot=robot,
+        rooms=rooms,
+        edges=tuple(_edge(e, s) for e in parsed.edges),
+        walls=tuple(WallSpec(x1 * s, y1 * s, x2 * s, y2 * s) for x1, y1, x2, y2 in parsed.walls),
+        objects=objects,
+    )
+
+
+def _room(record: RegionRecord, s: float, names: dict[str, str]) -> RoomSpec:
+    waypoint = waypoint_id(record.number)
+    return RoomSpec(
+        waypoint, names.get(waypoint), record.cx * s, record.cy * s, record.w * s, record.h * s
+    )
+
+
+def _edge(record: EdgeRecord, s: float) -> EdgeSpec:
+    if record.door is None:
+        return EdgeSpec(waypoint_id(record.a), waypoint_id(record.b), EdgeKind.OPEN)
+    x, y, yaw = record.door
+    return EdgeSpec(
+        waypoint_id(record.a),
+        waypoint_id(record.b),
+        EdgeKind.DOOR,
+        x * s,
+        y * s,
+        yaw,
+        record.width * s if record.width is not None else None,
+        record.is_open,
+    )
+
+
+def _object(rec: ObjectRecord, s: float, ids: _IdAllocator, catalogue: Catalogue) -> ObjectSpec:
+    summary = summarize(rec.predicates)
+    category = catalogue.canonical(summary.category or rec.category)
+    info = catalogue.info(category, person=rec.person)
+    ident = _object_id(rec, category, summary, ids)
+    box = _object_box(rec, s, info.size)
+    return ObjectSpec(
+        id=ident,
+        category=category,
+        box=box,
+        color=summary.color,
+        shape=summary.shape or info.shape,
+        name=summary.name,
+        modifiers=summary.modifiers,
+        grabbable=summary.grabbable,
+        state=rec.state or summary.state,
+        person=rec.person,
+        rgb=rec.rgb,
+        properties=rec.properties + summary.properties,
+        line=rec.line,
+    )
+
+
+def _object_id(
+    rec: ObjectRecord, category: str, summary: PredicateSummary, ids: _IdAllocator
+) -> str:
+    if rec.person and summary.name_handle is not None:
+        return ids.exact_or_next(summary.name_handle)
+    if rec.name is not None:
+        return ids.exact_or_next(rec.name.lower())
+    return ids.numbered(category)
+
+
+def _object_box(
+    rec: ObjectRecord, s: float, default: tuple[float, float, float] | None
+) -> Box:
+    yaw = math.radians(rec.rot)
+    if rec.size is None:
+        # people: no size columns; they stand on the floor and keep their real size
+        length, width, height = default or (0.5, 0.5, 1.8)
+        return Box(rec.x * s, rec.y * s, height / 2, yaw, length, width, height)
+    length, width, height = (v * s for v in rec.size)
+    base = rec.z * s - (height / 2 if rec.z_is_centre else 0.0)
+    return Box(rec.x * s, rec.y * s, base + height / 2, yaw, length, width, height)

@@ -1,0 +1,143 @@
+"""Perception: what the robot's camera sees now, with a view volume and occlusion.
+
+An entity is perceived when it is in the robot's region (or is the held object), its centre
+or at least a quarter of its nine sample points lie in the view volume, and at least a quarter
+of the rays from the camera to its sample points in view reach it before anything else (or
+reach the point unobstructed: the inside of a hollow thing). All rays of one frame go in one
+batch. The robot has no body in the ray world and the held object's body is parked, so
+neither blocks a ray.
+"""
+
+from __future__ import annotations
+
+import math
+
+from rosie_cli.world.clock import SimClock
+from rosie_cli.world.entities import Entity
+from rosie_cli.world.geometry import contains_point, sample_points
+from rosie_cli.world.scene import Scene
+from rosie_cli.world.types import Box, Percept, PerceptFrame, RobotState, ViewVolume
+
+CAMERA_HEIGHT = 1.25
+CAMERA_HFOV = math.radians(100.0)
+CAMERA_VFOV = math.radians(80.0)
+CAMERA_RANGE = 8.0
+CAMERA_PITCH = math.radians(-25.0)
+VISIBLE_FRACTION = 0.25
+SAMPLE_COUNT = 9
+PLACE_MARGIN = 0.01
+_ENOUGH_IN_VIEW = math.ceil(VISIBLE_FRACTION * SAMPLE_COUNT)
+
+
+def robot_state(scene: Scene) -> RobotState:
+    """Proprioception: the robot's pose, region and gripper."""
+    robot = scene.robot
+    return RobotState(
+        x=robot.x,
+        y=robot.y,
+        yaw=robot.yaw,
+        waypoint=scene.robot_room(),
+        grabbed=robot.held,
+        radius=robot.radius,
+        reach=robot.reach,
+    )
+
+
+class Perception:
+    """The robot's camera and the percepts it produces."""
+
+    def __init__(self, scene: Scene, clock: SimClock) -> None:
+        self._scene = scene
+        self._clock = clock
+
+    def view(self) -> ViewVolume:
+        robot = self._scene.robot
+        return ViewVolume(
+            robot.x, robot.y, CAMERA_HEIGHT, robot.yaw,
+            CAMERA_HFOV, CAMERA_VFOV, CAMERA_RANGE, CAMERA_PITCH,
+        )
+
+    def frame(self) -> PerceptFrame:
+        """One perceptual update: the robot, the view volume and everything visible now."""
+        view = self.view()
+        visible = self._visible(self._candidates(), view)
+        held = self._scene.robot.held
+        if held is not None:
+            visible.add(held)
+        percepts = tuple(self._percept(self._scene.entities[i]) for i in sorted(visible))
+        return PerceptFrame(self._clock.now_s, robot_state(self._scene), view, percepts)
+
+    def visible_ids(self) -> set[str]:
+        """Ids of the entities perception would report now."""
+        visible = self._visible(self._candidates(), self.view())
+        if self._scene.robot.held is not None:
+            visible.add(self._scene.robot.held)
+        return visible
+
+    def is_visible(self, entity_id: str) -> bool:
+        """Whether perception would report this entity now."""
+        if entity_id == self._scene.robot.held:
+            return True
+        entity = self._scene.entities.get(entity_id)
+        if entity is None or self._scene.room_of(entity_id) != self._scene.robot_room():
+            return False
+        return entity_id in self._visible([entity], self.view())
+
+    def line_of_sight(self, box: Box) -> float:
+        """Fraction of rays from the camera to the place's sample points that get there.
+
+        A ray counts as getting there when nothing blocks it before it enters the place;
+        whatever is inside the place does not count as blocking.
+        """
+        view = self.view()
+        camera = (view.x, view.y, view.z)
+        points = sample_points(box)
+        hits = self._scene.cast([camera] * len(points), points)
+        clear = sum(1 for hit in hits
+                    if hit.entity is None or contains_point(box, hit.position, PLACE_MARGIN))
+        return clear / len(points)
+
+    def in_view(self, box: Box) -> bool:
+        """Whether the box centre lies in the view volume (occlusion ignored)."""
+        return self.view().contains(box.x, box.y, box.z)
+
+    # ------------------------------------------------------------------ internals
+
+    def _candidates(self) -> list[Entity]:
+        scene = self._scene
+        room = scene.robot_room()
+        return [e for i, e in scene.entities.items()
+                if i != scene.robot.held and scene.room_of(i) == room]
+
+    def _visible(self, candidates: list[Entity], view: ViewVolume) -> set[str]:
+        camera = (view.x, view.y, view.z)
+        ends: list[tuple[float, float, float]] = []
+        owners: list[str] = []
+        cast: dict[str, int] = {}
+        for entity in candidates:
+            samples = sample_points(entity.visual_box())
+            points = [p for p in samples if view.contains(*p)]
+            if view.contains(*samples[0]) or len(points) >= _ENOUGH_IN_VIEW:
+                ends.extend(points)
+                owners.extend([entity.id] * len(points))
+                cast[entity.id] = len(points)
+        hits = self._scene.cast([camera] * len(ends), ends)
+        reached: dict[str, int] = {}
+        for owner, hit in zip(owners, hits, strict=True):
+            if hit.entity is None or hit.entity == owner:
+                reached[owner] = reached.get(owner, 0) + 1
+        return {owner for owner, count in reached.items()
+                if count >= max(1, math.ceil(VISIBLE_FRACTION * cast[owner] - 1e-9))}
+
+    def _percept(self, entity: Entity) -> Percept:
+        return Percept(
+            id=entity.id,
+            category=entity.category,
+            box=entity.box,
+            color=entity.color,
+            shape=entity.shape,
+            name=entity.name,
+            states=entity.states(),
+            modifiers=entity.modifiers,
+            room=self._scene.room_of(entity.id),
+        )

@@ -1,0 +1,301 @@
+"""The physical scene: kinematic pybullet bodies used only for collision queries and rays.
+
+One pybullet client (DIRECT mode, no GUI, no stepping) per scene, so several simulations can
+live in one process. Every entity has a main body; receptacles with a door and drawers have a
+second body (the door panel or the drawer's cover) that is *parked* far below the floor while
+the receptacle is open. A held object's body is parked too, so that it never blocks a ray; the
+robot has no body in the ray world at all (a probe body is moved in only for collision queries).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import sys
+from dataclasses import dataclass
+from typing import Any
+
+from rosie_cli.errors import WorldFileError
+from rosie_cli.world.catalogue import Catalogue, PhysicalKind
+from rosie_cli.world.entities import Entity, RobotBody, make_entity
+from rosie_cli.world.spec import WorldSpec
+from rosie_cli.world.types import Box
+
+PARK_Z = -100.0
+WALL_ID = "#wall"
+COLLISION_SLOP = 0.005
+MIN_HALF = 0.001
+_Vec = tuple[float, float, float]
+_Panel = tuple[_Vec, _Vec]  # (half extents, local centre)
+
+_PYBULLET: Any = None
+
+
+def pybullet_module() -> Any:
+    """Import pybullet once, hiding the build banner it prints on stderr."""
+    global _PYBULLET
+    if _PYBULLET is None:
+        _PYBULLET = _quiet_import()
+    return _PYBULLET
+
+
+def _quiet_import() -> Any:
+    sys.stderr.flush()
+    try:
+        saved = os.dup(2)
+    except OSError:
+        import pybullet
+
+        return pybullet
+    try:
+        with open(os.devnull, "w") as devnull:
+            os.dup2(devnull.fileno(), 2)
+            import pybullet
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
+    return pybullet
+
+
+@dataclass(frozen=True)
+class RayHit:
+    """First thing a ray hit: an entity id, ``WALL_ID``, or ``None`` (nothing before the end)."""
+
+    entity: str | None
+    fraction: float
+    position: _Vec
+
+
+def _quaternion(yaw: float) -> tuple[float, float, float, float]:
+    return (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
+
+
+def _hollow_panels(entity: Entity) -> list[_Panel]:
+    """Panels of a hollow kind in the box frame (x = heading = the open side)."""
+    b, t = entity.box, min(entity.info.wall, entity.box.height / 4)
+    hl, hw, hh = b.length / 2, b.width / 2, b.height / 2
+    kind = entity.kind
+    inner = entity.inner_volume()
+    floor = inner.bottom - b.z
+    panels: list[_Panel] = [
+        ((hl, hw, t / 2), (0.0, 0.0, floor - t / 2)),
+        ((t / 2, hw, hh), (-hl + t / 2, 0.0, 0.0)),
+        ((hl, t / 2, hh), (0.0, hw - t / 2, 0.0)),
+        ((hl, t / 2, hh), (0.0, -hw + t / 2, 0.0)),
+    ]
+    if kind is PhysicalKind.RECEPTACLE:
+        panels.append(((hl, hw, t / 2), (0.0, 0.0, hh - t / 2)))
+        if entity.shelf_level() is not None:
+            panels.append(((hl, hw, t / 2), (0.0, 0.0, -hh + t / 2)))
+    else:
+        panels.append(((t / 2, hw, hh), (hl - t / 2, 0.0, 0.0)))
+    return panels
+
+
+def _closure_panel(entity: Entity) -> _Panel | None:
+    """The door panel (front) or drawer cover (top) that is present only while closed."""
+    if not entity.openable:
+        return None
+    b, t = entity.box, min(entity.info.wall, entity.box.height / 4)
+    hl, hw, hh = b.length / 2, b.width / 2, b.height / 2
+    if entity.kind is PhysicalKind.DRAWER:
+        return ((hl, hw, t / 2), (0.0, 0.0, hh - t / 2))
+    return ((t / 2, hw, hh), (hl - t / 2, 0.0, 0.0))
+
+
+class Scene:
+    """The entities, the walls and the robot, mirrored into a pybullet client."""
+
+    def __init__(self, spec: WorldSpec, catalogue: Catalogue) -> None:
+        self.spec = spec
+        self._p = pybullet_module()
+        self._cid: int = self._p.connect(self._p.DIRECT)
+        self._shapes: dict[tuple[Any, ...], int] = {}
+        self._owner: dict[int, str] = {}
+        self.entities: dict[str, Entity] = {}
+        self._main: dict[str, int] = {}
+        self._closure: dict[str, tuple[int, _Vec]] = {}
+        self.robot = RobotBody.from_spec(spec.robot)
+        self.wall_boxes: list[Box] = [wall.box() for wall in spec.walls]
+        self._walls: list[tuple[int, Box]] = []
+        self._probe = -1
+        self._closed = self._cid < 0
+        if self._closed:
+            raise WorldFileError("cannot start the physics engine (pybullet)", path=spec.source)
+        try:
+            self._build(spec, catalogue)
+        except self._p.error as exc:
+            self.close()
+            raise WorldFileError(f"cannot build the physical scene: {exc}",
+                                 path=spec.source) from exc
+
+    # ------------------------------------------------------------------ building
+
+    def _build(self, spec: WorldSpec, catalogue: Catalogue) -> None:
+        for wall_box in self.wall_boxes:
+            body = self._box_body(wall_box)
+            self._owner[body] = WALL_ID
+            self._walls.append((body, wall_box))
+        for obj in sorted(spec.objects, key=lambda o: o.id):
+            self._add(make_entity(obj, catalogue))
+        radius, height = self.robot.radius, self.robot.height
+        shape = self._call("createCollisionShape", self._p.GEOM_CYLINDER, radius=radius,
+                           height=height)
+        self._probe = int(self._call("createMultiBody", 0, shape,
+                                     basePosition=(0.0, 0.0, PARK_Z)))
+
+    def _call(self, name: str, *args: Any, **kwargs: Any) -> Any:
+        return getattr(self._p, name)(*args, physicsClientId=self._cid, **kwargs)
+
+    def _box_shape(self, half: _Vec) -> int:
+        half = (max(half[0], MIN_HALF), max(half[1], MIN_HALF), max(half[2], MIN_HALF))
+        key = ("box", *(round(v, 5) for v in half))
+        if key not in self._shapes:
+            self._shapes[key] = self._call("createCollisionShape", self._p.GEOM_BOX,
+                                           halfExtents=half)
+        return self._shapes[key]
+
+    def _box_body(self, box: Box) -> int:
+        half = (box.length / 2, box.width / 2, box.height / 2)
+        return int(self._call("createMultiBody", 0, self._box_shape(half),
+                              basePosition=(box.x, box.y, box.z),
+                              baseOrientation=_quaternion(box.yaw)))
+
+    def _compound_body(self, box: Box, panels: list[_Panel]) -> int:
+        shape = self._call(
+            "createCollisionShapeArray",
+            [self._p.GEOM_BOX] * len(panels),
+            halfExtents=[tuple(max(v, MIN_HALF) for v in half) for half, _ in panels],
+            collisionFramePositions=[centre for _, centre in panels],
+        )
+        return int(self._call("createMultiBody", 0, shape, basePosition=(box.x, box.y, box.z),
+                              baseOrientation=_quaternion(box.yaw)))
+
+    def _person_body(self, box: Box) -> int:
+        radius = max(min(box.length, box.width) / 2, MIN_HALF)
+        key = ("cylinder", round(radius, 5), round(box.height, 5))
+        if key not in self._shapes:
+            self._shapes[key] = self._call("createCollisionShape", self._p.GEOM_CYLINDER,
+                                           radius=radius, height=box.height)
+        return int(self._call("createMultiBody", 0, self._shapes[key],
+                              basePosition=(box.x, box.y, box.z)))
+
+    def _add(self, entity: Entity) -> None:
+        self.entities[entity.id] = entity
+        if entity.info.receptacle:
+            body = self._compound_body(entity.box, _hollow_panels(entity))
+        elif entity.kind is PhysicalKind.PERSON:
+            body = self._person_body(entity.box)
+        else:
+            body = self._box_body(entity.box)
+        self._main[entity.id] = body
+        self._owner[body] = entity.id
+        closure = _closure_panel(entity)
+        if closure is not None:
+            half, centre = closure
+            panel = Box(0.0, 0.0, 0.0, 0.0, 2 * half[0], 2 * half[1], 2 * half[2])
+            closure_body = self._box_body(panel)
+            self._closure[entity.id] = (closure_body, centre)
+            self._owner[closure_body] = entity.id
+        self._place_bodies(entity)
+
+    # ------------------------------------------------------------------ state changes
+
+    def _reset(self, body: int, position: _Vec, yaw: float) -> None:
+        self._call("resetBasePositionAndOrientation", body, position, _quaternion(yaw))
+
+    def _place_bodies(self, entity: Entity) -> None:
+        b = entity.box
+        if entity.id == self.robot.held:
+            self._reset(self._main[entity.id], (b.x, b.y, PARK_Z), 0.0)
+        else:
+            self._reset(self._main[entity.id], (b.x, b.y, b.z), b.yaw)
+        if entity.id in self._closure:
+            body, (lx, ly, lz) = self._closure[entity.id]
+            c, s = math.cos(b.yaw), math.sin(b.yaw)
+            z = b.z + lz if entity.is_open is False else PARK_Z
+            self._reset(body, (b.x + c * lx - s * ly, b.y + s * lx + c * ly, z), b.yaw)
+
+    def move(self, entity_id: str, box: Box) -> None:
+        """Put an entity's box somewhere else (bodies follow)."""
+        entity = self.entities[entity_id]
+        entity.box = box
+        self._place_bodies(entity)
+
+    def refresh(self, entity_id: str) -> None:
+        """Re-place the bodies of an entity after its state changed."""
+        self._place_bodies(self.entities[entity_id])
+
+    def hold(self, entity_id: str, held_yaw: float) -> None:
+        """The robot grasps the entity: it moves with the gripper and leaves the ray world."""
+        self.robot.held = entity_id
+        self.robot.held_yaw = held_yaw
+        self.update_held()
+
+    def release(self, box: Box) -> str | None:
+        """The robot lets go of what it holds, which ends up in ``box``."""
+        held = self.robot.held
+        self.robot.held = None
+        if held is not None:
+            self.move(held, box)
+        return held
+
+    def update_held(self) -> None:
+        held = self.robot.held
+        if held is not None:
+            entity = self.entities[held]
+            entity.box = self.robot.hand_box(entity.box)
+            self._place_bodies(entity)
+
+    # ------------------------------------------------------------------ queries
+
+    def room_of(self, entity_id: str) -> str | None:
+        if entity_id == self.robot.held:
+            return self.robot_room()
+        box = self.entities[entity_id].box
+        return self.spec.room_at(box.x, box.y)
+
+    def robot_room(self) -> str | None:
+        return self.spec.room_at(self.robot.x, self.robot.y)
+
+    def robot_collides(self, x: float, y: float, ignore: frozenset[str] = frozenset()) -> bool:
+        """Whether the robot's cylinder at (x, y) would collide with anything but ``ignore``."""
+        r, h = self.robot.radius, self.robot.height
+        lo, hi = (x - r, y - r, 0.0), (x + r, y + r, h)
+        skip = ignore | {self.robot.held}
+        candidates = [self._main[e.id] for e in self.entities.values()
+                      if e.id not in skip and _aabb_hit(e.box, lo, hi)]
+        candidates += [self._closure[i][0] for i, e in self.entities.items()
+                       if i in self._closure and e.is_open is False and i not in ignore
+                       and _aabb_hit(e.box, lo, hi)]
+        candidates += [body for body, box in self._walls if _aabb_hit(box, lo, hi)]
+        self._reset(self._probe, (x, y, h / 2 + 0.001), 0.0)
+        try:
+            for body in candidates:
+                points = self._call("getClosestPoints", self._probe, body, 0.0)
+                if any(point[8] < -COLLISION_SLOP for point in points):
+                    return True
+            return False
+        finally:
+            self._reset(self._probe, (0.0, 0.0, PARK_Z), 0.0)
+
+    def cast(self, starts: list[_Vec], ends: list[_Vec]) -> list[RayHit]:
+        """Cast rays in one batch; report the first thing each one hits."""
+        if not starts:
+            return []
+        results = self._call("rayTestBatch", starts, ends, numThreads=1)
+        hits = []
+        for body, _link, fraction, position, _normal in results:
+            owner = self._owner.get(body) if body >= 0 else None
+            hits.append(RayHit(owner, float(fraction), tuple(position)))
+        return hits
+
+    def close(self) -> None:
+        if not self._closed:
+            self._closed = True
+            self._p.disconnect(physicsClientId=self._cid)
+
+
+def _aabb_hit(box: Box, lo: _Vec, hi: _Vec) -> bool:
+    (x0, y0, z0), (x1, y1, z1) = box.aabb()
+    return x0 < hi[0] and lo[0] < x1 and y0 < hi[1] and lo[1] < y1 and z0 < hi[2] and lo[2] < z1
