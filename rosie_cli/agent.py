@@ -97,13 +97,21 @@ class Agent:
         self.runtime.learn(subtask_rule(tcn, node, self._matching_proposal(ground)))
 
     def _matching_proposal(self, ground: Op) -> Rule | None:
+        """The task proposal that fits the subtask: one that matches now, else the one of
+        which the most conditions hold (so its preconditions are kept even when they do not
+        hold yet, and the agent can plan to meet them next time)."""
         state = self.memory.state()
+        best: tuple[int, Rule] | None = None
         for rule in self.rules.of_kind(RuleKind.TASK_PROPOSAL):
-            if rule.op is None or unify_op(rule.op, ground) is None:
+            bindings = unify_op(rule.op, ground) if rule.op is not None else None
+            if bindings is None:
                 continue
             if next(rule.matches(state, ground), None) is not None:
                 return rule
-        return None
+            held = sum(1 for p in rule.condition.positive if p.substitute(bindings) in state)
+            if best is None or held > best[0]:
+                best = (held, rule)
+        return best[1] if best else None
 
     def stop(self) -> None:
         """Stop every task (used when the person interrupts)."""

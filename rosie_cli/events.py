@@ -6,6 +6,7 @@ plain trace line each, or styled in the REPL).
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass, field
 from enum import Enum
 
@@ -97,13 +98,19 @@ class Rejected(Event):
 
 @dataclass
 class EventLog:
-    """An append-only list of events, with a cursor for the caller of each request."""
+    """An append-only list of events, with a cursor for the caller of each request.
+
+    ``stamps`` holds the wall-clock moment (``time.perf_counter``) each event was emitted;
+    they are for measuring responsiveness only and never appear in a trace.
+    """
 
     events: list[Event] = field(default_factory=list)
+    stamps: list[float] = field(default_factory=list)
     _cursor: int = 0
 
     def emit(self, event: Event) -> None:
         self.events.append(event)
+        self.stamps.append(time.perf_counter())
 
     def since_last(self) -> list[Event]:
         out = self.events[self._cursor:]

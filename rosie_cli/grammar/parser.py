@@ -7,9 +7,10 @@ import re
 from importlib import resources
 
 from lark import Lark, Token, Tree, UnexpectedEOF, UnexpectedInput
+from lark.exceptions import VisitError
 from lark.visitors import CollapseAmbiguities
 
-from rosie_cli.errors import ParseError, Span, UnknownWordError
+from rosie_cli.errors import InputError, ParseError, Span, UnknownWordError
 from rosie_cli.grammar.lexicon import TERMINAL_CLASSES, Lexicon, WordClass
 from rosie_cli.grammar.messages import Message
 from rosie_cli.grammar.transformer import MessageBuilder
@@ -77,10 +78,19 @@ class SentenceParser:
         except UnexpectedInput as error:
             raise self._grammar_error(sentence, error) from None
         messages: list[Message] = []
+        problems: list[InputError] = []
         for reading in _ranked(tree):
-            message = MessageBuilder(self.lexicon, sentence).build(reading)
+            try:
+                message = MessageBuilder(self.lexicon, sentence).build(reading)
+            except VisitError as error:
+                if not isinstance(error.orig_exc, InputError):
+                    raise
+                problems.append(error.orig_exc)
+                continue
             if message not in messages:
                 messages.append(message)
+        if not messages:
+            raise problems[0]
         return messages
 
     def _check_characters(self, sentence: str, lowered: str) -> None:

@@ -250,10 +250,13 @@ class Interpreter:
             bound.handles[index] = entity.handle
 
     def _mention(self, bound: Bound) -> None:
+        """Add the message's referents to the dialogue, the first one (the object of a command,
+        the subject of a goal) last, so that it is the one "it" refers to next."""
         for index, referent in enumerate(bound.referents):
-            self.agent.dialogue.mention(bound.handles[index])
             if referent.note:
                 self.agent.events.emit(Note(referent.note))
+        for index in reversed(range(len(bound.referents))):
+            self.agent.dialogue.mention(bound.handles[index])
 
     def _words(self, bound: Bound) -> dict[str, tuple[str, ...]]:
         out: dict[str, tuple[str, ...]] = {}

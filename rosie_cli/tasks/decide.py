@@ -46,6 +46,9 @@ class Decider:
         space = self.space(segment)
         limit = self.rt.config.max_failures
         candidates = [c for c in space.proposals(state) if segment.failures.get(c.op, 0) < limit]
+        instructed = segment.instructed
+        if instructed is not None and any(c.op == instructed for c in candidates):
+            return Choice(instructed, How.INSTRUCTED)
         preferred = space.preferred(state, candidates)
         if preferred:
             innate = [p for p, rule in preferred if rule.innate]
@@ -60,6 +63,8 @@ class Decider:
         if plan:
             segment.plan = list(plan[1:])
             return Choice(plan[0], How.SEARCH)
+        if instructed is not None and segment.failures.get(instructed, 0) < limit:
+            return Choice(instructed, How.INSTRUCTED)
         return None
 
     def search(self, segment: TaskSegment, space: OperatorSpace, state: State,

@@ -154,6 +154,8 @@ class Executor:
             self._completed(parent, segment.op)
 
     def _completed(self, segment: TaskSegment, op: Op) -> None:
+        if segment.instructed == op:
+            segment.instructed = None
         segment.executed.append(op)
         segment.all_executed.append(op)
         segment.done.add(executed_fact(op))
@@ -170,5 +172,7 @@ class Executor:
 
     # ---- instructions that change the current task --------------------------------------
     def instructed_subtask(self, segment: TaskSegment, op: Op) -> None:
-        """The instructor named the next subtask: do it now."""
-        self.perform(segment, Choice(op, How.INSTRUCTED))
+        """The instructor named the next subtask: the next decision does it (or makes it
+        possible first)."""
+        segment.instructed = op
+        segment.plan.clear()

@@ -24,6 +24,8 @@ class TaskSegment:
     all_executed: list[Op] = field(default_factory=list)
     done: set[Fact] = field(default_factory=set)
     plan: list[Op] = field(default_factory=list)
+    #: A subtask the instructor gave for the current goal and that is not done yet.
+    instructed: Op | None = None
     failures: dict[Op, int] = field(default_factory=dict)
     start_state: State | None = None
     decisions: int = 0
@@ -48,6 +50,7 @@ class TaskSegment:
         self.executed.clear()
         self.plan.clear()
         self.done.clear()
+        self.instructed = None
 
 
 class TaskStack:
