@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
-from enum import Enum
+from enum import StrEnum
 
 
 class Event:
@@ -20,7 +20,7 @@ class InstructorSaid(Event):
     text: str
 
 
-class QuestionKind(str, Enum):
+class QuestionKind(StrEnum):
     """Why the agent asks the instructor; every kind counts in the report's ``questions``."""
 
     NEXT_GOAL_OR_SUBTASK = "next-goal-or-subtask"

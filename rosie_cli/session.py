@@ -20,8 +20,8 @@ from rosie_cli.events import AgentSaid, Event, EventLog, ExperimenterDid, Instru
 from rosie_cli.grammar.lexicon import Lexicon
 from rosie_cli.memory.ontology import default_ontology
 from rosie_cli.memory.persistence import Knowledge, load_knowledge, save_knowledge
-from rosie_cli.tasks.tcn import TaskConceptNetwork
 from rosie_cli.tasks.runtime import AgentConfig
+from rosie_cli.tasks.tcn import TaskConceptNetwork
 from rosie_cli.world.simulation import Simulation
 
 

@@ -15,9 +15,14 @@ import json
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from rosie_cli import __version__
 from rosie_cli.errors import FileProblem, RosieError
+
+if TYPE_CHECKING:
+    from rosie_cli.memory.persistence import Knowledge
+    from rosie_cli.session import Session
 
 SUBCOMMANDS = ("run", "dump", "diff")
 
@@ -50,7 +55,7 @@ def _session_options(parser: argparse.ArgumentParser) -> None:
                              "visible and reachable), as in ch. 7.5")
 
 
-def _session(ns: argparse.Namespace):  # type: ignore[no-untyped-def]
+def _session(ns: argparse.Namespace) -> Session:
     from rosie_cli.session import Session, SessionConfig
     from rosie_cli.tasks.innate.base import AgentVariant
     from rosie_cli.tasks.runtime import AgentConfig
@@ -94,7 +99,7 @@ def _run(argv: list[str]) -> int:
     scripts = [(path, read_script(path)) for path in ns.scripts]
     session = _session(ns)
     try:
-        runner = ScriptRunner(session, ns.verbose, sink=lambda t: sys.stdout.write(t + "\n"))
+        runner = ScriptRunner(session, ns.verbose, sink=_print_line)
         for path, lines in scripts:
             if len(scripts) > 1:
                 runner.trace.append(f"# script {path}")
@@ -113,6 +118,10 @@ def _run(argv: list[str]) -> int:
         return 0
     finally:
         session.close()
+
+
+def _print_line(text: str) -> None:
+    sys.stdout.write(text + "\n")
 
 
 def _write_report(path: Path, report: dict[str, object]) -> None:
@@ -140,7 +149,7 @@ def _dump(argv: list[str]) -> int:
     return 0
 
 
-def _innate(variant: str):  # type: ignore[no-untyped-def]
+def _innate(variant: str) -> Knowledge:
     from rosie_cli.memory.persistence import Knowledge
     from rosie_cli.tasks.innate import INNATE_TASKS
     from rosie_cli.tasks.innate.base import AgentVariant, build_rules, build_tcn

@@ -11,7 +11,7 @@ from __future__ import annotations
 import difflib
 from collections.abc import Callable
 from dataclasses import dataclass
-from enum import Enum
+from enum import StrEnum
 from pathlib import Path
 
 from rosie_cli.errors import ExperimenterError, InputError, ScriptFileError
@@ -22,7 +22,7 @@ from rosie_cli.session import Session
 SKIP = "skip"
 
 
-class LineKind(str, Enum):
+class LineKind(StrEnum):
     UTTERANCE = "utterance"
     EXPERIMENTER = "experimenter"
 

@@ -5,14 +5,14 @@ from __future__ import annotations
 import hashlib
 import re
 import tomllib
+from collections.abc import Mapping
 from dataclasses import dataclass, field
-from enum import Enum
+from enum import StrEnum
 from importlib import resources
 from types import MappingProxyType
-from typing import Mapping
 
 
-class WordClass(str, Enum):
+class WordClass(StrEnum):
     """Open word classes; each becomes one terminal of the grammar."""
 
     DET = "determiners"

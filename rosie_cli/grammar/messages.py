@@ -7,10 +7,10 @@ expressions stay unresolved (:class:`NounPhrase`); the interaction layer resolve
 from __future__ import annotations
 
 from dataclasses import dataclass
-from enum import Enum
+from enum import StrEnum
 
 
-class Determiner(str, Enum):
+class Determiner(StrEnum):
     """The form of a referring expression, which fixes its cognitive status (Table 5.3)."""
 
     THE = "the"  # uniquely identifiable

@@ -71,7 +71,7 @@ class MessageBuilder(Transformer[Token, Any]):
 
     # ---- sentences ----------------------------------------------------------------------
     def start(self, meta: Meta, children: list[Any]) -> Message:
-        return children[0]  # type: ignore[no-any-return]
+        return children[0]
 
     def please(self, meta: Meta, children: list[Any]) -> _Please:
         return _Please()
@@ -99,7 +99,7 @@ class MessageBuilder(Transformer[Token, Any]):
                        text=self.sentence)
 
     def object(self, meta: Meta, children: list[Any]) -> NounPhrase:
-        return children[0]  # type: ignore[no-any-return]
+        return children[0]
 
     def destination(self, meta: Meta, children: list[Any]) -> RelationPhrase:
         relation, target = children

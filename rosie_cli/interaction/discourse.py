@@ -10,19 +10,19 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 from dataclasses import dataclass
-from enum import Enum
+from enum import StrEnum
 
 from rosie_cli.events import QuestionKind
 from rosie_cli.memory.schema import Op
 
 
-class Purpose(str, Enum):
+class Purpose(StrEnum):
     EXECUTE_TASK = "execute-task"
     LEARN_NEXT_GOAL = "learn-next-goal-or-subtask"
     LEARN_NEXT_SUBTASK = "learn-next-subtask"
 
 
-class Satisfaction(str, Enum):
+class Satisfaction(StrEnum):
     ACTION_EVENT = "action-event"
     LEARNING_EVENT = "learning-event"
 

@@ -90,7 +90,7 @@ def _join(pending: list[Fact], state: State, bindings: dict[str, str]) -> Iterat
     if not pending:
         yield bindings
         return
-    options = []
+    options: list[tuple[int, int, Fact, Sequence[Fact]]] = []
     for index, pattern in enumerate(pending):
         concrete = pattern.substitute(bindings)
         if concrete.is_ground():

@@ -3,14 +3,14 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from enum import Enum
+from enum import StrEnum
 from functools import cache
 from importlib import resources
 
 from rosie_cli.errors import FileProblem
 
 
-class Affordance(str, Enum):
+class Affordance(StrEnum):
     """What an entity of a category affords; a closed vocabulary the agent's models test."""
 
     GRABBABLE = "grabbable"

@@ -11,14 +11,14 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field, replace
-from enum import Enum
+from enum import StrEnum
 
 from rosie_cli.memory.facts import Fact, State, is_var
 from rosie_cli.memory.matcher import Condition, match
 from rosie_cli.memory.schema import Effect, Op, unify_op
 
 
-class RuleKind(str, Enum):
+class RuleKind(StrEnum):
     GOAL_ELABORATION = "goal-elaboration"
     SELECT_NEXT_GOAL = "select-next-goal"
     SUBTASK_PROPOSAL = "subtask-proposal"

@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
-from enum import Enum
+from enum import StrEnum
 
 
-class StateWord(str, Enum):
+class StateWord(StrEnum):
     """Unary state predicates; each has a complement and exactly one of a pair holds."""
 
     OPEN = "open"
@@ -40,14 +40,14 @@ for _a, _b in _PAIRS:
     COMPLEMENT[_b.value] = _a.value
 
 
-class SpatialRelation(str, Enum):
+class SpatialRelation(StrEnum):
     """Binary relations computed from (believed) geometry."""
 
     ON = "on"
     IN = "in"
 
 
-class ContextPredicate(str, Enum):
+class ContextPredicate(StrEnum):
     """Predicates that describe the current task context, never the world. A rule's conditions
     test them like world facts: ``^arg1(e3)``, ``^arg2(on, e7)``, ``^goal(on, e3, e7)``."""
 

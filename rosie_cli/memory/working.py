@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
-from enum import Enum
+from enum import StrEnum
 
 from rosie_cli.memory.facts import SELF, Fact, State
 from rosie_cli.memory.ontology import Ontology
@@ -19,7 +19,7 @@ from rosie_cli.memory.vocabulary import COMPLEMENT, SpatialRelation, StateWord
 from rosie_cli.world.types import Box
 
 
-class EntityKind(str, Enum):
+class EntityKind(StrEnum):
     OBJECT = "object"
     PERSON = "person"
     LOCATION = "location"
@@ -27,7 +27,7 @@ class EntityKind(str, Enum):
     SELF = "self"
 
 
-class Origin(str, Enum):
+class Origin(StrEnum):
     """How the agent came to believe in an entity."""
 
     PERCEIVED = "perceived"

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import Protocol
 
-from rosie_cli.memory.anchoring import AnchorReport, Anchoring
+from rosie_cli.memory.anchoring import Anchoring, AnchorReport
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.working import WorkingMemory
 from rosie_cli.tasks.innate import BY_PRIMITIVE

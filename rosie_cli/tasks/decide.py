@@ -9,7 +9,7 @@ fails too, there is no choice and the agent must ask.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from enum import Enum
+from enum import StrEnum
 
 from rosie_cli.events import Searched
 from rosie_cli.memory.facts import State
@@ -20,7 +20,7 @@ from rosie_cli.tasks.runtime import Runtime
 from rosie_cli.tasks.stack import TaskSegment
 
 
-class How(str, Enum):
+class How(StrEnum):
     INNATE = "innate"
     POLICY = "policy"
     PLAN = "plan"
@@ -92,6 +92,7 @@ class Decider:
         problem = Problem(start, segment.desired, successors, prefer)
         result = SEARCHES[self.rt.config.search](problem, self.rt.config.limits)
         self.rt.search_stats.record(result.expanded, result.elapsed_s)
+        plan = tuple(self.rt.label(o) for o in result.plan)
         self.rt.events.emit(Searched(segment.task, result.outcome.value, result.expanded,
-                                     result.elapsed_s, tuple(self.rt.label(o) for o in result.plan)))
+                                     result.elapsed_s, plan))
         return result.plan if result.outcome is Outcome.FOUND else ()

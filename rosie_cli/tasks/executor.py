@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from enum import Enum
+from enum import StrEnum
 
 from rosie_cli.events import Note, TaskEnded, TaskStarted
 from rosie_cli.memory.schema import Op
@@ -26,7 +26,7 @@ from rosie_cli.tasks.stack import TaskSegment, TaskStack
 from rosie_cli.tasks.tcn import START, TERMINAL
 
 
-class PauseKind(str, Enum):
+class PauseKind(StrEnum):
     IDLE = "idle"
     ASK_NEXT_GOAL = "ask-next-goal"
     ASK_NEXT_SUBTASK = "ask-next-subtask"

@@ -96,17 +96,17 @@ def backtrace(start: State, steps: list[Step], goal: Sequence[Fact],
             continue
         seen.add(item)
         f, before = item
-        index = max((i for i in adders.get(f, ()) if i < before), default=None)
-        if index is None:
+        origin = max((i for i in adders.get(f, ()) if i < before), default=None)
+        if origin is None:
             if f in start and f not in explanation.support:
                 explanation.support.append(f)
             continue
-        why = steps[index].modelled.application.added[f]
-        pending.extend((p, index) for p in why.present)
+        why = steps[origin].modelled.application.added[f]
+        pending.extend((p, origin) for p in why.present)
         explanation.absent.extend(why.absent)
-        if index not in done_steps:
-            done_steps.add(index)
-            pending.extend((p, index) for p in _step_dependencies(steps[index], explanation))
+        if origin not in done_steps:
+            done_steps.add(origin)
+            pending.extend((p, origin) for p in _step_dependencies(steps[origin], explanation))
     explanation.support.sort()
     return explanation
 

@@ -12,15 +12,15 @@ came from a task argument becomes a variable unless a rule in the explanation fi
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 
-from rosie_cli.memory.facts import SELF, Fact, State, is_var
+from rosie_cli.memory.facts import SELF, Fact, State
 from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.vocabulary import ContextPredicate, is_context
-from rosie_cli.tasks.explain import Explanation, Step, backtrace, simulate
+from rosie_cli.tasks.explain import Explanation, backtrace, simulate
 from rosie_cli.tasks.operators import OperatorSpace, Proposed
 
 
@@ -147,7 +147,7 @@ def _goal_context(state: State) -> dict[Fact, Fact]:
     return {Fact(c.args[0], c.args[1:]): c for c in state.named(ContextPredicate.GOAL.value)}
 
 
-def _chooser(space: OperatorSpace, later: Sequence[Op]):  # type: ignore[no-untyped-def]
+def _chooser(space: OperatorSpace, later: Sequence[Op]):
     """Choose the next simulated step: what a policy prefers, else what was actually done."""
     def choose(state: State, candidates: list[Proposed], index: int) -> Proposed | None:
         preferred = space.preferred(state, candidates)

@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import random
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 
 from rosie_cli.events import EventLog, Learned
-from rosie_cli.memory.facts import State
+from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.procedural import Rule, RuleStore
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.working import WorkingMemory
@@ -58,10 +58,11 @@ class Runtime:
     rng: random.Random
     search_stats: SearchStats = field(default_factory=SearchStats)
 
-    def state_with(self, context: tuple[object, ...] | list[object]) -> State:
+    def state_with(self, context: Iterable[Fact]) -> State:
         """The belief state plus a task context."""
         base = self.memory.state()
-        return State(base.facts.union(context)) if context else base
+        extra = tuple(context)
+        return State(base.facts.union(extra)) if extra else base
 
     def learn(self, rule: Rule) -> Rule | None:
         """Add a learned rule (unless an equal one exists) and report it."""

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 from dataclasses import dataclass
-from enum import Enum
+from enum import StrEnum
 from typing import Any
 
 import networkx as nx
@@ -26,7 +26,7 @@ from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Arg, Op
 
 
-class NodeKind(str, Enum):
+class NodeKind(StrEnum):
     TASK = "task"
     SLOT = "slot"
     START = "start"
@@ -35,7 +35,7 @@ class NodeKind(str, Enum):
     SUBTASK = "subtask"
 
 
-class SlotType(str, Enum):
+class SlotType(StrEnum):
     OBJECT = "object"
     RELATION = "relation"
 

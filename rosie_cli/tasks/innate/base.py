@@ -11,7 +11,7 @@ that an innate task's rules also propose and prefer its *primitive*: the motor c
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from enum import Enum
+from enum import StrEnum
 
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.matcher import Condition
@@ -24,7 +24,7 @@ MOTOR_PREFIX = "!"
 EXECUTED = "^executed"
 
 
-class Family(str, Enum):
+class Family(StrEnum):
     MANIPULATION = "manipulation"
     MOVEMENT = "movement"
     PERCEPTION = "perception"
@@ -32,7 +32,7 @@ class Family(str, Enum):
     MENTAL = "mental"
 
 
-class AgentVariant(str, Enum):
+class AgentVariant(StrEnum):
     """Innate preconditions of the 'normal' and the 'strict' agent (ch. 7.5)."""
 
     NORMAL = "normal"
@@ -129,14 +129,15 @@ def build_rules(task: InnateTask, variant: AgentVariant) -> list[Rule]:
                 RuleKind.SUBTASK_PROPOSAL, f"innate*propose*{task.primitive}*{number}",
                 Condition(own_args + v.motor, v.motor_negated + missing), task=stem,
                 op=primitive_op(task, v.op), innate=True))
-    for v in _model_ops(task):
+    for template in _model_ops(task):
+        arity = len(template.args)
         if task.modelled:
-            rules.append(Rule(RuleKind.ACTION_MODEL, f"innate*model*{stem}*{len(v.args)}",
-                              op=v, effects=task.effects, innate=True))
+            rules.append(Rule(RuleKind.ACTION_MODEL, f"innate*model*{stem}*{arity}",
+                              op=template, effects=task.effects, innate=True))
         if task.motor is not None:
-            rules.append(Rule(RuleKind.ACTION_MODEL,
-                              f"innate*model*{task.primitive}*{len(v.args)}",
-                              op=primitive_op(task, v), effects=task.effects, innate=True))
+            rules.append(Rule(RuleKind.ACTION_MODEL, f"innate*model*{task.primitive}*{arity}",
+                              op=primitive_op(task, template), effects=task.effects,
+                              innate=True))
     rules += _goal_rules(task)
     if task.motor is not None:
         rules += _motor_policies(task)

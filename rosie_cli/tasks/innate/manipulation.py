@@ -8,21 +8,21 @@ also require visible and reachable (ch. 7.5).
 
 from __future__ import annotations
 
-from rosie_cli.memory.facts import SELF, fact
+from rosie_cli.memory.facts import SELF, Fact, fact
 from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.schema import Arg, Effect, Op, becomes
 from rosie_cli.memory.vocabulary import StateWord as S
 from rosie_cli.tasks.innate.base import Family, GoalSpec, InnateTask, Variant
 from rosie_cli.world.types import MotorCommand
 
-O, R, D = "?o", "?r", "?d"
+OBJ, REL, DEST = "?o", "?r", "?d"
 HAND_FREE = fact(S.NOT_HOLDING_OBJECT.value, SELF)
-SEEN_REACHABLE_O = (fact(S.VISIBLE.value, O), fact(S.REACHABLE.value, O))
-SEEN_REACHABLE_D = (fact(S.VISIBLE.value, D), fact(S.REACHABLE.value, D))
+SEEN_REACHABLE_O = (fact(S.VISIBLE.value, OBJ), fact(S.REACHABLE.value, OBJ))
+SEEN_REACHABLE_D = (fact(S.VISIBLE.value, DEST), fact(S.REACHABLE.value, DEST))
 
 
 def _one(task: str) -> Op:
-    return Op(task, (Arg("arg1", O),))
+    return Op(task, (Arg("arg1", OBJ),))
 
 
 def _relations_of(entity: str) -> tuple[Effect, ...]:
@@ -31,20 +31,20 @@ def _relations_of(entity: str) -> tuple[Effect, ...]:
         for rel in ("on", "in"))
 
 
-PICK_UP_PRE = (fact("grabbable", O), fact(S.NOT_GRABBED.value, O), fact(S.CONFIRMED.value, O),
+PICK_UP_PRE = (fact("grabbable", OBJ), fact(S.NOT_GRABBED.value, OBJ), fact(S.CONFIRMED.value, OBJ),
                HAND_FREE)
 PICK_UP = InnateTask(
     "pick-up", Family.MANIPULATION,
     (Variant(_one("pick-up1"), PICK_UP_PRE, SEEN_REACHABLE_O, PICK_UP_PRE + SEEN_REACHABLE_O),),
-    (GoalSpec((fact(S.GRABBED.value, O),)),),
-    (becomes(S.GRABBED.value, O), becomes(S.HOLDING_OBJECT.value, SELF), *_relations_of(O)),
+    (GoalSpec((fact(S.GRABBED.value, OBJ),)),),
+    (becomes(S.GRABBED.value, OBJ), becomes(S.HOLDING_OBJECT.value, SELF), *_relations_of(OBJ)),
     MotorCommand.PICK_UP,
 )
 
 def _put_variant(relation: str, *destination: str) -> Variant:
-    pre = (fact(S.GRABBED.value, O), *(fact(w, D) for w in destination),
-           fact(S.CONFIRMED.value, D))
-    return Variant(Op("put-down1", (Arg("arg1", O), Arg("arg2", D, relation))), pre,
+    pre = (fact(S.GRABBED.value, OBJ), *(fact(w, DEST) for w in destination),
+           fact(S.CONFIRMED.value, DEST))
+    return Variant(Op("put-down1", (Arg("arg1", OBJ), Arg("arg2", DEST, relation))), pre,
                    SEEN_REACHABLE_D, pre + SEEN_REACHABLE_D)
 
 
@@ -54,33 +54,34 @@ PUT_DOWN = InnateTask(
         _put_variant("on", "surface"),
         _put_variant("in", "receptacle", S.OPEN.value),
         _put_variant("in", "receptacle", "always-open"),
-        Variant(_one("put-down1"), (fact(S.GRABBED.value, O),), (),
-                (fact(S.GRABBED.value, O),)),
+        Variant(_one("put-down1"), (fact(S.GRABBED.value, OBJ),), (),
+                (fact(S.GRABBED.value, OBJ),)),
     ),
     (
-        GoalSpec((fact(R, O, D),), Condition((fact("^arg2", R, D),))),
-        GoalSpec((fact(S.NOT_GRABBED.value, O),), Condition((), ((fact("^arg2", R, D),),))),
+        GoalSpec((fact(REL, OBJ, DEST),), Condition((fact("^arg2", REL, DEST),))),
+        GoalSpec((fact(S.NOT_GRABBED.value, OBJ),), Condition((), ((fact("^arg2", REL, DEST),),))),
     ),
-    (becomes(S.NOT_GRABBED.value, O), becomes(S.NOT_HOLDING_OBJECT.value, SELF),
-     Effect(add=(fact(R, O, D),))),
+    (becomes(S.NOT_GRABBED.value, OBJ), becomes(S.NOT_HOLDING_OBJECT.value, SELF),
+     Effect(add=(fact(REL, OBJ, DEST),))),
     MotorCommand.PUT_DOWN,
 )
 
 
 def _state_change(word: str, before: str, after: str, affordance: str,
                   command: MotorCommand, hand_free: bool, *extra: Effect) -> InnateTask:
-    pre = (fact(affordance, O), fact(before, O), fact(S.CONFIRMED.value, O))
+    pre: tuple[Fact, ...] = (fact(affordance, OBJ), fact(before, OBJ),
+                             fact(S.CONFIRMED.value, OBJ))
     pre += (HAND_FREE,) if hand_free else ()
     return InnateTask(
         word, Family.MANIPULATION,
         (Variant(_one(f"{word}1"), pre, SEEN_REACHABLE_O, pre + SEEN_REACHABLE_O),),
-        (GoalSpec((fact(after, O),)),),
-        (becomes(after, O), *extra),
+        (GoalSpec((fact(after, OBJ),)),),
+        (becomes(after, OBJ), *extra),
         command,
     )
 
 
-_INSIDE = Condition((fact("in", "?x", O),))
+_INSIDE = Condition((fact("in", "?x", OBJ),))
 OPEN = _state_change(
     "open", S.CLOSED.value, S.OPEN.value, "openable", MotorCommand.OPEN, True,
     Effect(add=(fact(S.VISIBLE.value, "?x"),), delete=(fact(S.NOT_VISIBLE.value, "?x"),),

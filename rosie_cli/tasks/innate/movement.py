@@ -12,21 +12,21 @@ from rosie_cli.memory.vocabulary import StateWord as S
 from rosie_cli.tasks.innate.base import Family, GoalSpec, InnateTask, Variant
 from rosie_cli.world.types import MotorCommand
 
-O = "?o"
-IN_CLOSED = (fact("in", O, "?c"), fact(S.CLOSED.value, "?c"))
+OBJ = "?o"
+IN_CLOSED = (fact("in", OBJ, "?c"), fact(S.CLOSED.value, "?c"))
 
-_PRE = (fact(S.CONFIRMED.value, O), fact(S.NOT_REACHABLE.value, O))
+_PRE = (fact(S.CONFIRMED.value, OBJ), fact(S.NOT_REACHABLE.value, OBJ))
 
 APPROACH = InnateTask(
     "approach", Family.MOVEMENT,
-    (Variant(Op("approach1", (Arg("arg1", O),)), _PRE, (), (fact(S.CONFIRMED.value, O),)),),
-    (GoalSpec((fact(S.REACHABLE.value, O),)),),
+    (Variant(Op("approach1", (Arg("arg1", OBJ),)), _PRE, (), (fact(S.CONFIRMED.value, OBJ),)),),
+    (GoalSpec((fact(S.REACHABLE.value, OBJ),)),),
     (
-        becomes(S.REACHABLE.value, O),
-        Effect(add=(fact(S.VISIBLE.value, O),), delete=(fact(S.NOT_VISIBLE.value, O),),
+        becomes(S.REACHABLE.value, OBJ),
+        Effect(add=(fact(S.VISIBLE.value, OBJ),), delete=(fact(S.NOT_VISIBLE.value, OBJ),),
                when=Condition((), (IN_CLOSED,))),
         Effect(add=(fact(S.NOT_REACHABLE.value, "?x"),), delete=(fact(S.REACHABLE.value, "?x"),),
-               when=Condition((fact(S.REACHABLE.value, "?x"),), distinct=(("?x", O),))),
+               when=Condition((fact(S.REACHABLE.value, "?x"),), distinct=(("?x", OBJ),))),
     ),
     MotorCommand.MOVE_TO,
 )

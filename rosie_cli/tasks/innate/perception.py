@@ -16,21 +16,21 @@ from rosie_cli.tasks.innate.base import Family, GoalSpec, InnateTask, Variant
 from rosie_cli.tasks.innate.movement import IN_CLOSED
 from rosie_cli.world.types import MotorCommand
 
-O = "?o"
-_SEEN = fact(S.CONFIRMED.value, O)
+OBJ = "?o"
+_SEEN = fact(S.CONFIRMED.value, OBJ)
 
 VIEW = InnateTask(
     "view", Family.PERCEPTION,
-    (Variant(Op("view1", (Arg("arg1", O),)), (_SEEN, fact(S.NOT_VISIBLE.value, O)), (),
+    (Variant(Op("view1", (Arg("arg1", OBJ),)), (_SEEN, fact(S.NOT_VISIBLE.value, OBJ)), (),
              (_SEEN,), (IN_CLOSED,)),),
-    (GoalSpec((fact(S.VISIBLE.value, O),)),),
-    (becomes(S.VISIBLE.value, O),),
+    (GoalSpec((fact(S.VISIBLE.value, OBJ),)),),
+    (becomes(S.VISIBLE.value, OBJ),),
     MotorCommand.FACE,
 )
 
 FACE = InnateTask(
     "face", Family.PERCEPTION,
-    (Variant(Op("face1", (Arg("arg1", O),)), (_SEEN,), (), (_SEEN,)),),
+    (Variant(Op("face1", (Arg("arg1", OBJ),)), (_SEEN,), (), (_SEEN,)),),
     (GoalSpec(executes_motor=True),),
     (),
     MotorCommand.FACE,

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from enum import Enum
+from enum import StrEnum
 
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.schema import Op
@@ -38,7 +38,7 @@ class Problem:
         return all(g in state for g in self.goal)
 
 
-class Outcome(str, Enum):
+class Outcome(StrEnum):
     FOUND = "found"
     EXHAUSTED = "exhausted"
     TIMEOUT = "timeout"
