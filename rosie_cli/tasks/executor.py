@@ -65,8 +65,9 @@ class Executor:
                 self.abandon()
                 return Pause(PauseKind.STOPPED, top)
             if budget <= 0:
+                outermost = self._outermost(top)
                 self.abandon()
-                return Pause(PauseKind.GAVE_UP, self._outermost(top))
+                return Pause(PauseKind.GAVE_UP, outermost)
             budget -= 1
             top.decisions += 1
             pause = self._cycle(top)

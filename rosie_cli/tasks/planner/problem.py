@@ -13,11 +13,15 @@ from rosie_cli.memory.schema import Op
 
 @dataclass(frozen=True)
 class Limits:
-    """Bounds on one search: plan depth, wall time and expanded nodes."""
+    """Bounds on one search: plan depth, expanded states, and wall time.
+
+    The state budget is what normally ends a hopeless search, so the outcome does not depend
+    on the machine's speed (same script, same trace); the wall-clock limit is a safety net.
+    """
 
     max_depth: int = 6
-    time_s: float = 1.0
-    max_nodes: int = 50_000
+    max_nodes: int = 2500
+    time_s: float = 10.0
 
 
 @dataclass(frozen=True)

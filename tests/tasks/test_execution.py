@@ -1,0 +1,79 @@
+"""The execution cycle's safety: a task that never ends stops, a stop request stops it, and
+the session goes on; what the belief world keeps when things go out of sight."""
+
+from __future__ import annotations
+
+import random
+
+from rosie_cli.agent import Agent
+from rosie_cli.events import AgentSaid, EventLog, TaskEnded
+from rosie_cli.grammar.lexicon import Lexicon
+from rosie_cli.memory.ontology import default_ontology
+from rosie_cli.session import Session, SessionConfig
+from rosie_cli.tasks.runtime import AgentConfig
+from rosie_cli.world.simulation import Simulation
+
+TEACH = ["Move the fork onto the table.", "The only goal is that the fork is on the table."]
+
+
+def said(events: list[object]) -> list[str]:
+    return [e.text for e in events if isinstance(e, AgentSaid)]
+
+
+def test_a_task_that_takes_too_many_decisions_is_given_up() -> None:
+    session = Session(SessionConfig(agent=AgentConfig(max_decisions=3)))
+    session.say(TEACH[0])
+    events = session.say(TEACH[1])
+    assert said(events)[-1] == "I gave up on move: it took too many steps."
+    assert [e.failed for e in events if isinstance(e, TaskEnded)][-1]
+    assert not session.waiting and session.stack() == []
+    events = session.say("Move the spoon onto the counter.")  # the session goes on
+    assert said(events) == ["I'm ready for a new task."]
+
+
+def test_a_stop_request_stops_at_the_next_decision() -> None:
+    sim = Simulation.load()
+    calls = {"n": 0}
+
+    def interrupted() -> bool:
+        calls["n"] += 1
+        return calls["n"] > 4
+
+    events = EventLog()
+    lexicon = Lexicon.load()
+    agent = Agent(sim.robot, sim.perception, lexicon, default_ontology(), AgentConfig(),
+                  random.Random(0), events, interrupted)
+    agent.wake()
+    agent.hear(TEACH[0])
+    agent.hear(TEACH[1])
+    texts = said(events.events)
+    assert texts[-1] == "I stopped."
+    assert len(agent.executor.stack) == 0 and agent.discourse.waiting is None
+    assert "on(fork1,table1)" not in sim.facts()
+
+
+def test_object_permanence(session: Session) -> None:
+    memory = session.agent.memory
+    session.say("Open the fridge.")
+    session.sim.experiment("place apple1 in fridge1")
+    session.say("Close the fridge.")  # it sees the apple in the open fridge, then closes it
+    apple, fridge = memory.by_anchor("apple1"), memory.by_anchor("fridge1")
+    assert apple is not None and fridge is not None
+    assert [str(f) for f in memory.relations_of(apple.handle)] == \
+        [f"in({apple.handle},{fridge.handle})"]
+    assert memory.has("not-visible", apple.handle) and memory.has("confirmed", apple.handle)
+    assert "apple1" not in session.sim.perception.visible_ids()
+
+
+def test_an_object_gone_from_where_it_is_seen_is_no_longer_confirmed(
+        session: Session) -> None:
+    memory = session.agent.memory
+    session.say("Pick up the soda.")
+    session.say("Put the soda onto the table.")  # it has just put it there and sees it
+    soda = memory.by_anchor("soda1")
+    assert soda is not None and memory.has("visible", soda.handle)
+    session.sim.experiment("place soda1 in fridge1")  # behind a closed door
+    session.say("Pick up the apple.")
+    assert soda.box is None, "its place is in plain view and it is not there"
+    assert memory.has("not-confirmed", soda.handle)
+    assert memory.relations_of(soda.handle) == []
