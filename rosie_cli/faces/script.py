@@ -15,7 +15,7 @@ from enum import StrEnum
 from pathlib import Path
 
 from rosie_cli.errors import ExperimenterError, InputError, ScriptFileError
-from rosie_cli.events import AgentSaid, Event, ExperimenterFailed, Note
+from rosie_cli.events import AgentSaid, Event, ExperimenterFailed, Note, Rejected
 from rosie_cli.faces import trace
 from rosie_cli.session import Session
 
@@ -82,6 +82,11 @@ class ScriptRunner:
             events = self.session.say(line.text)
         except InputError as error:
             events = [*self.session.pending(), trace.rejected(error, line.text)]
+        except Exception as error:  # a bug: report it in the trace and go on with the script
+            self.session.agent.stop()
+            events = [*self.session.pending(), Rejected(
+                line.text, f"internal error ({type(error).__name__}: {error}); this is a bug "
+                           "in rosie_cli")]
         self._emit(events)
 
     def _experiment(self, line: ScriptLine) -> None:

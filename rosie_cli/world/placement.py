@@ -213,7 +213,7 @@ def floor_spot_in_front(
     """Where an object put down on the floor in front of the robot ends up."""
     c, s = abs(math.cos(obj.yaw - robot_yaw)), abs(math.sin(obj.yaw - robot_yaw))
     forward = c * obj.length / 2 + s * obj.width / 2
-    distance = radius + 0.25 + forward
+    distance = radius + 0.4 + forward  # far enough to stay inside the camera's view
     x = robot_x + distance * math.cos(robot_yaw)
     y = robot_y + distance * math.sin(robot_yaw)
     return obj.moved_to(x, y, obj.height / 2)

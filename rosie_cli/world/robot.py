@@ -24,8 +24,8 @@ from rosie_cli.world.clock import SimClock
 from rosie_cli.world.entities import Entity
 from rosie_cli.world.geometry import (
     angle_between,
+    circle_hits_box,
     footprint_distance,
-    grown,
     heading_to,
     is_reachable,
     normalize_angle,
@@ -50,7 +50,7 @@ from rosie_cli.world.placement import (
     ring_poses,
 )
 from rosie_cli.world.scene import Scene
-from rosie_cli.world.types import CommandResult, Failure, MotorCommand, Relation, RobotState
+from rosie_cli.world.types import Box, CommandResult, Failure, MotorCommand, Relation, RobotState
 
 DRIVE_SPEED = 0.5
 VISIBILITY_TRIES = 12
@@ -71,6 +71,14 @@ def _fail(command: MotorCommand, failure: Failure, detail: str) -> CommandResult
 
 def _ok(command: MotorCommand, duration: float, detail: str) -> CommandResult:
     return CommandResult(command, True, round(duration, 6), None, detail)
+
+
+#: Directions (degrees from the robot's heading) tried for putting something on the floor.
+FLOOR_DIRECTIONS = (0, 25, -25, 45, -45)  # all inside the camera's view
+#: Clearance around a floor spot that leaves room for the robot to stand beside it later.
+FLOOR_ROOM_TO_STAND = 0.7
+#: Height that must be free above a floor spot (nothing put under a counter's overhang).
+FLOOR_COLUMN = 1.9
 
 
 class RobotController:
@@ -317,15 +325,26 @@ class RobotController:
         return _ok(command, DURATIONS[command], f"put {entity.id} {relation} {dest.id}")
 
     def _put_on_floor(self, entity: Entity) -> CommandResult:
+        """On the floor beside the robot, turning through 45-degree steps from the front (left
+        before right): first where there is room to stand beside it later, else anywhere
+        free."""
         command = MotorCommand.PUT_DOWN
         robot = self._scene.robot
-        spot = floor_spot_in_front(entity.box, robot.x, robot.y, robot.yaw, robot.radius)
-        blocked = any(overlaps(grown(spot, SPOT_CLEARANCE), other)
-                      for other in obstacles(self._scene, {entity.id}))
-        if blocked or self._scene.spec.room_at(spot.x, spot.y) != self._scene.robot_room():
-            return _fail(command, Failure.NO_ROOM, "no free floor in front of the robot")
-        self._scene.release(spot)
-        return _ok(command, DURATIONS[command], f"put {entity.id} down on the floor")
+        others = obstacles(self._scene, {entity.id})
+        for clearance in (FLOOR_ROOM_TO_STAND, SPOT_CLEARANCE):
+            for turn in FLOOR_DIRECTIONS:
+                spot = floor_spot_in_front(entity.box, robot.x, robot.y,
+                                           robot.yaw + math.radians(turn), robot.radius)
+                column = Box(spot.x, spot.y, FLOOR_COLUMN / 2, spot.yaw,
+                             spot.length + 2 * clearance, spot.width + 2 * clearance,
+                             FLOOR_COLUMN)
+                blocked = any(overlaps(column, other) for other in others)
+                if not blocked and self._scene.spec.room_at(spot.x, spot.y) == \
+                        self._scene.robot_room():
+                    self._scene.release(spot)
+                    return _ok(command, DURATIONS[command],
+                               f"put {entity.id} down on the floor")
+        return _fail(command, Failure.NO_ROOM, "no free floor around the robot")
 
     def _open_close(self, command: MotorCommand, entity: Entity) -> CommandResult:
         if not entity.openable:
@@ -337,13 +356,36 @@ class RobotController:
         problem = self._access(command, entity)
         if problem is not None:
             return problem
+        stepped = 0.0
         if want and entity.kind is PhysicalKind.DRAWER:
             blocker = slide_blocker(self._scene, entity)
+            if blocker == "robot":
+                stepped = self._step_out_of_the_way(entity) or 0.0
+                blocker = slide_blocker(self._scene, entity)
             if blocker is not None:
                 return _fail(command, Failure.NO_ROOM,
                              f"{entity.id} cannot slide out: {blocker} is in the way")
         set_open(self._scene, entity, want)
-        return _ok(command, DURATIONS[command], f"{'opened' if want else 'closed'} {entity.id}")
+        return _ok(command, DURATIONS[command] + stepped,
+                   f"{'opened' if want else 'closed'} {entity.id}")
+
+    def _step_out_of_the_way(self, drawer: Entity) -> float | None:
+        """Back away along the drawer's heading until it can slide out (part of opening it,
+        as a person steps back to pull a drawer); the time it took, or None if it can't."""
+        robot = self._scene.robot
+        opened = drawer.open_box()
+        hx, hy = math.cos(drawer.box.yaw), math.sin(drawer.box.yaw)
+        room = self._scene.robot_room()
+        for step in range(1, 21):
+            x, y = robot.x + hx * 0.05 * step, robot.y + hy * 0.05 * step
+            if circle_hits_box(x, y, robot.radius, opened):
+                continue
+            if self._scene.spec.room_at(x, y) != room or self._scene.robot_collides(x, y):
+                return None
+            robot.x, robot.y = x, y
+            self._scene.update_held()
+            return 0.05 * step / DRIVE_SPEED
+        return None
 
     def _switch(self, command: MotorCommand, entity: Entity) -> CommandResult:
         if not entity.activatable:

@@ -254,8 +254,20 @@ def test_drawer_slides_out_with_its_contents(kitchen: Simulation) -> None:
     assert kitchen.scene.entities["spoon1"].box == spoon_closed
 
 
-def test_drawer_blocked_by_the_robot(kitchen: Simulation) -> None:
+def test_opening_a_drawer_steps_back_out_of_its_way(kitchen: Simulation) -> None:
     kitchen.experiment("teleport robot 4.5 1.5 0")
+    kitchen.robot.execute(FACE, "drawer1")
+    before = kitchen.robot.state()
+    result = kitchen.robot.execute(OPEN, "drawer1")
+    assert result.ok and "open(drawer1)" in kitchen.facts()
+    after = kitchen.robot.state()
+    assert after.y > before.y and after.x == pytest.approx(before.x)
+    assert result.duration_s > 2.0  # opening, plus the step back
+
+
+def test_drawer_blocked_when_the_robot_cannot_step_back(kitchen: Simulation) -> None:
+    kitchen.experiment("teleport robot 4.5 1.5 0")
+    kitchen.experiment("teleport mary1 4.5 2.15 0")
     kitchen.robot.execute(FACE, "drawer1")
     assert failed(kitchen.robot.execute(OPEN, "drawer1"), Failure.NO_ROOM)
 

@@ -93,6 +93,11 @@ def handle_line(state: ReplState, line: str) -> meta.Outcome:
     except RosieError as error:
         render_events(state.console, session.pending(), state.verbose)
         render_error(state.console, error)
+    except Exception as error:  # a bug: say so, stop the agent, keep the session
+        session.agent.stop()
+        render_events(state.console, session.pending(), state.verbose)
+        render_note(state.console, f"Internal error ({type(error).__name__}: {error}); this is "
+                                   "a bug in rosie_cli. The agent stopped; the session goes on.")
     return meta.Outcome.CONTINUE
 
 
