@@ -18,9 +18,12 @@ from rosie_cli.interaction.discourse import DiscourseStack, Purpose, Satisfactio
 from rosie_cli.interaction.interpret import Interpreter
 from rosie_cli.interaction.reference import Dialogue, Resolver
 from rosie_cli.memory.anchoring import Anchoring
+from rosie_cli.memory.episodic import EpisodicMemory
 from rosie_cli.memory.ontology import Ontology
 from rosie_cli.memory.procedural import Rule, RuleKind, RuleStore
+from rosie_cli.memory.rooms import RoomContext
 from rosie_cli.memory.schema import Op, unify_op
+from rosie_cli.memory.semantic import Building
 from rosie_cli.memory.working import WorkingMemory
 from rosie_cli.tasks.body import Body, Robot, Sensors
 from rosie_cli.tasks.compile import subtask_rule
@@ -29,18 +32,24 @@ from rosie_cli.tasks.innate import INNATE_TASKS
 from rosie_cli.tasks.innate.base import build_rules, build_tcn
 from rosie_cli.tasks.runtime import AgentConfig, Runtime
 from rosie_cli.tasks.tcn import TaskConceptNetwork
+from rosie_cli.world.types import KnownMap
 
 
 class Agent:
     def __init__(self, robot: Robot, sensors: Sensors, lexicon: Lexicon, ontology: Ontology,
                  config: AgentConfig, rng: random.Random, events: EventLog,
-                 interrupted: Callable[[], bool]) -> None:
+                 interrupted: Callable[[], bool], known_map: KnownMap | None = None) -> None:
         self.config = config
         self.events = events
         self.lexicon = lexicon
+        self.ontology = ontology
         self.parser = SentenceParser(lexicon)
         self.memory = WorkingMemory(ontology)
-        self.body = Body(robot, sensors, self.memory, Anchoring(self.memory, ontology))
+        self.episodic = EpisodicMemory()
+        self.building = Building(known_map) if known_map is not None else None
+        self.rooms = RoomContext(self.memory, self.episodic, self.task_entities)
+        self.body = Body(robot, sensors, self.memory,
+                         Anchoring(self.memory, ontology, self.rooms))
         self.rules = RuleStore()
         self.tcns: dict[str, TaskConceptNetwork] = {}
         for task in INNATE_TASKS:
@@ -48,7 +57,7 @@ class Agent:
             self.rules.extend(build_rules(task, config.variant))
         self.describer = templates.Describer(self.memory, lexicon.classes[WordClass.COLOR].values())
         runtime = Runtime(self.memory, self.rules, self.tcns, self.body, events,
-                          self.describer.op, config, rng)
+                          self.describer.op, config, rng, self.building)
         self.runtime = runtime
         self.executor = Executor(runtime, interrupted)
         self.discourse = DiscourseStack()
@@ -57,8 +66,20 @@ class Agent:
         self.interpreter = Interpreter(self)
 
     def wake(self) -> None:
-        """Look around once, so what is in the open is confirmed."""
+        """Learn the building's map, then look around once, so what is in the open is
+        confirmed."""
+        if self.building is not None:
+            self.rooms.learn_map(self.building, self.ontology)
         self.body.look_around()
+
+    def task_entities(self) -> set[str]:
+        """Entities the current tasks use: kept in mind when the robot leaves a room."""
+        out = set(self.dialogue.mentioned)
+        for segment in self.executor.stack:
+            out.update(segment.op.entities())
+            out.update(a for d in segment.desired for a in d.args)
+        out.update(f.args[0] for f in self.memory.state().named("grabbed"))
+        return out
 
     def hear(self, text: str) -> None:
         """Take in one instructor sentence. Raises InputError (nothing changed) if it can't."""
@@ -84,6 +105,14 @@ class Agent:
             return
         segment = pause.segment
         assert segment is not None
+        if pause.kind is PauseKind.ASK_FIND_HELP and pause.about is not None:
+            question = Segment(Purpose.GET_FIND_HELP, Satisfaction.LEARNING_EVENT, segment.op,
+                               segment.depth, pause.about)
+            self.discourse.push(question)
+            self.dialogue.mention(pause.about)
+            text = templates.find_help_question(self.describer.entity(pause.about))
+            self.events.emit(AgentSaid(text, question.question))
+            return
         purpose, text = (
             (Purpose.LEARN_NEXT_GOAL, templates.next_goal_question(segment.task))
             if pause.kind is PauseKind.ASK_NEXT_GOAL

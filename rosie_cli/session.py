@@ -40,11 +40,13 @@ class Session:
         self.events = EventLog()
         self._stop = threading.Event()
         self.sim = Simulation.load(self.config.world, seed=self.config.seed)
+        known_map = self.sim.known_map()
         names = {str(o["name"]): str(o["name"]) for o in self.sim.objects() if o.get("name")}
+        names.update({r.name: r.name for r in known_map.regions if r.name})
         lexicon = Lexicon.load().with_names(names)
         self.agent = Agent(self.sim.robot, self.sim.perception, lexicon, default_ontology(),
                            self.config.agent, random.Random(self.config.seed), self.events,
-                           self._stop.is_set)
+                           self._stop.is_set, known_map)
         if self.config.knowledge is not None and self.config.knowledge.exists():
             load_knowledge(self.config.knowledge).install(self.agent)
         self.agent.wake()

@@ -25,6 +25,11 @@ class WordClass(StrEnum):
     RELATION = "relations"
     DIRECTION = "directions"
     PARTICLE = "particles"
+    TURN_DIRECTION = "turn_directions"
+    CARDINAL = "cardinals"
+    MOTION = "motions"
+    NUMBER = "numbers"
+    UNIT = "units"
     VERB = "verbs"
     NAME = "names"
 

@@ -50,13 +50,32 @@ class NounPhrase:
 
 
 @dataclass(frozen=True)
+class Measure:
+    """A quantity: ``two meters`` is ``Measure(2.0, "meters")``."""
+
+    value: float
+    unit: str
+
+    def __str__(self) -> str:
+        unit = self.unit[:-1] if self.value == 1 and self.unit.endswith("s") else self.unit
+        return f"{self.value:g} {unit}"
+
+
+@dataclass(frozen=True)
 class Command:
-    """An imperative: ``verb`` is the canonical task word (``move``, ``pick-up``, ``turn-on``)."""
+    """An imperative: ``verb`` is the canonical task word (``move``, ``pick-up``, ``turn-on``).
+
+    ``concept`` is a direction word (``left``, ``north``, ``forward``), ``measure`` a quantity,
+    ``until`` an end clause ("until the mug is visible").
+    """
 
     verb: str
     object: NounPhrase | None = None
     destination: RelationPhrase | None = None
     text: str = ""
+    concept: str | None = None
+    measure: Measure | None = None
+    until: GoalPredicate | None = None
 
 
 @dataclass(frozen=True)
@@ -79,6 +98,21 @@ class GoalDescription:
 
 
 @dataclass(frozen=True)
+class Statement:
+    """A fact told to the agent: "The stapler is in the copy room." """
+
+    predicate: GoalPredicate
+    text: str = ""
+
+
+@dataclass(frozen=True)
+class Unknown:
+    """``Unknown.``: the instructor does not know either."""
+
+    text: str = ""
+
+
+@dataclass(frozen=True)
 class Done:
     """``You are done.``"""
 
@@ -93,4 +127,4 @@ class YesNo:
     text: str = ""
 
 
-Message = Command | GoalDescription | Done | YesNo
+Message = Command | GoalDescription | Statement | Done | YesNo | Unknown

@@ -15,7 +15,8 @@ from rosie_cli.grammar.lexicon import TERMINAL_CLASSES, Lexicon, WordClass
 from rosie_cli.grammar.messages import Message
 from rosie_cli.grammar.transformer import MessageBuilder
 
-WORD = re.compile(r"[a-z0-9][a-z0-9'-]*")
+WORD = re.compile(r"[a-z0-9][a-z0-9'-]*(?:\.\d+)?")
+NUMBER = re.compile(r"\d+(?:\.\d+)?")
 ALLOWED = re.compile(r"""[a-z0-9'\s.,!?-]""")
 
 COMMAND_EXAMPLES = ("Move the fork onto the table.", "Pick up the green mug.", "Open the fridge.")
@@ -106,7 +107,7 @@ class SentenceParser:
     def _check_words(self, sentence: str, lowered: str) -> None:
         for match in WORD.finditer(lowered):
             word = match.group()
-            if word in self._known:
+            if word in self._known or NUMBER.fullmatch(word):
                 continue
             close = difflib.get_close_matches(word, sorted(self._known), n=3, cutoff=0.75)
             hint = f"Did you mean {_or_list(close)}?" if close else ""

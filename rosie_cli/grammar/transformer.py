@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Any
 
 from lark import Token, Transformer, Tree, v_args
@@ -15,9 +16,12 @@ from rosie_cli.grammar.messages import (
     Done,
     GoalDescription,
     GoalPredicate,
+    Measure,
     Message,
     NounPhrase,
     RelationPhrase,
+    Statement,
+    Unknown,
     YesNo,
 )
 
@@ -39,7 +43,7 @@ class MessageBuilder(Transformer[Token, Any]):
 
     def build(self, tree: Tree) -> Message:
         message = self.transform(tree)
-        if not isinstance(message, Command | GoalDescription | Done | YesNo):
+        if not isinstance(message, Command | GoalDescription | Statement | Done | YesNo | Unknown):
             raise ParseError("I could not make sense of that sentence.", text=self.sentence)
         return message
 
@@ -76,27 +80,59 @@ class MessageBuilder(Transformer[Token, Any]):
     def please(self, meta: Meta, children: list[Any]) -> _Please:
         return _Please()
 
-    def bare_command(self, meta: Meta, children: list[Any]) -> Command:
-        (verb,) = self._strip(children)
-        return Command(self._verb(verb), text=self.sentence)
+    def command(self, meta: Meta, children: list[Any]) -> Command:
+        parts = self._strip(children)
+        action: Command = parts[0]
+        until = parts[1] if len(parts) > 1 else None
+        return replace(action, until=until, text=self.sentence)
 
-    def object_command(self, meta: Meta, children: list[Any]) -> Command:
-        verb, obj = self._strip(children)
-        return Command(self._verb(verb), obj, text=self.sentence)
+    def bare_action(self, meta: Meta, children: list[Any]) -> Command:
+        (verb,) = children
+        return Command(self._verb(verb))
 
-    def destination_command(self, meta: Meta, children: list[Any]) -> Command:
-        verb, obj, dest = self._strip(children)
-        return Command(self._verb(verb), obj, dest, text=self.sentence)
+    def object_action(self, meta: Meta, children: list[Any]) -> Command:
+        verb, obj = children
+        return Command(self._verb(verb), obj)
 
-    def particle_first_command(self, meta: Meta, children: list[Any]) -> Command:
-        verb, particle, obj, *rest = self._strip(children)
-        return Command(self._verb(verb, particle), obj, rest[0] if rest else None,
-                       text=self.sentence)
+    def destination_action(self, meta: Meta, children: list[Any]) -> Command:
+        verb, obj, dest = children
+        return Command(self._verb(verb), obj, dest)
 
-    def particle_last_command(self, meta: Meta, children: list[Any]) -> Command:
-        verb, obj, particle, *rest = self._strip(children)
-        return Command(self._verb(verb, particle), obj, rest[0] if rest else None,
-                       text=self.sentence)
+    def place_action(self, meta: Meta, children: list[Any]) -> Command:
+        verb, dest = children
+        return Command(self._verb(verb), None, dest)
+
+    def particle_first_action(self, meta: Meta, children: list[Any]) -> Command:
+        verb, particle, obj, *rest = children
+        return Command(self._verb(verb, particle), obj, rest[0] if rest else None)
+
+    def particle_last_action(self, meta: Meta, children: list[Any]) -> Command:
+        verb, obj, particle, *rest = children
+        return Command(self._verb(verb, particle), obj, rest[0] if rest else None)
+
+    def turn_action(self, meta: Meta, children: list[Any]) -> Command:
+        verb, direction, *rest = children
+        return Command(self._verb(verb), concept=self._word(WordClass.TURN_DIRECTION, direction),
+                       measure=rest[0] if rest else None)
+
+    def cardinal_action(self, meta: Meta, children: list[Any]) -> Command:
+        verb, cardinal = children
+        return Command(self._verb(verb), concept=self._word(WordClass.CARDINAL, cardinal))
+
+    def measure_action(self, meta: Meta, children: list[Any]) -> Command:
+        verb, *rest = children
+        motion = next((c for c in rest if _is(c, "MOTION")), None)
+        measure = next(c for c in rest if isinstance(c, Measure))
+        concept = self._word(WordClass.MOTION, motion) if motion is not None else None
+        return Command(self._verb(verb), concept=concept, measure=measure)
+
+    def until(self, meta: Meta, children: list[Any]) -> GoalPredicate:
+        return children[0]  # type: ignore[no-any-return]
+
+    def measure(self, meta: Meta, children: list[Any]) -> Measure:
+        number, unit = children
+        value = str(number) if number.type == "DIGITS" else self._word(WordClass.NUMBER, number)
+        return Measure(float(value), self._word(WordClass.UNIT, unit))
 
     def object(self, meta: Meta, children: list[Any]) -> NounPhrase:
         return children[0]
@@ -126,6 +162,12 @@ class MessageBuilder(Transformer[Token, Any]):
         subject, state = [c for c in children if not _is(c, "NOT")]
         return GoalPredicate(self._word(WordClass.SWITCH_STATE, state), subject, None, negated)
 
+    def statement(self, meta: Meta, children: list[Any]) -> Statement:
+        return Statement(children[0], text=self.sentence)
+
+    def unknown(self, meta: Meta, children: list[Any]) -> Unknown:
+        return Unknown(text=self.sentence)
+
     def done(self, meta: Meta, children: list[Any]) -> Done:
         return Done(text=self.sentence)
 
@@ -149,7 +191,7 @@ class MessageBuilder(Transformer[Token, Any]):
         return NounPhrase(Determiner.IT, text=self._text(meta))
 
     def name_np(self, meta: Meta, children: list[Any]) -> NounPhrase:
-        (name,) = children
+        name = children[-1]
         return NounPhrase(Determiner.NAME, name=self._word(WordClass.NAME, name),
                           text=self._text(meta))
 

@@ -20,6 +20,7 @@ class Purpose(StrEnum):
     EXECUTE_TASK = "execute-task"
     LEARN_NEXT_GOAL = "learn-next-goal-or-subtask"
     LEARN_NEXT_SUBTASK = "learn-next-subtask"
+    GET_FIND_HELP = "get-find-help"
 
 
 class Satisfaction(StrEnum):
@@ -30,6 +31,7 @@ class Satisfaction(StrEnum):
 _QUESTIONS = {
     Purpose.LEARN_NEXT_GOAL: QuestionKind.NEXT_GOAL_OR_SUBTASK,
     Purpose.LEARN_NEXT_SUBTASK: QuestionKind.NEXT_SUBTASK,
+    Purpose.GET_FIND_HELP: QuestionKind.FIND_HELP,
 }
 
 
@@ -40,6 +42,8 @@ class Segment:
     task: Op | None = None
     #: Depth of the task segment the question is about (for questions).
     depth: int | None = None
+    #: The entity the question is about (the one to find).
+    about: str | None = None
 
     @property
     def question(self) -> QuestionKind | None:

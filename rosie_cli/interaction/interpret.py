@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 from rosie_cli.errors import DialogueError, InputError
-from rosie_cli.events import Note
+from rosie_cli.events import AgentSaid, Note
 from rosie_cli.grammar.messages import (
     Command,
     Done,
@@ -21,8 +21,11 @@ from rosie_cli.grammar.messages import (
     GoalPredicate,
     Message,
     NounPhrase,
+    Statement,
+    Unknown,
     YesNo,
 )
+from rosie_cli.interaction import templates
 from rosie_cli.interaction.discourse import Purpose, Satisfaction, Segment
 from rosie_cli.interaction.reference import Referent
 from rosie_cli.memory.facts import Fact
@@ -68,14 +71,71 @@ class Interpreter:
         raise errors[0]
 
     def _interpret(self, message: Message, waiting: Segment | None) -> Commit:
+        if waiting is not None and isinstance(message, Command) and message.verb == "stop" \
+                and message.object is None:
+            return self.agent.stop
         if waiting is None:
             if isinstance(message, Command):
                 return self._new_task(message)
+            if isinstance(message, Statement):
+                return self._statement(message, acknowledge=True)
             raise DialogueError(_idle_complaint(message), text=message.text,
                                 examples=("Move the fork onto the table.",))
         if waiting.purpose is Purpose.LEARN_NEXT_GOAL:
             return self._next_goal(message)
+        if waiting.purpose is Purpose.GET_FIND_HELP:
+            return self._find_help(message)
         return self._next_subtask(message)
+
+    # ---- telling the agent where things are ---------------------------------------------
+    def _statement(self, message: Statement, acknowledge: bool = False) -> Commit:
+        p = message.predicate
+        if p.object is None or p.name not in ("in", "on") or p.negated:
+            raise DialogueError("I can only be told where something is, e.g. \"The stapler "
+                                "is in the copy room.\"", text=message.text)
+        subject, where = self._resolve(p.subject), self._resolve(p.object)
+        if subject.is_new or where.is_new:
+            unknown = p.subject if subject.is_new else p.object
+            raise DialogueError(f'I don\'t know "{unknown.text}".', text=message.text)
+        assert subject.handle is not None and where.handle is not None
+        handle, target = subject.handle, where.handle
+
+        def tell() -> None:
+            room = self.agent.rooms.waypoint_of(target)
+            if room is None and target in self.agent.memory:
+                room = self.agent.memory.entity(target).room
+            self.agent.memory.tell(handle, Fact(p.name, (handle, target)), room)
+            self.agent.body.anchoring.recompute_spatial()
+            self.agent.dialogue.mention(handle)
+            if acknowledge:
+                self.agent.events.emit(AgentSaid(templates.NOTED))
+        return tell
+
+    def _find_help(self, message: Message) -> Commit:
+        segment = self.agent.executor.stack.top
+        assert segment is not None
+        if isinstance(message, Statement):
+            tell = self._statement(message)
+
+            def told() -> None:
+                tell()
+                self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
+            return told
+        if isinstance(message, Unknown):
+            return lambda: self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
+        if isinstance(message, Command):
+            bound = Bound()
+            sub = self._subtask_op(message, bound)
+
+            def go() -> None:
+                ground = self._materialize(sub, bound)
+                self._mention(bound)
+                self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
+                self.agent.executor.instructed_subtask(segment, ground)
+            return go
+        raise DialogueError("I asked for help finding something.", text=_text(message),
+                            examples=("The stapler is in the copy room.",
+                                      "Go to the kitchen.", "Unknown."))
 
     # ---- commands -----------------------------------------------------------------------
     def _new_task(self, command: Command) -> Commit:
@@ -113,9 +173,15 @@ class Interpreter:
         args: list[Arg] = []
         if command.object is not None:
             args.append(Arg("arg1", f"#{bound.add(self._resolve(command.object))}"))
+        constant = _constant(command)
+        if constant is not None:
+            args.append(Arg("arg1", constant))
         if command.destination is not None:
             target = self._resolve(command.destination.target)
             args.append(Arg("arg2", f"#{bound.add(target)}", command.destination.relation))
+        if command.until is not None:
+            subject = f"#{bound.add(self._resolve(command.until.subject))}"
+            args.append(Arg("until", subject, command.until.name))
         op = Op(handle, tuple(args))
         self._check_signature(op, command)
         return op
@@ -226,12 +292,12 @@ class Interpreter:
 
     def _materialize(self, op: Op, bound: Bound) -> Op:
         self._create(bound)
-        return Op(op.task, tuple(Arg(a.role, bound.handles[int(a.value[1:])], a.relation)
+        return Op(op.task, tuple(Arg(a.role, _handle(a.value, bound), a.relation)
                                  for a in op.args))
 
     def _materialize_fact(self, f: Fact, bound: Bound) -> Fact:
         self._create(bound)
-        return Fact(f.name, tuple(bound.handles[int(a[1:])] for a in f.args))
+        return Fact(f.name, tuple(_handle(a, bound) for a in f.args))
 
     def _create(self, bound: Bound) -> None:
         for index, referent in enumerate(bound.referents):
@@ -270,6 +336,24 @@ class Interpreter:
             self.agent.tcns[op.task] = teach.new_tcn(verb, op)
 
 
+def _handle(value: str, bound: Bound) -> str:
+    """A referent placeholder (``#2``) becomes its entity handle; constants stay."""
+    return bound.handles[int(value[1:])] if value.startswith("#") else value
+
+
+def _constant(command: Command) -> str | None:
+    """The concept or measure argument of a command: ``left``, ``north``, ``2 meters``,
+    ``right 45 degrees``, ``-1 meters`` (driving backward)."""
+    measure = str(command.measure) if command.measure is not None else None
+    if command.concept in ("forward", "backward"):
+        if measure is None:
+            return None
+        return f"-{measure}" if command.concept == "backward" else measure
+    if command.concept is not None and measure is not None:
+        return f"{command.concept} {measure}"
+    return command.concept or measure
+
+
 def _text(message: Message) -> str:
     return getattr(message, "text", "")
 
@@ -279,6 +363,6 @@ def _idle_complaint(message: Message) -> str:
         return "I'm not learning a task right now; give me a task first."
     if isinstance(message, Done):
         return "I'm not doing anything right now."
-    if isinstance(message, YesNo):
+    if isinstance(message, YesNo | Unknown):
         return "I didn't ask anything."
     return "I can't take that in right now."

@@ -21,7 +21,12 @@ def next_subtask_question(task: str) -> str:
     return f"What do I do next for {task_word(task)}?"
 
 
+def find_help_question(description: str) -> str:
+    return f"I can't find the {description}, can you help?"
+
+
 READY = "I'm ready for a new task."
+NOTED = "Okay."
 STOPPED = "I stopped."
 
 
@@ -49,5 +54,8 @@ class Describer:
         parts = []
         for arg in op.args:
             described = self.entity(arg.value)
-            parts.append(f"{arg.relation}1({described})" if arg.relation else described)
+            if arg.role == "until":
+                parts.append(f"until1({arg.relation}({described}))")
+            else:
+                parts.append(f"{arg.relation}1({described})" if arg.relation else described)
         return f"{op.task}({', '.join(parts)})"

@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 
 from rosie_cli.memory.facts import SELF, Fact
 from rosie_cli.memory.ontology import Affordance, Ontology
+from rosie_cli.memory.rooms import RoomContext
 from rosie_cli.memory.vocabulary import SpatialRelation, StateWord
 from rosie_cli.memory.working import BeliefEntity, EntityKind, Origin, WorkingMemory
 from rosie_cli.world import geometry
@@ -38,14 +39,18 @@ class AnchorReport:
 
 
 class Anchoring:
-    def __init__(self, memory: WorkingMemory, ontology: Ontology) -> None:
+    def __init__(self, memory: WorkingMemory, ontology: Ontology,
+                 rooms: RoomContext | None = None) -> None:
         self.memory = memory
         self.ontology = ontology
+        self.rooms = rooms
         self.robot: RobotState | None = None
 
     def update(self, frame: PerceptFrame, line_of_sight: Sight, in_view: InView) -> AnchorReport:
         report = AnchorReport()
         self.robot = frame.robot
+        if self.rooms is not None:
+            self.rooms.enter(frame.robot.waypoint, frame.time_s)
         seen: set[str] = set()
         for percept in sorted(frame.percepts, key=lambda p: p.id):
             entity = self._anchor(percept, report)
@@ -98,7 +103,8 @@ class Anchoring:
     # ---- per-entity updates -------------------------------------------------------------
     def _refresh(self, entity: BeliefEntity, percept: Percept, time_s: float) -> None:
         entity.box = percept.box
-        entity.room = percept.room
+        entity.told = None
+        entity.room = percept.room or (self.robot.waypoint if self.robot else None)
         entity.last_seen_s = time_s
         for word in percept.states:
             self.memory.set_state(word, entity.handle)
@@ -114,6 +120,7 @@ class Anchoring:
             return
         if in_view(entity.box) and line_of_sight(entity.box) >= LINE_OF_SIGHT_MISSING:
             entity.box = None
+            entity.room = None
             self.memory.set_state(StateWord.NOT_CONFIRMED.value, entity.handle)
             report.missing.append(entity.handle)
 
@@ -138,12 +145,25 @@ class Anchoring:
             relation = self._support(a, placed)
             if relation is not None:
                 relations.append(relation)
+        relations += [e.told for e in self.memory.physical() if e.box is None and e.told]
+        relations += self._room_relations()
         self.memory.set_relations(relations)
         for e in self.memory.physical():
             reach = e.box is not None and self.robot is not None and \
                 (e.handle in held or geometry.is_reachable(self.robot, e.box))
             word = StateWord.REACHABLE if reach else StateWord.NOT_REACHABLE
             self.memory.set_state(word.value, e.handle)
+
+    def _room_relations(self) -> list[Fact]:
+        """``in(e, room)`` for every physical entity believed in a known room."""
+        if self.rooms is None:
+            return []
+        out = []
+        for e in self.memory.physical():
+            where = self.rooms.location(e.room)
+            if where is not None:
+                out.append(Fact(SpatialRelation.IN.value, (e.handle, where)))
+        return out
 
     def _support(self, a: BeliefEntity, placed: list[BeliefEntity]) -> Fact | None:
         assert a.box is not None

@@ -52,6 +52,8 @@ class Rule:
     next_goal: str | None = None
     effects: tuple[Effect, ...] = ()
     innate: bool = False
+    #: Among preferred candidates, higher priorities are chosen first (innate strategies).
+    priority: int = 0
 
     @property
     def index_key(self) -> tuple[RuleKind, str | None, str | None]:

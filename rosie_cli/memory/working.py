@@ -33,6 +33,7 @@ class Origin(StrEnum):
     PERCEIVED = "perceived"
     DESCRIBED = "described"  # from a referring expression with nothing to anchor to
     IMPLICIT = "implicit"  # an implicit task argument's default description
+    KNOWN = "known"  # long-term knowledge: the building's rooms
 
 
 @dataclass
@@ -44,6 +45,8 @@ class BeliefEntity:
     box: Box | None = None
     room: str | None = None
     last_seen_s: float | None = None
+    #: a spatial relation the instructor told (until the entity is seen)
+    told: Fact | None = None
 
     @property
     def physical(self) -> bool:
@@ -73,6 +76,16 @@ class WorkingMemory:
             self._by_anchor[anchor] = entity.handle
         for word in words:
             self.add_fact(Fact(word, (entity.handle,)))
+        return entity
+
+    def restore_entity(self, handle: str, kind: EntityKind, origin: Origin, anchor: str | None,
+                       box: Box | None, room: str | None) -> BeliefEntity:
+        """Bring back an entity remembered from an episode, under its old handle."""
+        entity = BeliefEntity(handle, kind, origin, anchor=anchor, box=box, room=room)
+        self._entities[handle] = entity
+        if anchor is not None:
+            self._by_anchor[anchor] = handle
+        self._state = None
         return entity
 
     def anchor(self, handle: str, anchor: str) -> None:
@@ -159,9 +172,21 @@ class WorkingMemory:
         name = self.name_of(handle)
         if name:
             return name
+        if self._entities[handle].kind is EntityKind.LOCATION:
+            return next((f.args[1] for f in self._facts
+                         if f.name == "waypoint" and f.args[:1] == (handle,)), "somewhere")
         category = self.ontology.most_specific(props) or "thing"
         colors = sorted(props & color_words)
         return " ".join([*colors[:1], category])
+
+    def tell(self, handle: str, relation: Fact, room: str | None) -> None:
+        """The instructor said where the entity is: forget where it was seen, believe this."""
+        entity = self._entities[handle]
+        entity.box = None
+        entity.told = relation if relation.args[1:] and relation.args[1] in self._entities \
+            and self._entities[relation.args[1]].kind is not EntityKind.LOCATION else None
+        entity.room = room
+        self._state = None
 
     def name_of(self, handle: str) -> str | None:
         for f in self._facts:

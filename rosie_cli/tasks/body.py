@@ -10,9 +10,11 @@ from __future__ import annotations
 from typing import Protocol
 
 from rosie_cli.memory.anchoring import Anchoring, AnchorReport
+from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.working import WorkingMemory
 from rosie_cli.tasks.innate import BY_PRIMITIVE
+from rosie_cli.tasks.innate.hooks import MotorCall
 from rosie_cli.world.types import (
     Box,
     CommandResult,
@@ -31,7 +33,8 @@ class Robot(Protocol):
 
     def execute(self, command: MotorCommand, target: str | None = None, *,
                 relation: Relation | None = None, destination: str | None = None,
-                degrees: float | None = None) -> CommandResult: ...
+                degrees: float | None = None, x: float | None = None, y: float | None = None,
+                distance: float | None = None) -> CommandResult: ...
 
 
 class Sensors(Protocol):
@@ -64,10 +67,32 @@ class Body:
     def execute(self, op: Op) -> CommandResult:
         """Perform a primitive op; perception is updated whatever the outcome."""
         task = BY_PRIMITIVE[op.task]
-        assert task.motor is not None
-        result = self._send(task.motor, op)
+        if task.motor_mapping is not None:
+            result = self._mapped(task.motor_mapping(op, self._anchor, self.robot.state()))
+        else:
+            assert task.motor is not None
+            result = self._send(task.motor, op)
+        if result.ok and result.command is MotorCommand.PUT_DOWN:
+            self._placed(op)
         self.perceive()
         return result
+
+    def _placed(self, op: Op) -> None:
+        """Action knowledge (ch. 5.4, agent A2): what it just put somewhere is there, even if
+        it cannot see it from here (it is confirmed; its exact pose comes with the next look)."""
+        destination = op.arg("arg2")
+        if destination is None or destination.value not in self.memory:
+            return
+        handle = op.args[0].value
+        room = self.memory.entity(destination.value).room
+        self.memory.tell(handle, Fact(destination.relation, (handle, destination.value)), room)
+
+    def _mapped(self, call: MotorCall | str) -> CommandResult:
+        if isinstance(call, str):
+            return CommandResult(MotorCommand.STOP, False, 0.0, Failure.BAD_DESTINATION, call)
+        return self.robot.execute(call.command, call.target, relation=call.relation,
+                                  destination=call.destination, degrees=call.degrees,
+                                  x=call.x, y=call.y, distance=call.distance)
 
     def _send(self, command: MotorCommand, op: Op) -> CommandResult:
         target = destination = None

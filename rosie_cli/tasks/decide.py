@@ -26,6 +26,7 @@ class How(StrEnum):
     PLAN = "plan"
     SEARCH = "search"
     INSTRUCTED = "instructed"
+    PROCEDURE = "procedure"
 
 
 @dataclass(frozen=True)
@@ -51,8 +52,7 @@ class Decider:
             return Choice(instructed, How.INSTRUCTED)
         preferred = space.preferred(state, candidates)
         if preferred:
-            innate = [p for p, rule in preferred if rule.innate]
-            chosen, rule = next(((p, r) for p, r in preferred if p in innate), preferred[0])
+            chosen, rule = max(preferred, key=lambda pr: (pr[1].innate, pr[1].priority))
             self.rt.rules.note_fired(rule)
             return Choice(chosen.op, How.INNATE if rule.innate else How.POLICY)
         ops = {c.op for c in candidates}

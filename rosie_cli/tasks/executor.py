@@ -14,22 +14,30 @@ from dataclasses import dataclass
 from enum import StrEnum
 
 from rosie_cli.events import Note, TaskEnded, TaskStarted
+from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.schema import Op
 from rosie_cli.tasks.decide import Choice, Decider, How
 from rosie_cli.tasks.goals import GoalGraph
 from rosie_cli.tasks.innate import is_primitive
 from rosie_cli.tasks.innate.base import executed_fact
+from rosie_cli.tasks.innate.finding import ASK_HELP, RETRY_ELSEWHERE
+from rosie_cli.tasks.innate.hooks import Step, finished_fact
 from rosie_cli.tasks.learning import Episode
+from rosie_cli.tasks.procedures import Procedures
 from rosie_cli.tasks.retrospect import Retrospection
 from rosie_cli.tasks.runtime import Runtime
 from rosie_cli.tasks.stack import TaskSegment, TaskStack
 from rosie_cli.tasks.tcn import START, TERMINAL
+
+#: Subtasks after which the robot is somewhere else.
+MOVED = frozenset({"go-to-location1", "go-to-waypoint1"})
 
 
 class PauseKind(StrEnum):
     IDLE = "idle"
     ASK_NEXT_GOAL = "ask-next-goal"
     ASK_NEXT_SUBTASK = "ask-next-subtask"
+    ASK_FIND_HELP = "ask-find-help"
     STOPPED = "stopped"
     GAVE_UP = "gave-up"
 
@@ -38,6 +46,8 @@ class PauseKind(StrEnum):
 class Pause:
     kind: PauseKind
     segment: TaskSegment | None = None
+    #: what the question is about (the entity to find)
+    about: str | None = None
 
 
 class Executor:
@@ -47,6 +57,7 @@ class Executor:
         self.goals = GoalGraph(runtime)
         self.decider = Decider(runtime)
         self.retro = Retrospection(runtime, self.decider)
+        self.procedures = Procedures(runtime)
         self.interrupted = interrupted
 
     # ---- entry points -------------------------------------------------------------------
@@ -86,13 +97,41 @@ class Executor:
 
     # ---- the cycle ----------------------------------------------------------------------
     def _cycle(self, segment: TaskSegment) -> Pause | None:
+        if self._end_clause_reached():
+            return None
         if self._satisfied(segment):
             return self._advance(segment)
-        choice = self.decider.choose(segment)
+        step = self.procedures.step(segment)
+        if step is Step.FINISHED:
+            segment.done.add(finished_fact(segment.task))
+            return None
+        if step is Step.FAILED:
+            self.finish(segment, failed=True)
+            return None
+        choice = Choice(step, How.PROCEDURE) if step is not None else \
+            self.decider.choose(segment)
         if choice is None:
             return Pause(PauseKind.ASK_NEXT_SUBTASK, segment)
+        if choice.op.task == ASK_HELP:
+            self._completed(segment, choice.op)
+            return Pause(PauseKind.ASK_FIND_HELP, segment, choice.op.args[0].value)
         self.perform(segment, choice)
         return None
+
+    def _end_clause_reached(self) -> bool:
+        """Finish (successfully) the outermost task whose end clause holds, and all inside it."""
+        state: State | None = None
+        for segment in self.stack:
+            clause = segment.op.arg("until")
+            if clause is None:
+                continue
+            state = state or self.rt.memory.state()
+            if Fact(clause.relation, (clause.value,)) in state:
+                while self.stack.top is not segment:
+                    self.finish(self.stack.top)  # type: ignore[arg-type]
+                self.finish(segment)
+                return True
+        return False
 
     def _satisfied(self, segment: TaskSegment) -> bool:
         if segment.goal == START:
@@ -120,16 +159,17 @@ class Executor:
     def perform(self, segment: TaskSegment, choice: Choice) -> None:
         """Do a subtask: remember the decision, then act or push it."""
         state = self.rt.state_with(segment.context())
-        chosen_by_rule = choice.how in (How.INNATE, How.POLICY)
+        chosen_by_rule = choice.how in (How.INNATE, How.POLICY, How.PROCEDURE)
         segment.episodes.append(Episode(state, choice.op, chosen_by_rule))
         if is_primitive(choice.op.task):
-            self._primitive(segment, choice.op)
+            self._primitive(segment, choice.op, counted=choice.how is not How.PROCEDURE)
         else:
             self.start(choice.op)
 
-    def _primitive(self, segment: TaskSegment, op: Op) -> None:
+    def _primitive(self, segment: TaskSegment, op: Op, counted: bool = True) -> None:
         result = self.rt.body.execute(op)
-        if result.ok and segment.executed.count(op) + 1 >= self.rt.config.max_repeats:
+        repeats = segment.executed.count(op) + 1
+        if result.ok and counted and repeats >= self.rt.config.max_repeats:
             segment.episodes.pop()
             self._failed(segment, op, "doing it again changed nothing", final=True)
         elif result.ok:
@@ -157,6 +197,9 @@ class Executor:
     def _completed(self, segment: TaskSegment, op: Op) -> None:
         if segment.instructed == op:
             segment.instructed = None
+        if op.task in MOVED:  # strategies tried in one place may be tried again in another
+            segment.done = {f for f in segment.done if f.args[:1] and
+                            f.args[0] not in RETRY_ELSEWHERE}
         segment.executed.append(op)
         segment.all_executed.append(op)
         segment.done.add(executed_fact(op))

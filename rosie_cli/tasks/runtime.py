@@ -10,6 +10,7 @@ from rosie_cli.events import EventLog, Learned
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.procedural import Rule, RuleStore
 from rosie_cli.memory.schema import Op
+from rosie_cli.memory.semantic import Building
 from rosie_cli.memory.working import WorkingMemory
 from rosie_cli.tasks.body import Body
 from rosie_cli.tasks.innate.base import AgentVariant
@@ -56,6 +57,7 @@ class Runtime:
     label: Callable[[Op], str]
     config: AgentConfig
     rng: random.Random
+    building: Building | None = None
     search_stats: SearchStats = field(default_factory=SearchStats)
 
     def state_with(self, context: Iterable[Fact]) -> State:

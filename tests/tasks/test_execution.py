@@ -58,9 +58,10 @@ def test_object_permanence(session: Session) -> None:
     session.sim.experiment("place apple1 in fridge1")
     session.say("Close the fridge.")  # it sees the apple in the open fridge, then closes it
     apple, fridge = memory.by_anchor("apple1"), memory.by_anchor("fridge1")
+    kitchen = session.agent.rooms.location("wp01")
     assert apple is not None and fridge is not None
-    assert [str(f) for f in memory.relations_of(apple.handle)] == \
-        [f"in({apple.handle},{fridge.handle})"]
+    assert {str(f) for f in memory.relations_of(apple.handle)} == \
+        {f"in({apple.handle},{fridge.handle})", f"in({apple.handle},{kitchen})"}
     assert memory.has("not-visible", apple.handle) and memory.has("confirmed", apple.handle)
     assert "apple1" not in session.sim.perception.visible_ids()
 
@@ -76,4 +77,4 @@ def test_an_object_gone_from_where_it_is_seen_is_no_longer_confirmed(
     session.say("Pick up the apple.")
     assert soda.box is None, "its place is in plain view and it is not there"
     assert memory.has("not-confirmed", soda.handle)
-    assert memory.relations_of(soda.handle) == []
+    assert memory.relations_of(soda.handle) == []  # not even which room: it is lost

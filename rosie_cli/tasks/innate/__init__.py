@@ -2,15 +2,16 @@
 
 from __future__ import annotations
 
-from rosie_cli.tasks.innate import manipulation, movement, perception
+from rosie_cli.tasks.innate import finding, manipulation, movement, perception, steering
 from rosie_cli.tasks.innate.base import MOTOR_PREFIX, AgentVariant, InnateTask
 
 INNATE_TASKS: tuple[InnateTask, ...] = (
-    *manipulation.TASKS, *movement.TASKS, *perception.TASKS,
+    *manipulation.TASKS, *movement.TASKS, *steering.TASKS, *perception.TASKS, *finding.TASKS,
 )
 
 BY_HANDLE: dict[str, InnateTask] = {t.handle: t for t in INNATE_TASKS}
-BY_PRIMITIVE: dict[str, InnateTask] = {t.primitive: t for t in INNATE_TASKS if t.motor}
+BY_PRIMITIVE: dict[str, InnateTask] = {t.primitive: t for t in INNATE_TASKS
+                                      if t.motor or t.motor_mapping}
 BY_WORD: dict[str, InnateTask] = {t.word: t for t in INNATE_TASKS}
 
 

@@ -17,6 +17,7 @@ from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Arg, Effect, Op
+from rosie_cli.tasks.innate.hooks import MotorMapping, Procedure, finished_fact
 from rosie_cli.tasks.tcn import START, TERMINAL, SlotType, TaskConceptNetwork
 from rosie_cli.world.types import MotorCommand
 
@@ -48,6 +49,17 @@ class Variant:
     strict_extra: tuple[Fact, ...] = ()
     motor: tuple[Fact, ...] = ()
     motor_negated: tuple[tuple[Fact, ...], ...] = ()
+    normal_negated: tuple[tuple[Fact, ...], ...] = ()
+
+
+@dataclass(frozen=True)
+class Strategy:
+    """An innate subtask proposal inside the task, preferred with a priority (higher first):
+    how find picks its search strategies (Table B.3), how go-to-location goes to a waypoint."""
+
+    op: Op
+    condition: Condition
+    priority: int = 0
 
 
 @dataclass(frozen=True)
@@ -58,6 +70,10 @@ class GoalSpec:
     predicates: tuple[Fact, ...] = ()
     when: Condition = field(default_factory=Condition)
     executes_motor: bool = False
+    #: the goal is that the task's procedure says it has finished
+    procedural: bool = False
+    #: further conditions binding variables the predicates use (``waypoint(?l, ?w)``)
+    binding: tuple[Fact, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -69,6 +85,9 @@ class InnateTask:
     effects: tuple[Effect, ...] = ()
     motor: MotorCommand | None = None
     modelled: bool = True
+    procedure: Procedure | None = None
+    motor_mapping: MotorMapping | None = None
+    strategies: tuple[Strategy, ...] = ()
 
     @property
     def handle(self) -> str:
@@ -119,8 +138,9 @@ def build_rules(task: InnateTask, variant: AgentVariant) -> list[Rule]:
         if task.modelled:
             extra = v.strict_extra if variant is AgentVariant.STRICT else ()
             rules.append(Rule(RuleKind.TASK_PROPOSAL, f"innate*propose*{stem}*{number}",
-                              Condition(v.normal + extra), op=v.op, innate=True))
-        if task.motor is not None:
+                              Condition(v.normal + extra, v.normal_negated), op=v.op,
+                              innate=True))
+        if task.motor is not None and task.procedure is None:
             own_args = tuple(_arg_pattern(a) for a in v.op.args)
             given = {a.role for a in v.op.args}
             missing = tuple((_arg_pattern(a),) for a in _model_ops(task)[-1].args
@@ -134,14 +154,29 @@ def build_rules(task: InnateTask, variant: AgentVariant) -> list[Rule]:
         if task.modelled:
             rules.append(Rule(RuleKind.ACTION_MODEL, f"innate*model*{stem}*{arity}",
                               op=template, effects=task.effects, innate=True))
-        if task.motor is not None:
+        if task.motor is not None and task.modelled:
             rules.append(Rule(RuleKind.ACTION_MODEL, f"innate*model*{task.primitive}*{arity}",
                               op=primitive_op(task, template), effects=task.effects,
                               innate=True))
     rules += _goal_rules(task)
-    if task.motor is not None:
+    if task.motor is not None and task.procedure is None:
         rules += _motor_policies(task)
+    rules += _strategy_rules(task)
     return rules
+
+
+def _strategy_rules(task: InnateTask) -> list[Rule]:
+    """A subtask proposal and a preference (with its priority) for each strategy."""
+    out = []
+    for number, strategy in enumerate(task.strategies, start=1):
+        name = f"{task.handle}*{strategy.op.task}*{number}"
+        out.append(Rule(RuleKind.SUBTASK_PROPOSAL, f"innate*propose*{name}",
+                        strategy.condition, task=task.handle, op=strategy.op, innate=True))
+        for goal in range(1, len(task.goals) + 1):
+            out.append(Rule(RuleKind.POLICY, f"innate*prefer*{name}*{goal}",
+                            task=task.handle, goal=f"{task.handle}goal{goal}", op=strategy.op,
+                            innate=True, priority=strategy.priority))
+    return out
 
 
 def _motor_policies(task: InnateTask) -> list[Rule]:
@@ -180,7 +215,10 @@ def _goal_rules(task: InnateTask) -> list[Rule]:
         desired = spec.predicates
         if spec.executes_motor:
             desired = (executed_fact(Op(task.primitive, widest.args)),)
-        condition = Condition(args + spec.when.positive, spec.when.negated)
+        elif spec.procedural:
+            desired = (finished_fact(task.handle),)
+        condition = Condition(tuple(dict.fromkeys(args + spec.when.positive + spec.binding)),
+                              spec.when.negated)
         rules.append(Rule(RuleKind.GOAL_ELABORATION, f"innate*elaborate*{goal}", condition,
                           task=stem, goal=goal, desired=desired, innate=True))
         rules.append(Rule(RuleKind.SELECT_NEXT_GOAL, f"innate*select*{goal}",
@@ -194,6 +232,8 @@ def _goal_rules(task: InnateTask) -> list[Rule]:
 def _mentioned(arg: Arg, spec: GoalSpec) -> bool:
     if spec.executes_motor:
         return True
+    if spec.procedural:
+        return False
     terms = {t for p in spec.predicates for t in (p.name, *p.args)}
     return arg.value in terms or arg.relation in terms
 

@@ -26,8 +26,10 @@ def _one(task: str) -> Op:
 
 
 def _relations_of(entity: str) -> tuple[Effect, ...]:
+    """Picking something up takes it off or out of what held it (it stays in the room)."""
     return tuple(
-        Effect(delete=(fact(rel, entity, "?y"),), when=Condition((fact(rel, entity, "?y"),)))
+        Effect(delete=(fact(rel, entity, "?y"),),
+               when=Condition((fact(rel, entity, "?y"),), ((fact("location", "?y"),),)))
         for rel in ("on", "in"))
 
 

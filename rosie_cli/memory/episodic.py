@@ -1,0 +1,46 @@
+"""Episodic memory: snapshots of rooms the robot has left, retrieved when it comes back.
+
+Soar's episodic memory records working memory but not spatial memory; Rosie therefore copies
+each object's pose into working memory before leaving a room, so the episode can rebuild the
+room later (ch. 5.3.1). Here a snapshot holds, for each entity believed in the room, its handle,
+anchor, box and facts; the most recent snapshot of a room is what the agent remembers of it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from rosie_cli.memory.facts import Fact
+from rosie_cli.world.types import Box
+
+
+@dataclass(frozen=True)
+class RememberedEntity:
+    handle: str
+    kind: str
+    origin: str
+    anchor: str | None
+    box: Box | None
+    facts: tuple[Fact, ...]
+
+
+@dataclass(frozen=True)
+class RoomSnapshot:
+    waypoint: str
+    time_s: float
+    entities: tuple[RememberedEntity, ...]
+
+
+@dataclass
+class EpisodicMemory:
+    snapshots: list[RoomSnapshot] = field(default_factory=list)
+
+    def store(self, snapshot: RoomSnapshot) -> None:
+        self.snapshots.append(snapshot)
+
+    def latest(self, waypoint: str) -> RoomSnapshot | None:
+        """The most recent snapshot of a room (cued retrieval, most recent match first)."""
+        for snapshot in reversed(self.snapshots):
+            if snapshot.waypoint == waypoint:
+                return snapshot
+        return None

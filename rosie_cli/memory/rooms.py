@@ -1,0 +1,109 @@
+"""Changing rooms (ch. 5.3.1): the agent tracks only what is around it and what its tasks use.
+
+On leaving a room it takes a snapshot of the room (episodic memory), then forgets the room's
+entities except those its current task uses; on entering a room it rebuilds what it saw there
+from the most recent snapshot. Nothing rebuilt or kept is *confirmed* until seen again: confirmed
+means seen in the current room since entering it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from rosie_cli.memory.episodic import EpisodicMemory, RememberedEntity, RoomSnapshot
+from rosie_cli.memory.facts import Fact
+from rosie_cli.memory.ontology import Ontology
+from rosie_cli.memory.semantic import Building
+from rosie_cli.memory.vocabulary import StateWord
+from rosie_cli.memory.working import BeliefEntity, EntityKind, Origin, WorkingMemory
+
+CURRENT = "current"
+WAYPOINT = "waypoint"
+
+#: Perceptual state words that are not remembered (they are about the moment).
+_MOMENTARY = frozenset({StateWord.VISIBLE.value, StateWord.NOT_VISIBLE.value,
+                        StateWord.CONFIRMED.value, StateWord.NOT_CONFIRMED.value,
+                        StateWord.REACHABLE.value, StateWord.NOT_REACHABLE.value})
+
+
+class RoomContext:
+    def __init__(self, memory: WorkingMemory, episodic: EpisodicMemory,
+                 keep: Callable[[], set[str]]) -> None:
+        self.memory = memory
+        self.episodic = episodic
+        self.keep = keep
+        self.current: str | None = None
+        self._locations: dict[str, str] = {}
+
+    def learn_map(self, building: Building, ontology: Ontology) -> None:
+        """A location entity for every region of the building (long-term knowledge)."""
+        for waypoint in sorted(building.places):
+            place = building.places[waypoint]
+            words = list(ontology.lineage(place.kind))
+            last = (place.name or "").split()[-1:] or [""]
+            if last[0] in ontology and ontology.is_a(last[0], "location"):
+                words = list(dict.fromkeys([*ontology.lineage(last[0]), *words]))
+            entity = self.memory.new_entity(EntityKind.LOCATION, Origin.KNOWN, words)
+            self.memory.add_fact(Fact(WAYPOINT, (entity.handle, waypoint)))
+            if place.name:
+                self.memory.add_fact(Fact("name", (entity.handle, place.name)))
+            self._locations[waypoint] = entity.handle
+
+    def location(self, waypoint: str | None) -> str | None:
+        """The handle of the location entity of a waypoint."""
+        return self._locations.get(waypoint) if waypoint is not None else None
+
+    def waypoint_of(self, handle: str) -> str | None:
+        return next((w for w, h in self._locations.items() if h == handle), None)
+
+    def enter(self, waypoint: str | None, time_s: float) -> None:
+        """The robot is in the region of ``waypoint`` now."""
+        if waypoint == self.current:
+            return
+        if self.current is not None:
+            self._leave(self.current, time_s)
+        self.current = waypoint
+        for f in self.memory.state().named(CURRENT):
+            self.memory.remove_fact(f)
+        here = self.location(waypoint)
+        if here is not None:
+            self.memory.add_fact(Fact(CURRENT, (here,)))
+        if waypoint is not None:
+            self._arrive(waypoint)
+
+    def _leave(self, waypoint: str, time_s: float) -> None:
+        inside = [e for e in self.memory.physical() if e.room == waypoint]
+        self.episodic.store(RoomSnapshot(waypoint, time_s,
+                                         tuple(self._remember(e) for e in inside)))
+        kept = self.keep()
+        for entity in inside:
+            if entity.handle in kept:
+                self.memory.set_state(StateWord.NOT_CONFIRMED.value, entity.handle)
+                self.memory.set_state(StateWord.NOT_VISIBLE.value, entity.handle)
+            else:
+                self.memory.remove_entity(entity.handle)
+        for entity in self.memory.physical():
+            self.memory.set_state(StateWord.NOT_CONFIRMED.value, entity.handle)
+
+    def _remember(self, entity: BeliefEntity) -> RememberedEntity:
+        facts = tuple(f for f in self.memory.facts()
+                      if f.args[:1] == (entity.handle,) and f.name not in _MOMENTARY
+                      and (len(f.args) == 1 or f.name == "name"))
+        return RememberedEntity(entity.handle, entity.kind.value, entity.origin.value,
+                                entity.anchor, entity.box, facts)
+
+    def _arrive(self, waypoint: str) -> None:
+        snapshot = self.episodic.latest(waypoint)
+        if snapshot is None:
+            return
+        for remembered in snapshot.entities:
+            if remembered.handle in self.memory or (
+                    remembered.anchor and self.memory.by_anchor(remembered.anchor)):
+                continue
+            entity = self.memory.restore_entity(
+                remembered.handle, EntityKind(remembered.kind), Origin(remembered.origin),
+                remembered.anchor, remembered.box, waypoint)
+            for f in remembered.facts:
+                self.memory.add_fact(f)
+            self.memory.set_state(StateWord.NOT_CONFIRMED.value, entity.handle)
+            self.memory.set_state(StateWord.NOT_VISIBLE.value, entity.handle)

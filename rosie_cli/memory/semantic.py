@@ -1,0 +1,81 @@
+"""Semantic memory's long-term knowledge of the building: its regions and how they connect.
+
+The agent is given the map (ch. 5.3.1): regions (rooms and hallways), each with a waypoint, and
+passages between them (open, or through a doorway). The waypoint graph is a networkx graph;
+paths are found with A* over it, edge costs being the distances driven (through the doorway
+point where there is one).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import networkx as nx
+
+if TYPE_CHECKING:
+    from rosie_cli.world.types import KnownMap
+
+
+@dataclass(frozen=True)
+class Place:
+    """A region as the agent knows it."""
+
+    waypoint: str
+    name: str | None
+    kind: str
+    x: float
+    y: float
+
+
+class Building:
+    def __init__(self, known: KnownMap) -> None:
+        self.places = {r.waypoint: Place(r.waypoint, r.name, r.kind.value, r.x, r.y)
+                       for r in known.regions}
+        self.graph: nx.Graph = nx.Graph()
+        for wp in sorted(self.places):
+            self.graph.add_node(wp)
+        for p in known.passages:
+            if p.a in self.places and p.b in self.places:
+                self.graph.add_edge(p.a, p.b, door=p.door, weight=self._length(p.a, p.b, p.door))
+
+    def _length(self, a: str, b: str, door: tuple[float, float] | None) -> float:
+        pa, pb = self.places[a], self.places[b]
+        if door is None:
+            return math.hypot(pa.x - pb.x, pa.y - pb.y)
+        return math.hypot(pa.x - door[0], pa.y - door[1]) + \
+            math.hypot(door[0] - pb.x, door[1] - pb.y)
+
+    def path(self, start: str, goal: str) -> list[str] | None:
+        """Waypoints from ``start`` to ``goal`` (both included), by A*; None if unreachable."""
+        if start not in self.graph or goal not in self.graph:
+            return None
+
+        def straight(u: str, v: str) -> float:
+            a, b = self.places[u], self.places[v]
+            return math.hypot(a.x - b.x, a.y - b.y)
+        try:
+            return list(nx.astar_path(self.graph, start, goal, heuristic=straight,
+                                      weight="weight"))
+        except nx.NetworkXNoPath:
+            return None
+
+    def distance(self, start: str, goal: str) -> float:
+        path = self.path(start, goal)
+        if path is None:
+            return math.inf
+        return sum(self.graph.edges[u, v]["weight"] for u, v in zip(path, path[1:],
+                                                                      strict=False))
+
+    def door(self, a: str, b: str) -> tuple[float, float] | None:
+        if not self.graph.has_edge(a, b):
+            return None
+        door: tuple[float, float] | None = self.graph.edges[a, b]["door"]
+        return door
+
+    def nearest(self, start: str, candidates: set[str]) -> str | None:
+        """The candidate waypoint closest by path from ``start`` (ties by id)."""
+        reachable = [(self.distance(start, c), c) for c in sorted(candidates)]
+        reachable = [(d, c) for d, c in reachable if d < math.inf]
+        return min(reachable)[1] if reachable else None

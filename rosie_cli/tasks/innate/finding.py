@@ -1,0 +1,79 @@
+"""The innate find task (ch. 7.3.3, Table B.3): make an entity *confirmed* when the agent does
+not know where it is.
+
+find has a proposal and a model (+confirmed), so the planner can use it. Inside, its strategies
+are innate subtask proposals preferred in this order: short-term memory (go to the room it is
+in; find the surface or receptacle it is on or in; open that receptacle), a local scan, long-term
+memory (recall: its rules are added by the mental tasks when they exist, at the same priority),
+asking the instructor for help, and exploring the building. A scan, a request for help and an
+exploration are each done at most once per find (and, for scan and help, once per room).
+"""
+
+from __future__ import annotations
+
+from rosie_cli.memory.facts import Fact, fact
+from rosie_cli.memory.matcher import Condition
+from rosie_cli.memory.schema import Arg, Op, becomes
+from rosie_cli.memory.vocabulary import StateWord as S
+from rosie_cli.tasks.innate.base import (
+    Family,
+    GoalSpec,
+    InnateTask,
+    Strategy,
+    Variant,
+    executed_fact,
+)
+
+OBJ = "?o"
+ARG = fact("^arg1", OBJ)
+ASK_HELP = "!ask-help"
+
+#: Strategy priorities, highest first (Table B.3: P1 .. P5).
+SHORT_TERM, LOCAL, LONG_TERM, INTERACT, GLOBAL = 5, 4, 3, 2, 1
+
+UNTIL_VISIBLE = (Arg("until", OBJ, S.VISIBLE.value),)
+SCAN_FOR_IT = Op("scan1", UNTIL_VISIBLE)
+EXPLORE_FOR_IT = Op("explore1", UNTIL_VISIBLE)
+HELP = Op(ASK_HELP, (Arg("arg1", OBJ),))
+
+
+def _once(op: Op) -> tuple[tuple[Fact, ...], ...]:
+    return ((executed_fact(op),),)
+
+
+def _strategy(op: Op, priority: int, *facts: Fact,
+              negated: tuple[tuple[Fact, ...], ...] = ()) -> Strategy:
+    return Strategy(op, Condition((ARG, *facts), negated), priority)
+
+
+STRATEGIES = (
+    _strategy(Op("go-to-location1", (Arg("arg2", "?l", "to"),)), SHORT_TERM,
+              fact("in", OBJ, "?l"), fact("location", "?l"),
+              negated=((fact("current", "?l"),),)),
+    _strategy(Op("find1", (Arg("arg1", "?s"),)), SHORT_TERM,
+              fact("on", OBJ, "?s"), fact(S.NOT_CONFIRMED.value, "?s")),
+    _strategy(Op("find1", (Arg("arg1", "?r"),)), SHORT_TERM,
+              fact("in", OBJ, "?r"), fact("receptacle", "?r"), fact(S.NOT_CONFIRMED.value, "?r")),
+    _strategy(Op("open1", (Arg("arg1", "?r"),)), SHORT_TERM,
+              fact("in", OBJ, "?r"), fact("receptacle", "?r"), fact(S.CLOSED.value, "?r"),
+              fact(S.CONFIRMED.value, "?r")),
+    _strategy(SCAN_FOR_IT, LOCAL, negated=_once(SCAN_FOR_IT)),
+    _strategy(HELP, INTERACT, negated=_once(HELP)),
+    _strategy(EXPLORE_FOR_IT, GLOBAL, negated=_once(EXPLORE_FOR_IT)),
+)
+
+#: Once the robot is somewhere else, these strategies may be tried again.
+RETRY_ELSEWHERE = frozenset({"scan1", ASK_HELP})
+
+_MISSING = (fact(S.NOT_CONFIRMED.value, OBJ),)
+
+FIND = InnateTask(
+    "find", Family.PERCEPTION,
+    (Variant(Op("find1", (Arg("arg1", OBJ),)), (*_MISSING, fact("object", OBJ))),
+     Variant(Op("find1", (Arg("arg1", OBJ),)), (*_MISSING, fact("person", OBJ)))),
+    (GoalSpec((fact(S.CONFIRMED.value, OBJ),)),),
+    (becomes(S.CONFIRMED.value, OBJ), becomes(S.VISIBLE.value, OBJ)),
+    strategies=STRATEGIES,
+)
+
+TASKS = (FIND,)

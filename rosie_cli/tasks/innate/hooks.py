@@ -1,0 +1,93 @@
+"""Innate procedural knowledge that is code rather than rules (ch. 7.2.2).
+
+Most of what an innate task knows is rules built from its declaration. Two kinds of knowledge
+are procedures instead, as in Rosie: *procedures* that choose the next step by computation (A*
+over the waypoint graph, counting the turns of a scan, picking the nearest unexplored room), and
+*motor mappings* that turn a primitive op into the controller's command (a coordinate, a signed
+distance, a heading). A procedure's step is done through the same execution cycle as any other
+subtask.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from enum import StrEnum
+
+from rosie_cli.memory.facts import Fact, State
+from rosie_cli.memory.schema import Op
+from rosie_cli.memory.semantic import Building
+from rosie_cli.world.types import MotorCommand, Relation, RobotState
+
+FINISHED = "^finished"
+
+
+class Step(StrEnum):
+    """A procedure's answer when it has no subtask to do."""
+
+    FINISHED = "finished"
+    FAILED = "failed"
+
+
+@dataclass(frozen=True)
+class ProcedureView:
+    """What a procedure may look at: its task, what it did under the current goal, the belief
+    state (with the task context), the building map and the robot's proprioception."""
+
+    op: Op
+    executed: tuple[Op, ...]
+    state: State
+    building: Building | None
+    robot: RobotState | None
+    start: State | None
+    #: steps that failed too often to be tried again
+    failed: frozenset[Op] = frozenset()
+
+    def current_waypoint(self) -> str | None:
+        return self.robot.waypoint if self.robot is not None else None
+
+
+Procedure = Callable[[ProcedureView], "Op | Step | None"]
+
+#: The anchor (percept id) of an entity handle, or None if it has not been seen.
+AnchorOf = Callable[[str], "str | None"]
+
+
+@dataclass(frozen=True)
+class MotorCall:
+    """One command for the robot controller."""
+
+    command: MotorCommand
+    target: str | None = None
+    relation: Relation | None = None
+    destination: str | None = None
+    degrees: float | None = None
+    x: float | None = None
+    y: float | None = None
+    distance: float | None = None
+
+
+#: Turns a primitive op into a motor call (or a reason it cannot), given anchors and the
+#: robot's proprioception.
+MotorMapping = Callable[[Op, AnchorOf, RobotState], "MotorCall | str"]
+
+
+def finished_fact(task: str) -> Fact:
+    """The context fact a procedure's task gets when the procedure says it is finished."""
+    return Fact(FINISHED, (task,))
+
+
+def measure_value(text: str) -> float:
+    """``"2 meters"`` -> 2.0 (the number of a measure constant)."""
+    return float(text.split()[0])
+
+
+def coordinate(text: str) -> tuple[float, float]:
+    """``"6.00,3.00"`` -> (6.0, 3.0)."""
+    x, y = text.split(",")
+    return float(x), float(y)
+
+
+def point(x: float, y: float) -> str:
+    """A coordinate constant (how go-to-xy's argument is written)."""
+    return f"{x:.2f},{y:.2f}"

@@ -1,0 +1,28 @@
+"""Running innate procedures: the next step of a task whose innate knowledge is code."""
+
+from __future__ import annotations
+
+from rosie_cli.memory.schema import Op
+from rosie_cli.tasks.innate import BY_HANDLE
+from rosie_cli.tasks.innate.hooks import ProcedureView, Step
+from rosie_cli.tasks.runtime import Runtime
+from rosie_cli.tasks.stack import TaskSegment
+
+
+class Procedures:
+    def __init__(self, runtime: Runtime) -> None:
+        self.rt = runtime
+
+    def step(self, segment: TaskSegment) -> Op | Step | None:
+        """The procedure's next step for this task, or None if it has no procedure (or no
+        step to propose, so the usual decision applies)."""
+        innate = BY_HANDLE.get(segment.task)
+        if innate is None or innate.procedure is None:
+            return None
+        limit = self.rt.config.max_failures
+        failed = frozenset(op for op, n in segment.failures.items() if n >= limit)
+        view = ProcedureView(segment.op, tuple(segment.executed),
+                             self.rt.state_with(segment.context()), self.rt.building,
+                             self.rt.body.anchoring.robot, segment.start_state, failed)
+        step = innate.procedure(view)
+        return Step.FAILED if isinstance(step, Op) and step in failed else step
