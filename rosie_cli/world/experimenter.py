@@ -197,6 +197,8 @@ class Experimenter:
 
     def _teleport_robot(self, x: float, y: float) -> str:
         robot = self._scene.robot
+        if self._scene.spec.room_at(x, y) is None:
+            raise self._error(f"impossible placement: ({x:g}, {y:g}) is outside every room")
         if self._scene.robot_collides(x, y):
             raise self._error(f"impossible placement: the robot would collide at ({x:g}, {y:g})")
         robot.x, robot.y = x, y

@@ -167,3 +167,37 @@ def sample_points(b: Box, shrink: float = 0.8) -> list[Point3]:
 def circle_hits_box(px: float, py: float, radius: float, b: Box) -> bool:
     """Whether a disc of ``radius`` at (px, py) intersects the box footprint."""
     return footprint_distance(px, py, b) < radius - _EPS
+
+
+def segment_point_distance(a: Point2, b: Point2, p: Point2) -> float:
+    """Distance from point ``p`` to the segment from ``a`` to ``b``."""
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    length2 = dx * dx + dy * dy
+    t = 0.0 if length2 < _EPS * _EPS else ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / length2
+    t = min(max(t, 0.0), 1.0)
+    return math.hypot(a[0] + t * dx - p[0], a[1] + t * dy - p[1])
+
+
+def _segments_cross(a: Point2, b: Point2, c: Point2, d: Point2) -> bool:
+    def side(p: Point2, q: Point2, r: Point2) -> float:
+        return (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])
+
+    d1, d2 = side(c, d, a), side(c, d, b)
+    d3, d4 = side(a, b, c), side(a, b, d)
+    return d1 * d2 < 0 and d3 * d4 < 0
+
+
+def segment_box_distance(a: Point2, b: Point2, box: Box) -> float:
+    """Horizontal distance from the segment ``a``-``b`` to the box footprint (0 if they meet).
+
+    The distance a disc of radius r swept along the segment keeps from the box: the disc
+    touches the footprint somewhere on the way exactly when this is below r.
+    """
+    if footprint_contains(a[0], a[1], box) or footprint_contains(b[0], b[1], box):
+        return 0.0
+    corners = footprint_corners(box)
+    sides = list(zip(corners, corners[1:] + corners[:1], strict=True))
+    if any(_segments_cross(a, b, c, d) for c, d in sides):
+        return 0.0
+    ends = min(footprint_distance(a[0], a[1], box), footprint_distance(b[0], b[1], box))
+    return min([ends] + [segment_point_distance(a, b, c) for c in corners])

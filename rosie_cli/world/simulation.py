@@ -8,6 +8,7 @@ import random
 from pathlib import Path
 from types import TracebackType
 
+from rosie_cli.world.building import known_map, with_default_region
 from rosie_cli.world.catalogue import PhysicalKind, default_catalogue
 from rosie_cli.world.clock import SimClock
 from rosie_cli.world.experimenter import Experimenter
@@ -17,6 +18,7 @@ from rosie_cli.world.perception import Perception
 from rosie_cli.world.robot import RobotController
 from rosie_cli.world.scene import Scene
 from rosie_cli.world.spec import WorldSpec
+from rosie_cli.world.types import KnownMap
 
 _RESTING_KINDS = frozenset({PhysicalKind.OBJECT, PhysicalKind.OBSTACLE, PhysicalKind.ACTIVATABLE})
 
@@ -25,7 +27,9 @@ class Simulation:
     """A loaded world with its robot, perception, clock and experimenter."""
 
     def __init__(self, spec: WorldSpec, *, seed: int = 0) -> None:
+        spec = with_default_region(spec)
         self.spec = spec
+        self._known_map = known_map(spec)
         self.seed = seed
         self.rng = random.Random(seed)
         self.clock = SimClock()
@@ -41,6 +45,10 @@ class Simulation:
         Rosie format (with an optional ``.names`` sidecar), anything else -> native format.
         Raises WorldFileError."""
         return cls(load_world_spec(source), seed=seed)
+
+    def known_map(self) -> KnownMap:
+        """The building's map the robot is given (regions and passages; no objects)."""
+        return self._known_map
 
     def experiment(self, line: str) -> str:
         """Apply one experimenter command (``place fork1 on table1``); describe what happened.

@@ -3,7 +3,8 @@
 The agent never touches the simulator directly. It receives :class:`PerceptFrame` values from
 perception, asks perception a line-of-sight question about a place (:meth:`Perception.line_of_sight`
 in ``world.perception``), and sends motor commands whose outcome comes back as a
-:class:`CommandResult`. Everything here is immutable data.
+:class:`CommandResult`. It is given the building's map, a :class:`KnownMap` of regions and
+passages (``Simulation.known_map()``). Everything here is immutable data.
 
 Units: metres, seconds; angles in radians unless a name says ``_deg``.
 """
@@ -74,6 +75,9 @@ class MotorCommand(StrEnum):
     CLOSE = "close"
     TURN_ON = "turn-on"
     TURN_OFF = "turn-off"
+    GO_TO_XY = "go-to-xy"
+    DRIVE = "drive"
+    STOP = "stop"
 
 
 class Failure(StrEnum):
@@ -168,6 +172,70 @@ class ViewVolume:
         if abs(bearing) > self.hfov / 2:
             return False
         return abs(math.atan2(dz, horizontal) - self.pitch) <= self.vfov / 2
+
+
+class RegionKind(StrEnum):
+    """What kind of region a waypoint stands for (the rule is in ``world.building``)."""
+
+    ROOM = "room"
+    HALLWAY = "hallway"
+
+
+@dataclass(frozen=True)
+class Region:
+    """One waypoint of the known map: a rectangular region centred at the waypoint.
+
+    ``name`` is lower case (``"alice's office"``), or None for an unnamed region.
+    """
+
+    waypoint: str
+    name: str | None
+    kind: RegionKind
+    x: float
+    y: float
+    width: float
+    height: float
+
+    def contains(self, px: float, py: float) -> bool:
+        inside_x = abs(px - self.x) <= self.width / 2 + 1e-9
+        return inside_x and abs(py - self.y) <= self.height / 2 + 1e-9
+
+
+@dataclass(frozen=True)
+class Passage:
+    """An edge of the waypoint graph, ``a`` < ``b``: through the doorway point ``door``, or
+    open (``door`` None: the regions simply meet)."""
+
+    a: str
+    b: str
+    door: tuple[float, float] | None
+
+    def other(self, waypoint: str) -> str | None:
+        """The waypoint at the other end, or None if ``waypoint`` is not an end."""
+        if waypoint == self.a:
+            return self.b
+        return self.a if waypoint == self.b else None
+
+
+@dataclass(frozen=True)
+class KnownMap:
+    """The building's map the robot is given as prior knowledge (not ground truth about
+    objects): regions sorted by waypoint, passages sorted by (a, b)."""
+
+    regions: tuple[Region, ...]
+    passages: tuple[Passage, ...]
+
+    def region(self, waypoint: str) -> Region | None:
+        for region in self.regions:
+            if region.waypoint == waypoint:
+                return region
+        return None
+
+    def neighbours(self, waypoint: str) -> list[tuple[str, Passage]]:
+        """The regions joined to ``waypoint``, each with its passage, sorted by waypoint."""
+        found = [(other, p) for p in self.passages
+                 if (other := p.other(waypoint)) is not None]
+        return sorted(found, key=lambda pair: pair[0])
 
 
 @dataclass(frozen=True)

@@ -163,13 +163,15 @@ def test_put_down_on_the_floor(kitchen: Simulation) -> None:
     assert "apple1" in {p.id for p in kitchen.perception.frame().percepts}
 
 
-def test_put_down_floor_blocked(kitchen: Simulation) -> None:
+def test_put_down_on_the_floor_facing_a_wall_turns_to_free_floor(kitchen: Simulation) -> None:
     fetch(kitchen, "fork1")
     kitchen.experiment("teleport robot 0.45 2 0")  # next to the west wall
     turn = angle_between(kitchen.robot.state().yaw, math.pi)
     kitchen.robot.execute(TURN, degrees=math.degrees(turn))  # facing the wall
-    assert failed(kitchen.robot.execute(PUT, "fork1"), Failure.NO_ROOM)
-    assert kitchen.robot.state().grabbed == "fork1"
+    result = kitchen.robot.execute(PUT, "fork1")
+    assert result.ok and kitchen.robot.state().grabbed is None
+    assert abs(angle_between(kitchen.robot.state().yaw, math.pi)) > math.radians(30)
+    assert "fork1" in {p.id for p in kitchen.perception.frame().percepts}  # it still sees it
 
 
 def test_no_room(world_file: Callable[..., Path], small_room: str) -> None:

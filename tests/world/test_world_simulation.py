@@ -91,7 +91,7 @@ def test_load_sources(maps_dir: Path) -> None:
     with Simulation.load(str(maps_dir / "kitchen.info")) as sim:
         assert "mary1" in {o["id"] for o in sim.objects()}
         assert sim.robot.state().waypoint == "wp01"
-    with pytest.raises(WorldFileError, match="built-in worlds: kitchen"):
+    with pytest.raises(WorldFileError, match="built-in worlds: .*kitchen"):
         Simulation.load("attic")
 
 

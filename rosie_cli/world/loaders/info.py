@@ -146,7 +146,7 @@ def _object(rec: ObjectRecord, s: float, ids: _IdAllocator, catalogue: Catalogue
         state=rec.state or summary.state,
         person=rec.person,
         rgb=rec.rgb,
-        properties=rec.properties + summary.properties,
+        properties=tuple(sorted(dict(rec.properties + summary.properties).items())),
         line=rec.line,
     )
 

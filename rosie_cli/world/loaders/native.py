@@ -36,7 +36,7 @@ _EDGE_KEYS = {"rooms", "kind", "at", "rot", "width", "open"}
 _WALL_KEYS = {"from", "to", "chain", "thickness", "height"}
 _OBJECT_KEYS = {
     "id", "category", "at", "rot", "size", "color", "shape", "state", "name",
-    "modifiers", "grabbable", "person", "properties",
+    "modifiers", "grabbable", "person", "properties", "rgb",
 }
 _STATES = {
     "open": ObjectState.OPEN,
@@ -283,6 +283,7 @@ def _object(
         state=state,
         person=person,
         properties=_properties(reader, table.get("properties", {}), f"{where}.properties"),
+        rgb=_rgb(reader, table.get("rgb"), f"{where}.rgb"),
     )
 
 
@@ -304,6 +305,16 @@ def _object_box(
         raise reader.error(f"{where}.size", "missing: expected [length, width, height]")
     yaw = math.radians(reader.number(table.get("rot", 0.0), f"{where}.rot"))
     return Box(x, y, base + height / 2, yaw, length, width, height)
+
+
+def _rgb(reader: _Reader, value: Any, where: str) -> tuple[int, int, int] | None:
+    if value is None:
+        return None
+    numbers = value if isinstance(value, list) else None
+    if numbers is None or len(numbers) != 3 or not all(
+            isinstance(v, int) and not isinstance(v, bool) and 0 <= v <= 255 for v in numbers):
+        raise reader.error(where, f"expected three whole numbers 0-255 [r, g, b], got {value!r}")
+    return (numbers[0], numbers[1], numbers[2])
 
 
 def _optional_word(reader: _Reader, table: dict[str, Any], key: str, where: str) -> str | None:

@@ -1,0 +1,128 @@
+"""Approaching a target: ``MOVE_TO`` drives to a place to stand beside it, within the region.
+
+The robot drives kinematically within its current region to the nearest collision-free
+stand-off pose from which the target is reachable, preferring (among the nearest few) one from
+which the target is also visible; for a receptacle or its contents, poses in front of the
+opening come first. A target in another region fails with ``NO_PATH``.
+"""
+
+from __future__ import annotations
+
+import math
+
+from rosie_cli.world.catalogue import PhysicalKind
+from rosie_cli.world.driving import DRIVE_SPEED, Driver, failed, succeeded
+from rosie_cli.world.entities import Entity
+from rosie_cli.world.geometry import footprint_distance, heading_to, to_local
+from rosie_cli.world.handling import container_of, supports_of
+from rosie_cli.world.perception import Perception
+from rosie_cli.world.placement import Pose, front_poses, nearest_first, ring_poses
+from rosie_cli.world.scene import Scene
+from rosie_cli.world.types import CommandResult, Failure, MotorCommand
+
+VISIBILITY_TRIES = 12
+
+
+class Approach:
+    """Finds where to stand beside a target and drives there."""
+
+    def __init__(self, scene: Scene, perception: Perception, driver: Driver) -> None:
+        self._scene = scene
+        self._perception = perception
+        self._driver = driver
+
+    def _path_length(self, x: float, y: float) -> float | None:
+        """Length of the way to (x, y) within the current region (None: no way)."""
+        robot = self._scene.robot
+        if self._scene.spec.room_at(x, y) != self._scene.robot_room():
+            return None
+        return math.hypot(x - robot.x, y - robot.y)
+
+    def move_to(self, entity: Entity) -> CommandResult:
+        command = MotorCommand.MOVE_TO
+        scene = self._scene
+        if entity.id == scene.robot.held:
+            return succeeded(command, 0.0, f"already holding {entity.id}")
+        here, there = scene.robot_room(), scene.room_of(entity.id)
+        if there != here:
+            return failed(command, Failure.NO_PATH,
+                          f"{entity.id} is in {there}, the robot in {here}: drive to "
+                          f"{there} first")
+        pose = self._standoff(entity)
+        if pose is None:
+            return failed(command, Failure.NO_PATH, f"no free place to stand beside {entity.id}")
+        robot = scene.robot
+        distance = self._path_length(pose.x, pose.y) or 0.0
+        duration = 0.0
+        if distance > 1e-6:
+            duration += self._driver.turn_to(heading_to(robot.x, robot.y, pose.x, pose.y))
+        robot.x, robot.y = pose.x, pose.y
+        duration += distance / DRIVE_SPEED
+        duration += self._driver.turn_to(heading_to(pose.x, pose.y, entity.box.x, entity.box.y))
+        return succeeded(command, duration, f"moved to {entity.id}")
+
+    def _standoff_tiers(self, entity: Entity) -> list[list[Pose]]:
+        """Candidate poses, best tier first: in front of openings, else all around."""
+        container = container_of(self._scene, entity)
+        if container is not None:
+            return self._opening_tiers(container, strict=True)
+        if entity.info.receptacle:
+            return self._opening_tiers(entity, strict=False)
+        return [self._around(entity)]
+
+    def _around(self, entity: Entity) -> list[Pose]:
+        """Poses around the entity and around what it rests on."""
+        radius = self._scene.robot.radius
+        poses = ring_poses(entity.open_box(), radius)
+        for rank, support in enumerate(supports_of(self._scene, entity), start=1):
+            poses += [Pose(p.x, p.y, rank * 10_000 + p.order)
+                      for p in ring_poses(support.box, radius)]
+        return poses
+
+    def _opening_tiers(self, receptacle: Entity, *, strict: bool) -> list[list[Pose]]:
+        """In front of the opening; then around its support but still facing the opening;
+        then (unless ``strict``, or for open-top basins) anywhere around."""
+        anchor = receptacle.open_box()
+        around = self._around(receptacle)
+        facing = [p for p in around if to_local(p.x, p.y, anchor)[0] > anchor.length / 2]
+        tiers = [front_poses(anchor, self._scene.robot.radius), facing]
+        if not strict or receptacle.kind is PhysicalKind.BASIN:
+            tiers.append(around)
+        return tiers
+
+    def _standoff(self, entity: Entity) -> Pose | None:
+        """The nearest free pose from which the entity is reachable, preferring poses from
+        which it would also be visible (at most ``VISIBILITY_TRIES`` are looked from)."""
+        robot = self._scene.robot
+        room = self._scene.robot_room()
+        for tier in self._standoff_tiers(entity):
+            fallback: Pose | None = None
+            tries = 0
+            for pose in nearest_first(tier, robot.x, robot.y):
+                if self._scene.spec.room_at(pose.x, pose.y) != room:
+                    continue
+                if footprint_distance(pose.x, pose.y, entity.box) > robot.reach:
+                    continue
+                if self._scene.robot_collides(pose.x, pose.y):
+                    continue
+                fallback = fallback or pose
+                if tries < VISIBILITY_TRIES:
+                    tries += 1
+                    if self._visible_from(pose, entity):
+                        return pose
+            if fallback is not None:
+                return fallback
+        return None
+
+    def _visible_from(self, pose: Pose, entity: Entity) -> bool:
+        """Whether the entity would be visible from the pose, facing it."""
+        robot = self._scene.robot
+        saved = (robot.x, robot.y, robot.yaw)
+        robot.x, robot.y = pose.x, pose.y
+        robot.yaw = heading_to(pose.x, pose.y, entity.box.x, entity.box.y)
+        self._scene.update_held()
+        try:
+            return self._perception.is_visible(entity.id)
+        finally:
+            robot.x, robot.y, robot.yaw = saved
+            self._scene.update_held()
