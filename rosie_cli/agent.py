@@ -62,7 +62,8 @@ class Agent:
         self.executor = Executor(runtime, interrupted)
         self.discourse = DiscourseStack()
         self.dialogue = Dialogue()
-        self.resolver = Resolver(self.memory, self.dialogue, rng, self.describer.entity)
+        self.resolver = Resolver(self.memory, self.dialogue, rng, self.describer.entity,
+                                 self.episodic)
         self.interpreter = Interpreter(self)
 
     def wake(self) -> None:

@@ -127,7 +127,7 @@ class MessageBuilder(Transformer[Token, Any]):
         return Command(self._verb(verb), concept=concept, measure=measure)
 
     def until(self, meta: Meta, children: list[Any]) -> GoalPredicate:
-        return children[0]  # type: ignore[no-any-return]
+        return children[0]
 
     def measure(self, meta: Meta, children: list[Any]) -> Measure:
         number, unit = children

@@ -306,14 +306,39 @@ class Interpreter:
             if referent.handle is not None:
                 bound.handles[index] = referent.handle
                 continue
+            if referent.remembered is not None:
+                snapshot, remembered = referent.remembered
+                if remembered.handle not in self.agent.memory:
+                    self.agent.rooms.restore(remembered, snapshot.waypoint)
+                    self.agent.body.anchoring.recompute_spatial()
+                bound.handles[index] = remembered.handle
+                continue
             same = next((bound.handles[i] for i, r in enumerate(bound.referents[:index])
                          if r.is_new and r.words == referent.words and i in bound.handles), None)
             if same is not None:
                 bound.handles[index] = same
                 continue
-            entity = self.agent.memory.new_entity(EntityKind.OBJECT, Origin.DESCRIBED,
-                                                  referent.words)
-            bound.handles[index] = entity.handle
+            bound.handles[index] = self._new_entity(referent)
+
+    def _new_entity(self, referent: Referent) -> str:
+        """A new entity from a description: its categories with their supercategories and
+        affordances (ch. 5.1); a proper name that is not a place names a person."""
+        ontology = self.agent.ontology
+        words = list(referent.words)
+        if referent.name is not None and not any(w in ontology for w in words):
+            words.append("person")
+        expanded: list[str] = []
+        for word in words:
+            expanded += [word, *ontology.lineage(word), *ontology.affordances(word)] \
+                if word in ontology else [word]
+        person = "person" in expanded
+        entity = self.agent.memory.new_entity(
+            EntityKind.PERSON if person else EntityKind.OBJECT, Origin.DESCRIBED,
+            dict.fromkeys(expanded))
+        if referent.name is not None:
+            self.agent.memory.add_fact(Fact("name", (entity.handle, referent.name)))
+        self.agent.memory.unseen_states(entity.handle)
+        return entity.handle
 
     def _mention(self, bound: Bound) -> None:
         """Add the message's referents to the dialogue, the first one (the object of a command,

@@ -1,7 +1,9 @@
 """Reference resolution by the Givenness Hierarchy (ch. 5.3.2, Table 5.3).
 
 ``it`` looks in the dialogue; ``the NP`` in the dialogue, then what is visible, then all of
-working memory (then long-term memory), and otherwise denotes a new entity; ``a NP`` denotes a
+working memory, then long-term memory (the rooms of the building are always in mind; an object
+seen on an earlier visit to another room is remembered from that room's episode), and otherwise
+denotes a new entity; ``a NP`` denotes a
 new entity, anchored to an existing one if one fits. An ambiguous ``the NP`` picks one candidate
 with the session's seeded generator, and says which. Resolution does not change anything: a new
 entity is only described here, and created when the message is accepted.
@@ -15,6 +17,7 @@ from dataclasses import dataclass, field
 
 from rosie_cli.errors import ReferenceError_
 from rosie_cli.grammar.messages import Determiner, NounPhrase
+from rosie_cli.memory.episodic import EpisodicMemory, RememberedEntity, RoomSnapshot
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.vocabulary import StateWord
 from rosie_cli.memory.working import WorkingMemory
@@ -30,6 +33,8 @@ class Referent:
     name: str | None = None
     phrase: str = ""
     note: str | None = None
+    #: an entity remembered from an earlier visit: restored into working memory on commit
+    remembered: tuple[RoomSnapshot, RememberedEntity] | None = None
 
     @property
     def is_new(self) -> bool:
@@ -53,11 +58,12 @@ class Dialogue:
 
 class Resolver:
     def __init__(self, memory: WorkingMemory, dialogue: Dialogue, rng: random.Random,
-                 describe: Callable[[str], str]) -> None:
+                 describe: Callable[[str], str], episodic: EpisodicMemory | None = None) -> None:
         self.memory = memory
         self.dialogue = dialogue
         self.rng = rng
         self.describe = describe
+        self.episodic = episodic
 
     def resolve(self, np: NounPhrase) -> Referent:
         state = self.memory.state()
@@ -69,6 +75,11 @@ class Resolver:
         for candidates in self._tiers(matches, state):
             if candidates:
                 return self._pick(np, candidates, self._words(np))
+        if self.episodic is not None and np.restriction is None:
+            found = self.episodic.remembered(self._words(np), np.name,
+                                             {e.handle for e in self.memory.entities()})
+            if found is not None:
+                return Referent(None, self._words(np), np.name, np.text, remembered=found)
         return Referent(None, self._words(np), np.name, np.text)
 
     def _pronoun(self, np: NounPhrase, state: State) -> Referent:

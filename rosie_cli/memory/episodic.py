@@ -38,6 +38,22 @@ class EpisodicMemory:
     def store(self, snapshot: RoomSnapshot) -> None:
         self.snapshots.append(snapshot)
 
+    def remembered(self, words: tuple[str, ...], name: str | None,
+                   exclude: set[str]) -> tuple[RoomSnapshot, RememberedEntity] | None:
+        """The most recent memory of an entity that fits a description (and is not one of
+        ``exclude``, the entities in mind now): cued retrieval, most recent match first."""
+        seen: set[str] = set(exclude)
+        for snapshot in reversed(self.snapshots):
+            for entity in snapshot.entities:
+                if entity.handle in seen:
+                    continue
+                seen.add(entity.handle)
+                unary = {f.name for f in entity.facts if len(f.args) == 1}
+                names = {f.args[1] for f in entity.facts if f.name == "name"}
+                if set(words) <= unary and (name is None or name in names) and (words or name):
+                    return snapshot, entity
+        return None
+
     def latest(self, waypoint: str) -> RoomSnapshot | None:
         """The most recent snapshot of a room (cued retrieval, most recent match first)."""
         for snapshot in reversed(self.snapshots):

@@ -92,6 +92,17 @@ class RoomContext:
         return RememberedEntity(entity.handle, entity.kind.value, entity.origin.value,
                                 entity.anchor, entity.box, facts)
 
+    def restore(self, remembered: RememberedEntity, waypoint: str) -> BeliefEntity:
+        """Bring an entity back from an episode into working memory (not confirmed)."""
+        entity = self.memory.restore_entity(
+            remembered.handle, EntityKind(remembered.kind), Origin(remembered.origin),
+            remembered.anchor, remembered.box, waypoint)
+        for f in remembered.facts:
+            self.memory.add_fact(f)
+        self.memory.set_state(StateWord.NOT_CONFIRMED.value, entity.handle)
+        self.memory.set_state(StateWord.NOT_VISIBLE.value, entity.handle)
+        return entity
+
     def _arrive(self, waypoint: str) -> None:
         snapshot = self.episodic.latest(waypoint)
         if snapshot is None:
@@ -100,10 +111,4 @@ class RoomContext:
             if remembered.handle in self.memory or (
                     remembered.anchor and self.memory.by_anchor(remembered.anchor)):
                 continue
-            entity = self.memory.restore_entity(
-                remembered.handle, EntityKind(remembered.kind), Origin(remembered.origin),
-                remembered.anchor, remembered.box, waypoint)
-            for f in remembered.facts:
-                self.memory.add_fact(f)
-            self.memory.set_state(StateWord.NOT_CONFIRMED.value, entity.handle)
-            self.memory.set_state(StateWord.NOT_VISIBLE.value, entity.handle)
+            self.restore(remembered, waypoint)

@@ -88,6 +88,14 @@ class WorkingMemory:
         self._state = None
         return entity
 
+    def unseen_states(self, handle: str) -> None:
+        """State words of an entity believed in but not seen: not confirmed, not visible,
+        not reachable, and not grabbed if it could be."""
+        for word in (StateWord.NOT_CONFIRMED, StateWord.NOT_VISIBLE, StateWord.NOT_REACHABLE):
+            self.set_state(word.value, handle)
+        if self.has("grabbable", handle):
+            self.set_state(StateWord.NOT_GRABBED.value, handle)
+
     def anchor(self, handle: str, anchor: str) -> None:
         entity = self._entities[handle]
         entity.anchor = anchor

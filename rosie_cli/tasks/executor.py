@@ -63,7 +63,8 @@ class Executor:
     # ---- entry points -------------------------------------------------------------------
     def start(self, op: Op) -> TaskSegment:
         segment = self.stack.push(op)
-        self.rt.events.emit(TaskStarted(segment.depth, self.rt.label(op)))
+        segment.label = self.rt.label(op)
+        self.rt.events.emit(TaskStarted(segment.depth, segment.label))
         return segment
 
     def run(self) -> Pause:
@@ -92,7 +93,7 @@ class Executor:
         """Stop every task on the stack, innermost first."""
         popped = self.stack.clear()
         for segment in popped:
-            self.rt.events.emit(TaskEnded(segment.depth, self.rt.label(segment.op), failed=True))
+            self.rt.events.emit(TaskEnded(segment.depth, segment.label, failed=True))
         return popped
 
     # ---- the cycle ----------------------------------------------------------------------
@@ -184,7 +185,7 @@ class Executor:
         self.stack.pop()
         if not failed:
             self.retro.after_task(segment)
-        self.rt.events.emit(TaskEnded(segment.depth, self.rt.label(segment.op), failed))
+        self.rt.events.emit(TaskEnded(segment.depth, segment.label, failed))
         parent = self.stack.top
         if parent is None:
             return

@@ -68,4 +68,5 @@ class GoalGraph:
             words = slot.default
             matches = set.intersection(*({f.args[0] for f in state.named(w)} for w in words))
             if not matches:
-                self.rt.memory.new_entity(EntityKind.OBJECT, Origin.IMPLICIT, words)
+                entity = self.rt.memory.new_entity(EntityKind.OBJECT, Origin.IMPLICIT, words)
+                self.rt.memory.unseen_states(entity.handle)

@@ -30,6 +30,8 @@ class TaskSegment:
     start_state: State | None = None
     decisions: int = 0
     outer: tuple[str, ...] = ()
+    #: how the task was shown when it started (its end is shown the same way)
+    label: str = ""
 
     @property
     def task(self) -> str:

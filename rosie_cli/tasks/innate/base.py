@@ -173,7 +173,7 @@ def _strategy_rules(task: InnateTask) -> list[Rule]:
         out.append(Rule(RuleKind.SUBTASK_PROPOSAL, f"innate*propose*{name}",
                         strategy.condition, task=task.handle, op=strategy.op, innate=True))
         for goal in range(1, len(task.goals) + 1):
-            out.append(Rule(RuleKind.POLICY, f"innate*prefer*{name}*{goal}",
+            out.append(Rule(RuleKind.POLICY, f"innate*prefer*{name}*{goal}", strategy.condition,
                             task=task.handle, goal=f"{task.handle}goal{goal}", op=strategy.op,
                             innate=True, priority=strategy.priority))
     return out
