@@ -24,7 +24,7 @@ from rosie_cli.memory.working import BeliefEntity, EntityKind, Origin, WorkingMe
 from rosie_cli.world import geometry
 from rosie_cli.world.types import Box, Percept, PerceptFrame, RobotState
 
-LINE_OF_SIGHT_MISSING = 0.5
+LINE_OF_SIGHT_MISSING = 0.3
 
 Sight = Callable[[Box], float]
 InView = Callable[[Box], bool]
@@ -113,16 +113,20 @@ class Anchoring:
 
     def _unseen(self, entity: BeliefEntity, line_of_sight: Sight, in_view: InView,
                 report: AnchorReport) -> None:
+        """Not perceived now: still believed where it was, unless that place is in plain view
+        (then it is not there any more: where it is becomes unknown)."""
         self.memory.set_state(StateWord.NOT_VISIBLE.value, entity.handle)
         if entity.box is None:
             if not self.memory.has(StateWord.CONFIRMED.value, entity.handle):
                 self.memory.set_state(StateWord.NOT_CONFIRMED.value, entity.handle)
             return
-        if in_view(entity.box) and line_of_sight(entity.box) >= LINE_OF_SIGHT_MISSING:
-            entity.box = None
-            entity.room = None
-            self.memory.set_state(StateWord.NOT_CONFIRMED.value, entity.handle)
-            report.missing.append(entity.handle)
+        if not (in_view(entity.box) and line_of_sight(entity.box) >= LINE_OF_SIGHT_MISSING):
+            return
+        entity.box = None
+        entity.told = None
+        entity.room = None
+        self.memory.set_state(StateWord.NOT_CONFIRMED.value, entity.handle)
+        report.missing.append(entity.handle)
 
     def _proprioception(self, robot: RobotState) -> None:
         held = self.memory.by_anchor(robot.grabbed) if robot.grabbed else None
@@ -149,10 +153,17 @@ class Anchoring:
         relations += self._room_relations()
         self.memory.set_relations(relations)
         for e in self.memory.physical():
-            reach = e.box is not None and self.robot is not None and \
-                (e.handle in held or geometry.is_reachable(self.robot, e.box))
+            box = e.box or self._holder_box(e)
+            reach = box is not None and self.robot is not None and \
+                (e.handle in held or geometry.is_reachable(self.robot, box))
             word = StateWord.REACHABLE if reach else StateWord.NOT_REACHABLE
             self.memory.set_state(word.value, e.handle)
+
+    def _holder_box(self, entity: BeliefEntity) -> Box | None:
+        """Where something known only to be in or on another thing is: that thing's box."""
+        if entity.told is None or entity.told.args[1] not in self.memory:
+            return None
+        return self.memory.entity(entity.told.args[1]).box
 
     def _room_relations(self) -> list[Fact]:
         """``in(e, room)`` for every physical entity believed in a known room."""

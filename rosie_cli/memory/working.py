@@ -196,6 +196,15 @@ class WorkingMemory:
         entity.room = room
         self._state = None
 
+    def lose(self, handle: str) -> None:
+        """The entity is not where it was believed to be: where it is is unknown now."""
+        entity = self._entities[handle]
+        entity.box = None
+        entity.told = None
+        entity.room = None
+        self.set_state(StateWord.NOT_CONFIRMED.value, handle)
+        self._state = None
+
     def name_of(self, handle: str) -> str | None:
         for f in self._facts:
             if f.name == "name" and f.args[:1] == (handle,) and len(f.args) == 2:

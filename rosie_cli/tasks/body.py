@@ -9,12 +9,13 @@ from __future__ import annotations
 
 from typing import Protocol
 
-from rosie_cli.memory.anchoring import Anchoring, AnchorReport
+from rosie_cli.memory.anchoring import LINE_OF_SIGHT_MISSING, Anchoring, AnchorReport
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Op
+from rosie_cli.memory.vocabulary import StateWord
 from rosie_cli.memory.working import WorkingMemory
 from rosie_cli.tasks.innate import BY_PRIMITIVE
-from rosie_cli.tasks.innate.hooks import MotorCall
+from rosie_cli.tasks.innate.hooks import MotorCall, MotorContext
 from rosie_cli.world.types import (
     Box,
     CommandResult,
@@ -34,7 +35,8 @@ class Robot(Protocol):
     def execute(self, command: MotorCommand, target: str | None = None, *,
                 relation: Relation | None = None, destination: str | None = None,
                 degrees: float | None = None, x: float | None = None, y: float | None = None,
-                distance: float | None = None) -> CommandResult: ...
+                distance: float | None = None, box: Box | None = None,
+                elsewhere: bool = False) -> CommandResult: ...
 
 
 class Sensors(Protocol):
@@ -68,14 +70,32 @@ class Body:
         """Perform a primitive op; perception is updated whatever the outcome."""
         task = BY_PRIMITIVE[op.task]
         if task.motor_mapping is not None:
-            result = self._mapped(task.motor_mapping(op, self._anchor, self.robot.state()))
+            context = MotorContext(self._anchor, self._believed_box, self.robot.state())
+            result = self._mapped(task.motor_mapping(op, context))
         else:
             assert task.motor is not None
             result = self._send(task.motor, op)
         if result.ok and result.command is MotorCommand.PUT_DOWN:
             self._placed(op)
         self.perceive()
+        if result.ok and result.command is MotorCommand.FACE and op.args:
+            self._looked_at(op.args[0].value)
         return result
+
+    def _looked_at(self, handle: str) -> None:
+        """Failure knowledge (ch. 7.2.2): it turned to look right where it believes the thing
+        is, nothing hides that place, and it does not see it there: it is not there."""
+        memory = self.memory
+        if handle not in memory or memory.has(StateWord.VISIBLE.value, handle):
+            return
+        inside = [f.args[1] for f in memory.state().named_first("in", handle)]
+        if any(memory.has(StateWord.CLOSED.value, c) for c in inside):
+            return
+        box = memory.entity(handle).box
+        if box is not None and self.sensors.line_of_sight(box) < LINE_OF_SIGHT_MISSING:
+            return  # the place is hidden from here: it may well be there
+        memory.lose(handle)
+        self.anchoring.recompute_spatial()
 
     def _placed(self, op: Op) -> None:
         """Action knowledge (ch. 5.4, agent A2): what it just put somewhere is there, even if
@@ -92,7 +112,8 @@ class Body:
             return CommandResult(MotorCommand.STOP, False, 0.0, Failure.BAD_DESTINATION, call)
         return self.robot.execute(call.command, call.target, relation=call.relation,
                                   destination=call.destination, degrees=call.degrees,
-                                  x=call.x, y=call.y, distance=call.distance)
+                                  x=call.x, y=call.y, distance=call.distance,
+                                  box=call.box, elsewhere=call.elsewhere)
 
     def _send(self, command: MotorCommand, op: Op) -> CommandResult:
         target = destination = None
@@ -107,7 +128,14 @@ class Body:
             else:
                 destination = anchor
                 relation = Relation(arg.relation) if arg.relation else None
-        return self.robot.execute(command, target, relation=relation, destination=destination)
+        believed = None
+        if command in (MotorCommand.MOVE_TO, MotorCommand.FACE) and op.args:
+            believed = self.memory.entity(op.args[0].value).box
+        return self.robot.execute(command, target, relation=relation, destination=destination,
+                                  box=believed)
+
+    def _believed_box(self, handle: str) -> Box | None:
+        return self.memory.entity(handle).box if handle in self.memory else None
 
     def _anchor(self, handle: str) -> str | None:
         if handle not in self.memory:

@@ -40,7 +40,8 @@ class Decider:
         self.rt = runtime
 
     def space(self, segment: TaskSegment) -> OperatorSpace:
-        return OperatorSpace(self.rt.rules, segment.task, segment.goal_handle, segment.outer)
+        return OperatorSpace(self.rt.rules, segment.task, segment.goal_handle,
+                             (*segment.outer, segment.op))
 
     def choose(self, segment: TaskSegment) -> Choice | None:
         state = self.rt.state_with(segment.context())

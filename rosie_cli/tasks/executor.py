@@ -15,10 +15,10 @@ from enum import StrEnum
 
 from rosie_cli.events import Note, TaskEnded, TaskStarted
 from rosie_cli.memory.facts import Fact, State
-from rosie_cli.memory.schema import Op
+from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.tasks.decide import Choice, Decider, How
 from rosie_cli.tasks.goals import GoalGraph
-from rosie_cli.tasks.innate import is_primitive
+from rosie_cli.tasks.innate import BY_HANDLE, is_primitive
 from rosie_cli.tasks.innate.base import executed_fact
 from rosie_cli.tasks.innate.finding import ASK_HELP, RETRY_ELSEWHERE
 from rosie_cli.tasks.innate.hooks import Step, finished_fact
@@ -101,7 +101,11 @@ class Executor:
         if self._end_clause_reached():
             return None
         if self._satisfied(segment):
-            return self._advance(segment)
+            check = self._unseen_evidence(segment)
+            if check is None:
+                return self._advance(segment)
+            self.perform(segment, Choice(check, How.INNATE))
+            return None
         step = self.procedures.step(segment)
         if step is Step.FINISHED:
             segment.done.add(finished_fact(segment.task))
@@ -118,6 +122,25 @@ class Executor:
             return Pause(PauseKind.ASK_FIND_HELP, segment, choice.op.args[0].value)
         self.perform(segment, choice)
         return None
+
+    def _unseen_evidence(self, segment: TaskSegment) -> Op | None:
+        """A goal that holds as soon as it is chosen, on the strength of beliefs about things
+        that can be moved and are out of sight, is checked once: the agent looks at them
+        (view) first, since someone may have moved them."""
+        if not segment.verify or segment.executed or segment.goal == START:
+            return None
+        segment.verify = False
+        state = self.rt.state_with(segment.context())
+        for entity in sorted({a for d in segment.desired for a in d.args}):
+            look = Op("view1", (Arg("arg1", entity),))
+            movable = Fact("grabbable", (entity,)) in state  # furniture stays put
+            if movable and Fact("not-visible", (entity,)) in state and look not in \
+                    {*segment.outer, segment.op} and self._proposed(segment, state, look):
+                return look
+        return None
+
+    def _proposed(self, segment: TaskSegment, state: State, op: Op) -> bool:
+        return any(p.op == op for p in self.decider.space(segment).proposals(state))
 
     def _end_clause_reached(self) -> bool:
         """Finish (successfully) the outermost task whose end clause holds, and all inside it."""
@@ -198,6 +221,10 @@ class Executor:
     def _completed(self, segment: TaskSegment, op: Op) -> None:
         if segment.instructed == op:
             segment.instructed = None
+        if not is_primitive(op.task) and \
+                segment.executed.count(op) + 1 >= self.rt.config.max_repeats:
+            # done again and again and the goal still not reached: it does not help here
+            segment.failures[op] = self.rt.config.max_failures
         if op.task in MOVED:  # strategies tried in one place may be tried again in another
             segment.done = {f for f in segment.done if f.args[:1] and
                             f.args[0] not in RETRY_ELSEWHERE}
@@ -212,8 +239,10 @@ class Executor:
         segment.failures[op] = count
         segment.plan.clear()
         self.rt.events.emit(Note(f"{self.rt.label(op)} did not succeed: {why}"))
-        if count >= self.rt.config.max_failures and is_primitive(op.task):
-            self.finish(segment, failed=True)
+        own = BY_HANDLE.get(segment.task)
+        if count >= self.rt.config.max_failures and own is not None and \
+                op.task == own.primitive:
+            self.finish(segment, failed=True)  # its own motor command keeps failing
 
     # ---- instructions that change the current task --------------------------------------
     def instructed_subtask(self, segment: TaskSegment, op: Op) -> None:

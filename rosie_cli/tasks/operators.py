@@ -33,28 +33,31 @@ class Modelled:
 
 
 class OperatorSpace:
-    """Proposals, preferences and models for subtasks of ``task`` under goal ``goal``."""
+    """Proposals, preferences and models for subtasks of ``task`` under goal ``goal``.
+
+    ``exclude`` are the ops being executed (the task and the ones it is a step of): proposing
+    one of them again would go round in circles. The same task with other arguments is fine
+    (approaching the fridge while approaching the spoon in it).
+    """
 
     def __init__(self, rules: RuleStore, task: str, goal: str | None,
-                 exclude: Iterable[str] = ()) -> None:
+                 exclude: Iterable[Op] = ()) -> None:
         self.rules = rules
         self.task = task
         self.goal = goal
-        self.exclude = frozenset(exclude) | {task}
+        self.exclude = frozenset(exclude)
         self._proposal_rules = [
             r for r in rules.get(RuleKind.SUBTASK_PROPOSAL, task)
-        ] + [r for r in rules.of_kind(RuleKind.TASK_PROPOSAL) if r.op and r.op.task != task]
+        ] + rules.of_kind(RuleKind.TASK_PROPOSAL)
 
     def proposals(self, state: State) -> list[Proposed]:
         """Every proposed subtask in ``state``, deduplicated, in a deterministic order."""
         found: dict[Op, Proposed] = {}
         for rule in self._proposal_rules:
             assert rule.op is not None
-            if rule.op.task in self.exclude:
-                continue
             for bindings in rule.matches(state):
                 op = rule.op.substitute(bindings)
-                if op.variables() or op in found:
+                if op.variables() or op in found or op in self.exclude:
                     continue
                 found[op] = Proposed(op, rule, why_of(rule.condition, bindings))
         return [found[op] for op in sorted(found)]

@@ -26,10 +26,14 @@ class TaskSegment:
     plan: list[Op] = field(default_factory=list)
     #: A subtask the instructor gave for the current goal and that is not done yet.
     instructed: Op | None = None
+    #: The current goal seemed achieved when chosen, by beliefs about things not in view:
+    #: look at them once before believing it.
+    verify: bool = False
     failures: dict[Op, int] = field(default_factory=dict)
     start_state: State | None = None
     decisions: int = 0
-    outer: tuple[str, ...] = ()
+    #: the tasks (ops) this one is a step of, outermost first
+    outer: tuple[Op, ...] = ()
     #: how the task was shown when it started (its end is shown the same way)
     label: str = ""
 
@@ -53,6 +57,7 @@ class TaskSegment:
         self.plan.clear()
         self.done.clear()
         self.instructed = None
+        self.verify = True
 
 
 class TaskStack:
@@ -60,7 +65,7 @@ class TaskStack:
         self._segments: list[TaskSegment] = []
 
     def push(self, op: Op) -> TaskSegment:
-        outer = tuple(s.task for s in self._segments)
+        outer = tuple(s.op for s in self._segments)
         segment = TaskSegment(op, len(self._segments), outer=outer)
         self._segments.append(segment)
         return segment

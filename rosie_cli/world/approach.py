@@ -9,6 +9,7 @@ opening come first. A target in another region fails with ``NO_PATH``.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 from rosie_cli.world.catalogue import PhysicalKind
 from rosie_cli.world.driving import DRIVE_SPEED, Driver, failed, succeeded
@@ -18,9 +19,11 @@ from rosie_cli.world.handling import container_of, supports_of
 from rosie_cli.world.perception import Perception
 from rosie_cli.world.placement import Pose, front_poses, nearest_first, ring_poses
 from rosie_cli.world.scene import Scene
-from rosie_cli.world.types import CommandResult, Failure, MotorCommand
+from rosie_cli.world.types import Box, CommandResult, Failure, MotorCommand
 
 VISIBILITY_TRIES = 12
+#: How far from where it stands the robot goes to look at something from elsewhere (m).
+ELSEWHERE = 0.8
 
 
 class Approach:
@@ -38,17 +41,24 @@ class Approach:
             return None
         return math.hypot(x - robot.x, y - robot.y)
 
-    def move_to(self, entity: Entity) -> CommandResult:
+    def move_to(self, entity: Entity, believed: Box | None = None,
+                elsewhere: bool = False) -> CommandResult:
+        """Stand beside the entity; or beside where the agent believes it is (``believed``),
+        which is where the robot goes if the belief is out of date. ``elsewhere``: from
+        another side than where the robot stands now (to look at it from there)."""
         command = MotorCommand.MOVE_TO
         scene = self._scene
         if entity.id == scene.robot.held:
             return succeeded(command, 0.0, f"already holding {entity.id}")
-        here, there = scene.robot_room(), scene.room_of(entity.id)
+        if believed is not None and believed != entity.box:
+            entity = replace(entity, box=believed)
+        here = scene.robot_room()
+        there = scene.spec.room_at(entity.box.x, entity.box.y) or scene.room_of(entity.id)
         if there != here:
             return failed(command, Failure.NO_PATH,
                           f"{entity.id} is in {there}, the robot in {here}: drive to "
                           f"{there} first")
-        pose = self._standoff(entity)
+        pose = self._standoff(entity, elsewhere)
         if pose is None:
             return failed(command, Failure.NO_PATH, f"no free place to stand beside {entity.id}")
         robot = scene.robot
@@ -90,7 +100,7 @@ class Approach:
             tiers.append(around)
         return tiers
 
-    def _standoff(self, entity: Entity) -> Pose | None:
+    def _standoff(self, entity: Entity, elsewhere: bool = False) -> Pose | None:
         """The nearest free pose from which the entity is reachable, preferring poses from
         which it would also be visible (at most ``VISIBILITY_TRIES`` are looked from)."""
         robot = self._scene.robot
@@ -100,6 +110,8 @@ class Approach:
             tries = 0
             for pose in nearest_first(tier, robot.x, robot.y):
                 if self._scene.spec.room_at(pose.x, pose.y) != room:
+                    continue
+                if elsewhere and math.hypot(pose.x - robot.x, pose.y - robot.y) < ELSEWHERE:
                     continue
                 if footprint_distance(pose.x, pose.y, entity.box) > robot.reach:
                     continue

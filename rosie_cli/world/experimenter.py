@@ -2,6 +2,10 @@
 
 A command is the text after ``!`` in a session (``place fork1 on table1``). Each returns a
 short past-tense description, or raises :class:`ExperimenterError` with a readable message.
+``place OBJ on|in DEST`` puts it at the free spot nearest the front of the destination (the
+side its heading points to: a surface's edge, a cupboard's opening), nearest the middle of a
+drawer, or just behind the middle of an open-top basin (so it is not hidden under the near
+rim), and never further back than the robot can reach from the front.
 ``teleport OBJ X Y Z [ROOM]``: without ROOM, X Y Z are world coordinates; with ROOM (a
 waypoint id or a room name), X and Y are relative to that room's centre. Z is always the
 height of the object's base above the floor.
@@ -10,6 +14,7 @@ height of the object's base above the floor.
 from __future__ import annotations
 
 import difflib
+import math
 from enum import StrEnum
 
 from rosie_cli.errors import ExperimenterError
@@ -17,7 +22,13 @@ from rosie_cli.world.catalogue import PhysicalKind
 from rosie_cli.world.clock import SimClock
 from rosie_cli.world.entities import Entity
 from rosie_cli.world.geometry import circle_hits_box, grown, overlaps
-from rosie_cli.world.handling import find_spot, set_open, slide_blocker
+from rosie_cli.world.handling import (
+    behind_the_middle,
+    find_spot,
+    front_of,
+    set_open,
+    slide_blocker,
+)
 from rosie_cli.world.placement import SPOT_CLEARANCE
 from rosie_cli.world.scene import Scene
 from rosie_cli.world.types import Box, Relation
@@ -50,6 +61,18 @@ USAGE = {
 }
 _PLACEABLE = frozenset({PhysicalKind.OBJECT, PhysicalKind.OBSTACLE, PhysicalKind.ACTIVATABLE})
 _TELEPORTABLE = _PLACEABLE | {PhysicalKind.PERSON}
+
+
+#: How far behind its front edge something may be placed: so the robot, standing in front,
+#: can still reach it.
+FRONT_DEPTH = 0.45
+
+
+def _near_front(spot: Box, dest: Box) -> bool:
+    """Whether a spot is within reach of someone standing at the destination's front."""
+    along = (spot.x - dest.x) * math.cos(dest.yaw) + (spot.y - dest.y) * math.sin(dest.yaw)
+    half = max(spot.half_extents_xy())
+    return dest.length / 2 - along - half <= FRONT_DEPTH
 
 
 def _number(word: str) -> float | None:
@@ -136,7 +159,13 @@ class Experimenter:
             raise self._error(f"{dest.id} is not a surface: nothing can be placed on it")
         if relation is Relation.IN and not dest.info.receptacle:
             raise self._error(f"{dest.id} is not a receptacle: nothing can be placed in it")
-        spot = find_spot(self._scene, obj, dest, relation)
+        toward: tuple[float, float] | None = front_of(dest)
+        if relation is Relation.IN and dest.kind is PhysicalKind.DRAWER:
+            toward = None
+        elif relation is Relation.IN and dest.kind is PhysicalKind.BASIN:
+            toward = behind_the_middle(dest)
+        spot = find_spot(self._scene, obj, dest, relation, toward=toward,
+                         accept=lambda box: _near_front(box, dest.box))
         if spot is None:
             raise self._error(f"impossible placement: no free spot for {obj.id} {word} {dest.id}")
         self._put(obj, spot)

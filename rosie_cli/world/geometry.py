@@ -93,10 +93,12 @@ def is_on(a: Box, b: Box) -> bool:
 
 
 def is_in(a: Box, container: Box) -> bool:
-    """``a``'s centre is strictly inside the container (less a wall margin), bottom not below."""
+    """``a`` stands inside the container: its base is within the container's height (not below
+    its bottom, under its top less a margin) and its centre over the footprint (less a wall
+    margin). So a bottle standing in a shallow sink is in it, though it sticks out."""
     if a.bottom < container.bottom - _EPS:
         return False
-    if not container.bottom + IN_MARGIN < a.z < container.top - IN_MARGIN:
+    if not a.bottom < container.top - IN_MARGIN or not a.z > container.bottom + IN_MARGIN:
         return False
     return footprint_contains(a.x, a.y, container, IN_MARGIN)
 

@@ -12,7 +12,6 @@ from collections.abc import Callable
 from rosie_cli.world.catalogue import PhysicalKind
 from rosie_cli.world.entities import Entity
 from rosie_cli.world.geometry import (
-    IN_MARGIN,
     circle_hits_box,
     grown,
     is_in,
@@ -33,14 +32,37 @@ def obstacles(scene: Scene, exclude: set[str]) -> list[Box]:
     return boxes + scene.wall_boxes
 
 
+#: How far behind a basin's front edge things are put (m), but no further back than a little
+#: behind its middle.
+BASIN_BACK = 0.3
+BASIN_BEHIND_MIDDLE = 0.1
+#: How far behind a basin's near rim things are hidden from someone standing in front (m).
+RIM_SHADOW = 0.2
+
+
 def placement_area(dest: Entity, relation: Relation) -> Area:
     """Where things go ON the destination's top or IN its inner volume."""
     if relation is Relation.ON:
         return Area(grown(dest.box, -SURFACE_MARGIN), dest.box.top, overhang=True)
     inner = dest.inner_volume()
     if dest.kind is PhysicalKind.BASIN:
-        return Area(inner, inner.bottom, max_centre=dest.box.top - IN_MARGIN - 0.005)
+        # an open basin: things stand on its floor and may stick out above the rim
+        return Area(inner, inner.bottom)
     return Area(inner, inner.bottom, max_top=inner.top)
+
+
+def behind_the_middle(dest: Entity) -> tuple[float, float]:
+    """Where things go in an open basin: far enough behind its near rim not to be hidden
+    under it, near enough to the front to be reached from there."""
+    b = dest.box
+    inward = max(b.length / 2 - BASIN_BACK, -BASIN_BEHIND_MIDDLE)
+    return (b.x + math.cos(b.yaw) * inward, b.y + math.sin(b.yaw) * inward)
+
+
+def front_of(dest: Entity) -> tuple[float, float]:
+    """The middle of a destination's front edge (the side its heading points to)."""
+    b = dest.box
+    return (b.x + math.cos(b.yaw) * b.length / 2, b.y + math.sin(b.yaw) * b.length / 2)
 
 
 def find_spot(
@@ -65,6 +87,17 @@ def find_spot(
         exclude.add(container.id)
         check = _inside(container.inner_volume(), accept)
     blocking = obstacles(scene, exclude)
+    if relation is Relation.IN and dest.kind is PhysicalKind.BASIN:
+        # out of sight behind the near rim only if there is no room elsewhere
+        seen = _best_spot(obj, dest, area, blocking, target, _out_of_rim_shadow(dest, check))
+        if seen is not None:
+            return seen
+    return _best_spot(obj, dest, area, blocking, target, check)
+
+
+def _best_spot(obj: Entity, dest: Entity, area: Area, blocking: list[Box],
+               target: tuple[float, float],
+               check: Callable[[Box], bool] | None) -> Box | None:
     best: Box | None = None
     yaws = [dest.box.yaw]
     if abs(math.sin(obj.box.yaw - dest.box.yaw)) > 1e-6:  # not the same footprint
@@ -77,6 +110,20 @@ def find_spot(
                                  - 1e-9):
             best = spot
     return best
+
+
+def _out_of_rim_shadow(basin: Entity,
+                       accept: Callable[[Box], bool] | None) -> Callable[[Box], bool]:
+    """In an open basin, not right behind the near rim, where someone standing in front cannot
+    see it (unless it sticks out above the rim)."""
+    b = basin.box
+    c, s = math.cos(b.yaw), math.sin(b.yaw)
+
+    def ok(spot: Box) -> bool:
+        from_front = b.length / 2 - ((spot.x - b.x) * c + (spot.y - b.y) * s)
+        visible = spot.top > b.top or from_front - max(spot.half_extents_xy()) >= RIM_SHADOW
+        return visible and (accept is None or accept(spot))
+    return ok
 
 
 def _distance(box: Box, point: tuple[float, float]) -> float:

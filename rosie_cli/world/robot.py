@@ -17,6 +17,7 @@ nearest the middle of its inner volume (most visible from in front of it); both 
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 from rosie_cli.world.approach import Approach
 from rosie_cli.world.catalogue import PhysicalKind
@@ -31,7 +32,9 @@ from rosie_cli.world.geometry import (
     overlaps,
 )
 from rosie_cli.world.handling import (
+    behind_the_middle,
     find_spot,
+    front_of,
     obstacles,
     set_open,
     slide_blocker,
@@ -91,12 +94,17 @@ class RobotController:
         x: float | None = None,
         y: float | None = None,
         distance: float | None = None,
+        box: Box | None = None,
+        elsewhere: bool = False,
     ) -> CommandResult:
         """Run one motor command; the clock advances by its duration.
 
         ``TURN`` needs ``degrees``, ``GO_TO_XY`` needs ``x`` and ``y``, ``DRIVE`` needs
         ``distance`` (metres; negative: backward), ``STOP`` needs nothing; the others need a
         target id (and ``PUT_DOWN`` on or in something a relation and a destination).
+        ``MOVE_TO`` and ``FACE`` go by ``box``, where the agent believes the target is, when
+        it is given (the belief may be out of date: the robot then finds nothing there).
+        ``MOVE_TO`` with ``elsewhere`` stands on another side than where the robot is now.
         """
         command = MotorCommand(command)
         if command in _BASE_COMMANDS:
@@ -104,7 +112,7 @@ class RobotController:
         else:
             if target is None:
                 raise ValueError(f"{command.name} needs a target id")
-            result = self._dispatch(command, target, relation, destination)
+            result = self._dispatch(command, target, relation, destination, box, elsewhere)
         self._clock.advance(result.duration_s)
         return result
 
@@ -127,15 +135,16 @@ class RobotController:
         return self._driver.stop()
 
     def _dispatch(
-        self, command: MotorCommand, target: str, relation: Relation | None, destination: str | None
+        self, command: MotorCommand, target: str, relation: Relation | None,
+        destination: str | None, believed: Box | None = None, elsewhere: bool = False,
     ) -> CommandResult:
         entity = self._scene.entities.get(target)
         if entity is None:
             return failed(command, Failure.UNKNOWN_TARGET, f"there is no {target!r} in this world")
         if command is MotorCommand.MOVE_TO:
-            return self._move_to(entity)
+            return self._approach.move_to(entity, believed, elsewhere)
         if command is MotorCommand.FACE:
-            return self._face(entity)
+            return self._face(entity, believed)
         if command is MotorCommand.PICK_UP:
             return self._pick_up(entity)
         if command is MotorCommand.PUT_DOWN:
@@ -149,15 +158,13 @@ class RobotController:
     def _turn_to(self, yaw: float) -> float:
         return self._driver.turn_to(yaw)
 
-    def _face(self, entity: Entity) -> CommandResult:
+    def _face(self, entity: Entity, believed: Box | None = None) -> CommandResult:
         robot = self._scene.robot
         if entity.id == robot.held:
             return succeeded(MotorCommand.FACE, 0.0, f"{entity.id} is in the gripper")
-        duration = self._turn_to(heading_to(robot.x, robot.y, entity.box.x, entity.box.y))
+        where = believed or entity.box
+        duration = self._turn_to(heading_to(robot.x, robot.y, where.x, where.y))
         return succeeded(MotorCommand.FACE, duration, f"faced {entity.id}")
-
-    def _move_to(self, entity: Entity) -> CommandResult:
-        return self._approach.move_to(entity)
 
     # ------------------------------------------------------------------ manipulation
 
@@ -225,13 +232,38 @@ class RobotController:
         robot = self._scene.robot
         state = self.state()
         toward = (robot.x, robot.y) if relation is Relation.ON else None
+        if relation is Relation.IN and dest.kind is PhysicalKind.BASIN:
+            toward = behind_the_middle(dest)
+        elif relation is Relation.IN and dest.kind is PhysicalKind.RECEPTACLE:
+            toward = front_of(dest)  # front row first, so what is inside stays in sight
         spot = find_spot(self._scene, entity, dest, relation, toward,
                          lambda box: is_reachable(state, box))
+        moved = 0.0
+        if spot is None:  # nothing free within reach: step along to a free spot further on
+            spot, moved = self._step_to_free_spot(entity, relation, dest, toward)
         if spot is None:
             detail = f"no free spot {relation} {dest.id} within reach"
             return failed(command, Failure.NO_ROOM, detail)
         self._scene.release(spot)
-        return succeeded(command, DURATIONS[command], f"put {entity.id} {relation} {dest.id}")
+        return succeeded(command, DURATIONS[command] + moved,
+                         f"put {entity.id} {relation} {dest.id}")
+
+    def _step_to_free_spot(self, entity: Entity, relation: Relation, dest: Entity,
+                           toward: tuple[float, float] | None) -> tuple[Box | None, float]:
+        """A free spot elsewhere on/in the destination and a place to stand within reach of it,
+        in the same room; the robot moves there (part of putting down, as a person steps along
+        a counter). Returns the spot and the time it took, or (None, 0)."""
+        spot = find_spot(self._scene, entity, dest, relation, toward)
+        if spot is None:
+            return None, 0.0
+        held = self._scene.robot.held
+        marker = replace(dest, id=f"{dest.id}#spot", box=spot)
+        result = self._approach.move_to(marker, spot)
+        self._scene.robot.held = held
+        self._scene.update_held()
+        if not result.ok or not is_reachable(self.state(), spot):
+            return None, result.duration_s
+        return spot, result.duration_s
 
     def _put_on_floor(self, entity: Entity) -> CommandResult:
         """On the floor: in view in front of the robot if there is room, else it turns to the

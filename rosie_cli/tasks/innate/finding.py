@@ -3,7 +3,8 @@ not know where it is.
 
 find has a proposal and a model (+confirmed), so the planner can use it. Inside, its strategies
 are innate subtask proposals preferred in this order: short-term memory (go to the room it is
-in; find the surface or receptacle it is on or in; open that receptacle), a local scan, long-term
+in; find the surface or receptacle it is on or in; open that receptacle, or go and look into it
+or at the surface), a local scan, long-term
 memory (recall: its rules are added by the mental tasks when they exist, at the same priority),
 asking the instructor for help, and exploring the building. A scan, a request for help and an
 exploration are each done at most once per find (and, for scan and help, once per room).
@@ -23,6 +24,8 @@ from rosie_cli.tasks.innate.base import (
     Variant,
     executed_fact,
 )
+from rosie_cli.tasks.innate.hooks import MotorCall, MotorContext
+from rosie_cli.world.types import MotorCommand
 
 OBJ = "?o"
 ARG = fact("^arg1", OBJ)
@@ -35,6 +38,9 @@ UNTIL_VISIBLE = (Arg("until", OBJ, S.VISIBLE.value),)
 SCAN_FOR_IT = Op("scan1", UNTIL_VISIBLE)
 EXPLORE_FOR_IT = Op("explore1", UNTIL_VISIBLE)
 HELP = Op(ASK_HELP, (Arg("arg1", OBJ),))
+PEEK = "!peek"
+LOOK_AGAIN = Op(PEEK, (Arg("arg1", OBJ), Arg("arg2", "?r", "in")))
+LOOK_AGAIN_ON = Op(PEEK, (Arg("arg1", OBJ), Arg("arg2", "?r", "on")))
 
 
 def _once(op: Op) -> tuple[tuple[Fact, ...], ...]:
@@ -57,13 +63,45 @@ STRATEGIES = (
     _strategy(Op("open1", (Arg("arg1", "?r"),)), SHORT_TERM,
               fact("in", OBJ, "?r"), fact("receptacle", "?r"), fact(S.CLOSED.value, "?r"),
               fact(S.CONFIRMED.value, "?r")),
+    # go and look into the receptacle, or at the surface, it is said to be in or on
+    _strategy(Op("approach1", (Arg("arg1", "?r"),)), SHORT_TERM,
+              fact("in", OBJ, "?r"), fact("receptacle", "?r"), fact(S.CONFIRMED.value, "?r"),
+              fact(S.NOT_REACHABLE.value, "?r"), negated=((fact(S.CLOSED.value, "?r"),),)),
+    _strategy(Op("approach1", (Arg("arg1", "?s"),)), SHORT_TERM,
+              fact("on", OBJ, "?s"), fact(S.CONFIRMED.value, "?s"),
+              fact(S.NOT_REACHABLE.value, "?s")),
+    # standing at it and still not seeing the thing: look from another side, once
+    _strategy(LOOK_AGAIN, SHORT_TERM - 1, fact("in", OBJ, "?r"), fact("receptacle", "?r"),
+              fact(S.REACHABLE.value, "?r"),
+              negated=((fact(S.CLOSED.value, "?r"),), *_once(LOOK_AGAIN))),
+    _strategy(LOOK_AGAIN_ON, SHORT_TERM - 1, fact("on", OBJ, "?r"),
+              fact(S.REACHABLE.value, "?r"), negated=_once(LOOK_AGAIN_ON)),
     _strategy(SCAN_FOR_IT, LOCAL, negated=_once(SCAN_FOR_IT)),
     _strategy(HELP, INTERACT, negated=_once(HELP)),
     _strategy(EXPLORE_FOR_IT, GLOBAL, negated=_once(EXPLORE_FOR_IT)),
 )
 
 #: Once the robot is somewhere else, these strategies may be tried again.
-RETRY_ELSEWHERE = frozenset({"scan1", ASK_HELP})
+RETRY_ELSEWHERE = frozenset({"scan1", ASK_HELP, PEEK})
+
+
+def _peek_motor(op: Op, ctx: MotorContext) -> MotorCall | str:
+    """Go round the receptacle (or surface) the thing is said to be in (on), to where one can
+    see into it: the stand-off of the thing, placed at the receptacle."""
+    thing, holder = op.args[0].value, op.args[1].value
+    target, where = ctx.anchor(thing), ctx.box(holder)
+    if target is None or where is None:
+        return "it has not been seen"
+    return MotorCall(MotorCommand.MOVE_TO, target=target, box=where)
+
+
+#: Looking for something where it is said to be, from wherever it can be seen: a primitive of
+#: find's (not a task to command).
+PEEK_TASK = InnateTask(
+    "peek", Family.PERCEPTION,
+    (Variant(Op("peek1", (Arg("arg1", OBJ), Arg("arg2", "?r", "?rel"))), ()),),
+    (GoalSpec(executes_motor=True),), motor=MotorCommand.MOVE_TO, modelled=False,
+    motor_mapping=_peek_motor)
 
 _MISSING = (fact(S.NOT_CONFIRMED.value, OBJ),)
 
@@ -76,4 +114,4 @@ FIND = InnateTask(
     strategies=STRATEGIES,
 )
 
-TASKS = (FIND,)
+TASKS = (FIND, PEEK_TASK)

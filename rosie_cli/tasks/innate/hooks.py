@@ -17,7 +17,7 @@ from enum import StrEnum
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.semantic import Building
-from rosie_cli.world.types import MotorCommand, Relation, RobotState
+from rosie_cli.world.types import Box, MotorCommand, Relation, RobotState
 
 FINISHED = "^finished"
 
@@ -49,8 +49,14 @@ class ProcedureView:
 
 Procedure = Callable[[ProcedureView], "Op | Step | None"]
 
-#: The anchor (percept id) of an entity handle, or None if it has not been seen.
-AnchorOf = Callable[[str], "str | None"]
+@dataclass(frozen=True)
+class MotorContext:
+    """What a motor mapping may use: the anchor (percept id) of an entity handle (None if it
+    has not been seen), where the agent believes an entity is, and proprioception."""
+
+    anchor: Callable[[str], str | None]
+    box: Callable[[str], Box | None]
+    robot: RobotState
 
 
 @dataclass(frozen=True)
@@ -65,11 +71,12 @@ class MotorCall:
     x: float | None = None
     y: float | None = None
     distance: float | None = None
+    elsewhere: bool = False
+    box: Box | None = None
 
 
-#: Turns a primitive op into a motor call (or a reason it cannot), given anchors and the
-#: robot's proprioception.
-MotorMapping = Callable[[Op, AnchorOf, RobotState], "MotorCall | str"]
+#: Turns a primitive op into a motor call (or a reason it cannot).
+MotorMapping = Callable[[Op, MotorContext], "MotorCall | str"]
 
 
 def finished_fact(task: str) -> Fact:

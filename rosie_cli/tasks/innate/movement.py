@@ -20,15 +20,15 @@ from rosie_cli.memory.semantic import Building
 from rosie_cli.memory.vocabulary import StateWord as S
 from rosie_cli.tasks.innate.base import Family, GoalSpec, InnateTask, Strategy, Variant
 from rosie_cli.tasks.innate.hooks import (
-    AnchorOf,
     MotorCall,
+    MotorContext,
     Procedure,
     ProcedureView,
     Step,
     coordinate,
     point,
 )
-from rosie_cli.world.types import MotorCommand, RobotState
+from rosie_cli.world.types import MotorCommand
 
 #: Within this distance (m) of a waypoint, the robot counts as being at it.
 NEAR = 0.5
@@ -154,7 +154,7 @@ GO_TO_WAYPOINT = _at_waypoint("go-to-waypoint", _toward)
 GO_TO_NEXT_WAYPOINT = _at_waypoint("go-to-next-waypoint", _next_edge)
 
 
-def _xy_motor(op: Op, anchor: AnchorOf, robot: RobotState) -> MotorCall | str:
+def _xy_motor(op: Op, ctx: MotorContext) -> MotorCall | str:
     x, y = coordinate(op.args[0].value)
     return MotorCall(MotorCommand.GO_TO_XY, x=x, y=y)
 

@@ -16,9 +16,9 @@ from rosie_cli.memory.facts import fact
 from rosie_cli.memory.schema import Arg, Op, becomes
 from rosie_cli.memory.vocabulary import StateWord as S
 from rosie_cli.tasks.innate.base import Family, GoalSpec, InnateTask, Variant
-from rosie_cli.tasks.innate.hooks import AnchorOf, MotorCall, ProcedureView, Step
+from rosie_cli.tasks.innate.hooks import MotorCall, MotorContext, ProcedureView, Step
 from rosie_cli.tasks.innate.movement import IN_CLOSED
-from rosie_cli.world.types import MotorCommand, RobotState
+from rosie_cli.world.types import MotorCommand
 
 OBJ = "?o"
 _SEEN = fact(S.CONFIRMED.value, OBJ)
@@ -49,7 +49,7 @@ def _scan_step(view: ProcedureView) -> Op | Step | None:
     return Op("!scan") if turns < SCAN_STEPS else Step.FINISHED
 
 
-def _scan_motor(op: Op, anchor: AnchorOf, robot: RobotState) -> MotorCall | str:
+def _scan_motor(op: Op, ctx: MotorContext) -> MotorCall | str:
     return MotorCall(MotorCommand.TURN, degrees=360.0 / SCAN_STEPS)
 
 

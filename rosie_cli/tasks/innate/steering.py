@@ -9,8 +9,8 @@ import math
 from rosie_cli.memory.facts import fact
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.tasks.innate.base import Family, GoalSpec, InnateTask, Variant
-from rosie_cli.tasks.innate.hooks import AnchorOf, MotorCall, MotorMapping, measure_value
-from rosie_cli.world.types import MotorCommand, RobotState
+from rosie_cli.tasks.innate.hooks import MotorCall, MotorContext, MotorMapping, measure_value
+from rosie_cli.world.types import MotorCommand
 
 #: Headings of the cardinal directions (north is +y).
 CARDINAL_YAW = {"east": 0.0, "north": 90.0, "west": 180.0, "south": -90.0}
@@ -31,7 +31,7 @@ def _command(word: str, command: MotorCommand, mapping: MotorMapping,
                       motor_mapping=mapping)
 
 
-def _drive(op: Op, anchor: AnchorOf, robot: RobotState) -> MotorCall | str:
+def _drive(op: Op, ctx: MotorContext) -> MotorCall | str:
     return MotorCall(MotorCommand.DRIVE, distance=measure_value(op.args[0].value))
 
 
@@ -47,17 +47,17 @@ def turn_degrees(text: str) -> float:
     return measure_value(text)
 
 
-def _turn(op: Op, anchor: AnchorOf, robot: RobotState) -> MotorCall | str:
+def _turn(op: Op, ctx: MotorContext) -> MotorCall | str:
     return MotorCall(MotorCommand.TURN, degrees=turn_degrees(op.args[0].value))
 
 
-def _orient(op: Op, anchor: AnchorOf, robot: RobotState) -> MotorCall | str:
+def _orient(op: Op, ctx: MotorContext) -> MotorCall | str:
     target = CARDINAL_YAW[op.args[0].value]
-    delta = (target - math.degrees(robot.yaw) + 180.0) % 360.0 - 180.0
+    delta = (target - math.degrees(ctx.robot.yaw) + 180.0) % 360.0 - 180.0
     return MotorCall(MotorCommand.TURN, degrees=delta)
 
 
-def _stop(op: Op, anchor: AnchorOf, robot: RobotState) -> MotorCall | str:
+def _stop(op: Op, ctx: MotorContext) -> MotorCall | str:
     return MotorCall(MotorCommand.STOP)
 
 
