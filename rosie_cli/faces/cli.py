@@ -1,9 +1,10 @@
-"""The ``rosie`` command: the REPL, ``run``, ``dump`` and ``diff``.
+"""The ``rosie`` command: the REPL, ``run``, ``dump``, ``diff`` and ``bench``.
 
     rosie [--world W] [--knowledge FILE] [--seed N] [--agent normal|strict]
     rosie run SCRIPT... [--world W] [--knowledge FILE] [--report FILE.json] [--check GOLDEN]
     rosie dump [--knowledge FILE] [--format text|json]
     rosie diff A B
+    rosie bench moves [--n 100] [--seed S] [--agent normal|strict|both] [--report FILE.json]
 
 Only this module (and the REPL) catch rosie_cli's errors; they print the message and exit 2.
 """
@@ -24,7 +25,7 @@ if TYPE_CHECKING:
     from rosie_cli.memory.persistence import Knowledge
     from rosie_cli.session import Session
 
-SUBCOMMANDS = ("run", "dump", "diff")
+SUBCOMMANDS = ("run", "dump", "diff", "bench")
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -68,8 +69,8 @@ def _session(ns: argparse.Namespace) -> Session:
 def _repl(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(
         prog="rosie", description="Teach a simulated robot new tasks in restricted English.",
-        epilog="Subcommands: rosie run SCRIPT..., rosie dump, rosie diff A B "
-               "(rosie SUBCOMMAND --help).")
+        epilog="Subcommands: rosie run SCRIPT..., rosie dump, rosie diff A B, "
+               "rosie bench moves (rosie SUBCOMMAND --help).")
     _session_options(parser)
     parser.add_argument("--version", action="version", version=f"rosie_cli {__version__}")
     ns = parser.parse_args(argv)
@@ -177,4 +178,41 @@ def _diff(argv: list[str]) -> int:
     return 1
 
 
-_COMMANDS = {"run": _run, "dump": _dump, "diff": _diff}
+def _bench(argv: list[str]) -> int:
+    parser = argparse.ArgumentParser(prog="rosie bench", description="Run an experiment of "
+                                     "the dissertation and print its figures.")
+    experiments = parser.add_subparsers(dest="experiment", required=True, metavar="EXPERIMENT")
+    moves = experiments.add_parser("moves", help="ch. 7.5: move taught once, then N random "
+                                   "moves in a changing kitchen (Table 7.4, Fig. 7.6)",
+                                   description="Teach move once, then give N random move "
+                                   "commands in a changing kitchen; print Table 7.4 and the "
+                                   "search effort per task (Fig. 7.6).")
+    moves.add_argument("--n", type=_at_least_one, default=100, help="tasks per agent "
+                       "(default 100)")
+    moves.add_argument("--seed", type=int, default=0, help="seed of the commands and changes "
+                       "(the same for every agent)")
+    moves.add_argument("--agent", choices=("normal", "strict", "both"), default="both",
+                       help="which agent to run (default both: normal, then strict)")
+    moves.add_argument("--report", type=Path, help="write the figures as JSON to this file")
+    ns = parser.parse_args(argv)
+    from rosie_cli.faces.bench import bench_moves
+    from rosie_cli.faces.render import make_console
+    from rosie_cli.tasks.innate.base import AgentVariant
+
+    names = ("normal", "strict") if ns.agent == "both" else (ns.agent,)
+    bench_moves([AgentVariant(name) for name in names], ns.n, ns.seed, ns.report,
+                out=make_console(sys.stdout), err=make_console(sys.stderr))
+    return 0
+
+
+def _at_least_one(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a whole number: {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, not {value}")
+    return value
+
+
+_COMMANDS = {"run": _run, "dump": _dump, "diff": _diff, "bench": _bench}

@@ -81,16 +81,19 @@ class MovesExperiment:
     def run(self, progress: Callable[[], None] | None = None) -> AgentResult:
         result = AgentResult(self.agent.value)
         started = time.perf_counter()
-        self._teach()
-        for _ in range(self.n):
-            result.tasks.append(self._one_task())
-            self._change_world()
-            if progress is not None:
-                progress()
-        result.wall_s = time.perf_counter() - started
-        result.sim_s = self.session.sim.clock.now_s
-        result.rules_learned = len(self.session.agent.rules.learned())
-        self.session.close()
+        try:
+            self._teach()
+            for number in range(self.n):
+                result.tasks.append(self._one_task())
+                if number < self.n - 1:
+                    self._change_world()
+                if progress is not None:
+                    progress()
+            result.wall_s = time.perf_counter() - started
+            result.sim_s = self.session.sim.clock.now_s
+            result.rules_learned = len(self.session.agent.rules.learned())
+        finally:
+            self.session.close()
         return result
 
     def _teach(self) -> None:
@@ -101,8 +104,14 @@ class MovesExperiment:
                          f"{word(destination)}.")
 
     def _pick(self) -> tuple[str, str]:
-        obj = self.rng.choice(OBJECTS)
-        return obj, self.rng.choice(sorted(DESTINATIONS))
+        """A random object and destination where the object is not already (a command that
+        is already done would measure nothing)."""
+        facts = self.session.sim.facts()
+        while True:
+            obj = self.rng.choice(OBJECTS)
+            destination = self.rng.choice(sorted(DESTINATIONS))
+            if f"{DESTINATIONS[destination]}({obj},{destination})" not in facts:
+                return obj, destination
 
     def _one_task(self) -> TaskRecord:
         obj, destination = self._pick()

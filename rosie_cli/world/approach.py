@@ -22,6 +22,10 @@ from rosie_cli.world.scene import Scene
 from rosie_cli.world.types import Box, CommandResult, Failure, MotorCommand
 
 VISIBILITY_TRIES = 12
+#: How many places to stand the robot looks from, at most, to see a place it cannot see.
+LOOK_TRIES = 24
+#: The share of a place's sample points the camera must see for the place to be in sight.
+PLACE_IN_SIGHT = 0.6
 #: How far from where it stands the robot goes to look at something from elsewhere (m).
 ELSEWHERE = 0.8
 
@@ -61,15 +65,7 @@ class Approach:
         pose = self._standoff(entity, elsewhere)
         if pose is None:
             return failed(command, Failure.NO_PATH, f"no free place to stand beside {entity.id}")
-        robot = scene.robot
-        distance = self._path_length(pose.x, pose.y) or 0.0
-        duration = 0.0
-        if distance > 1e-6:
-            duration += self._driver.turn_to(heading_to(robot.x, robot.y, pose.x, pose.y))
-        robot.x, robot.y = pose.x, pose.y
-        duration += distance / DRIVE_SPEED
-        duration += self._driver.turn_to(heading_to(pose.x, pose.y, entity.box.x, entity.box.y))
-        return succeeded(command, duration, f"moved to {entity.id}")
+        return succeeded(command, self._drive_to(pose, entity.box), f"moved to {entity.id}")
 
     def _standoff_tiers(self, entity: Entity) -> list[list[Pose]]:
         """Candidate poses, best tier first: in front of openings, else all around."""
@@ -102,11 +98,12 @@ class Approach:
 
     def _standoff(self, entity: Entity, elsewhere: bool = False) -> Pose | None:
         """The nearest free pose from which the entity is reachable, preferring poses from
-        which it would also be visible (at most ``VISIBILITY_TRIES`` are looked from)."""
+        which it would also be visible (at most ``VISIBILITY_TRIES`` per tier are looked from),
+        then better tiers; if it is visible from none, the nearest of the best tier."""
         robot = self._scene.robot
         room = self._scene.robot_room()
+        fallback: Pose | None = None
         for tier in self._standoff_tiers(entity):
-            fallback: Pose | None = None
             tries = 0
             for pose in nearest_first(tier, robot.x, robot.y):
                 if self._scene.spec.room_at(pose.x, pose.y) != room:
@@ -122,9 +119,53 @@ class Approach:
                     tries += 1
                     if self._visible_from(pose, entity):
                         return pose
-            if fallback is not None:
-                return fallback
+        return fallback
+
+    def look_from_elsewhere(self, entity: Entity, believed: Box) -> float | None:
+        """Stand where the believed place of the entity is in sight (not blocked by other
+        things) and face it; the time it took, or None if no such place is near.
+
+        Whether a place is in sight is a geometric question about the place, not about the
+        entity, so the robot learns nothing here that it would not see from there.
+        """
+        robot = self._scene.robot
+        room = self._scene.robot_room()
+        target = replace(entity, box=believed)
+        tries = 0
+        for tier in self._standoff_tiers(target):
+            for pose in nearest_first(tier, robot.x, robot.y):
+                if tries >= LOOK_TRIES:
+                    return None
+                if (self._scene.spec.room_at(pose.x, pose.y) != room
+                        or self._scene.robot_collides(pose.x, pose.y)):
+                    continue
+                tries += 1
+                if self._place_in_sight_from(pose, believed):
+                    return self._drive_to(pose, believed)
         return None
+
+    def _drive_to(self, pose: Pose, facing: Box) -> float:
+        robot = self._scene.robot
+        distance = self._path_length(pose.x, pose.y) or 0.0
+        duration = 0.0
+        if distance > 1e-6:
+            duration += self._driver.turn_to(heading_to(robot.x, robot.y, pose.x, pose.y))
+        robot.x, robot.y = pose.x, pose.y
+        duration += distance / DRIVE_SPEED
+        return duration + self._driver.turn_to(heading_to(pose.x, pose.y, facing.x, facing.y))
+
+    def _place_in_sight_from(self, pose: Pose, place: Box) -> bool:
+        robot = self._scene.robot
+        saved = (robot.x, robot.y, robot.yaw)
+        robot.x, robot.y = pose.x, pose.y
+        robot.yaw = heading_to(pose.x, pose.y, place.x, place.y)
+        self._scene.update_held()
+        try:
+            return (self._perception.in_view(place)
+                    and self._perception.line_of_sight(place) >= PLACE_IN_SIGHT)
+        finally:
+            robot.x, robot.y, robot.yaw = saved
+            self._scene.update_held()
 
     def _visible_from(self, pose: Pose, entity: Entity) -> bool:
         """Whether the entity would be visible from the pose, facing it."""

@@ -23,7 +23,7 @@ from rosie_cli.world.clock import SimClock
 from rosie_cli.world.entities import Entity
 from rosie_cli.world.geometry import circle_hits_box, grown, overlaps
 from rosie_cli.world.handling import (
-    behind_the_middle,
+    deep_in_reach,
     find_spot,
     front_of,
     set_open,
@@ -163,7 +163,7 @@ class Experimenter:
         if relation is Relation.IN and dest.kind is PhysicalKind.DRAWER:
             toward = None
         elif relation is Relation.IN and dest.kind is PhysicalKind.BASIN:
-            toward = behind_the_middle(dest)
+            toward = deep_in_reach(dest)
         spot = find_spot(self._scene, obj, dest, relation, toward=toward,
                          accept=lambda box: _near_front(box, dest.box))
         if spot is None:

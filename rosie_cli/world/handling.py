@@ -13,10 +13,12 @@ from rosie_cli.world.catalogue import PhysicalKind
 from rosie_cli.world.entities import Entity
 from rosie_cli.world.geometry import (
     circle_hits_box,
+    footprint_corners,
     grown,
     is_in,
     is_on,
     overlaps,
+    to_local,
 )
 from rosie_cli.world.placement import Area, free_spot, within
 from rosie_cli.world.scene import Scene
@@ -32,10 +34,9 @@ def obstacles(scene: Scene, exclude: set[str]) -> list[Box]:
     return boxes + scene.wall_boxes
 
 
-#: How far behind a basin's front edge things are put (m), but no further back than a little
-#: behind its middle.
-BASIN_BACK = 0.3
-BASIN_BEHIND_MIDDLE = 0.1
+#: How far behind a basin's front edge things go first (m): as deep as someone standing in front
+#: still reaches, so a basin fills from the back and what is in it stays in sight.
+BASIN_DEPTH = 0.45
 #: How far behind a basin's near rim things are hidden from someone standing in front (m).
 RIM_SHADOW = 0.2
 
@@ -51,11 +52,11 @@ def placement_area(dest: Entity, relation: Relation) -> Area:
     return Area(inner, inner.bottom, max_top=inner.top)
 
 
-def behind_the_middle(dest: Entity) -> tuple[float, float]:
-    """Where things go in an open basin: far enough behind its near rim not to be hidden
-    under it, near enough to the front to be reached from there."""
+def deep_in_reach(dest: Entity) -> tuple[float, float]:
+    """Where things go first in an open basin: as far back as can be reached from in front of
+    it (so the front row stays free for later), never beyond its back."""
     b = dest.box
-    inward = max(b.length / 2 - BASIN_BACK, -BASIN_BEHIND_MIDDLE)
+    inward = max(b.length / 2 - BASIN_DEPTH, -b.length / 2)
     return (b.x + math.cos(b.yaw) * inward, b.y + math.sin(b.yaw) * inward)
 
 
@@ -72,10 +73,12 @@ def find_spot(
     relation: Relation,
     toward: tuple[float, float] | None = None,
     accept: Callable[[Box], bool] | None = None,
+    hidden_ok: bool = True,
 ) -> Box | None:
     """A free spot for ``obj`` on/in ``dest``, nearest to ``toward`` (default: its centre).
 
-    The object is tried aligned with the destination, then as it is turned now.
+    The object is tried aligned with the destination, then as it is turned now. In an open
+    basin, spots in sight from its front come first; hidden ones only if ``hidden_ok``.
     """
     area = placement_area(dest, relation)
     target = toward if toward is not None else (area.box.x, area.box.y)
@@ -88,9 +91,13 @@ def find_spot(
         check = _inside(container.inner_volume(), accept)
     blocking = obstacles(scene, exclude)
     if relation is Relation.IN and dest.kind is PhysicalKind.BASIN:
-        # out of sight behind the near rim only if there is no room elsewhere
-        seen = _best_spot(obj, dest, area, blocking, target, _out_of_rim_shadow(dest, check))
-        if seen is not None:
+        # out of sight behind the near rim or another thing in it only if there is no room
+        # elsewhere
+        contents = [e.box for i, e in scene.entities.items()
+                    if i not in exclude and i != scene.robot.held and is_in(e.box, dest.box)]
+        in_sight = _not_hiding(dest, contents, _out_of_rim_shadow(dest, check))
+        seen = _best_spot(obj, dest, area, blocking, target, in_sight)
+        if seen is not None or not hidden_ok:
             return seen
     return _best_spot(obj, dest, area, blocking, target, check)
 
@@ -110,6 +117,33 @@ def _best_spot(obj: Entity, dest: Entity, area: Area, blocking: list[Box],
                                  - 1e-9):
             best = spot
     return best
+
+
+def _not_hiding(basin: Entity, contents: list[Box],
+                accept: Callable[[Box], bool]) -> Callable[[Box], bool]:
+    """In a basin seen from its front: neither hiding something already in it nor hidden by
+    it (a thing in front at least as tall as the thing behind it, side by side in the view)."""
+    frame = basin.box
+
+    def extent(b: Box) -> tuple[float, float, float]:
+        points = [to_local(x, y, frame) for x, y in footprint_corners(b)]
+        return (max(p[0] for p in points), min(p[1] for p in points),
+                max(p[1] for p in points))
+
+    def hides(front: Box, back: Box) -> bool:
+        return front.top >= back.top - 1e-9
+
+    def ok(spot: Box) -> bool:
+        along, low, high = extent(spot)
+        for other in contents:
+            o_along, o_low, o_high = extent(other)
+            if low >= o_high or o_low >= high:
+                continue  # side by side
+            front, back = (spot, other) if along > o_along else (other, spot)
+            if hides(front, back):
+                return False
+        return accept(spot)
+    return ok
 
 
 def _out_of_rim_shadow(basin: Entity,

@@ -19,7 +19,7 @@ from __future__ import annotations
 import math
 from dataclasses import replace
 
-from rosie_cli.world.approach import Approach
+from rosie_cli.world.approach import PLACE_IN_SIGHT, Approach
 from rosie_cli.world.catalogue import PhysicalKind
 from rosie_cli.world.clock import SimClock
 from rosie_cli.world.driving import DRIVE_SPEED, Driver, failed, succeeded
@@ -32,7 +32,7 @@ from rosie_cli.world.geometry import (
     overlaps,
 )
 from rosie_cli.world.handling import (
-    behind_the_middle,
+    deep_in_reach,
     find_spot,
     front_of,
     obstacles,
@@ -164,6 +164,12 @@ class RobotController:
             return succeeded(MotorCommand.FACE, 0.0, f"{entity.id} is in the gripper")
         where = believed or entity.box
         duration = self._turn_to(heading_to(robot.x, robot.y, where.x, where.y))
+        if self._perception.line_of_sight(where) < PLACE_IN_SIGHT:
+            # something is in the way: look from where the place is in sight, if there is one
+            moved = self._approach.look_from_elsewhere(entity, where)
+            if moved is not None:
+                return succeeded(MotorCommand.FACE, duration + moved,
+                                 f"faced {entity.id} from elsewhere")
         return succeeded(MotorCommand.FACE, duration, f"faced {entity.id}")
 
     # ------------------------------------------------------------------ manipulation
@@ -233,14 +239,17 @@ class RobotController:
         state = self.state()
         toward = (robot.x, robot.y) if relation is Relation.ON else None
         if relation is Relation.IN and dest.kind is PhysicalKind.BASIN:
-            toward = behind_the_middle(dest)
+            toward = deep_in_reach(dest)
         elif relation is Relation.IN and dest.kind is PhysicalKind.RECEPTACLE:
             toward = front_of(dest)  # front row first, so what is inside stays in sight
-        spot = find_spot(self._scene, entity, dest, relation, toward,
-                         lambda box: is_reachable(state, box))
-        moved = 0.0
-        if spot is None:  # nothing free within reach: step along to a free spot further on
-            spot, moved = self._step_to_free_spot(entity, relation, dest, toward)
+        spot, moved = None, 0.0
+        for hidden_ok in (False, True):  # hidden in a basin only if there is no other room
+            spot = find_spot(self._scene, entity, dest, relation, toward,
+                             lambda box: is_reachable(state, box), hidden_ok)
+            if spot is None:  # nothing free within reach: step along to a free spot further on
+                spot, moved = self._step_to_free_spot(entity, relation, dest, toward, hidden_ok)
+            if spot is not None:
+                break
         if spot is None:
             detail = f"no free spot {relation} {dest.id} within reach"
             return failed(command, Failure.NO_ROOM, detail)
@@ -249,11 +258,12 @@ class RobotController:
                          f"put {entity.id} {relation} {dest.id}")
 
     def _step_to_free_spot(self, entity: Entity, relation: Relation, dest: Entity,
-                           toward: tuple[float, float] | None) -> tuple[Box | None, float]:
+                           toward: tuple[float, float] | None,
+                           hidden_ok: bool) -> tuple[Box | None, float]:
         """A free spot elsewhere on/in the destination and a place to stand within reach of it,
         in the same room; the robot moves there (part of putting down, as a person steps along
         a counter). Returns the spot and the time it took, or (None, 0)."""
-        spot = find_spot(self._scene, entity, dest, relation, toward)
+        spot = find_spot(self._scene, entity, dest, relation, toward, hidden_ok=hidden_ok)
         if spot is None:
             return None, 0.0
         held = self._scene.robot.held

@@ -19,7 +19,7 @@ class Limits:
     on the machine's speed (same script, same trace); the wall-clock limit is a safety net.
     """
 
-    max_depth: int = 6
+    max_depth: int = 10
     max_nodes: int = 2500
     time_s: float = 10.0
 
