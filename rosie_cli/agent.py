@@ -93,8 +93,11 @@ class Agent:
     def resume(self) -> None:
         pause = self.executor.run()
         if pause.kind is PauseKind.IDLE:
+            failed, self.executor.failed_task = self.executor.failed_task, None
             if any(s.purpose is Purpose.EXECUTE_TASK for s in self.discourse):
                 self.discourse.clear()
+                if failed is not None:
+                    self.events.emit(AgentSaid(templates.could_not(*failed)))
                 self.events.emit(AgentSaid(templates.READY))
             return
         if pause.kind in (PauseKind.STOPPED, PauseKind.GAVE_UP):

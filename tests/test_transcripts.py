@@ -1,8 +1,10 @@
 """Every transcript in transcripts/ runs and its trace matches its golden trace.
 
 A transcript is NAME.script (the original Rosie test-script format) with NAME.trace, the golden
-trace; lines starting with # are informational and not compared. Outcomes that do not depend on
-wording are checked from the report as well.
+trace; lines starting with # are informational and not compared. Transcripts at the top run in
+the default kitchen; those in a subdirectory run in the built-in world of that name
+(transcripts/office/ in the office building). Outcomes that do not depend on wording are checked
+from the report as well.
 """
 
 from __future__ import annotations
@@ -16,11 +18,15 @@ from rosie_cli.session import Session, SessionConfig
 
 from .conftest import TRANSCRIPTS
 
-SCRIPTS = sorted(TRANSCRIPTS.glob("*.script"))
+SCRIPTS = sorted(TRANSCRIPTS.rglob("*.script"))
+
+
+def world_of(script: Path) -> str | None:
+    return None if script.parent == TRANSCRIPTS else script.parent.name
 
 
 def run_script(path: Path) -> tuple[list[str], dict[str, object]]:
-    session = Session(SessionConfig())
+    session = Session(SessionConfig(world=world_of(path)))
     try:
         trace = ScriptRunner(session).run(read_script(path))
         return trace, session.outcome()
@@ -34,7 +40,8 @@ def test_every_script_has_a_golden_trace() -> None:
     assert missing == []
 
 
-@pytest.mark.parametrize("script", SCRIPTS, ids=[p.stem for p in SCRIPTS])
+@pytest.mark.parametrize("script", SCRIPTS,
+                         ids=[str(p.relative_to(TRANSCRIPTS).with_suffix("")) for p in SCRIPTS])
 def test_transcript_matches_its_golden_trace(script: Path) -> None:
     trace, _ = run_script(script)
     differences = check(trace, script.with_suffix(".trace"))
@@ -72,3 +79,43 @@ def test_bad_input_loses_nothing() -> None:
     facts = outcome["facts"]
     assert isinstance(facts, list)
     assert {"on(fork1,table1)", "on(spoon1,counter1)"} <= set(facts)
+
+
+def test_navigation_outcomes() -> None:
+    trace, outcome = run_script(TRANSCRIPTS / "office" / "navigation.script")
+    facts = outcome["facts"]
+    assert isinstance(facts, list)
+    assert "at(robot,wp02)" in facts  # the main office, the last place it was sent
+    assert outcome["questions"] == 0
+    assert 'R: "I couldn\'t drive: something is in the way."' in trace
+    assert '? I don\'t know the word "attic".' in trace
+    assert "    > go-to-next-waypoint1(wp09)" in trace  # through the central hallway
+
+
+def test_find_outcomes() -> None:
+    trace, outcome = run_script(TRANSCRIPTS / "office" / "find.script")
+    facts = outcome["facts"]
+    assert isinstance(facts, list)
+    assert {"open(fridge1)", "at(robot,wp01)"} <= set(facts)  # where the juice is
+    assert outcome["questions"] == 3  # the water, the blue mug, the juice; not the stapler
+    assert sum(1 for t in trace if t.startswith("  > explore1(")) == 1
+
+
+def test_move_in_other_rooms_outcomes() -> None:
+    _, outcome = run_script(TRANSCRIPTS / "office" / "move-rooms.script")
+    facts = outcome["facts"]
+    assert isinstance(facts, list)
+    # the stapler from the copy room to the kitchen's table; the juice from the kitchen's
+    # fridge to the copy room's table
+    assert {"on(fork1,table1)", "on(stapler1,table1)", "on(juice1,table2)"} <= set(facts)
+    assert outcome["questions"] == 3  # the goal of move, then where the stapler and the juice are
+
+
+def test_perception_outcomes() -> None:
+    trace, outcome = run_script(TRANSCRIPTS / "office" / "perception.script")
+    facts = outcome["facts"]
+    assert isinstance(facts, list)
+    assert "open(fridge1)" in facts  # viewing the juice opened the fridge again
+    assert outcome["questions"] == 1  # where the juice is, once
+    scans = [t for t in trace if t.lstrip().startswith("> scan1(")]
+    assert len(scans) >= 6  # every room explored was scanned

@@ -100,7 +100,8 @@ def figures_table(figures: Mapping[str, Figures], n: int, seed: int) -> Table:
     title = Text(f"Moves in a changing kitchen (ch. 7.5): {n} tasks, seed {seed}",
                  style=StyleName.META_TITLE)
     table = Table(title=title, title_justify="left",
-                  caption="Rosie normal/strict: the dissertation's Table 7.4 (36.26 and 37.10 min wall)",
+                  caption="Rosie normal/strict: the dissertation's Table 7.4 "
+                          "(36.26 and 37.10 min wall)",
                   caption_justify="left")
     table.add_column("", no_wrap=True)
     for name in [*figures, *DISSERTATION]:

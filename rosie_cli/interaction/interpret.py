@@ -93,14 +93,16 @@ class Interpreter:
         if p.object is None or p.name not in ("in", "on") or p.negated:
             raise DialogueError("I can only be told where something is, e.g. \"The stapler "
                                 "is in the copy room.\"", text=message.text)
-        subject, where = self._resolve(p.subject), self._resolve(p.object)
-        if subject.is_new or where.is_new:
-            unknown = p.subject if subject.is_new else p.object
-            raise DialogueError(f'I don\'t know "{unknown.text}".', text=message.text)
-        assert subject.handle is not None and where.handle is not None
-        handle, target = subject.handle, where.handle
+        bound = Bound()
+        for np in (p.subject, p.object):
+            referent = self._resolve(np)
+            if referent.is_new and referent.remembered is None:
+                raise DialogueError(f'I don\'t know "{np.text}".', text=message.text)
+            bound.add(referent)
 
         def tell() -> None:
+            told = self._materialize_fact(Fact(p.name, ("#0", "#1")), bound)
+            handle, target = told.args
             room = self.agent.rooms.waypoint_of(target)
             if room is None and target in self.agent.memory:
                 room = self.agent.memory.entity(target).room

@@ -6,6 +6,7 @@ from collections.abc import Iterable
 
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.working import WorkingMemory
+from rosie_cli.world.types import Failure
 
 
 def task_word(handle: str) -> str:
@@ -34,8 +35,28 @@ def gave_up(task: str) -> str:
     return f"I gave up on {task_word(task)}: it took too many steps."
 
 
-def could_not(task: str) -> str:
-    return f"I couldn't {task_word(task)}."
+#: Why a motor command failed, as the agent says it.
+FAILURE_REASONS: dict[Failure, str] = {
+    Failure.UNKNOWN_TARGET: "I don't know where that is",
+    Failure.NOT_VISIBLE: "I can't see it",
+    Failure.NOT_REACHABLE: "it is out of my reach",
+    Failure.HAND_FULL: "my hand is full",
+    Failure.NOT_HOLDING: "I'm not holding it",
+    Failure.NOT_GRABBABLE: "it can't be picked up",
+    Failure.NOT_OPENABLE: "it can't be opened or closed",
+    Failure.NOT_ACTIVATABLE: "it can't be turned on or off",
+    Failure.ALREADY: "it already is",
+    Failure.CLOSED: "it is closed",
+    Failure.NO_ROOM: "there is no room",
+    Failure.NO_PATH: "something is in the way",
+    Failure.BAD_DESTINATION: "I can't put it there",
+}
+
+
+def could_not(task: str, failure: Failure | None = None) -> str:
+    reason = FAILURE_REASONS.get(failure) if failure is not None else None
+    return f"I couldn't {task_word(task)}: {reason}." if reason else \
+        f"I couldn't {task_word(task)}."
 
 
 class Describer:

@@ -28,6 +28,7 @@ from rosie_cli.tasks.retrospect import Retrospection
 from rosie_cli.tasks.runtime import Runtime
 from rosie_cli.tasks.stack import TaskSegment, TaskStack
 from rosie_cli.tasks.tcn import START, TERMINAL
+from rosie_cli.world.types import Failure
 
 #: Subtasks after which the robot is somewhere else.
 MOVED = frozenset({"go-to-location1", "go-to-waypoint1"})
@@ -59,6 +60,8 @@ class Executor:
         self.retro = Retrospection(runtime, self.decider)
         self.procedures = Procedures(runtime)
         self.interrupted = interrupted
+        #: the instructed task that failed last, and why its motor command failed (if it did)
+        self.failed_task: tuple[str, Failure | None] | None = None
 
     # ---- entry points -------------------------------------------------------------------
     def start(self, op: Op) -> TaskSegment:
@@ -200,6 +203,7 @@ class Executor:
             self._completed(segment, op)
         else:
             segment.episodes.pop()
+            segment.last_failure = result.failure
             self._failed(segment, op, result.detail or (result.failure.value
                                                          if result.failure else "failed"))
 
@@ -211,6 +215,7 @@ class Executor:
         self.rt.events.emit(TaskEnded(segment.depth, segment.label, failed))
         parent = self.stack.top
         if parent is None:
+            self.failed_task = (segment.task, segment.last_failure) if failed else None
             return
         if failed:
             parent.episodes.pop()
@@ -221,7 +226,7 @@ class Executor:
     def _completed(self, segment: TaskSegment, op: Op) -> None:
         if segment.instructed == op:
             segment.instructed = None
-        if not is_primitive(op.task) and \
+        if not is_primitive(op.task) and not self.procedures.runs(segment.task) and \
                 segment.executed.count(op) + 1 >= self.rt.config.max_repeats:
             # done again and again and the goal still not reached: it does not help here
             segment.failures[op] = self.rt.config.max_failures

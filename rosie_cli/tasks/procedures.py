@@ -13,6 +13,12 @@ class Procedures:
     def __init__(self, runtime: Runtime) -> None:
         self.rt = runtime
 
+    @staticmethod
+    def runs(task: str) -> bool:
+        """Whether the task's steps come from a procedure (which decides its own repeats)."""
+        innate = BY_HANDLE.get(task)
+        return innate is not None and innate.procedure is not None
+
     def step(self, segment: TaskSegment) -> Op | Step | None:
         """The procedure's next step for this task, or None if it has no procedure (or no
         step to propose, so the usual decision applies)."""

@@ -9,6 +9,7 @@ from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.schema import Op, goal_facts
 from rosie_cli.tasks.learning import Episode
 from rosie_cli.tasks.tcn import START
+from rosie_cli.world.types import Failure
 
 
 @dataclass
@@ -36,6 +37,8 @@ class TaskSegment:
     outer: tuple[Op, ...] = ()
     #: how the task was shown when it started (its end is shown the same way)
     label: str = ""
+    #: why its last motor command failed
+    last_failure: Failure | None = None
 
     @property
     def task(self) -> str:
