@@ -11,6 +11,7 @@ waits. Prints the median and 95th percentile.
 from __future__ import annotations
 
 import argparse
+import statistics
 import time
 
 from rosie_cli.errors import InputError
@@ -76,6 +77,11 @@ def main() -> None:
         f, w = one_round()
         first += f
         whole += w
+    print(f"instructions: {len(first)} ({ns.rounds} rounds of {len(SESSION)})")
+    print(f"first response: median {statistics.median(first):.1f} ms, "
+          f"p95 {percentile(first, 0.95):.1f} ms, max {max(first):.1f} ms")
+    print(f"whole turn:     median {statistics.median(whole):.1f} ms, "
+          f"p95 {percentile(whole, 0.95):.1f} ms, max {max(whole):.1f} ms")
 
 
 if __name__ == "__main__":
