@@ -18,18 +18,19 @@ from rosie_cli.interaction.discourse import DiscourseStack, Purpose, Satisfactio
 from rosie_cli.interaction.interpret import Interpreter
 from rosie_cli.interaction.reference import Dialogue, Resolver
 from rosie_cli.memory.anchoring import Anchoring
-from rosie_cli.memory.episodic import EpisodicMemory
+from rosie_cli.memory.episodic import EpisodicMemory, Moment
 from rosie_cli.memory.ontology import Ontology
 from rosie_cli.memory.procedural import Rule, RuleKind, RuleStore
 from rosie_cli.memory.rooms import RoomContext
 from rosie_cli.memory.schema import Op, unify_op
-from rosie_cli.memory.semantic import Building
+from rosie_cli.memory.semantic import Building, SemanticEdges
 from rosie_cli.memory.working import WorkingMemory
 from rosie_cli.tasks.body import Body, Robot, Sensors
 from rosie_cli.tasks.compile import subtask_rule
 from rosie_cli.tasks.executor import Executor, PauseKind
 from rosie_cli.tasks.innate import INNATE_TASKS
 from rosie_cli.tasks.innate.base import build_rules, build_tcn
+from rosie_cli.tasks.mind import Mind
 from rosie_cli.tasks.runtime import AgentConfig, Runtime
 from rosie_cli.tasks.tcn import TaskConceptNetwork
 from rosie_cli.world.types import KnownMap
@@ -55,7 +56,8 @@ class Agent:
         for task in INNATE_TASKS:
             self.tcns[task.handle] = build_tcn(task)
             self.rules.extend(build_rules(task, config.variant))
-        self.describer = templates.Describer(self.memory, lexicon.classes[WordClass.COLOR].values())
+        self.describer = templates.Describer(self.memory, lexicon.classes[WordClass.COLOR].values(),
+                                             lexicon.classes[WordClass.MODIFIER].values())
         runtime = Runtime(self.memory, self.rules, self.tcns, self.body, events,
                           self.describer.op, config, rng, self.building)
         self.runtime = runtime
@@ -65,6 +67,14 @@ class Agent:
         self.resolver = Resolver(self.memory, self.dialogue, rng, self.describer.entity,
                                  self.episodic)
         self.interpreter = Interpreter(self)
+        self.edges = SemanticEdges()
+        modifiers = frozenset(lexicon.classes[WordClass.MODIFIER].values())
+        self.mind = Mind(self.memory, ontology, self.edges, self.episodic, self.rooms, modifiers,
+                         self._renamed)
+        runtime.mind = self.mind
+        self.body.perceived = self._record_moment
+        self.body.describe = self.describer.sentence
+        self.body.describe_short = self.describer.entity
 
     def wake(self) -> None:
         """Learn the building's map, then look around once, so what is in the open is
@@ -93,6 +103,7 @@ class Agent:
     def resume(self) -> None:
         pause = self.executor.run()
         if pause.kind is PauseKind.IDLE:
+            self.mind.forget_task()
             failed, self.executor.failed_task = self.executor.failed_task, None
             if any(s.purpose is Purpose.EXECUTE_TASK for s in self.discourse):
                 self.discourse.clear()
@@ -109,6 +120,10 @@ class Agent:
             return
         segment = pause.segment
         assert segment is not None
+        if pause.kind is PauseKind.AWAIT_ANSWER:
+            self.discourse.push(Segment(Purpose.GET_ANSWER, Satisfaction.LEARNING_EVENT,
+                                        segment.op, segment.depth, pause.about))
+            return
         if pause.kind is PauseKind.ASK_FIND_HELP and pause.about is not None:
             question = Segment(Purpose.GET_FIND_HELP, Satisfaction.LEARNING_EVENT, segment.op,
                                segment.depth, pause.about)
@@ -124,6 +139,19 @@ class Agent:
         question = Segment(purpose, Satisfaction.LEARNING_EVENT, segment.op, segment.depth)
         self.discourse.push(question)
         self.events.emit(AgentSaid(text, question.question))
+
+    def _renamed(self, old: str, new: str) -> None:
+        """Two entities became one (remember, recall)."""
+        self.executor.rename(old, new)
+        self.dialogue.mentioned = [new if h == old else h for h in self.dialogue.mentioned]
+
+    def _record_moment(self, time_s: float) -> None:
+        state = self.memory.state()
+        visible = frozenset(f.args[0] for f in state.named("visible"))
+        held = next((f.args[0] for f in state.named("grabbed")), None)
+        here = next((f.args[0] for f in state.named("current")), None)
+        self.episodic.record(Moment(time_s, self.rooms.waypoint_of(here) if here else None,
+                                    visible, held))
 
     def compile_subtask(self, tcn: TaskConceptNetwork, node: str, ground: Op) -> None:
         """Learn the proposal rule of a subtask the instructor gave (ch. 6.4.2)."""

@@ -42,6 +42,8 @@ class NounPhrase:
     name: str | None = None
     restriction: RelationPhrase | None = None
     text: str = ""
+    #: the owner in ``the storage location of the ketchup`` (an edge of semantic memory)
+    of: NounPhrase | None = None
 
     def describe(self) -> str:
         return self.text or " ".join(
@@ -66,7 +68,11 @@ class Command:
     """An imperative: ``verb`` is the canonical task word (``move``, ``pick-up``, ``turn-on``).
 
     ``concept`` is a direction word (``left``, ``north``, ``forward``), ``measure`` a quantity,
-    ``until`` an end clause ("until the mug is visible").
+    ``until`` an end clause ("until the mug is visible"). ``quote`` is a quoted sentence, one
+    value ("Say \"The meeting is at 1:00.\" to Alice."); ``recipient`` the person asked or told
+    ("Ask Alice ..."); ``alias`` the second description of remember ("... as the starting
+    location"), ``permanently`` for long-term remember; ``when`` the cue of an episodic recall
+    ("... when Alice was visible").
     """
 
     verb: str
@@ -76,6 +82,11 @@ class Command:
     concept: str | None = None
     measure: Measure | None = None
     until: GoalPredicate | None = None
+    quote: str | None = None
+    recipient: NounPhrase | None = None
+    alias: NounPhrase | None = None
+    permanently: bool = False
+    when: GoalPredicate | None = None
 
 
 @dataclass(frozen=True)
@@ -94,6 +105,25 @@ class GoalDescription:
 
     predicates: tuple[GoalPredicate, ...]
     only: bool = False
+    text: str = ""
+
+
+@dataclass(frozen=True)
+class Conditional:
+    """``If <condition> then <command>``: a subtask to do when the condition holds (ch. 8)."""
+
+    condition: GoalPredicate
+    command: Command
+    text: str = ""
+
+
+@dataclass(frozen=True)
+class Answer:
+    """An answer to a question the agent asked someone (Table B.4): a quoted sentence or a
+    noun phrase (``A water.``, ``Officer Mercer.``); yes and no are :class:`YesNo`."""
+
+    quote: str | None = None
+    np: NounPhrase | None = None
     text: str = ""
 
 
@@ -127,4 +157,5 @@ class YesNo:
     text: str = ""
 
 
-Message = Command | GoalDescription | Statement | Done | YesNo | Unknown
+Message = (Command | Conditional | GoalDescription | Statement | Done | YesNo | Unknown
+           | Answer)

@@ -17,7 +17,8 @@ from rosie_cli.grammar.transformer import MessageBuilder
 
 WORD = re.compile(r"[a-z0-9][a-z0-9'-]*(?:\.\d+)?")
 NUMBER = re.compile(r"\d+(?:\.\d+)?")
-ALLOWED = re.compile(r"""[a-z0-9'\s.,!?-]""")
+ALLOWED = re.compile(r"""[a-z0-9'\s.,!?"_-]""")
+_CURLY_QUOTES = str.maketrans({"\u201c": '"', "\u201d": '"'})
 
 COMMAND_EXAMPLES = ("Move the fork onto the table.", "Pick up the green mug.", "Open the fridge.")
 GOAL_EXAMPLES = (
@@ -70,8 +71,9 @@ class SentenceParser:
 
     def readings(self, text: str) -> list[Message]:
         """Every reading of the sentence, preferred first (at least one, or an error)."""
-        sentence = text.strip()
-        lowered = sentence.lower()
+        sentence = text.strip().translate(_CURLY_QUOTES)
+        quotes = _quote_spans(sentence)
+        lowered = _masked(sentence.lower(), quotes)
         self._check_characters(sentence, lowered)
         self._check_words(sentence, lowered)
         try:
@@ -132,6 +134,34 @@ class SentenceParser:
             f'I don\'t understand the sentence from "{word}" on.',
             text=sentence, span=span, examples=examples,
         )
+
+
+def _quote_spans(sentence: str) -> list[Span]:
+    """Where the quoted sentences are (quotes included); an unclosed quote is an error."""
+    spans: list[Span] = []
+    start: int | None = None
+    for i, ch in enumerate(sentence):
+        if ch != '"':
+            continue
+        if start is None:
+            start = i
+        else:
+            spans.append(Span(start, i + 1))
+            start = None
+    if start is not None:
+        raise ParseError("The quotation that starts here is not closed.", text=sentence,
+                         span=Span(start, start + 1),
+                         examples=('Say "The meeting is at 1:00." to Alice.',))
+    return spans
+
+
+def _masked(lowered: str, quotes: list[Span]) -> str:
+    """The sentence with each quotation's inside replaced by ``_`` (one value, not words);
+    a ``_`` typed outside a quotation is left for the character check to refuse."""
+    chars = list(lowered.replace("_", "\x00"))
+    for span in quotes:
+        chars[span.start + 1:span.end - 1] = "_" * (span.end - span.start - 2)
+    return "".join(chars)
 
 
 def _at_end(sentence: str, error: UnexpectedInput) -> bool:

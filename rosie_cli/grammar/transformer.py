@@ -11,7 +11,9 @@ from lark.tree import Meta
 from rosie_cli.errors import ParseError, Span
 from rosie_cli.grammar.lexicon import Lexicon, WordClass
 from rosie_cli.grammar.messages import (
+    Answer,
     Command,
+    Conditional,
     Determiner,
     Done,
     GoalDescription,
@@ -29,7 +31,14 @@ _DETERMINERS = {"the": Determiner.THE, "a": Determiner.A, "this": Determiner.THI
 
 
 class _Please:
-    """Marker for a leading "please"; carries no meaning."""
+    """Marker for a leading "please" (or "first", "then"); carries no meaning."""
+
+
+class _Of:
+    """The owner phrase of a noun phrase, before it is folded into it."""
+
+    def __init__(self, np: NounPhrase) -> None:
+        self.np = np
 
 
 @v_args(meta=True)
@@ -43,7 +52,8 @@ class MessageBuilder(Transformer[Token, Any]):
 
     def build(self, tree: Tree) -> Message:
         message = self.transform(tree)
-        if not isinstance(message, Command | GoalDescription | Statement | Done | YesNo | Unknown):
+        if not isinstance(message, Command | Conditional | GoalDescription | Statement | Done
+                          | YesNo | Unknown | Answer):
             raise ParseError("I could not make sense of that sentence.", text=self.sentence)
         return message
 
@@ -78,6 +88,9 @@ class MessageBuilder(Transformer[Token, Any]):
         return children[0]
 
     def please(self, meta: Meta, children: list[Any]) -> _Please:
+        return _Please()
+
+    def marker(self, meta: Meta, children: list[Any]) -> _Please:
         return _Please()
 
     def command(self, meta: Meta, children: list[Any]) -> Command:
@@ -126,6 +139,47 @@ class MessageBuilder(Transformer[Token, Any]):
         concept = self._word(WordClass.MOTION, motion) if motion is not None else None
         return Command(self._verb(verb), concept=concept, measure=measure)
 
+    def duration_action(self, meta: Meta, children: list[Any]) -> Command:
+        verb, measure = children
+        return Command(self._verb(verb), measure=measure)
+
+    def quote_action(self, meta: Meta, children: list[Any]) -> Command:
+        verb, quote, *rest = children
+        return Command(self._verb(verb), destination=rest[0] if rest else None,
+                       quote=self._quote(quote))
+
+    def ask_action(self, meta: Meta, children: list[Any]) -> Command:
+        verb, person, quote = children
+        return Command(self._verb(verb), recipient=person, quote=self._quote(quote))
+
+    def recipient_action(self, meta: Meta, children: list[Any]) -> Command:
+        verb, person, obj = children
+        return Command(self._verb(verb), obj, recipient=person)
+
+    def remember_action(self, meta: Meta, children: list[Any]) -> Command:
+        permanently = _has(children, "PERMANENTLY")
+        verb, obj, alias = [c for c in children if not _is(c, "PERMANENTLY")]
+        return Command(self._verb(verb), obj, alias=alias, permanently=permanently)
+
+    def when_action(self, meta: Meta, children: list[Any]) -> Command:
+        verb, obj, cue = children
+        return Command(self._verb(verb), obj, when=cue)
+
+    def conditional(self, meta: Meta, children: list[Any]) -> Conditional:
+        condition, command = children
+        return Conditional(condition, command, text=self.sentence)
+
+    def quote_answer(self, meta: Meta, children: list[Any]) -> Answer:
+        return Answer(quote=self._quote(children[0]), text=self.sentence)
+
+    def np_answer(self, meta: Meta, children: list[Any]) -> Answer:
+        return Answer(np=children[0], text=self.sentence)
+
+    def _quote(self, token: Token) -> str:
+        """The quoted sentence as typed (the parser masked its words)."""
+        start, end = token.start_pos or 0, token.end_pos or 0
+        return self.sentence[start + 1:end - 1].strip()
+
     def until(self, meta: Meta, children: list[Any]) -> GoalPredicate:
         return children[0]
 
@@ -149,18 +203,36 @@ class MessageBuilder(Transformer[Token, Any]):
 
     def relation_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
         negated = _has(children, "NOT")
-        subject, relation, target = [c for c in children if not _is(c, "NOT")]
+        subject, relation, target = _content(children)
         return GoalPredicate(self._word(WordClass.RELATION, relation), subject, target, negated)
 
     def state_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
         negated = _has(children, "NOT")
-        subject, state = [c for c in children if not _is(c, "NOT")]
+        subject, state = _content(children)
         return GoalPredicate(self._word(WordClass.STATE, state), subject, None, negated)
 
     def switch_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
         negated = _has(children, "NOT")
-        subject, state = [c for c in children if not _is(c, "NOT")]
+        subject, state = _content(children)
         return GoalPredicate(self._word(WordClass.SWITCH_STATE, state), subject, None, negated)
+
+    def modifier_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
+        negated = _has(children, "NOT")
+        subject, word = _content(children)
+        return GoalPredicate(self._word(WordClass.MODIFIER, word), subject, None, negated)
+
+    def answer_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
+        subject, word = _content(children)
+        return GoalPredicate("yes" if word.type == "YES" else "no", subject)
+
+    def holding_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
+        negated = _has(children, "NOT")
+        person, obj = _content(children)
+        return GoalPredicate("holding", person, obj, negated)
+
+    def heard_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
+        person, message = children
+        return GoalPredicate("heard", message, person)  # heard(message, person), as in 7.3.4.1
 
     def statement(self, meta: Meta, children: list[Any]) -> Statement:
         return Statement(children[0], text=self.sentence)
@@ -177,6 +249,7 @@ class MessageBuilder(Transformer[Token, Any]):
     # ---- referring expressions ----------------------------------------------------------
     def described_np(self, meta: Meta, children: list[Any]) -> NounPhrase:
         det, *middle = children
+        owner = middle.pop() if middle and isinstance(middle[-1], _Of) else None
         restriction = middle.pop() if middle and isinstance(middle[-1], RelationPhrase) else None
         noun = middle.pop()
         return NounPhrase(
@@ -185,7 +258,14 @@ class MessageBuilder(Transformer[Token, Any]):
             adjectives=tuple(middle),
             restriction=restriction,
             text=self._text(meta),
+            of=owner.np if owner is not None else None,
         )
+
+    def of(self, meta: Meta, children: list[Any]) -> _Of:
+        return _Of(children[0])
+
+    def nothing_np(self, meta: Meta, children: list[Any]) -> NounPhrase:
+        return NounPhrase(Determiner.THE, head="nothing", text=self._text(meta))
 
     def pronoun_np(self, meta: Meta, children: list[Any]) -> NounPhrase:
         return NounPhrase(Determiner.IT, text=self._text(meta))
@@ -208,6 +288,11 @@ class MessageBuilder(Transformer[Token, Any]):
 
 def _is(child: Any, token_type: str) -> bool:
     return isinstance(child, Token) and child.type == token_type
+
+
+def _content(children: list[Any]) -> list[Any]:
+    """A clause's parts without its copula and negation."""
+    return [c for c in children if not (_is(c, "NOT") or _is(c, "BE"))]
 
 
 def _has(children: list[Any], token_type: str) -> bool:

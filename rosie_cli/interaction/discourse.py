@@ -21,6 +21,8 @@ class Purpose(StrEnum):
     LEARN_NEXT_GOAL = "learn-next-goal-or-subtask"
     LEARN_NEXT_SUBTASK = "learn-next-subtask"
     GET_FIND_HELP = "get-find-help"
+    #: the ask task asked someone a question (not the instructor's knowledge: not counted)
+    GET_ANSWER = "get-answer"
 
 
 class Satisfaction(StrEnum):
@@ -84,4 +86,4 @@ class DiscourseStack:
     def waiting(self) -> Segment | None:
         """The question the agent is waiting on, if any."""
         top = self.top
-        return top if top is not None and top.question is not None else None
+        return top if top is not None and top.purpose is not Purpose.EXECUTE_TASK else None

@@ -5,8 +5,12 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 from rosie_cli.memory.schema import Op
-from rosie_cli.memory.working import WorkingMemory
+from rosie_cli.memory.working import EntityKind, WorkingMemory
 from rosie_cli.world.types import Failure
+
+
+def _a(description: str) -> str:
+    return f"an {description}" if description[:1] in "aeiou" else f"a {description}"
 
 
 def task_word(handle: str) -> str:
@@ -50,6 +54,8 @@ FAILURE_REASONS: dict[Failure, str] = {
     Failure.NO_ROOM: "there is no room",
     Failure.NO_PATH: "something is in the way",
     Failure.BAD_DESTINATION: "I can't put it there",
+    Failure.NOT_A_PERSON: "that is not a person",
+    Failure.NOT_HEARD: "nobody was there to hear it",
 }
 
 
@@ -62,21 +68,55 @@ def could_not(task: str, failure: Failure | None = None) -> str:
 class Describer:
     """Descriptions of believed entities and task operators, as the trace shows them."""
 
-    def __init__(self, memory: WorkingMemory, colors: Iterable[str]) -> None:
+    def __init__(self, memory: WorkingMemory, colors: Iterable[str],
+                 modifiers: Iterable[str] = ()) -> None:
         self.memory = memory
         self.colors = frozenset(colors)
+        self.modifiers = frozenset(modifiers) - {"current", "grabbed"}
 
     def entity(self, handle: str) -> str:
+        """A message by its sentence; a description not (yet) of anything seen with its
+        modifiers ("preferred drink", "answered soda"); else colour and category, or a name."""
         if handle not in self.memory:
             return handle
-        return self.memory.describe(handle, self.colors)
+        state = self.memory.state()
+        sentence = next((f.args[1] for f in state.named_first("sentence", handle)), None)
+        if sentence is not None:
+            return sentence
+        base = self.memory.describe(handle, self.colors)
+        entity = self.memory.entity(handle)
+        if entity.anchor is not None or entity.kind is EntityKind.LOCATION or \
+                self.memory.name_of(handle):
+            return base
+        words = sorted(self.memory.properties(handle) & self.modifiers)
+        return " ".join([*words, base])
+
+    def sentence(self, handle: str) -> str:
+        """An English description of what the agent believes of an entity (describe)."""
+        memory = self.memory
+        if handle not in memory:
+            return ""
+        entity = memory.entity(handle)
+        name = memory.name_of(handle)
+        if entity.kind is EntityKind.LOCATION:
+            where = f"the {name}" if name else self.entity(handle)
+            return f"This is {where}." if memory.has("current", handle) else f"It is {where}."
+        what = name.capitalize() if name else _a(self.entity(handle))
+        parts = [f"It is {what}"]
+        if memory.has("grabbed", handle):
+            parts.append("and I am holding it")
+        for f in memory.relations_of(handle):
+            if f.args[0] == handle and f.name in ("on", "in") and f.args[1] in memory:
+                parts.append(f"{f.name} the {self.entity(f.args[1])}")
+                break
+        return " ".join(parts) + "."
 
     def op(self, op: Op) -> str:
         parts = []
         for arg in op.args:
             described = self.entity(arg.value)
-            if arg.role == "until":
-                parts.append(f"until1({arg.relation}({described}))")
+            if arg.role in ("until", "when"):
+                parts.append(f"{arg.role}1({arg.relation}({described}))")
             else:
                 parts.append(f"{arg.relation}1({described})" if arg.relation else described)
         return f"{op.task}({', '.join(parts)})"

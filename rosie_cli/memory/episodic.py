@@ -31,12 +31,39 @@ class RoomSnapshot:
     entities: tuple[RememberedEntity, ...]
 
 
+@dataclass(frozen=True)
+class Moment:
+    """What the agent perceived at one time: where it was, what it saw and what it held (the
+    episodes cued retrieval searches: "the current location when Alice was visible")."""
+
+    time_s: float
+    location: str | None
+    visible: frozenset[str]
+    held: str | None = None
+
+
 @dataclass
 class EpisodicMemory:
     snapshots: list[RoomSnapshot] = field(default_factory=list)
+    moments: list[Moment] = field(default_factory=list)
 
     def store(self, snapshot: RoomSnapshot) -> None:
         self.snapshots.append(snapshot)
+
+    def record(self, moment: Moment) -> None:
+        """Keep a moment unless nothing changed since the last one."""
+        last = self.moments[-1] if self.moments else None
+        if last is None or (last.location, last.visible, last.held) != \
+                (moment.location, moment.visible, moment.held):
+            self.moments.append(moment)
+
+    def last_when(self, handle: str, word: str) -> Moment | None:
+        """The most recent moment when ``word(handle)`` held (visible or held)."""
+        for moment in reversed(self.moments):
+            if (word == "visible" and handle in moment.visible) or \
+                    (word == "grabbed" and moment.held == handle):
+                return moment
+        return None
 
     def remembered(self, words: tuple[str, ...], name: str | None,
                    exclude: set[str]) -> tuple[RoomSnapshot, RememberedEntity] | None:

@@ -19,13 +19,14 @@ from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Arg, Effect, Op
+from rosie_cli.memory.semantic import Edge
 
 if TYPE_CHECKING:
     from rosie_cli.agent import Agent
     from rosie_cli.tasks.tcn import TaskConceptNetwork
 
 FORMAT = "rosie-cli-knowledge"
-VERSION = 1
+VERSION = 2
 
 
 @dataclass
@@ -35,6 +36,8 @@ class Knowledge:
     tasks: dict[str, dict[str, Any]] = field(default_factory=dict)
     rules: list[Rule] = field(default_factory=list)
     agent: str = "normal"
+    #: long-term edges of semantic memory (``Permanently remember ...``)
+    edges: list[Edge] = field(default_factory=list)
 
     @classmethod
     def of(cls, agent: Agent) -> Knowledge:
@@ -47,7 +50,8 @@ class Knowledge:
             innate = BY_HANDLE.get(handle)
             if innate is None or data != build_tcn(innate).to_data():
                 tasks[handle] = data
-        return cls(tasks, agent.rules.learned(), agent.config.variant.value)
+        return cls(tasks, agent.rules.learned(), agent.config.variant.value,
+                   agent.edges.all())
 
     def install(self, agent: Agent) -> None:
         from rosie_cli.tasks.tcn import TaskConceptNetwork
@@ -55,6 +59,8 @@ class Knowledge:
         for handle, data in self.tasks.items():
             agent.tcns[handle] = TaskConceptNetwork.from_data(data)
         agent.rules.extend(self.rules)
+        for edge in self.edges:
+            agent.edges.remember(edge)
 
     def tcn(self, handle: str) -> TaskConceptNetwork:
         from rosie_cli.tasks.tcn import TaskConceptNetwork
@@ -68,6 +74,7 @@ class Knowledge:
             "agent": self.agent,
             "tasks": [self.tasks[h] for h in sorted(self.tasks)],
             "rules": [rule_to_data(r) for r in sorted(self.rules, key=lambda r: r.name)],
+            "edges": [[e.head, e.label, e.tail] for e in sorted(self.edges)],
         }
 
     def to_json(self) -> str:
@@ -120,10 +127,11 @@ def parse_knowledge(text: str, source: str = "") -> Knowledge:
         tasks = {t["handle"]: t for t in data["tasks"]}
         rules = [rule_from_data(r) for r in data["rules"]]
         agent = str(data.get("agent", "normal"))
+        edges = [Edge(str(h), str(label), str(t)) for h, label, t in data.get("edges", [])]
     except (KeyError, TypeError, ValueError, IndexError) as error:
         raise KnowledgeFileError(f"the file's contents are damaged ({error!r})",
                                  path=source) from None
-    return Knowledge(tasks, rules, agent)
+    return Knowledge(tasks, rules, agent, edges)
 
 
 # ---- rules as JSON ----------------------------------------------------------------------

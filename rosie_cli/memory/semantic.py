@@ -79,3 +79,50 @@ class Building:
         reachable = [(self.distance(start, c), c) for c in sorted(candidates)]
         reachable = [(d, c) for d, c in reachable if d < math.inf]
         return min(reachable)[1] if reachable else None
+
+
+# ---- long-term edges between concepts and instances (B.5, Fig. B.1) ----------------------
+NAME_KEY = "name:"
+CATEGORY_KEY = "category:"
+
+
+@dataclass(frozen=True, order=True)
+class Edge:
+    """``head --label--> tail`` in semantic memory. A node is a long-term instance (a named
+    person or place, ``name:alice``) or a category (``category:soda``)."""
+
+    head: str
+    label: str
+    tail: str
+
+
+class SemanticEdges:
+    """Edges learned by ``Permanently remember X as the L of Y``: at most one tail per head
+    and label (remembering again replaces it)."""
+
+    def __init__(self, edges: list[Edge] | None = None) -> None:
+        self._tails: dict[tuple[str, str], str] = {}
+        for edge in edges or []:
+            self.remember(edge)
+
+    def remember(self, edge: Edge) -> bool:
+        """Store the edge; False if it was known already."""
+        key = (edge.head, edge.label)
+        if self._tails.get(key) == edge.tail:
+            return False
+        self._tails[key] = edge.tail
+        return True
+
+    def recall(self, heads: list[str], label: str) -> str | None:
+        """The tail of the first head (most specific first) that has the labelled edge."""
+        for head in heads:
+            tail = self._tails.get((head, label))
+            if tail is not None:
+                return tail
+        return None
+
+    def all(self) -> list[Edge]:
+        return sorted(Edge(h, label, t) for (h, label), t in self._tails.items())
+
+    def __len__(self) -> int:
+        return len(self._tails)

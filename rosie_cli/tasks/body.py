@@ -7,6 +7,7 @@ world. It never looks at the simulator's ground truth.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Protocol
 
 from rosie_cli.memory.anchoring import LINE_OF_SIGHT_MISSING, Anchoring, AnchorReport
@@ -27,6 +28,7 @@ from rosie_cli.world.types import (
 )
 
 LOOK_AROUND_STEPS = 4
+_RELATIONS = frozenset(r.value for r in Relation)
 
 
 class Robot(Protocol):
@@ -36,7 +38,8 @@ class Robot(Protocol):
                 relation: Relation | None = None, destination: str | None = None,
                 degrees: float | None = None, x: float | None = None, y: float | None = None,
                 distance: float | None = None, box: Box | None = None,
-                elsewhere: bool = False) -> CommandResult: ...
+                elsewhere: bool = False, text: str | None = None,
+                seconds: float | None = None) -> CommandResult: ...
 
 
 class Sensors(Protocol):
@@ -54,10 +57,20 @@ class Body:
         self.sensors = sensors
         self.memory = memory
         self.anchoring = anchoring
+        #: called after every perceptual update (the agent records an episode)
+        self.perceived: Callable[[float], None] | None = None
+        #: how the agent describes an entity in a sentence, and in a few words
+        self.describe: Callable[[str], str] | None = None
+        self.describe_short: Callable[[str], str] | None = None
+        #: what the robot last said aloud (taken by whoever reports it)
+        self.said: str | None = None
 
     def perceive(self) -> AnchorReport:
         frame = self.sensors.frame()
-        return self.anchoring.update(frame, self.sensors.line_of_sight, self.sensors.in_view)
+        report = self.anchoring.update(frame, self.sensors.line_of_sight, self.sensors.in_view)
+        if self.perceived is not None:
+            self.perceived(frame.time_s)
+        return report
 
     def look_around(self) -> None:
         """Turn once around, perceiving at each quarter, so what is in the open is confirmed."""
@@ -70,13 +83,16 @@ class Body:
         """Perform a primitive op; perception is updated whatever the outcome."""
         task = BY_PRIMITIVE[op.task]
         if task.motor_mapping is not None:
-            context = MotorContext(self._anchor, self._believed_box, self.robot.state())
+            context = MotorContext(self._anchor, self._believed_box, self.robot.state(),
+                                   self.memory.state(), self.describe, self.describe_short)
             result = self._mapped(task.motor_mapping(op, context))
         else:
             assert task.motor is not None
             result = self._send(task.motor, op)
         if result.ok and result.command is MotorCommand.PUT_DOWN:
             self._placed(op)
+        elif result.ok and result.command in (MotorCommand.GIVE, MotorCommand.SAY):
+            self._addressed(op, result.command)
         self.perceive()
         if result.ok and result.command is MotorCommand.FACE and op.args:
             self._looked_at(op.args[0].value)
@@ -97,6 +113,17 @@ class Body:
         memory.lose(handle)
         self.anchoring.recompute_spatial()
 
+    def _addressed(self, op: Op, command: MotorCommand) -> None:
+        """Action knowledge: the person it gave something to holds it; the person it spoke
+        to heard it (the world does not show either)."""
+        person = op.arg("arg2")
+        if person is None or person.value not in self.memory or not op.args:
+            return
+        thing = op.args[0].value
+        name = "holding" if command is MotorCommand.GIVE else "heard"
+        args = (person.value, thing) if command is MotorCommand.GIVE else (thing, person.value)
+        self.memory.add_fact(Fact(name, args))
+
     def _placed(self, op: Op) -> None:
         """Action knowledge (ch. 5.4, agent A2): what it just put somewhere is there, even if
         it cannot see it from here (it is confirmed; its exact pose comes with the next look)."""
@@ -110,10 +137,13 @@ class Body:
     def _mapped(self, call: MotorCall | str) -> CommandResult:
         if isinstance(call, str):
             return CommandResult(MotorCommand.STOP, False, 0.0, Failure.BAD_DESTINATION, call)
+        if call.command is MotorCommand.SAY:
+            self.said = call.text
         return self.robot.execute(call.command, call.target, relation=call.relation,
                                   destination=call.destination, degrees=call.degrees,
                                   x=call.x, y=call.y, distance=call.distance,
-                                  box=call.box, elsewhere=call.elsewhere)
+                                  box=call.box, elsewhere=call.elsewhere, text=call.text,
+                                  seconds=call.seconds)
 
     def _send(self, command: MotorCommand, op: Op) -> CommandResult:
         target = destination = None
@@ -127,7 +157,7 @@ class Body:
                 target = anchor
             else:
                 destination = anchor
-                relation = Relation(arg.relation) if arg.relation else None
+                relation = Relation(arg.relation) if arg.relation in _RELATIONS else None
         believed = None
         if command in (MotorCommand.MOVE_TO, MotorCommand.FACE) and op.args:
             believed = self.memory.entity(op.args[0].value).box

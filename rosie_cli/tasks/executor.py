@@ -13,16 +13,18 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from enum import StrEnum
 
-from rosie_cli.events import Note, TaskEnded, TaskStarted
+from rosie_cli.events import AgentSaid, Note, TaskEnded, TaskStarted
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.tasks.decide import Choice, Decider, How
 from rosie_cli.tasks.goals import GoalGraph
-from rosie_cli.tasks.innate import BY_HANDLE, is_primitive
+from rosie_cli.tasks.innate import BY_HANDLE, BY_PRIMITIVE, is_primitive
+from rosie_cli.tasks.innate.communication import ASK_PRIMITIVE
 from rosie_cli.tasks.innate.base import executed_fact
 from rosie_cli.tasks.innate.finding import ASK_HELP, RETRY_ELSEWHERE
 from rosie_cli.tasks.innate.hooks import Step, finished_fact
 from rosie_cli.tasks.learning import Episode
+from rosie_cli.tasks.mind import Outcome
 from rosie_cli.tasks.procedures import Procedures
 from rosie_cli.tasks.retrospect import Retrospection
 from rosie_cli.tasks.runtime import Runtime
@@ -39,6 +41,8 @@ class PauseKind(StrEnum):
     ASK_NEXT_GOAL = "ask-next-goal"
     ASK_NEXT_SUBTASK = "ask-next-subtask"
     ASK_FIND_HELP = "ask-find-help"
+    #: the ask task asked someone a question and waits for the answer
+    AWAIT_ANSWER = "await-answer"
     STOPPED = "stopped"
     GAVE_UP = "gave-up"
 
@@ -123,8 +127,7 @@ class Executor:
         if choice.op.task == ASK_HELP:
             self._completed(segment, choice.op)
             return Pause(PauseKind.ASK_FIND_HELP, segment, choice.op.args[0].value)
-        self.perform(segment, choice)
-        return None
+        return self.perform(segment, choice)
 
     def _unseen_evidence(self, segment: TaskSegment) -> Op | None:
         """A goal that holds as soon as it is chosen, on the strength of beliefs about things
@@ -183,22 +186,25 @@ class Executor:
         if segment.start_state is None:
             segment.start_state = self.rt.state_with(segment.context())
 
-    def perform(self, segment: TaskSegment, choice: Choice) -> None:
+    def perform(self, segment: TaskSegment, choice: Choice) -> Pause | None:
         """Do a subtask: remember the decision, then act or push it."""
         state = self.rt.state_with(segment.context())
         chosen_by_rule = choice.how in (How.INNATE, How.POLICY, How.PROCEDURE)
         segment.episodes.append(Episode(state, choice.op, chosen_by_rule))
         if is_primitive(choice.op.task):
-            self._primitive(segment, choice.op, counted=choice.how is not How.PROCEDURE)
-        else:
-            self.start(choice.op)
+            return self._primitive(segment, choice.op, counted=choice.how is not How.PROCEDURE)
+        self.start(choice.op)
+        return None
 
-    def _primitive(self, segment: TaskSegment, op: Op, counted: bool = True) -> None:
-        result = self.rt.body.execute(op)
+    def _primitive(self, segment: TaskSegment, op: Op, counted: bool = True) -> Pause | None:
+        result = self._act(op)
         repeats = segment.executed.count(op) + 1
         if result.ok and counted and repeats >= self.rt.config.max_repeats:
             segment.episodes.pop()
             self._failed(segment, op, "doing it again changed nothing", final=True)
+        elif result.ok and op.task == ASK_PRIMITIVE:
+            segment.awaiting = op  # done when the answer comes
+            return Pause(PauseKind.AWAIT_ANSWER, segment, op.args[0].value)
         elif result.ok:
             self._completed(segment, op)
         else:
@@ -206,6 +212,29 @@ class Executor:
             segment.last_failure = result.failure
             self._failed(segment, op, result.detail or (result.failure.value
                                                          if result.failure else "failed"))
+        return None
+
+    def _act(self, op: Op) -> Outcome:
+        """A primitive: the robot's motor command, or an operation of the mind."""
+        innate = BY_PRIMITIVE.get(op.task)
+        if innate is not None and innate.mental and self.rt.mind is not None:
+            return self.rt.mind.perform(op)
+        result = self.rt.body.execute(op)
+        said, self.rt.body.said = self.rt.body.said, None
+        if said and result.ok:
+            self.rt.events.emit(AgentSaid(said))
+        return Outcome(result.ok, result.detail or "", result.failure)
+
+    def answered(self, segment: TaskSegment) -> None:
+        """The answer to the question the ask task asked came: its primitive is done."""
+        if segment.awaiting is not None:
+            self._completed(segment, segment.awaiting)
+            segment.awaiting = None
+
+    def rename(self, old: str, new: str) -> None:
+        """Two entities became one (remember, recall): every task refers to the one left."""
+        for segment in self.stack:
+            segment.rename(old, new)
 
     def finish(self, segment: TaskSegment, failed: bool = False) -> None:
         """Pop a task that reached its terminal goal (or failed) and tell its parent."""

@@ -83,7 +83,7 @@ def _context_args(state: State) -> list[Arg]:
     for f in state.named(ContextPredicate.ARG1.value):
         out.append(Arg("arg1", f.args[0]))
     for f in state.named(ContextPredicate.ARG2.value):
-        out.append(Arg("arg2", f.args[1], f.args[0]))
+        out.append(Arg("arg2", f.args[-1], f.args[0] if len(f.args) == 2 else ""))
     return out
 
 

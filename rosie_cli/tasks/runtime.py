@@ -14,6 +14,7 @@ from rosie_cli.memory.semantic import Building
 from rosie_cli.memory.working import WorkingMemory
 from rosie_cli.tasks.body import Body
 from rosie_cli.tasks.innate.base import AgentVariant
+from rosie_cli.tasks.mind import Mind
 from rosie_cli.tasks.planner import Limits
 from rosie_cli.tasks.tcn import TaskConceptNetwork
 
@@ -59,6 +60,7 @@ class Runtime:
     rng: random.Random
     building: Building | None = None
     search_stats: SearchStats = field(default_factory=SearchStats)
+    mind: Mind | None = None
 
     def state_with(self, context: Iterable[Fact]) -> State:
         """The belief state plus a task context."""

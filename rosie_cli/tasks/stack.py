@@ -6,7 +6,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass, field
 
 from rosie_cli.memory.facts import Fact, State
-from rosie_cli.memory.schema import Op, goal_facts
+from rosie_cli.memory.schema import Arg, Op, goal_facts
 from rosie_cli.tasks.learning import Episode
 from rosie_cli.tasks.tcn import START
 from rosie_cli.world.types import Failure
@@ -39,6 +39,8 @@ class TaskSegment:
     label: str = ""
     #: why its last motor command failed
     last_failure: Failure | None = None
+    #: the question (the ask primitive) waiting for its answer
+    awaiting: Op | None = None
 
     @property
     def task(self) -> str:
@@ -51,6 +53,23 @@ class TaskSegment:
     def context(self) -> tuple[Fact, ...]:
         """Context facts rules match against: arguments, the current goal, what was done."""
         return (*self.op.context_facts(), *goal_facts(self.desired), *sorted(self.done))
+
+    def rename(self, old: str, new: str) -> None:
+        """Refer to entity ``new`` wherever this task referred to ``old``."""
+        def op(o: Op) -> Op:
+            return Op(o.task, tuple(Arg(a.role, new if a.value == old else a.value, a.relation)
+                                    for a in o.args))
+
+        def fact(f: Fact) -> Fact:
+            return Fact(f.name, tuple(new if a == old else a for a in f.args))
+        self.op = op(self.op)
+        self.desired = tuple(fact(f) for f in self.desired)
+        self.plan = [op(o) for o in self.plan]
+        self.executed = [op(o) for o in self.executed]
+        self.done = {fact(f) for f in self.done}
+        self.outer = tuple(op(o) for o in self.outer)
+        if self.instructed is not None:
+            self.instructed = op(self.instructed)
 
     def new_goal(self, goal: str, desired: tuple[Fact, ...]) -> None:
         self.goal = goal

@@ -49,6 +49,7 @@ class CategoryInfo:
     slide: float = 0.0
     size: tuple[float, float, float] | None = None
     shape: str | None = None
+    timer: float | None = None
 
     @property
     def receptacle(self) -> bool:
@@ -76,6 +77,7 @@ _PROPERTY_TYPES: dict[str, type] = {
     "slide": float,
     "size": list,
     "shape": str,
+    "timer": float,
 }
 
 
@@ -97,6 +99,8 @@ def _properties(table: dict[str, Any], where: str) -> dict[str, Any]:
             raise _bad(f"{where}.{key}: expected {wanted.__name__}, got {value!r}")
         if isinstance(value, list):
             value = tuple(float(v) for v in value)
+        if key == "timer" and not value > 0:
+            raise _bad(f"{where}.timer: expected a number of seconds > 0, got {value!r}")
         props[key] = value
     return props
 
@@ -121,6 +125,8 @@ class Catalogue:
 
     def _make(self, word: str, kind: PhysicalKind, own: dict[str, Any]) -> CategoryInfo:
         props = {**self._kind_props[kind], **own}
+        if props.get("timer") is not None and not props.get("activatable"):
+            raise _bad(f"categories.{word}.timer: only an activatable thing can have a timer")
         return CategoryInfo(category=word, kind=kind, **props)
 
     def canonical(self, word: str) -> str:

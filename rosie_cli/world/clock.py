@@ -1,11 +1,24 @@
 """The simulated clock: seconds since the session started, and a time of day.
 
 It never sleeps: motor commands and the experimenter advance it by the time things take.
+Things that happen by themselves at a set time (an appliance's timer) are scheduled on it:
+``advance`` runs each due callback in order, with ``now_s`` at exactly the time it was due,
+even when one advance jumps past several of them.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from dataclasses import dataclass
+
 DAY_S = 24 * 3600.0
+
+
+@dataclass(frozen=True)
+class _Scheduled:
+    at_s: float
+    order: int
+    callback: Callable[[], None]
 
 
 class SimClock:
@@ -14,6 +27,8 @@ class SimClock:
     def __init__(self, hour: int = 8, minute: int = 0) -> None:
         self._now_s = 0.0
         self._day_offset_s = 0.0
+        self._scheduled: dict[str, _Scheduled] = {}
+        self._order = 0
         self.set_time(hour, minute)
 
     @property
@@ -22,10 +37,35 @@ class SimClock:
         return self._now_s
 
     def advance(self, seconds: float) -> None:
-        """Let ``seconds`` (>= 0) of simulated time pass."""
-        if seconds < 0:
+        """Let ``seconds`` (>= 0) of simulated time pass, running the callbacks that fall due
+        on the way (earliest first; at equal times in the order they were scheduled), each
+        with ``now_s`` at its due time (or now, if that was already past)."""
+        if not seconds >= 0:
             raise ValueError(f"cannot advance the clock by a negative time ({seconds} s)")
-        self._now_s += seconds
+        end = self._now_s + seconds
+        while True:
+            due = [s for s in self._scheduled.items() if s[1].at_s <= end]
+            if not due:
+                break
+            key, item = min(due, key=lambda s: (s[1].at_s, s[1].order))
+            del self._scheduled[key]
+            self._now_s = max(self._now_s, item.at_s)
+            item.callback()
+        self._now_s = end
+
+    def schedule(self, key: str, at_s: float, callback: Callable[[], None]) -> None:
+        """Run ``callback`` when the clock reaches ``at_s``; replaces what ``key`` had."""
+        self._order += 1
+        self._scheduled[key] = _Scheduled(at_s, self._order, callback)
+
+    def cancel(self, key: str) -> None:
+        """Forget what was scheduled under ``key`` (nothing if there is none)."""
+        self._scheduled.pop(key, None)
+
+    def scheduled_at(self, key: str) -> float | None:
+        """When the callback scheduled under ``key`` is due, or None."""
+        item = self._scheduled.get(key)
+        return None if item is None else item.at_s
 
     def set_time(self, hour: int, minute: int) -> None:
         """Make the time of day ``hour:minute`` now (``now_s`` is unchanged)."""

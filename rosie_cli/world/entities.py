@@ -140,6 +140,14 @@ def make_entity(spec: ObjectSpec, catalogue: Catalogue) -> Entity:
     return entity
 
 
+def person_hand_box(person: Box, obj: Box) -> Box:
+    """Where an object a person holds is: in front of the person (along the person's
+    heading), just clear of the person's cylinder, centred ~1.0 m high, turned as they are."""
+    radius = min(person.length, person.width) / 2
+    x, y = to_world(radius + HAND_GAP + obj.length / 2, 0.0, person)
+    return Box(x, y, HAND_HEIGHT, person.yaw, obj.length, obj.width, obj.height)
+
+
 @dataclass
 class RobotBody:
     """The robot's pose and gripper."""

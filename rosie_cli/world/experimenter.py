@@ -8,7 +8,8 @@ drawer, or just behind the middle of an open-top basin (so it is not hidden unde
 rim), and never further back than the robot can reach from the front.
 ``teleport OBJ X Y Z [ROOM]``: without ROOM, X Y Z are world coordinates; with ROOM (a
 waypoint id or a room name), X and Y are relative to that room's centre. Z is always the
-height of the object's base above the floor.
+height of the object's base above the floor. Placing or teleporting an object the robot or a
+person holds takes it out of their hands; a teleported person carries what they hold.
 """
 
 from __future__ import annotations
@@ -20,7 +21,7 @@ from enum import StrEnum
 from rosie_cli.errors import ExperimenterError
 from rosie_cli.world.catalogue import PhysicalKind
 from rosie_cli.world.clock import SimClock
-from rosie_cli.world.entities import Entity
+from rosie_cli.world.entities import Entity, person_hand_box
 from rosie_cli.world.geometry import circle_hits_box, grown, overlaps
 from rosie_cli.world.handling import (
     deep_in_reach,
@@ -31,6 +32,7 @@ from rosie_cli.world.handling import (
 )
 from rosie_cli.world.placement import SPOT_CLEARANCE
 from rosie_cli.world.scene import Scene
+from rosie_cli.world.timers import switch
 from rosie_cli.world.types import Box, Relation
 
 ROBOT_WORD = "robot"
@@ -159,6 +161,9 @@ class Experimenter:
             raise self._error(f"{dest.id} is not a surface: nothing can be placed on it")
         if relation is Relation.IN and not dest.info.receptacle:
             raise self._error(f"{dest.id} is not a receptacle: nothing can be placed in it")
+        holder = self._scene.holder_of(dest.id)
+        if holder is not None:
+            raise self._error(f"{holder} is holding {dest.id}: nothing can be placed {word} it")
         toward: tuple[float, float] | None = front_of(dest)
         if relation is Relation.IN and dest.kind is PhysicalKind.DRAWER:
             toward = None
@@ -175,6 +180,7 @@ class Experimenter:
         if self._scene.robot.held == obj.id:
             self._scene.release(box)
         else:
+            self._scene.let_go(obj.id)
             self._scene.move(obj.id, box)
 
     def _open_close(self, verb: Verb, args: list[str]) -> str:
@@ -200,7 +206,7 @@ class Experimenter:
         want = verb is Verb.ON
         if entity.is_on == want:
             return f"{entity.id} was already {verb.value}"
-        entity.is_on = want
+        switch(self._clock, entity, want)
         return f"turned {verb.value} {entity.id}"
 
     def _teleport(self, args: list[str]) -> str:
@@ -240,18 +246,27 @@ class Experimenter:
                 f"{entity.id} is furniture: only objects, people and the robot can be teleported"
             )
         box = entity.box.moved_to(x, y, z + entity.box.height / 2)
-        padded = grown(box, -SPOT_CLEARANCE / 2)
-        for other_id, other in self._scene.entities.items():
-            if other_id not in (entity.id, self._scene.robot.held) and overlaps(padded, other.box):
-                raise self._error(f"impossible placement: {entity.id} would overlap {other_id}")
-        if any(overlaps(padded, wall) for wall in self._scene.wall_boxes):
-            raise self._error(f"impossible placement: {entity.id} would be inside a wall")
-        robot = self._scene.robot
-        if circle_hits_box(robot.x, robot.y, robot.radius, box) and box.bottom < robot.height:
-            raise self._error(f"impossible placement: {entity.id} would overlap the robot")
+        carried = self._scene.person_holding.get(entity.id)  # goes with the person
+        ignore = {entity.id, self._scene.robot.held, carried}
+        self._check_free(entity.id, box, ignore)
+        if carried is not None:
+            self._check_free(carried, person_hand_box(box, self._scene.entities[carried].box),
+                             ignore)
         self._put(entity, box)
         room = self._scene.room_of(entity.id)
         return f"teleported {entity.id} to ({x:g}, {y:g}, {z:g}) in {room}"
+
+    def _check_free(self, entity_id: str, box: Box, ignore: set[str | None]) -> None:
+        """Refuse a box that would overlap anything but ``ignore``, a wall or the robot."""
+        padded = grown(box, -SPOT_CLEARANCE / 2)
+        for other_id, other in self._scene.entities.items():
+            if other_id not in ignore and overlaps(padded, other.box):
+                raise self._error(f"impossible placement: {entity_id} would overlap {other_id}")
+        if any(overlaps(padded, wall) for wall in self._scene.wall_boxes):
+            raise self._error(f"impossible placement: {entity_id} would be inside a wall")
+        robot = self._scene.robot
+        if circle_hits_box(robot.x, robot.y, robot.radius, box) and box.bottom < robot.height:
+            raise self._error(f"impossible placement: {entity_id} would overlap the robot")
 
     def _set_time(self, args: list[str]) -> str:
         if len(args) == 1 and ":" in args[0]:

@@ -8,7 +8,8 @@ and raises ``ValueError``.
 Navigation: ``MOVE_TO`` (:mod:`rosie_cli.world.approach`) drives to a place to stand beside the
 target within the robot's current region; a target in another region fails with ``NO_PATH``:
 the agent drives there first, with ``GO_TO_XY`` (through the doorways of the known map) or
-``DRIVE``. Those, ``TURN`` and ``STOP`` are in :mod:`rosie_cli.world.driving`.
+``DRIVE``. Those, ``TURN`` and ``STOP`` are in :mod:`rosie_cli.world.driving`; ``GIVE``,
+``SAY`` and ``WAIT`` in :mod:`rosie_cli.world.social`.
 
 Put-down: ON a surface goes to the free spot nearest the robot, IN a receptacle to the free spot
 nearest the middle of its inner volume (most visible from in front of it); both within reach.
@@ -45,6 +46,8 @@ from rosie_cli.world.placement import (
     floor_spot_in_front,
 )
 from rosie_cli.world.scene import Scene
+from rosie_cli.world.social import Social
+from rosie_cli.world.timers import switch
 from rosie_cli.world.types import Box, CommandResult, Failure, MotorCommand, Relation, RobotState
 
 DURATIONS = {
@@ -79,6 +82,7 @@ class RobotController:
         self._clock = clock
         self._driver = Driver(scene)
         self._approach = Approach(scene, perception, self._driver)
+        self._social = Social(scene, perception)
 
     def state(self) -> RobotState:
         return robot_state(self._scene)
@@ -96,6 +100,8 @@ class RobotController:
         distance: float | None = None,
         box: Box | None = None,
         elsewhere: bool = False,
+        text: str | None = None,
+        seconds: float | None = None,
     ) -> CommandResult:
         """Run one motor command; the clock advances by its duration.
 
@@ -105,10 +111,16 @@ class RobotController:
         ``MOVE_TO`` and ``FACE`` go by ``box``, where the agent believes the target is, when
         it is given (the belief may be out of date: the robot then finds nothing there).
         ``MOVE_TO`` with ``elsewhere`` stands on another side than where the robot is now.
+        ``GIVE``: the held object and a person (``destination``); ``SAY``: ``text``, to a
+        person or (target None) the instructor; ``WAIT``: ``seconds`` (>= 0).
         """
         command = MotorCommand(command)
         if command in _BASE_COMMANDS:
             result = self._drive(command, degrees, x, y, distance)
+        elif command is MotorCommand.WAIT:
+            result = self._social.wait(seconds)
+        elif command is MotorCommand.SAY:
+            result = self._social.say(target, text)
         else:
             if target is None:
                 raise ValueError(f"{command.name} needs a target id")
@@ -149,6 +161,8 @@ class RobotController:
             return self._pick_up(entity)
         if command is MotorCommand.PUT_DOWN:
             return self._put_down(entity, relation, destination)
+        if command is MotorCommand.GIVE:
+            return self._social.give(entity, destination)
         if command in (MotorCommand.OPEN, MotorCommand.CLOSE):
             return self._open_close(command, entity)
         return self._switch(command, entity)
@@ -191,6 +205,9 @@ class RobotController:
             return failed(command, Failure.HAND_FULL, f"the gripper already holds {held}")
         if not entity.grabbable:
             return failed(command, Failure.NOT_GRABBABLE, f"{entity.id} cannot be picked up")
+        holder = self._scene.holder_of(entity.id)
+        if holder is not None:
+            return failed(command, Failure.NOT_GRABBABLE, f"{holder} is holding {entity.id}")
         problem = self._access(command, entity)
         if problem is not None:
             return problem
@@ -231,6 +248,9 @@ class RobotController:
             return failed(command, Failure.BAD_DESTINATION, f"{dest.id} is not a receptacle")
         if relation is Relation.IN and dest.is_open is False:
             return failed(command, Failure.CLOSED, f"{dest.id} is closed")
+        holder = self._scene.holder_of(dest.id)
+        if holder is not None:
+            return failed(command, Failure.BAD_DESTINATION, f"{holder} is holding {dest.id}")
         return self._access(command, dest)
 
     def _put_at(self, entity: Entity, relation: Relation, dest: Entity) -> CommandResult:
@@ -354,6 +374,6 @@ class RobotController:
         problem = self._access(command, entity)
         if problem is not None:
             return problem
-        entity.is_on = want
+        switch(self._clock, entity, want, after=DURATIONS[command])
         return succeeded(command, DURATIONS[command], f"turned {word} {entity.id}")
 

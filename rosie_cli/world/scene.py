@@ -5,6 +5,7 @@ live in one process. Every entity has a main body; receptacles with a door and d
 second body (the door panel or the drawer's cover) that is *parked* far below the floor while
 the receptacle is open. A held object's body is parked too, so that it never blocks a ray; the
 robot has no body in the ray world at all (a probe body is moved in only for collision queries).
+An object a person holds stays in the ray world, in front of the person, and moves with them.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from typing import Any
 
 from rosie_cli.errors import WorldFileError
 from rosie_cli.world.catalogue import Catalogue, PhysicalKind
-from rosie_cli.world.entities import Entity, RobotBody, make_entity
+from rosie_cli.world.entities import Entity, RobotBody, make_entity, person_hand_box
 from rosie_cli.world.spec import WorldSpec
 from rosie_cli.world.types import Box
 
@@ -116,6 +117,10 @@ class Scene:
         self._main: dict[str, int] = {}
         self._closure: dict[str, tuple[int, _Vec]] = {}
         self.robot = RobotBody.from_spec(spec.robot)
+        #: person id -> the object the person holds (one at most)
+        self.person_holding: dict[str, str] = {}
+        #: person id -> what the person heard the robot say, in order
+        self.heard: dict[str, list[str]] = {}
         self.wall_boxes: list[Box] = [wall.box() for wall in spec.walls]
         self._walls: list[tuple[int, Box]] = []
         self._probe = -1
@@ -217,10 +222,12 @@ class Scene:
             self._reset(body, (b.x + c * lx - s * ly, b.y + s * lx + c * ly, z), b.yaw)
 
     def move(self, entity_id: str, box: Box) -> None:
-        """Put an entity's box somewhere else (bodies follow)."""
+        """Put an entity's box somewhere else (bodies follow; so does what a person holds)."""
         entity = self.entities[entity_id]
         entity.box = box
         self._place_bodies(entity)
+        if entity_id in self.person_holding:
+            self._carry(entity_id)
 
     def refresh(self, entity_id: str) -> None:
         """Re-place the bodies of an entity after its state changed."""
@@ -240,6 +247,36 @@ class Scene:
             self.move(held, box)
         return held
 
+    def holder_of(self, entity_id: str) -> str | None:
+        """The person who holds the entity, or None."""
+        for person, held in self.person_holding.items():
+            if held == entity_id:
+                return person
+        return None
+
+    def give(self, person_id: str) -> str | None:
+        """The robot hands what it holds to the person, who holds it in front of them."""
+        held = self.robot.held
+        self.robot.held = None
+        if held is not None:
+            self.person_holding[person_id] = held
+            self._carry(person_id)
+        return held
+
+    def let_go(self, entity_id: str) -> None:
+        """Whoever holds the entity stops holding it (it stays where it is)."""
+        if self.robot.held == entity_id:
+            self.robot.held = None
+            self._place_bodies(self.entities[entity_id])
+        person = self.holder_of(entity_id)
+        if person is not None:
+            del self.person_holding[person]
+
+    def _carry(self, person_id: str) -> None:
+        entity = self.entities[self.person_holding[person_id]]
+        entity.box = person_hand_box(self.entities[person_id].box, entity.box)
+        self._place_bodies(entity)
+
     def update_held(self) -> None:
         held = self.robot.held
         if held is not None:
@@ -252,6 +289,9 @@ class Scene:
     def room_of(self, entity_id: str) -> str | None:
         if entity_id == self.robot.held:
             return self.robot_room()
+        person = self.holder_of(entity_id)
+        if person is not None:
+            return self.room_of(person)
         box = self.entities[entity_id].box
         return self.spec.room_at(box.x, box.y)
 

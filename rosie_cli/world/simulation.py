@@ -17,7 +17,9 @@ from rosie_cli.world.loaders import load_world_spec
 from rosie_cli.world.perception import Perception
 from rosie_cli.world.robot import RobotController
 from rosie_cli.world.scene import Scene
+from rosie_cli.world.social import quoted
 from rosie_cli.world.spec import WorldSpec
+from rosie_cli.world.timers import start_timers
 from rosie_cli.world.types import KnownMap
 
 _RESTING_KINDS = frozenset({PhysicalKind.OBJECT, PhysicalKind.OBSTACLE, PhysicalKind.ACTIVATABLE})
@@ -37,6 +39,7 @@ class Simulation:
         self.perception = Perception(self.scene, self.clock)
         self.robot = RobotController(self.scene, self.perception, self.clock)
         self._experimenter = Experimenter(self.scene, self.clock)
+        start_timers(self.clock, self.scene.entities.values())
 
     @classmethod
     def load(cls, source: str | Path | None = None, *, seed: int = 0) -> Simulation:
@@ -68,13 +71,21 @@ class Simulation:
             for entity in sorted(self.scene.entities.values(), key=lambda e: e.id)
         ]
 
+    def heard(self, person_id: str) -> list[str]:
+        """What the person has heard the robot say, in order (empty if nothing)."""
+        return list(self.scene.heard.get(person_id, []))
+
     def facts(self) -> list[str]:
-        """Ground truth now, as sorted strings (``on(fork1,table1)``, ``open(fridge1)``...)."""
+        """Ground truth now, as sorted strings (``on(fork1,table1)``, ``open(fridge1)``,
+        ``holding(mary1,soda1)``, ``heard(alice1,"The meeting is at 1:00.")``...)."""
         scene = self.scene
         held = scene.robot.held
         facts: set[str] = set()
         if held is not None:
             facts.add(f"grabbed({held})")
+        facts.update(f"holding({p},{o})" for p, o in scene.person_holding.items())
+        facts.update(f"heard({p},{quoted(text)})"
+                     for p, texts in scene.heard.items() for text in texts)
         room = scene.robot_room()
         if room is not None:
             facts.add(f"at(robot,{room})")
@@ -86,7 +97,8 @@ class Simulation:
             where = scene.room_of(entity.id)
             if where is not None:
                 facts.add(f"at({entity.id},{where})")
-            if entity.kind in _RESTING_KINDS and entity.id != held:
+            if (entity.kind in _RESTING_KINDS and entity.id != held
+                    and scene.holder_of(entity.id) is None):
                 facts.update(self._relations(entity.id))
         return sorted(facts)
 

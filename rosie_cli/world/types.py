@@ -78,6 +78,9 @@ class MotorCommand(StrEnum):
     GO_TO_XY = "go-to-xy"
     DRIVE = "drive"
     STOP = "stop"
+    GIVE = "give"
+    SAY = "say"
+    WAIT = "wait"
 
 
 class Failure(StrEnum):
@@ -96,6 +99,8 @@ class Failure(StrEnum):
     NO_ROOM = "no-room"
     NO_PATH = "no-path"
     BAD_DESTINATION = "bad-destination"
+    NOT_A_PERSON = "not-a-person"
+    NOT_HEARD = "not-heard"
 
 
 @dataclass(frozen=True)

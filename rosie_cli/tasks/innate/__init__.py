@@ -2,16 +2,25 @@
 
 from __future__ import annotations
 
-from rosie_cli.tasks.innate import finding, manipulation, movement, perception, steering
+from rosie_cli.tasks.innate import (
+    communication,
+    finding,
+    manipulation,
+    mental,
+    movement,
+    perception,
+    steering,
+)
 from rosie_cli.tasks.innate.base import MOTOR_PREFIX, AgentVariant, InnateTask
 
 INNATE_TASKS: tuple[InnateTask, ...] = (
     *manipulation.TASKS, *movement.TASKS, *steering.TASKS, *perception.TASKS, *finding.TASKS,
+    *communication.TASKS, *mental.TASKS,
 )
 
 BY_HANDLE: dict[str, InnateTask] = {t.handle: t for t in INNATE_TASKS}
 BY_PRIMITIVE: dict[str, InnateTask] = {t.primitive: t for t in INNATE_TASKS
-                                      if t.motor or t.motor_mapping}
+                                      if t.motor or t.motor_mapping or t.mental}
 BY_WORD: dict[str, InnateTask] = {t.word: t for t in INNATE_TASKS}
 
 

@@ -50,6 +50,8 @@ class Variant:
     motor: tuple[Fact, ...] = ()
     motor_negated: tuple[tuple[Fact, ...], ...] = ()
     normal_negated: tuple[tuple[Fact, ...], ...] = ()
+    #: whether a proposal rule proposes it (say to the instructor is only ever instructed)
+    proposed: bool = True
 
 
 @dataclass(frozen=True)
@@ -88,6 +90,8 @@ class InnateTask:
     procedure: Procedure | None = None
     motor_mapping: MotorMapping | None = None
     strategies: tuple[Strategy, ...] = ()
+    #: its primitive is an operation on the agent's own memories (remember, recall)
+    mental: bool = False
 
     @property
     def handle(self) -> str:
@@ -135,12 +139,12 @@ def build_rules(task: InnateTask, variant: AgentVariant) -> list[Rule]:
     rules: list[Rule] = []
     stem = task.handle
     for number, v in enumerate(task.variants, start=1):
-        if task.modelled:
+        if task.modelled and v.proposed:
             extra = v.strict_extra if variant is AgentVariant.STRICT else ()
             rules.append(Rule(RuleKind.TASK_PROPOSAL, f"innate*propose*{stem}*{number}",
                               Condition(v.normal + extra, v.normal_negated), op=v.op,
                               innate=True))
-        if task.motor is not None and task.procedure is None:
+        if (task.motor is not None or task.mental) and task.procedure is None:
             own_args = tuple(_arg_pattern(a) for a in v.op.args)
             given = {a.role for a in v.op.args}
             missing = tuple((_arg_pattern(a),) for a in _model_ops(task)[-1].args
@@ -159,7 +163,7 @@ def build_rules(task: InnateTask, variant: AgentVariant) -> list[Rule]:
                               op=primitive_op(task, template), effects=task.effects,
                               innate=True))
     rules += _goal_rules(task)
-    if task.motor is not None and task.procedure is None:
+    if (task.motor is not None or task.mental) and task.procedure is None:
         rules += _motor_policies(task)
     rules += _strategy_rules(task)
     return rules

@@ -57,6 +57,11 @@ class MotorContext:
     anchor: Callable[[str], str | None]
     box: Callable[[str], Box | None]
     robot: RobotState
+    #: the belief state (what a message says is in it)
+    state: State | None = None
+    #: an English description of an entity (describe), and the agent's short one ("soda")
+    describe: Callable[[str], str] | None = None
+    describe_short: Callable[[str], str] | None = None
 
 
 @dataclass(frozen=True)
@@ -73,6 +78,8 @@ class MotorCall:
     distance: float | None = None
     elsewhere: bool = False
     box: Box | None = None
+    text: str | None = None
+    seconds: float | None = None
 
 
 #: Turns a primitive op into a motor call (or a reason it cannot).

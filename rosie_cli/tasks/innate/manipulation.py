@@ -99,4 +99,17 @@ TURN_ON = _state_change("turn-on", S.NOT_ACTIVATED.value, S.ACTIVATED.value, "ac
 TURN_OFF = _state_change("turn-off", S.ACTIVATED.value, S.NOT_ACTIVATED.value, "activatable",
                          MotorCommand.TURN_OFF, False)
 
-TASKS = (PICK_UP, PUT_DOWN, OPEN, CLOSE, TURN_ON, TURN_OFF)
+PERSON = "?p"
+SEEN_REACHABLE_P = (fact(S.VISIBLE.value, PERSON), fact(S.REACHABLE.value, PERSON))
+GIVE_PRE = (fact(S.GRABBED.value, OBJ), fact("person", PERSON), fact(S.CONFIRMED.value, PERSON))
+GIVE = InnateTask(
+    "give", Family.MANIPULATION,
+    (Variant(Op("give1", (Arg("arg1", OBJ), Arg("arg2", PERSON, "to"))), GIVE_PRE,
+             SEEN_REACHABLE_P, GIVE_PRE + SEEN_REACHABLE_P),),
+    (GoalSpec((fact("holding", PERSON, OBJ),)),),
+    (becomes(S.NOT_GRABBED.value, OBJ), becomes(S.NOT_HOLDING_OBJECT.value, SELF),
+     Effect(add=(fact("holding", PERSON, OBJ),))),
+    MotorCommand.GIVE,
+)
+
+TASKS = (PICK_UP, PUT_DOWN, OPEN, CLOSE, TURN_ON, TURN_OFF, GIVE)
