@@ -19,8 +19,8 @@ from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.tasks.decide import Choice, Decider, How
 from rosie_cli.tasks.goals import GoalGraph
 from rosie_cli.tasks.innate import BY_HANDLE, BY_PRIMITIVE, is_primitive
-from rosie_cli.tasks.innate.communication import ASK_PRIMITIVE
 from rosie_cli.tasks.innate.base import executed_fact
+from rosie_cli.tasks.innate.communication import ASK_PRIMITIVE
 from rosie_cli.tasks.innate.finding import ASK_HELP, RETRY_ELSEWHERE
 from rosie_cli.tasks.innate.hooks import Step, finished_fact
 from rosie_cli.tasks.learning import Episode
