@@ -35,6 +35,8 @@ from rosie_cli.tasks.runtime import AgentConfig, Runtime
 from rosie_cli.tasks.tcn import TaskConceptNetwork
 from rosie_cli.world.types import KnownMap
 
+INNATE_HANDLES = frozenset(t.handle for t in INNATE_TASKS)
+
 
 class Agent:
     def __init__(self, robot: Robot, sensors: Sensors, lexicon: Lexicon, ontology: Ontology,
@@ -72,6 +74,7 @@ class Agent:
         self.mind = Mind(self.memory, ontology, self.edges, self.episodic, self.rooms, modifiers,
                          self._renamed)
         runtime.mind = self.mind
+        runtime.modifiers = modifiers
         self.body.perceived = self._record_moment
         self.body.describe = self.describer.sentence
         self.body.describe_short = self.describer.entity
@@ -103,7 +106,8 @@ class Agent:
     def resume(self) -> None:
         pause = self.executor.run()
         if pause.kind is PauseKind.IDLE:
-            self.mind.forget_task()
+            if self.executor.last_root not in INNATE_HANDLES:
+                self.mind.forget_task()  # a learned task's thoughts end with it
             failed, self.executor.failed_task = self.executor.failed_task, None
             if any(s.purpose is Purpose.EXECUTE_TASK for s in self.discourse):
                 self.discourse.clear()
@@ -129,7 +133,8 @@ class Agent:
                                segment.depth, pause.about)
             self.discourse.push(question)
             self.dialogue.mention(pause.about)
-            text = templates.find_help_question(self.describer.entity(pause.about))
+            text = templates.find_help_question(self.describer.entity(pause.about),
+                                                named=self.memory.name_of(pause.about) is not None)
             self.events.emit(AgentSaid(text, question.question))
             return
         purpose, text = (

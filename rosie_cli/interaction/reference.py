@@ -35,6 +35,10 @@ class Referent:
     note: str | None = None
     #: an entity remembered from an earlier visit: restored into working memory on commit
     remembered: tuple[RoomSnapshot, RememberedEntity] | None = None
+    #: a new message holding this quoted sentence
+    sentence: str | None = None
+    #: a description taken as such, never anything in the world (an edge's label)
+    abstract: bool = False
 
     @property
     def is_new(self) -> bool:

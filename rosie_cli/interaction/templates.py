@@ -13,6 +13,12 @@ def _a(description: str) -> str:
     return f"an {description}" if description[:1] in "aeiou" else f"a {description}"
 
 
+def _place(name: str) -> str:
+    """``kitchen`` -> ``the kitchen``; ``alice's office`` -> ``Alice's office``."""
+    owner, _, rest = name.partition("'s ")
+    return f"{owner.capitalize()}'s {rest}" if rest else f"the {name}"
+
+
 def task_word(handle: str) -> str:
     """``move1`` -> ``move``; ``!pick-up`` -> ``pick-up``."""
     return handle.lstrip("!").rstrip("0123456789") or handle
@@ -26,8 +32,9 @@ def next_subtask_question(task: str) -> str:
     return f"What do I do next for {task_word(task)}?"
 
 
-def find_help_question(description: str) -> str:
-    return f"I can't find the {description}, can you help?"
+def find_help_question(description: str, named: bool = False) -> str:
+    what = description.capitalize() if named else f"the {description}"
+    return f"I can't find {what}, can you help?"
 
 
 READY = "I'm ready for a new task."
@@ -99,7 +106,7 @@ class Describer:
         entity = memory.entity(handle)
         name = memory.name_of(handle)
         if entity.kind is EntityKind.LOCATION:
-            where = f"the {name}" if name else self.entity(handle)
+            where = _place(name) if name else self.entity(handle)
             return f"This is {where}." if memory.has("current", handle) else f"It is {where}."
         what = name.capitalize() if name else _a(self.entity(handle))
         parts = [f"It is {what}"]

@@ -66,9 +66,14 @@ class Executor:
         self.interrupted = interrupted
         #: the instructed task that failed last, and why its motor command failed (if it did)
         self.failed_task: tuple[str, Failure | None] | None = None
+        #: the task last instructed at the top of the stack
+        self.last_root: str | None = None
+        self._renamed: dict[str, str] = {}
 
     # ---- entry points -------------------------------------------------------------------
     def start(self, op: Op) -> TaskSegment:
+        if not len(self.stack):
+            self.last_root = op.task
         segment = self.stack.push(op)
         segment.label = self.rt.label(op)
         self.rt.events.emit(TaskStarted(segment.depth, segment.label))
@@ -197,7 +202,9 @@ class Executor:
         return None
 
     def _primitive(self, segment: TaskSegment, op: Op, counted: bool = True) -> Pause | None:
+        self._renamed.clear()
         result = self._act(op)
+        op = _renamed(op, self._renamed)  # what it did may have merged its own arguments
         repeats = segment.executed.count(op) + 1
         if result.ok and counted and repeats >= self.rt.config.max_repeats:
             segment.episodes.pop()
@@ -235,6 +242,7 @@ class Executor:
         """Two entities became one (remember, recall): every task refers to the one left."""
         for segment in self.stack:
             segment.rename(old, new)
+        self._renamed[old] = new
 
     def finish(self, segment: TaskSegment, failed: bool = False) -> None:
         """Pop a task that reached its terminal goal (or failed) and tell its parent."""
@@ -284,3 +292,10 @@ class Executor:
         possible first)."""
         segment.instructed = op
         segment.plan.clear()
+
+
+def _renamed(op: Op, renames: dict[str, str]) -> Op:
+    if not renames:
+        return op
+    return Op(op.task, tuple(Arg(a.role, renames.get(a.value, a.value), a.relation)
+                             for a in op.args))

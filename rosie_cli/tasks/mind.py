@@ -27,7 +27,8 @@ from rosie_cli.tasks.innate.mental import NOTHING, PERMANENTLY, RECALLED
 from rosie_cli.world.types import Failure
 
 #: Words of a description that are about the moment or the mind, not what the thing is.
-MARKERS = frozenset({RECALLED, "answered", "message", "current"})
+ANSWERED = "answered"
+MARKERS = frozenset({RECALLED, ANSWERED, "message", "current"})
 
 
 @dataclass(frozen=True)
@@ -83,6 +84,11 @@ class Mind:
 
     def keep_for_task(self, handle: str) -> None:
         self.transient.entities.add(handle)
+
+    def mark_answer(self, handle: str, words: tuple[str, ...]) -> None:
+        """An answer someone gave: ``answered`` and ``answer``, with its words (yes, no)."""
+        for word in (*words, "answer", ANSWERED):
+            self._add(Fact(word, (handle,)))
 
     # ---- remember -----------------------------------------------------------------------
     def _remember(self, a: str, b: str) -> Outcome:

@@ -9,10 +9,14 @@ explaining the whole task from its start state, and its goal becomes its action 
 from __future__ import annotations
 
 from rosie_cli.events import Note
+from rosie_cli.memory.vocabulary import is_context
 from rosie_cli.tasks.compile import model_rule
 from rosie_cli.tasks.decide import Decider
-from rosie_cli.tasks.innate import is_primitive
+from rosie_cli.tasks.experience import experienced_model
+from rosie_cli.tasks.innate import BY_HANDLE, is_primitive
+from rosie_cli.tasks.innate.base import Family
 from rosie_cli.tasks.learning import explain_subtask, explain_task, policy_rule, precondition_rule
+from rosie_cli.tasks.operators import OperatorSpace
 from rosie_cli.tasks.runtime import Runtime
 from rosie_cli.tasks.stack import TaskSegment
 from rosie_cli.tasks.tcn import START
@@ -25,10 +29,11 @@ class Retrospection:
 
     def after_goal(self, segment: TaskSegment) -> None:
         """Learn a policy rule for each subtask done under the goal just achieved."""
-        if segment.goal == START or not segment.desired:
+        if segment.goal == START or not segment.desired or segment.learned_goal == segment.goal:
             return
+        segment.learned_goal = segment.goal  # once per goal reached, however often it is asked
         space = self.decider.space(segment)
-        entities = self.rt.entity_handles()
+        entities = self.rt.entity_handles() | _handles(segment)
         limit = self.rt.config.max_explanation_steps
         for index in range(len(segment.episodes) - 1, -1, -1):
             episode = segment.episodes[index]
@@ -36,12 +41,28 @@ class Retrospection:
                 continue
             later = segment.executed[index + 1:]
             explanation = explain_subtask(space, episode, segment.desired, later, limit)
+            if explanation is None and self._learn_model(segment, index, space):
+                explanation = explain_subtask(space, episode, segment.desired, later, limit)
             if explanation is None:
                 self.rt.events.emit(Note(
                     f"could not explain {self.rt.label(episode.op)} for {segment.task}"))
                 continue
             self.rt.learn(policy_rule(segment.task, segment.goal_handle, episode, explanation,
                                       entities))
+
+    def _learn_model(self, segment: TaskSegment, index: int, space: OperatorSpace) -> bool:
+        """A subtask without a model (ask, recall) gets one from what it did (ch. 7.4.2)."""
+        episode = segment.episodes[index]
+        assert episode.op is not None
+        innate = BY_HANDLE.get(episode.op.task)
+        if space.has_model(episode.op) or innate is None or \
+                innate.family not in (Family.MENTAL, Family.COMMUNICATION):
+            return False
+        after = segment.episodes[index + 1].state if index + 1 < len(segment.episodes) else \
+            self.rt.state_with(segment.context())
+        model = experienced_model(episode.op, episode.state, after, self.rt.memory.ontology,
+                                  self.rt.modifiers)
+        return model is not None and self.rt.learn(model) is not None
 
     def after_task(self, segment: TaskSegment) -> None:
         """Preconditions and action model of a learned one-goal task."""
@@ -57,3 +78,9 @@ class Retrospection:
                                    segment.all_executed, self.rt.config.max_explanation_steps)
         if explanation is not None:
             self.rt.learn(precondition_rule(segment.op, explanation, self.rt.entity_handles()))
+
+
+def _handles(segment: TaskSegment) -> frozenset[str]:
+    """Entities the episodes knew, including ones that have since become one with another."""
+    return frozenset(f.args[0] for e in segment.episodes for f in e.state
+                     if len(f.args) == 1 and not is_context(f.name))

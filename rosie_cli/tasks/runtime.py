@@ -61,6 +61,8 @@ class Runtime:
     building: Building | None = None
     search_stats: SearchStats = field(default_factory=SearchStats)
     mind: Mind | None = None
+    #: the lexicon's modifier words (what makes a description specific)
+    modifiers: frozenset[str] = frozenset()
 
     def state_with(self, context: Iterable[Fact]) -> State:
         """The belief state plus a task context."""

@@ -41,6 +41,8 @@ class TaskSegment:
     last_failure: Failure | None = None
     #: the question (the ask primitive) waiting for its answer
     awaiting: Op | None = None
+    #: the goal whose subtasks retrospective learning has explained
+    learned_goal: str | None = None
 
     @property
     def task(self) -> str:

@@ -40,9 +40,14 @@ class SlotMapper:
                 self.slot_of[value] = slot
 
     def entity(self, handle: str) -> str:
+        """The slot of an entity; a new implicit slot for one described anew, unless the task
+        has one with the very same description ("the storage location" again)."""
         if handle not in self.slot_of:
             default = self.words.get(handle, ())
-            self.slot_of[handle] = self.tcn.add_slot(SlotType.OBJECT, None, default).id
+            same = next((s.id for s in self.tcn.slots()
+                         if s.implicit and default and s.default == default
+                         and s.id not in self.slot_of.values()), None)
+            self.slot_of[handle] = same or self.tcn.add_slot(SlotType.OBJECT, None, default).id
         return self.slot_of[handle]
 
     def relation(self, name: str) -> str:

@@ -209,6 +209,23 @@ def _model_ops(task: InnateTask) -> list[Op]:
     return [seen[k] for k in sorted(seen)]
 
 
+def _motor_goal_rules(task: InnateTask, goal: str) -> list[Rule]:
+    """The goal of running the motor command, one rule per argument pattern (the command
+    with the arguments the task was given)."""
+    widest = _model_ops(task)[-1]
+    rules = []
+    for template in _model_ops(task):
+        given = {a.role for a in template.args}
+        missing = tuple((a.context_fact(),) for a in widest.args if a.role not in given)
+        condition = Condition(tuple(a.context_fact() for a in template.args), missing)
+        suffix = "" if template is widest else f"*{len(template.args)}"
+        rules.append(Rule(RuleKind.GOAL_ELABORATION, f"innate*elaborate*{goal}{suffix}",
+                          condition, task=task.handle, goal=goal,
+                          desired=(executed_fact(Op(task.primitive, template.args)),),
+                          innate=True))
+    return rules
+
+
 def _goal_rules(task: InnateTask) -> list[Rule]:
     rules: list[Rule] = []
     stem = task.handle
@@ -217,14 +234,15 @@ def _goal_rules(task: InnateTask) -> list[Rule]:
         goal = f"{stem}goal{number}"
         args = tuple(a.context_fact() for a in widest.args if _mentioned(a, spec))
         desired = spec.predicates
-        if spec.executes_motor:
-            desired = (executed_fact(Op(task.primitive, widest.args)),)
-        elif spec.procedural:
+        if spec.procedural:
             desired = (finished_fact(task.handle),)
         condition = Condition(tuple(dict.fromkeys(args + spec.when.positive + spec.binding)),
                               spec.when.negated)
-        rules.append(Rule(RuleKind.GOAL_ELABORATION, f"innate*elaborate*{goal}", condition,
-                          task=stem, goal=goal, desired=desired, innate=True))
+        if spec.executes_motor:
+            rules += _motor_goal_rules(task, goal)
+        else:
+            rules.append(Rule(RuleKind.GOAL_ELABORATION, f"innate*elaborate*{goal}", condition,
+                              task=stem, goal=goal, desired=desired, innate=True))
         rules.append(Rule(RuleKind.SELECT_NEXT_GOAL, f"innate*select*{goal}",
                           Condition(spec.when.positive, spec.when.negated), task=stem,
                           goal=f"{stem}{START}", next_goal=goal, innate=True))

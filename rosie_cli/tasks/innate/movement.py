@@ -72,7 +72,8 @@ _LEAVE = (
 
 GO_TO_LOCATION = InnateTask(
     "go-to-location", Family.MOVEMENT,
-    (Variant(_TO, (fact("location", LOC),), normal_negated=((fact("current", LOC),),)),),
+    (Variant(_TO, (fact("location", LOC), fact("waypoint", LOC, WP)),
+             normal_negated=((fact("current", LOC),),)),),
     (GoalSpec((fact("current", LOC),)),),
     _LEAVE,
     strategies=(Strategy(Op("go-to-waypoint1", (Arg("arg1", WP),)),

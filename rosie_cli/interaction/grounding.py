@@ -1,0 +1,275 @@
+"""Grounding a message: its referring expressions become entities, a command becomes a task
+operator (ch. 5.3.2-5.3.3). Resolution happens when the message is interpreted (and may fail
+with nothing changed); entities are created only when it is committed.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from typing import TYPE_CHECKING
+
+from rosie_cli.errors import DialogueError, InputError
+from rosie_cli.events import Note
+from rosie_cli.grammar.messages import Command, GoalPredicate, NounPhrase
+from rosie_cli.interaction.reference import Referent
+from rosie_cli.memory.facts import Fact
+from rosie_cli.memory.schema import Arg, Op
+from rosie_cli.memory.vocabulary import COMPLEMENT
+from rosie_cli.memory.working import EntityKind, Origin
+from rosie_cli.tasks import teach
+from rosie_cli.tasks.innate import BY_WORD
+from rosie_cli.tasks.innate.communication import MESSAGE, SENTENCE
+from rosie_cli.tasks.innate.mental import PERMANENTLY
+
+if TYPE_CHECKING:
+    from rosie_cli.agent import Agent
+
+_NOT_TASKS = {"pick": "pick up", "switch": "switch on", "set": "set down"}
+#: Commands whose new entities are thoughts about this task, not things in the world.
+_MENTAL_WORDS = frozenset({"remember", "recall", "ask", "say", "describe"})
+
+
+def _message(sentence: str) -> Referent:
+    """A new message entity holding a quoted sentence."""
+    return Referent(None, (MESSAGE,), phrase=f'"{sentence}"', sentence=sentence)
+
+
+def _description(np: NounPhrase) -> Referent:
+    """A description taken as such (an edge's label), never resolved to a thing."""
+    head = (np.head,) if np.head else ()
+    return Referent(None, tuple(dict.fromkeys((*np.adjectives, *head))), phrase=np.text,
+                    abstract=True)
+
+
+@dataclass
+class Bound:
+    """Referents of one message, materialized into entity handles on commit."""
+
+    referents: list[Referent] = field(default_factory=list)
+    handles: dict[int, str] = field(default_factory=dict)
+    #: entities it creates last only as long as the instructed task (a mental task's words)
+    transient: bool = False
+
+    def add(self, referent: Referent) -> int:
+        self.referents.append(referent)
+        return len(self.referents) - 1
+
+
+
+class Grounder:
+    """Turns the referring expressions of a message into entities, and commands into task
+    operators: resolved when the message is interpreted, created when it is committed."""
+
+    def __init__(self, agent: Agent) -> None:
+        self.agent = agent
+
+    def task_op(self, command: Command, bound: Bound) -> Op:
+        verb = command.verb
+        if verb in _NOT_TASKS:
+            raise InputError(f'I don\'t know how to "{verb}" something.',
+                             hint=f'Did you mean "{_NOT_TASKS[verb]}"?', text=command.text)
+        innate = BY_WORD.get(verb)
+        handle = innate.handle if innate else f"{verb}1"
+        bound.transient = bound.transient or verb in _MENTAL_WORDS
+        if verb == "remember":
+            args = self._remember_args(command, bound)
+        elif verb == "recall":
+            args = self._recall_args(command, bound)
+        else:
+            args = self._args(command, bound)
+        op = Op(handle, tuple(args))
+        self.check_signature(op, command)
+        return op
+
+    def _args(self, command: Command, bound: Bound) -> list[Arg]:
+        args: list[Arg] = []
+        if command.quote is not None:
+            args.append(Arg("arg1", self._ref(bound, _message(command.quote))))
+        elif command.object is not None:
+            args.append(Arg("arg1", self._ref(bound, self.resolve(command.object))))
+        constant = _constant(command)
+        if constant is not None:
+            args.append(Arg("arg1", constant))
+        if command.recipient is not None:
+            relation = "" if command.verb == "ask" else "to"
+            args.append(Arg("arg2", self._ref(bound, self.resolve(command.recipient)), relation))
+        if command.destination is not None:
+            target = self.resolve(command.destination.target)
+            args.append(Arg("arg2", self._ref(bound, target), command.destination.relation))
+        if command.until is not None:
+            subject = self._ref(bound, self.resolve(command.until.subject))
+            args.append(Arg("until", subject, command.until.name))
+        return args
+
+    def _remember_args(self, command: Command, bound: Bound) -> list[Arg]:
+        """``Remember A as B``: two descriptions of one thing; permanently, ``B`` is the label
+        of an edge from its owner (``the storage location of a soda``)."""
+        if command.object is None or command.alias is None:
+            raise DialogueError("What should I remember, and as what?", text=command.text,
+                                examples=("Remember the current location as the starting "
+                                          "location.",))
+        first = Arg("arg1", self._ref(bound, self.resolve(command.object)))
+        if not command.permanently:
+            return [first, Arg("arg2", self._ref(bound, self.resolve(command.alias)))]
+        owner = command.alias.of
+        if owner is None:
+            raise DialogueError("Permanently remember it as what of what?", text=command.text,
+                                examples=("Permanently remember the fridge as the storage "
+                                          "location of a soda.",))
+        label = _description(command.alias)
+        return [first, Arg("arg2", self._ref(bound, label)),
+                Arg("arg3", self._ref(bound, self.resolve(owner))),
+                Arg("mode", PERMANENTLY)]
+
+    def _recall_args(self, command: Command, bound: Bound) -> list[Arg]:
+        """``Recall the L of X`` (semantic) or ``Recall the Q when C`` (episodic)."""
+        query = command.object
+        if query is None or (query.of is None and command.when is None):
+            raise DialogueError("Recall what? Say what of what, or when.", text=command.text,
+                                examples=("Recall the storage location of the ketchup.",
+                                          "Recall the current location when Alice was "
+                                          "visible."))
+        if command.when is not None:
+            cue = self._ref(bound, self.resolve(command.when.subject))
+            return [Arg("arg1", self._ref(bound, self.resolve(query))),
+                    Arg("when", cue, command.when.name)]
+        assert query.of is not None
+        return [Arg("arg1", self._ref(bound, self.resolve(replace(query, of=None)))),
+                Arg("arg2", self._ref(bound, self.resolve(query.of)))]
+
+    @staticmethod
+    def _ref(bound: Bound, referent: Referent) -> str:
+        return f"#{bound.add(referent)}"
+
+    def check_signature(self, op: Op, command: Command) -> None:
+        tcn = self.agent.tcns.get(op.task)
+        if tcn is None:
+            return
+        expected = set(tcn.signature())
+        given = {a.role for a in op.args}
+        if innate := BY_WORD.get(command.verb):
+            allowed = [{a.role for a in v.op.args} for v in innate.variants]
+            if given in allowed:
+                return
+        elif given == expected:
+            return
+        word = tcn.word
+        if "arg1" in expected and "arg1" not in given:
+            raise DialogueError(f"What should I {word}?", text=command.text)
+        if "arg2" in expected and "arg2" not in given:
+            raise DialogueError(f"Where should I {word} it?", text=command.text,
+                                hint=f'Say where, e.g. "{word.capitalize()} the mug onto the '
+                                     'table."')
+        extra = f" {command.destination.relation} something" if command.destination else ""
+        raise DialogueError(f"I don't know how to {word} something{extra}.",
+                            text=command.text)
+
+    def resolve(self, np: NounPhrase) -> Referent:
+        return self.agent.resolver.resolve(np)
+
+    def predicate(self, p: GoalPredicate, bound: Bound) -> Fact:
+        subject = f"#{bound.add(self.resolve(p.subject))}"
+        if p.object is not None:
+            if p.negated:
+                raise InputError("I can't learn a goal that a relation does not hold yet.",
+                                 text=p.subject.text)
+            return Fact(p.name, (subject, f"#{bound.add(self.resolve(p.object))}"))
+        name = COMPLEMENT.get(p.name, p.name) if p.negated else p.name
+        return Fact(name, (subject,))
+
+    def materialize(self, op: Op, bound: Bound) -> Op:
+        self.create(bound)
+        return Op(op.task, tuple(Arg(a.role, _handle(a.value, bound), a.relation)
+                                 for a in op.args))
+
+    def materialize_fact(self, f: Fact, bound: Bound) -> Fact:
+        self.create(bound)
+        return Fact(f.name, tuple(_handle(a, bound) for a in f.args))
+
+    def create(self, bound: Bound) -> None:
+        for index, referent in enumerate(bound.referents):
+            if index in bound.handles:
+                continue
+            if referent.handle is not None:
+                bound.handles[index] = referent.handle
+                continue
+            if referent.remembered is not None:
+                snapshot, remembered = referent.remembered
+                if remembered.handle not in self.agent.memory:
+                    self.agent.rooms.restore(remembered, snapshot.waypoint)
+                    self.agent.body.anchoring.recompute_spatial()
+                bound.handles[index] = remembered.handle
+                continue
+            same = next((bound.handles[i] for i, r in enumerate(bound.referents[:index])
+                         if r.is_new and r.words == referent.words and i in bound.handles
+                         and r.sentence is None and not r.abstract), None)
+            if same is not None and referent.sentence is None and not referent.abstract:
+                bound.handles[index] = same
+                continue
+            bound.handles[index] = self.new_entity(referent)
+            if bound.transient or referent.sentence is not None or referent.abstract:
+                self.agent.mind.keep_for_task(bound.handles[index])
+
+    def new_entity(self, referent: Referent) -> str:
+        """A new entity from a description: its categories with their supercategories and
+        affordances (ch. 5.1); a proper name that is not a place names a person."""
+        if referent.sentence is not None:
+            message = self.agent.memory.new_entity(EntityKind.MESSAGE, Origin.DESCRIBED,
+                                                   (MESSAGE,))
+            self.agent.memory.add_fact(Fact(SENTENCE, (message.handle, referent.sentence)))
+            return message.handle
+        ontology = self.agent.ontology
+        words = list(referent.words)
+        if referent.name is not None and not any(w in ontology for w in words):
+            words.append("person")
+        expanded: list[str] = []
+        for word in words:
+            expanded += [word, *ontology.lineage(word), *ontology.affordances(word)] \
+                if word in ontology else [word]
+        person = "person" in expanded
+        entity = self.agent.memory.new_entity(
+            EntityKind.PERSON if person else EntityKind.OBJECT, Origin.DESCRIBED,
+            dict.fromkeys(expanded))
+        if referent.name is not None:
+            self.agent.memory.add_fact(Fact("name", (entity.handle, referent.name)))
+        self.agent.memory.unseen_states(entity.handle)
+        return entity.handle
+
+    def mention(self, bound: Bound) -> None:
+        """Add the message's referents to the dialogue, the first one (the object of a command,
+        the subject of a goal) last, so that it is the one "it" refers to next."""
+        for index, referent in enumerate(bound.referents):
+            if referent.note:
+                self.agent.events.emit(Note(referent.note))
+        for index in reversed(range(len(bound.referents))):
+            self.agent.dialogue.mention(bound.handles[index])
+
+    def words(self, bound: Bound) -> dict[str, tuple[str, ...]]:
+        out: dict[str, tuple[str, ...]] = {}
+        for index, referent in enumerate(bound.referents):
+            handle = bound.handles[index]
+            out.setdefault(handle, referent.words)
+        return out
+
+    def ensure_tcn(self, verb: str, op: Op) -> None:
+        if op.task not in self.agent.tcns:
+            self.agent.tcns[op.task] = teach.new_tcn(verb, op)
+
+
+def _handle(value: str, bound: Bound) -> str:
+    """A referent placeholder (``#2``) becomes its entity handle; constants stay."""
+    return bound.handles[int(value[1:])] if value.startswith("#") else value
+
+
+def _constant(command: Command) -> str | None:
+    """The concept or measure argument of a command: ``left``, ``north``, ``2 meters``,
+    ``right 45 degrees``, ``-1 meters`` (driving backward)."""
+    measure = str(command.measure) if command.measure is not None else None
+    if command.concept in ("forward", "backward"):
+        if measure is None:
+            return None
+        return f"-{measure}" if command.concept == "backward" else measure
+    if command.concept is not None and measure is not None:
+        return f"{command.concept} {measure}"
+    return command.concept or measure
+
