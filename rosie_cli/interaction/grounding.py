@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING
 
 from rosie_cli.errors import DialogueError, InputError
 from rosie_cli.events import Note
-from rosie_cli.grammar.messages import Command, GoalPredicate, NounPhrase
+from rosie_cli.grammar.messages import Command, GoalPredicate, NounPhrase, RelationPhrase
 from rosie_cli.interaction.reference import Referent
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Arg, Op
@@ -32,6 +32,17 @@ _MENTAL_WORDS = frozenset({"remember", "recall", "ask", "say", "describe"})
 def _message(sentence: str) -> Referent:
     """A new message entity holding a quoted sentence."""
     return Referent(None, (MESSAGE,), phrase=f'"{sentence}"', sentence=sentence)
+
+
+def _object_np(command: Command) -> NounPhrase:
+    """The object, as far as the command describes it: "a radio from the eastern
+    sentry-post" is a radio in that place (not the one in the robot's hand)."""
+    obj = command.object
+    assert obj is not None
+    source = command.destination
+    if source is not None and source.relation == "from" and obj.restriction is None:
+        return replace(obj, restriction=RelationPhrase("in", source.target))
+    return obj
 
 
 def _description(np: NounPhrase) -> Referent:
@@ -86,7 +97,7 @@ class Grounder:
         if command.quote is not None:
             args.append(Arg("arg1", self._ref(bound, _message(command.quote))))
         elif command.object is not None:
-            args.append(Arg("arg1", self._ref(bound, self.resolve(command.object))))
+            args.append(Arg("arg1", self._ref(bound, self.resolve(_object_np(command)))))
         constant = _constant(command)
         if constant is not None:
             args.append(Arg("arg1", constant))

@@ -123,16 +123,20 @@ class Interpreter:
 
         def tell() -> None:
             told = self.g.materialize_fact(Fact(p.name, ("#0", "#1")), bound)
-            handle, target = told.args
-            room = self.agent.rooms.waypoint_of(target)
-            if room is None and target in self.agent.memory:
-                room = self.agent.memory.entity(target).room
-            self.agent.memory.tell(handle, Fact(p.name, (handle, target)), room)
-            self.agent.body.anchoring.recompute_spatial()
-            self.agent.dialogue.mention(handle)
+            self._believe(told)
+            self.agent.dialogue.mention(told.args[0])
             if acknowledge:
                 self.agent.events.emit(AgentSaid(templates.NOTED))
         return tell
+
+    def _believe(self, told: Fact) -> None:
+        """Believe where something is because the instructor said so."""
+        handle, target = told.args
+        room = self.agent.rooms.waypoint_of(target)
+        if room is None and target in self.agent.memory:
+            room = self.agent.memory.entity(target).room
+        self.agent.memory.tell(handle, told, room)
+        self.agent.body.anchoring.recompute_spatial()
 
     def _find_help(self, message: Message) -> Commit:
         segment = self.agent.executor.stack.top
@@ -171,12 +175,25 @@ class Interpreter:
             ground = self.g.materialize(op, bound)
             if ground.task not in self.agent.tcns:
                 self.agent.tcns[ground.task] = teach.new_tcn(command.verb, ground)
+            self._from(ground)
             self.agent.dialogue.clear()
             self.g.mention(bound)
             self.agent.discourse.push(Segment(Purpose.EXECUTE_TASK, Satisfaction.ACTION_EVENT,
                                               ground))
             self.agent.executor.start(ground)
         return commit
+
+    def _from(self, op: Op) -> None:
+        """"Fetch a radio from the eastern sentry-post": a thing not seen yet is believed to
+        be in the place it is to come from."""
+        source = next((a for a in op.args if a.relation == "from"), None)
+        thing = op.arg("arg1")
+        memory = self.agent.memory
+        if source is None or thing is None or thing.value not in memory or \
+                memory.has("confirmed", thing.value):
+            return
+        if memory.entity(source.value).kind is EntityKind.LOCATION:
+            self._believe(Fact("in", (thing.value, source.value)))
 
     def _subtask_op(self, command: Command, bound: Bound) -> Op:
         """A subtask the instructor gives; it may not be a task already being done."""

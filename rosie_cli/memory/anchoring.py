@@ -171,6 +171,8 @@ class Anchoring:
             return []
         out = []
         for e in self.memory.physical():
+            if self.memory.has(StateWord.GRABBED.value, e.handle):
+                continue  # what the robot holds is with it, not in a place
             where = self.rooms.location(e.room)
             if where is not None:
                 out.append(Fact(SpatialRelation.IN.value, (e.handle, where)))

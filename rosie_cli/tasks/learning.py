@@ -16,7 +16,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from rosie_cli.memory.facts import SELF, Fact, State
-from rosie_cli.memory.matcher import Condition
+from rosie_cli.memory.matcher import Condition, match_all
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.vocabulary import ContextPredicate, is_context
@@ -105,7 +105,7 @@ def policy_rule(task: str, goal_handle: str, episode: Episode, explanation: Expl
     v = Variablizer(entities, seeds, free, explanation.literal)
     op = v.op(first)
     positive = tuple(sorted({v.fact(f) for f in explanation.support}))
-    negated = _negations(explanation, v)
+    negated = _negations(explanation, v, episode.state)
     return Rule(RuleKind.POLICY, f"policy*{task}*{goal_handle}*{first.task}*1",
                 Condition(positive, negated), task=task, goal=goal_handle, op=op)
 
@@ -133,9 +133,14 @@ def precondition_rule(task_op: Op, explanation: Explanation, entities: frozenset
                 Condition(positive, negated), op=op)
 
 
-def _negations(explanation: Explanation, v: Variablizer) -> tuple[tuple[Fact, ...], ...]:
+def _negations(explanation: Explanation, v: Variablizer,
+               start: State | None = None) -> tuple[tuple[Fact, ...], ...]:
+    """The absence tests the explanation relied on, that held in the start state too (one
+    that held only after an earlier step changed things is that step's doing)."""
     out: list[tuple[Fact, ...]] = []
     for conj in explanation.absent:
+        if start is not None and next(match_all(conj, start), None) is not None:
+            continue
         local = {t: f"?_{t[1:]}" for f in conj for t in f.variables()}
         renamed = tuple(v.fact(f.substitute(local)) for f in conj)
         if renamed not in out:

@@ -33,7 +33,7 @@ class Retrospection:
             return
         segment.learned_goal = segment.goal  # once per goal reached, however often it is asked
         space = self.decider.space(segment)
-        entities = self.rt.entity_handles() | _handles(segment)
+        entities = self.rt.entity_handles() | _handles(segment) | self._waypoints()
         limit = self.rt.config.max_explanation_steps
         for index in range(len(segment.episodes) - 1, -1, -1):
             episode = segment.episodes[index]
@@ -49,6 +49,11 @@ class Retrospection:
                 continue
             self.rt.learn(policy_rule(segment.task, segment.goal_handle, episode, explanation,
                                       entities))
+
+    def _waypoints(self) -> frozenset[str]:
+        """Waypoints are places, not constants: rules about one hold of any."""
+        return frozenset(self.rt.building.places) if self.rt.building is not None else \
+            frozenset()
 
     def _learn_model(self, segment: TaskSegment, index: int, space: OperatorSpace) -> bool:
         """A subtask without a model (ask, recall) gets one from what it did (ch. 7.4.2)."""

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from rosie_cli.memory.facts import Fact, fact
 from rosie_cli.memory.matcher import Condition
-from rosie_cli.memory.schema import Arg, Op, becomes
+from rosie_cli.memory.schema import Arg, Effect, Op, becomes
 from rosie_cli.memory.vocabulary import StateWord as S
 from rosie_cli.tasks.innate.base import (
     Family,
@@ -105,12 +105,22 @@ PEEK_TASK = InnateTask(
 
 _MISSING = (fact(S.NOT_CONFIRMED.value, OBJ),)
 
+#: Finding something believed to be in another room takes the robot there.
+_THERE = Condition((fact("in", OBJ, "?l"), fact("location", "?l")),
+                   ((fact("current", "?l"),),))
+_GOES_THERE = (
+    Effect(add=(fact("current", "?l"),), when=_THERE),
+    Effect(delete=(fact("current", "?x"),),
+           when=Condition((fact("current", "?x"), fact("in", OBJ, "?l"), fact("location", "?l")),
+                          distinct=(("?x", "?l"),))),
+)
+
 FIND = InnateTask(
     "find", Family.PERCEPTION,
     (Variant(Op("find1", (Arg("arg1", OBJ),)), (*_MISSING, fact("object", OBJ))),
      Variant(Op("find1", (Arg("arg1", OBJ),)), (*_MISSING, fact("person", OBJ)))),
     (GoalSpec((fact(S.CONFIRMED.value, OBJ),)),),
-    (becomes(S.CONFIRMED.value, OBJ), becomes(S.VISIBLE.value, OBJ)),
+    (becomes(S.CONFIRMED.value, OBJ), becomes(S.VISIBLE.value, OBJ), *_GOES_THERE),
     strategies=STRATEGIES,
 )
 

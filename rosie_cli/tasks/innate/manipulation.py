@@ -26,11 +26,15 @@ def _one(task: str) -> Op:
 
 
 def _relations_of(entity: str) -> tuple[Effect, ...]:
-    """Picking something up takes it off or out of what held it (it stays in the room)."""
-    return tuple(
-        Effect(delete=(fact(rel, entity, "?y"),),
-               when=Condition((fact(rel, entity, "?y"),), ((fact("location", "?y"),),)))
-        for rel in ("on", "in"))
+    """Picking something up takes it off or out of what held it; it is with the robot now,
+    not in a place."""
+    return tuple(Effect(delete=(fact(rel, entity, "?y"),),
+                        when=Condition((fact(rel, entity, "?y"),))) for rel in ("on", "in"))
+
+
+#: Putting something down puts it in the room the robot is in.
+_IN_THIS_ROOM = Effect(add=(fact("in", OBJ, "?here"),),
+                       when=Condition((fact("current", "?here"),)))
 
 
 PICK_UP_PRE = (fact("grabbable", OBJ), fact(S.NOT_GRABBED.value, OBJ), fact(S.CONFIRMED.value, OBJ),
@@ -64,7 +68,7 @@ PUT_DOWN = InnateTask(
         GoalSpec((fact(S.NOT_GRABBED.value, OBJ),), Condition((), ((fact("^arg2", REL, DEST),),))),
     ),
     (becomes(S.NOT_GRABBED.value, OBJ), becomes(S.NOT_HOLDING_OBJECT.value, SELF),
-     Effect(add=(fact(REL, OBJ, DEST),))),
+     Effect(add=(fact(REL, OBJ, DEST),)), _IN_THIS_ROOM),
     MotorCommand.PUT_DOWN,
 )
 

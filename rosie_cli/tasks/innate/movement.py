@@ -64,10 +64,6 @@ _LEAVE = (
     Effect(add=(fact(S.NOT_CONFIRMED.value, "?x"),), delete=(fact(S.CONFIRMED.value, "?x"),),
            when=Condition((fact(S.CONFIRMED.value, "?x"), fact("object", "?x")),
                           ((fact(S.GRABBED.value, "?x"),),))),
-    # what is held comes along
-    Effect(add=(fact("in", "?h", LOC),), delete=(fact("in", "?h", "?y"),),
-           when=Condition((fact(S.GRABBED.value, "?h"), fact("in", "?h", "?y"),
-                           fact("location", "?y")))),
 )
 
 GO_TO_LOCATION = InnateTask(
