@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import random
 from collections.abc import Callable
+from dataclasses import replace
 
 from rosie_cli.events import AgentSaid, EventLog
 from rosie_cli.grammar.lexicon import Lexicon, WordClass
@@ -19,17 +20,18 @@ from rosie_cli.interaction.interpret import Interpreter
 from rosie_cli.interaction.reference import Dialogue, Resolver
 from rosie_cli.memory.anchoring import Anchoring
 from rosie_cli.memory.episodic import EpisodicMemory, Moment
+from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.ontology import Ontology
 from rosie_cli.memory.procedural import Rule, RuleKind, RuleStore
 from rosie_cli.memory.rooms import RoomContext
 from rosie_cli.memory.schema import Op, unify_op
-from rosie_cli.memory.semantic import Building, SemanticEdges
+from rosie_cli.memory.semantic import NAME_KEY, Building, Edge, SemanticEdges
 from rosie_cli.memory.working import WorkingMemory
 from rosie_cli.tasks.body import Body, Robot, Sensors
 from rosie_cli.tasks.compile import subtask_rule
 from rosie_cli.tasks.executor import Executor, PauseKind
-from rosie_cli.tasks.innate import INNATE_TASKS
-from rosie_cli.tasks.innate.base import build_rules, build_tcn
+from rosie_cli.tasks.innate import BY_HANDLE, INNATE_TASKS
+from rosie_cli.tasks.innate.base import Family, build_rules, build_tcn, executed_fact
 from rosie_cli.tasks.mind import Mind
 from rosie_cli.tasks.runtime import AgentConfig, Runtime
 from rosie_cli.tasks.tcn import TaskConceptNetwork
@@ -72,7 +74,7 @@ class Agent:
         self.edges = SemanticEdges()
         modifiers = frozenset(lexicon.classes[WordClass.MODIFIER].values())
         self.mind = Mind(self.memory, ontology, self.edges, self.episodic, self.rooms, modifiers,
-                         self._renamed)
+                         self._renamed, self.body.anchoring.recompute_spatial)
         runtime.mind = self.mind
         runtime.modifiers = modifiers
         self.body.perceived = self._record_moment
@@ -84,7 +86,16 @@ class Agent:
         confirmed."""
         if self.building is not None:
             self.rooms.learn_map(self.building, self.ontology)
+            self._offices(self.building)
         self.body.look_around()
+
+    def _offices(self, building: Building) -> None:
+        """The map names whose office a room is ("Alice's office"): long-term knowledge the
+        find task's long-term strategy recalls."""
+        for place in building.places.values():
+            owner, _, rest = (place.name or "").partition("'s ")
+            if rest == "office" and owner:
+                self.edges.give(Edge(NAME_KEY + owner, "office", NAME_KEY + (place.name or "")))
 
     def task_entities(self) -> set[str]:
         """Entities the current tasks use: kept in mind when the robot leaves a room."""
@@ -159,8 +170,16 @@ class Agent:
                                     visible, held))
 
     def compile_subtask(self, tcn: TaskConceptNetwork, node: str, ground: Op) -> None:
-        """Learn the proposal rule of a subtask the instructor gave (ch. 6.4.2)."""
-        self.runtime.learn(subtask_rule(tcn, node, self._matching_proposal(ground)))
+        """Learn the proposal rule of a subtask the instructor gave (ch. 6.4.2). A mental or
+        communicative task is always possible, so it is proposed once per task (ch. 7.4.1)."""
+        rule = subtask_rule(tcn, node, self._matching_proposal(ground))
+        innate = BY_HANDLE.get(ground.task)
+        if innate is not None and innate.family in (Family.MENTAL, Family.COMMUNICATION) \
+                and rule.op is not None:
+            once = ((executed_fact(rule.op),),)
+            rule = replace(rule, condition=Condition(rule.condition.positive,
+                                                     rule.condition.negated + once))
+        self.runtime.learn(rule)
 
     def _matching_proposal(self, ground: Op) -> Rule | None:
         """The task proposal that fits the subtask: one that matches now, else the one of

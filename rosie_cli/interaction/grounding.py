@@ -18,7 +18,13 @@ from rosie_cli.memory.vocabulary import COMPLEMENT
 from rosie_cli.memory.working import EntityKind, Origin
 from rosie_cli.tasks import teach
 from rosie_cli.tasks.innate import BY_WORD
-from rosie_cli.tasks.innate.communication import MESSAGE, SENTENCE
+from rosie_cli.tasks.innate.communication import (
+    MESSAGE,
+    QUESTION,
+    SENTENCE,
+    is_quoted,
+    quoted,
+)
 from rosie_cli.tasks.innate.mental import PERMANENTLY
 
 if TYPE_CHECKING:
@@ -29,9 +35,10 @@ _NOT_TASKS = {"pick": "pick up", "switch": "switch on", "set": "set down"}
 _MENTAL_WORDS = frozenset({"remember", "recall", "ask", "say", "describe"})
 
 
-def _message(sentence: str) -> Referent:
-    """A new message entity holding a quoted sentence."""
-    return Referent(None, (MESSAGE,), phrase=f'"{sentence}"', sentence=sentence)
+def _message(sentence: str, kind: str = MESSAGE) -> Referent:
+    """A new message (or question) entity holding a quoted sentence; the quoted sentence is
+    part of its description (a task taught with it says it again)."""
+    return Referent(None, (kind, quoted(sentence)), phrase=f'"{sentence}"', sentence=sentence)
 
 
 def _object_np(command: Command) -> NounPhrase:
@@ -95,7 +102,8 @@ class Grounder:
     def _args(self, command: Command, bound: Bound) -> list[Arg]:
         args: list[Arg] = []
         if command.quote is not None:
-            args.append(Arg("arg1", self._ref(bound, _message(command.quote))))
+            kind = QUESTION if command.verb == "ask" else MESSAGE
+            args.append(Arg("arg1", self._ref(bound, _message(command.quote, kind))))
         elif command.object is not None:
             args.append(Arg("arg1", self._ref(bound, self.resolve(_object_np(command)))))
         constant = _constant(command)
@@ -119,9 +127,11 @@ class Grounder:
             raise DialogueError("What should I remember, and as what?", text=command.text,
                                 examples=("Remember the current location as the starting "
                                           "location.",))
-        first = Arg("arg1", self._ref(bound, self.resolve(command.object)))
+        thing = self.resolve(command.object)
+        first = Arg("arg1", self._ref(bound, thing))
         if not command.permanently:
-            return [first, Arg("arg2", self._ref(bound, self.resolve(command.alias)))]
+            alias = self.agent.resolver.resolve(command.alias, other_than=thing.handle)
+            return [first, Arg("arg2", self._ref(bound, alias))]
         owner = command.alias.of
         if owner is None:
             raise DialogueError("Permanently remember it as what of what?", text=command.text,
@@ -225,8 +235,8 @@ class Grounder:
         """A new entity from a description: its categories with their supercategories and
         affordances (ch. 5.1); a proper name that is not a place names a person."""
         if referent.sentence is not None:
-            message = self.agent.memory.new_entity(EntityKind.MESSAGE, Origin.DESCRIBED,
-                                                   (MESSAGE,))
+            words = [w for w in referent.words if not is_quoted(w)] or [MESSAGE]
+            message = self.agent.memory.new_entity(EntityKind.MESSAGE, Origin.DESCRIBED, words)
             self.agent.memory.add_fact(Fact(SENTENCE, (message.handle, referent.sentence)))
             return message.handle
         ontology = self.agent.ontology

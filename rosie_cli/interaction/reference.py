@@ -69,11 +69,13 @@ class Resolver:
         self.describe = describe
         self.episodic = episodic
 
-    def resolve(self, np: NounPhrase) -> Referent:
+    def resolve(self, np: NounPhrase, other_than: str | None = None) -> Referent:
+        """``other_than``: an entity the phrase cannot mean (the first description of
+        "Remember the answer as the message" is not the second)."""
         state = self.memory.state()
         if np.determiner is Determiner.IT:
             return self._pronoun(np, state)
-        matches = self._matching(np, state)
+        matches = [h for h in self._matching(np, state) if h != other_than]
         if np.determiner is Determiner.A:
             return self._indefinite(np, matches, state)
         for candidates in self._tiers(matches, state):

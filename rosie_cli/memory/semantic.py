@@ -102,8 +102,14 @@ class SemanticEdges:
 
     def __init__(self, edges: list[Edge] | None = None) -> None:
         self._tails: dict[tuple[str, str], str] = {}
+        #: edges the agent was given with the map (Alice's office is the office of Alice):
+        #: known, but not learned, so not saved
+        self._given: dict[tuple[str, str], str] = {}
         for edge in edges or []:
             self.remember(edge)
+
+    def give(self, edge: Edge) -> None:
+        self._given[(edge.head, edge.label)] = edge.tail
 
     def remember(self, edge: Edge) -> bool:
         """Store the edge; False if it was known already."""
@@ -116,7 +122,7 @@ class SemanticEdges:
     def recall(self, heads: list[str], label: str) -> str | None:
         """The tail of the first head (most specific first) that has the labelled edge."""
         for head in heads:
-            tail = self._tails.get((head, label))
+            tail = self._tails.get((head, label)) or self._given.get((head, label))
             if tail is not None:
                 return tail
         return None

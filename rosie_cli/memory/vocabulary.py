@@ -58,3 +58,9 @@ class ContextPredicate(StrEnum):
 
 def is_context(name: str) -> bool:
     return name.startswith("^")
+
+
+#: Words a description may carry that say how the agent thinks of a thing, not what it looks
+#: like: perception never reports them, so they do not stop a percept from matching.
+MENTAL_WORDS = frozenset({"recalled", "answered", "answer", "desired", "preferred", "starting",
+                          "storage", "relieving", "current", "other"})

@@ -13,6 +13,7 @@ from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Arg, Effect, Op
 from rosie_cli.tasks.innate.base import executed_fact
+from rosie_cli.tasks.innate.communication import description_fact
 from rosie_cli.tasks.tcn import START, TERMINAL, NodeKind, SlotType, TaskConceptNetwork, is_slot
 
 
@@ -52,7 +53,7 @@ class SlotVariables:
             if slot is None:
                 continue
             if slot.role is None:
-                out += [Fact(word, (self.var[slot.id],)) for word in slot.default]
+                out += [description_fact(word, self.var[slot.id]) for word in slot.default]
             elif slot.role not in roles_done:
                 roles_done.add(slot.role)
                 out.append(self._arg_fact(slot.role))
@@ -129,7 +130,7 @@ def model_rule(tcn: TaskConceptNetwork) -> Rule | None:
     template = Op(tcn.handle, tuple(
         Arg(role, sv.var[slots["value"]], sv.var.get(slots.get("relation", ""), ""))
         for role, slots in _roles(tcn).items()))
-    implicit = tuple(Fact(w, (sv.var[s.id],)) for s in tcn.slots() if s.implicit
+    implicit = tuple(description_fact(w, sv.var[s.id]) for s in tcn.slots() if s.implicit
                      for w in s.default)
     effects = (Effect(add=tuple(sv.fact(p) for p in tcn.predicates(goal))),)
     return Rule(RuleKind.ACTION_MODEL, f"model*{tcn.handle}*1", Condition(implicit),

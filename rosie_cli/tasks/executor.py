@@ -204,7 +204,7 @@ class Executor:
     def _primitive(self, segment: TaskSegment, op: Op, counted: bool = True) -> Pause | None:
         self._renamed.clear()
         result = self._act(op)
-        op = _renamed(op, self._renamed)  # what it did may have merged its own arguments
+        decided, op = op, _renamed(op, self._renamed)  # it may have merged its own arguments
         repeats = segment.executed.count(op) + 1
         if result.ok and counted and repeats >= self.rt.config.max_repeats:
             segment.episodes.pop()
@@ -213,7 +213,7 @@ class Executor:
             segment.awaiting = op  # done when the answer comes
             return Pause(PauseKind.AWAIT_ANSWER, segment, op.args[0].value)
         elif result.ok:
-            self._completed(segment, op)
+            self._completed(segment, op, decided)
         else:
             segment.episodes.pop()
             segment.last_failure = result.failure
@@ -258,9 +258,11 @@ class Executor:
             parent.episodes.pop()
             self._failed(parent, segment.op, "the subtask failed")
         else:
-            self._completed(parent, segment.op)
+            self._completed(parent, segment.op, segment.started_as)
 
-    def _completed(self, segment: TaskSegment, op: Op) -> None:
+    def _completed(self, segment: TaskSegment, op: Op, history: Op | None = None) -> None:
+        """``op`` is done (as it reads now); ``history``: as it was decided, which is what
+        retrospective learning replays (entities may have become one since)."""
         if segment.instructed == op:
             segment.instructed = None
         if not is_primitive(op.task) and not self.procedures.runs(segment.task) and \
@@ -270,8 +272,8 @@ class Executor:
         if op.task in MOVED:  # strategies tried in one place may be tried again in another
             segment.done = {f for f in segment.done if f.args[:1] and
                             f.args[0] not in RETRY_ELSEWHERE}
-        segment.executed.append(op)
-        segment.all_executed.append(op)
+        segment.executed.append(history or op)
+        segment.all_executed.append(history or op)
         segment.done.add(executed_fact(op))
 
     def _failed(self, segment: TaskSegment, op: Op, why: str, final: bool = False) -> None:

@@ -8,9 +8,11 @@ down: to an entity that has the slot's default description, or to a new one (ch.
 from __future__ import annotations
 
 from rosie_cli.memory.facts import Fact
+from rosie_cli.memory.matcher import match_all
 from rosie_cli.memory.procedural import RuleKind
 from rosie_cli.memory.working import EntityKind, Origin
 from rosie_cli.tasks.compile import goal_rule, next_goal_rules
+from rosie_cli.tasks.innate.communication import description_fact, is_quoted
 from rosie_cli.tasks.runtime import Runtime
 from rosie_cli.tasks.stack import TaskSegment
 from rosie_cli.tasks.tcn import START, TaskConceptNetwork
@@ -45,11 +47,9 @@ class GoalGraph:
         tcn = self.tcn(segment.task)
         if not self.rt.rules.get(RuleKind.GOAL_ELABORATION, segment.task, handle):
             self.rt.learn(goal_rule(tcn, node))
-        desired = self._match(segment, handle)
-        if desired is None:
-            self.anchor_implicit(tcn)
-            desired = self._match(segment, handle)
-        return desired or ()
+        if not tcn.innate:
+            self.anchor_implicit(tcn)  # the task's implicit arguments, its subtasks' too
+        return self._match(segment, handle) or ()
 
     def _match(self, segment: TaskSegment, handle: str) -> tuple[Fact, ...] | None:
         state = self.rt.state_with(segment.op.context_facts())
@@ -65,8 +65,16 @@ class GoalGraph:
         for slot in tcn.slots():
             if not slot.implicit or not slot.default:
                 continue
-            words = slot.default
-            matches = set.intersection(*({f.args[0] for f in state.named(w)} for w in words))
-            if not matches:
+            facts = [description_fact(w, "?x") for w in slot.default]
+            if next(match_all(facts, state), None) is not None:
+                continue
+            words = [w for w in slot.default if not is_quoted(w)]
+            if len(words) < len(slot.default):  # a message the task says: it says it again
+                entity = self.rt.memory.new_entity(EntityKind.MESSAGE, Origin.IMPLICIT, words)
+                for f in facts:
+                    self.rt.memory.add_fact(f.substitute({"?x": entity.handle}))
+            else:
                 entity = self.rt.memory.new_entity(EntityKind.OBJECT, Origin.IMPLICIT, words)
                 self.rt.memory.unseen_states(entity.handle)
+            if self.rt.mind is not None:
+                self.rt.mind.keep_for_task(entity.handle)

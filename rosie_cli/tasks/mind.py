@@ -28,6 +28,8 @@ from rosie_cli.world.types import Failure
 
 #: Words of a description that are about the moment or the mind, not what the thing is.
 ANSWERED = "answered"
+OFFICE = "office"
+STORAGE = "storage location"
 MARKERS = frozenset({RECALLED, ANSWERED, "message", "current"})
 
 
@@ -51,7 +53,8 @@ class Transient:
 class Mind:
     def __init__(self, memory: WorkingMemory, ontology: Ontology, edges: SemanticEdges,
                  episodic: EpisodicMemory, rooms: RoomContext, modifiers: frozenset[str],
-                 rename: Callable[[str, str], None]) -> None:
+                 rename: Callable[[str, str], None],
+                 relocated: Callable[[], None] = lambda: None) -> None:
         self.memory = memory
         self.ontology = ontology
         self.edges = edges
@@ -59,6 +62,8 @@ class Mind:
         self.rooms = rooms
         self.modifiers = modifiers
         self.rename = rename
+        #: where something is believed to be changed (spatial relations are recomputed)
+        self.relocated = relocated
         self.transient = Transient()
 
     # ---- entry --------------------------------------------------------------------------
@@ -70,6 +75,8 @@ class Mind:
         if op.task == "!recall":
             if op.arg("when") is not None:
                 return self._recall_episode(op)
+            if op.arg("arg2") is None:
+                return self._recall_where(op.args[0].value)
             return self._recall(op.args[0].value, op.args[1].value)
         return Outcome(False, f"I can't do {op.task} in my head")
 
@@ -138,6 +145,24 @@ class Mind:
             return self._recall_nothing()
         self._add(Fact(RECALLED, (result,)))
         return Outcome(True, f"recalled {result}")
+
+    def _recall_where(self, handle: str) -> Outcome:
+        """Where something is, from long-term memory: a person's office, the storage location
+        of its kind, else the place it was last seen."""
+        keys = self._keys(handle)
+        tail = self.edges.recall(keys, OFFICE) or self.edges.recall(keys, STORAGE)
+        place = self._entity_of(tail) if tail is not None else None
+        if place is None:
+            moment = self.episodic.last_when(handle, "visible")
+            place = self.rooms.location(moment.location) if moment is not None else None
+        if place is None or place == handle:
+            return Outcome(True, "nothing was recalled")
+        entity = self.memory.entity(place)
+        room = self.rooms.waypoint_of(place) or entity.room
+        self.memory.tell(handle, Fact("in", (handle, place)), room)
+        self.relocated()
+        self._add(Fact(RECALLED, (handle,)))
+        return Outcome(True, f"recalled that {handle} is in {place}")
 
     def _recall_nothing(self) -> Outcome:
         nothing = self.memory.new_entity(EntityKind.OBJECT, Origin.DESCRIBED, (NOTHING, RECALLED))

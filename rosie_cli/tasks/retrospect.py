@@ -86,6 +86,9 @@ class Retrospection:
 
 
 def _handles(segment: TaskSegment) -> frozenset[str]:
-    """Entities the episodes knew, including ones that have since become one with another."""
-    return frozenset(f.args[0] for e in segment.episodes for f in e.state
-                     if len(f.args) == 1 and not is_context(f.name))
+    """Entities the episodes knew, including ones that have since become one with another,
+    and the sentences messages held (what a message says varies like what it is)."""
+    out = {f.args[0] for e in segment.episodes for f in e.state
+           if len(f.args) == 1 and not is_context(f.name)}
+    out |= {f.args[1] for e in segment.episodes for f in e.state.named("sentence")}
+    return frozenset(out)

@@ -43,6 +43,8 @@ class TaskSegment:
     awaiting: Op | None = None
     #: the goal whose subtasks retrospective learning has explained
     learned_goal: str | None = None
+    #: the operator as it was when the task started (its history keeps it so)
+    started_as: Op | None = None
 
     @property
     def task(self) -> str:
@@ -67,7 +69,6 @@ class TaskSegment:
         self.op = op(self.op)
         self.desired = tuple(fact(f) for f in self.desired)
         self.plan = [op(o) for o in self.plan]
-        self.executed = [op(o) for o in self.executed]
         self.done = {fact(f) for f in self.done}
         self.outer = tuple(op(o) for o in self.outer)
         if self.instructed is not None:
@@ -90,7 +91,7 @@ class TaskStack:
 
     def push(self, op: Op) -> TaskSegment:
         outer = tuple(s.op for s in self._segments)
-        segment = TaskSegment(op, len(self._segments), outer=outer)
+        segment = TaskSegment(op, len(self._segments), outer=outer, started_as=op)
         self._segments.append(segment)
         return segment
 

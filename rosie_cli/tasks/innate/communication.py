@@ -11,7 +11,7 @@ will be is not in working memory, so ask has no innate model; one is learned fro
 
 from __future__ import annotations
 
-from rosie_cli.memory.facts import State, fact
+from rosie_cli.memory.facts import Fact, State, fact
 from rosie_cli.memory.schema import Arg, Effect, Op
 from rosie_cli.memory.vocabulary import StateWord as S
 from rosie_cli.tasks.innate.base import Family, GoalSpec, InnateTask, Variant
@@ -21,6 +21,7 @@ from rosie_cli.world.types import MotorCommand
 MSG, PERSON = "?m", "?p"
 SENTENCE = "sentence"
 MESSAGE = "message"
+QUESTION = "question"
 HEARD = "heard"
 ANSWERED = "answered"
 ASK_PRIMITIVE = "!ask"
@@ -28,6 +29,20 @@ ASK_PRIMITIVE = "!ask"
 _TO = Arg("arg2", PERSON, "to")
 _PERSON_SEEN = (fact("person", PERSON), fact(S.CONFIRMED.value, PERSON))
 _PERSON_HERE = (fact(S.VISIBLE.value, PERSON),)
+
+
+def quoted(sentence: str) -> str:
+    """A quoted sentence as a word of a description (a slot's default keeps it)."""
+    return f'"{sentence}"'
+
+
+def is_quoted(word: str) -> bool:
+    return len(word) >= 2 and word[0] == word[-1] == '"'
+
+
+def description_fact(word: str, entity: str) -> Fact:
+    """The fact a description word states of an entity: a quoted sentence is what it says."""
+    return Fact(SENTENCE, (entity, word[1:-1])) if is_quoted(word) else Fact(word, (entity,))
 
 
 def sentence_of(state: State, handle: str) -> str | None:

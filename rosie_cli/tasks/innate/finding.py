@@ -38,6 +38,7 @@ UNTIL_VISIBLE = (Arg("until", OBJ, S.VISIBLE.value),)
 SCAN_FOR_IT = Op("scan1", UNTIL_VISIBLE)
 EXPLORE_FOR_IT = Op("explore1", UNTIL_VISIBLE)
 HELP = Op(ASK_HELP, (Arg("arg1", OBJ),))
+RECALL_WHERE = Op("recall1", (Arg("arg1", OBJ),))
 PEEK = "!peek"
 LOOK_AGAIN = Op(PEEK, (Arg("arg1", OBJ), Arg("arg2", "?r", "in")))
 LOOK_AGAIN_ON = Op(PEEK, (Arg("arg1", OBJ), Arg("arg2", "?r", "on")))
@@ -77,6 +78,8 @@ STRATEGIES = (
     _strategy(LOOK_AGAIN_ON, SHORT_TERM - 1, fact("on", OBJ, "?r"),
               fact(S.REACHABLE.value, "?r"), negated=_once(LOOK_AGAIN_ON)),
     _strategy(SCAN_FOR_IT, LOCAL, negated=_once(SCAN_FOR_IT)),
+    _strategy(RECALL_WHERE, LONG_TERM,
+              negated=(*_once(RECALL_WHERE), (fact("in", OBJ, "?l"), fact("location", "?l")))),
     _strategy(HELP, INTERACT, negated=_once(HELP)),
     _strategy(EXPLORE_FOR_IT, GLOBAL, negated=_once(EXPLORE_FOR_IT)),
 )

@@ -46,6 +46,9 @@ RECALL = InnateTask(
     "recall", Family.MENTAL,
     (
         Variant(Op("recall1", (Arg("arg1", "?q"), Arg("arg2", "?o"))), ()),
+        # where something is: a person's office, an object's storage location, or where it
+        # was last seen (find's long-term strategy, Table B.3)
+        Variant(Op("recall1", (Arg("arg1", "?q"),)), ()),
         Variant(Op("recall1", (Arg("arg1", "?q"), Arg("when", "?c", "?w"))), ()),
     ),
     (GoalSpec(executes_motor=True),),
