@@ -103,6 +103,7 @@ class Agent:
         for segment in self.executor.stack:
             out.update(segment.op.entities())
             out.update(a for d in segment.desired for a in d.args)
+            out.update(a.value for op in segment.plan for a in op.args)  # what it plans with
         out.update(f.args[0] for f in self.memory.state().named("grabbed"))
         return out
 
@@ -177,8 +178,11 @@ class Agent:
         if innate is not None and innate.family in (Family.MENTAL, Family.COMMUNICATION) \
                 and rule.op is not None:
             once = ((executed_fact(rule.op),),)
+            variables = sorted({a.value for a in rule.op.args if a.value.startswith("?")})
+            apart = tuple((a, b) for i, a in enumerate(variables) for b in variables[i + 1:])
             rule = replace(rule, condition=Condition(rule.condition.positive,
-                                                     rule.condition.negated + once))
+                                                     rule.condition.negated + once,
+                                                     rule.condition.distinct + apart))
         self.runtime.learn(rule)
 
     def _matching_proposal(self, ground: Op) -> Rule | None:

@@ -14,7 +14,7 @@ from rosie_cli.grammar.messages import Command, GoalPredicate, NounPhrase, Relat
 from rosie_cli.interaction.reference import Referent
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Arg, Op
-from rosie_cli.memory.vocabulary import COMPLEMENT
+from rosie_cli.memory.vocabulary import COMPLEMENT, IMAGINED, MENTAL_MODIFIERS
 from rosie_cli.memory.working import EntityKind, Origin
 from rosie_cli.tasks import teach
 from rosie_cli.tasks.innate import BY_WORD
@@ -52,11 +52,10 @@ def _object_np(command: Command) -> NounPhrase:
     return obj
 
 
-def _description(np: NounPhrase) -> Referent:
-    """A description taken as such (an edge's label), never resolved to a thing."""
-    head = (np.head,) if np.head else ()
-    return Referent(None, tuple(dict.fromkeys((*np.adjectives, *head))), phrase=np.text,
-                    abstract=True)
+def edge_label(np: NounPhrase) -> str:
+    """The label of a semantic edge a description names: ``the storage location of ...`` is
+    ``storage location`` (its modifiers, sorted, then its head)."""
+    return " ".join([*sorted(np.adjectives), *([np.head] if np.head else [])])
 
 
 @dataclass
@@ -137,8 +136,7 @@ class Grounder:
             raise DialogueError("Permanently remember it as what of what?", text=command.text,
                                 examples=("Permanently remember the fridge as the storage "
                                           "location of a soda.",))
-        label = _description(command.alias)
-        return [first, Arg("arg2", self._ref(bound, label)),
+        return [first, Arg("arg2", edge_label(command.alias)),
                 Arg("arg3", self._ref(bound, self.resolve(owner))),
                 Arg("mode", PERMANENTLY)]
 
@@ -253,6 +251,8 @@ class Grounder:
             dict.fromkeys(expanded))
         if referent.name is not None:
             self.agent.memory.add_fact(Fact("name", (entity.handle, referent.name)))
+        if set(referent.words) & MENTAL_MODIFIERS:
+            self.agent.memory.add_fact(Fact(IMAGINED, (entity.handle,)))
         self.agent.memory.unseen_states(entity.handle)
         return entity.handle
 

@@ -16,6 +16,7 @@ from rosie_cli.events import AgentSaid
 from rosie_cli.grammar.messages import (
     Answer,
     Command,
+    Conditional,
     Done,
     GoalDescription,
     Message,
@@ -250,19 +251,26 @@ class Interpreter:
         segment = self.agent.executor.stack.top
         assert segment is not None
         tcn = self.agent.tcns[segment.task]
-        if isinstance(message, Command):
+        if isinstance(message, Command | Conditional):
+            command = message.command if isinstance(message, Conditional) else message
             bound = Bound()
-            sub = self._subtask_op(message, bound)
+            sub = self._subtask_op(command, bound)
+            condition = [self.g.predicate(message.condition, bound)] \
+                if isinstance(message, Conditional) else []
 
             def learn_step() -> None:
                 ground = self.g.materialize(sub, bound)
-                self.g.ensure_tcn(message.verb, ground)
+                when = tuple(self.g.materialize_fact(f, bound) for f in condition)
+                self.g.ensure_tcn(command.verb, ground)
                 step = teach.learn_subtask(tcn, segment.goal, segment.op, ground,
-                                           self.g.words(bound))
+                                           self.g.words(bound), when)
                 self.g.mention(bound)
                 self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
                 self.agent.compile_subtask(tcn, step, ground)
-                self.agent.executor.instructed_subtask(segment, ground)
+                if all(f in self.agent.memory.state() for f in when):
+                    self.agent.executor.instructed_subtask(segment, ground)
+                else:
+                    self.agent.events.emit(AgentSaid(templates.NOTED))
             return learn_step
         if isinstance(message, Done):
             def give_up() -> None:

@@ -81,12 +81,7 @@ class Resolver:
         for candidates in self._tiers(matches, state):
             if candidates:
                 return self._pick(np, candidates, self._words(np))
-        if self.episodic is not None and np.restriction is None:
-            found = self.episodic.remembered(self._words(np), np.name,
-                                             {e.handle for e in self.memory.entities()})
-            if found is not None:
-                return Referent(None, self._words(np), np.name, np.text, remembered=found)
-        return Referent(None, self._words(np), np.name, np.text)
+        return self._remembered(np) or Referent(None, self._words(np), np.name, np.text)
 
     def _pronoun(self, np: NounPhrase, state: State) -> Referent:
         for handle in reversed(self.dialogue.mentioned):
@@ -100,7 +95,17 @@ class Resolver:
         pool = visible or matches
         if pool:
             return Referent(self.rng.choice(pool), self._words(np), phrase=np.text)
-        return Referent(None, self._words(np), np.name, np.text)
+        return self._remembered(np) or Referent(None, self._words(np), np.name, np.text)
+
+    def _remembered(self, np: NounPhrase) -> Referent | None:
+        """One seen on an earlier visit to another room (the long-term tier)."""
+        if self.episodic is None or np.restriction is not None:
+            return None
+        found = self.episodic.remembered(self._words(np), np.name,
+                                         {e.handle for e in self.memory.entities()})
+        if found is None:
+            return None
+        return Referent(None, self._words(np), np.name, np.text, remembered=found)
 
     def _tiers(self, matches: list[str], state: State) -> list[list[str]]:
         dialogue = [h for h in reversed(self.dialogue.mentioned) if h in matches][:1]

@@ -79,7 +79,7 @@ class Describer:
                  modifiers: Iterable[str] = ()) -> None:
         self.memory = memory
         self.colors = frozenset(colors)
-        self.modifiers = frozenset(modifiers) - {"current", "grabbed"}
+        self.modifiers = frozenset(modifiers) - {"current", "grabbed", "recalled"}
 
     def entity(self, handle: str) -> str:
         """A message by its sentence; a description not (yet) of anything seen with its

@@ -19,7 +19,13 @@ from dataclasses import dataclass, field
 from rosie_cli.memory.facts import SELF, Fact
 from rosie_cli.memory.ontology import Affordance, Ontology
 from rosie_cli.memory.rooms import RoomContext
-from rosie_cli.memory.vocabulary import MENTAL_WORDS, SpatialRelation, StateWord
+from rosie_cli.memory.vocabulary import (
+    IMAGINED,
+    MENTAL_MODIFIERS,
+    MIND_MARKS,
+    SpatialRelation,
+    StateWord,
+)
 from rosie_cli.memory.working import BeliefEntity, EntityKind, Origin, WorkingMemory
 from rosie_cli.world import geometry
 from rosie_cli.world.types import Box, Percept, PerceptFrame, RobotState
@@ -94,7 +100,10 @@ class Anchoring:
         return words
 
     def _describes(self, entity: BeliefEntity, words: list[str], percept: Percept) -> bool:
-        wanted = self.memory.properties(entity.handle) - _STATE_WORDS - MENTAL_WORDS
+        if self.memory.has(IMAGINED, entity.handle):
+            return False
+        wanted = self.memory.properties(entity.handle) - _STATE_WORDS - MIND_MARKS - \
+            MENTAL_MODIFIERS
         name = self.memory.name_of(entity.handle)
         if name is not None and name != percept.name:
             return False

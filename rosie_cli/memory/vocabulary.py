@@ -60,7 +60,13 @@ def is_context(name: str) -> bool:
     return name.startswith("^")
 
 
-#: Words a description may carry that say how the agent thinks of a thing, not what it looks
-#: like: perception never reports them, so they do not stop a percept from matching.
-MENTAL_WORDS = frozenset({"recalled", "answered", "answer", "desired", "preferred", "starting",
-                          "storage", "relieving", "current", "other"})
+#: Marks the agent's mind puts on a thing it thought about (it recalled it, it is the answer):
+#: perception never reports them, so they do not stop a percept from matching.
+MIND_MARKS = frozenset({"recalled", "answered", "answer"})
+#: Words that describe a thing by what someone thinks of it ("the desired drink"): no percept
+#: can show that, so such a description anchors only by remembering (ch. 7.3.5).
+MENTAL_MODIFIERS = frozenset({"desired", "preferred", "starting", "storage", "relieving",
+                              "current", "other"})
+#: The fact that an entity exists only as such a description so far: perception cannot anchor
+#: it and looking cannot find it; it becomes a thing when remembered as one.
+IMAGINED = "imagined"

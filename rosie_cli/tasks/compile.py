@@ -96,8 +96,10 @@ def subtask_rule(tcn: TaskConceptNetwork, node: str, preconditions: Rule | None)
     sv = SlotVariables(tcn)
     template = tcn.subtask(node)
     op = sv.op(template)
+    condition = tcn.subtask_condition(node)
     terms = {t for a in template.args for t in (a.value, a.relation)}
-    positive = sv.binding(terms)
+    terms |= {t for c in condition for t in c.args}
+    positive = sv.binding(terms) + tuple(sv.fact(c) for c in condition)
     negated: tuple[tuple[Fact, ...], ...] = ()
     if preconditions is not None and preconditions.op is not None:
         renaming = _rename_to(preconditions.op, op)

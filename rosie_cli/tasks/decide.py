@@ -12,8 +12,10 @@ from dataclasses import dataclass
 from enum import StrEnum
 
 from rosie_cli.events import Searched
-from rosie_cli.memory.facts import State
+from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.schema import Op
+from rosie_cli.memory.vocabulary import COMPLEMENT, IMAGINED, MENTAL_MODIFIERS, MIND_MARKS
+from rosie_cli.tasks.goaltest import goal_test
 from rosie_cli.tasks.operators import OperatorSpace, Proposed, project, relevant_entities
 from rosie_cli.tasks.planner import SEARCHES, Outcome, Problem
 from rosie_cli.tasks.runtime import Runtime
@@ -71,6 +73,7 @@ class Decider:
     def search(self, segment: TaskSegment, space: OperatorSpace, state: State,
                candidates: list[Proposed]) -> tuple[Op, ...]:
         seeds = {a for d in segment.desired for a in d.args} | set(segment.op.entities())
+        seeds |= _fitting_imagined(state, seeds)
         handles = self.rt.entity_handles()
         focus = relevant_entities(state, (s for s in seeds if s in handles))
         start = project(state, focus, handles)
@@ -90,10 +93,27 @@ class Decider:
             proposed = [p for p in space.proposals(s) if p.op in ops]
             return {p.op for p, _ in space.preferred(s, proposed)}
 
-        problem = Problem(start, segment.desired, successors, prefer)
+        problem = Problem(start, segment.desired, successors, prefer,
+                          goal_test(segment.desired, start).holds)
         result = SEARCHES[self.rt.config.search](problem, self.rt.config.limits)
         self.rt.search_stats.record(result.expanded, result.elapsed_s)
         plan = tuple(self.rt.label(o) for o in result.plan)
         self.rt.events.emit(Searched(segment.task, result.outcome.value, result.expanded,
                                      result.elapsed_s, plan))
         return result.plan if result.outcome is Outcome.FOUND else ()
+
+
+def _fitting_imagined(state: State, seeds: set[str]) -> set[str]:
+    """Entities that could turn out to be an imagined argument (any drink, for "the desired
+    drink"): the plan may well be about one of them."""
+    out: set[str] = set()
+    for handle in seeds:
+        if Fact(IMAGINED, (handle,)) not in state:
+            continue
+        words = [f.name for f in state if f.args == (handle,) and f.name not in COMPLEMENT
+                 and f.name not in MIND_MARKS and f.name not in MENTAL_MODIFIERS
+                 and f.name != IMAGINED]
+        if words:
+            pools = [{f.args[0] for f in state.named(w) if len(f.args) == 1} for w in words]
+            out |= set.intersection(*pools)
+    return out

@@ -24,23 +24,25 @@ _PERCEPTUAL = frozenset({StateWord.VISIBLE.value, StateWord.NOT_VISIBLE.value,
                          StateWord.CONFIRMED.value, StateWord.NOT_CONFIRMED.value, "current"})
 #: The facts a description of an argument is made of, beyond its modifiers and category.
 _QUOTED = frozenset({"sentence"})
+#: Tasks whose outcome depends on what was asked or recalled: their models are specific to it.
+_DEPENDS_ON_THE_QUESTION = frozenset({"ask1", "recall1"})
 
 
 def experienced_model(op: Op, before: State, after: State, ontology: Ontology,
                       modifiers: frozenset[str]) -> Rule | None:
-    """A model of ``op`` that adds what it added between ``before`` and ``after``."""
+    """A model of ``op`` that adds what it added between ``before`` and ``after`` (perhaps
+    nothing working memory shows: remembering permanently changes semantic memory)."""
     added = sorted(f for f in after if f not in before and not is_context(f.name)
                    and f.name not in _PERCEPTUAL)
-    if not added:
-        return None
     names = {a.value: f"?a{i}" for i, a in enumerate(op.args, start=1)
              if a.value in _entities(before)}
     template = Op(op.task, tuple(Arg(a.role, names.get(a.value, a.value), a.relation)
                                  for a in op.args))
     condition: list[Fact] = []
-    for handle, var in names.items():
-        condition += [_rename(f, handle, var) for f in _description(before, handle, ontology,
-                                                                     modifiers)]
+    if op.task in _DEPENDS_ON_THE_QUESTION:
+        for handle, var in names.items():
+            condition += [_rename(f, handle, var)
+                          for f in _description(before, handle, ontology, modifiers)]
     effects = (Effect(add=tuple(_rename_all(f, names) for f in added)),)
     return Rule(RuleKind.ACTION_MODEL, f"model*{op.task}*1", Condition(tuple(condition)),
                 op=template, effects=effects)

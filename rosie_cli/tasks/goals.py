@@ -10,6 +10,7 @@ from __future__ import annotations
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.matcher import match_all
 from rosie_cli.memory.procedural import RuleKind
+from rosie_cli.memory.vocabulary import IMAGINED, MENTAL_MODIFIERS
 from rosie_cli.memory.working import EntityKind, Origin
 from rosie_cli.tasks.compile import goal_rule, next_goal_rules
 from rosie_cli.tasks.innate.communication import description_fact, is_quoted
@@ -76,5 +77,7 @@ class GoalGraph:
             else:
                 entity = self.rt.memory.new_entity(EntityKind.OBJECT, Origin.IMPLICIT, words)
                 self.rt.memory.unseen_states(entity.handle)
+                if set(words) & MENTAL_MODIFIERS:
+                    self.rt.memory.add_fact(Fact(IMAGINED, (entity.handle,)))
             if self.rt.mind is not None:
                 self.rt.mind.keep_for_task(entity.handle)

@@ -21,7 +21,7 @@ from rosie_cli.memory.ontology import Ontology
 from rosie_cli.memory.rooms import RoomContext
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.semantic import CATEGORY_KEY, NAME_KEY, Edge, SemanticEdges
-from rosie_cli.memory.vocabulary import COMPLEMENT
+from rosie_cli.memory.vocabulary import COMPLEMENT, IMAGINED, MENTAL_MODIFIERS
 from rosie_cli.memory.working import EntityKind, Origin, WorkingMemory
 from rosie_cli.tasks.innate.mental import NOTHING, PERMANENTLY, RECALLED
 from rosie_cli.world.types import Failure
@@ -111,7 +111,7 @@ class Mind:
 
     def _remember_permanently(self, op: Op) -> Outcome:
         tail, label, head = op.args[0].value, op.args[1].value, op.args[2].value
-        edge = Edge(self._key(head), self.label(label), self._key(tail))
+        edge = Edge(self._key(head), label, self._key(tail))
         self.edges.remember(edge)
         return Outcome(True, f"{edge.head} --{edge.label}--> {edge.tail}")
 
@@ -155,6 +155,8 @@ class Mind:
         if place is None:
             moment = self.episodic.last_when(handle, "visible")
             place = self.rooms.location(moment.location) if moment is not None else None
+        if place is None:
+            place = self._last_seen_kind(handle)
         if place is None or place == handle:
             return Outcome(True, "nothing was recalled")
         entity = self.memory.entity(place)
@@ -163,6 +165,17 @@ class Mind:
         self.relocated()
         self._add(Fact(RECALLED, (handle,)))
         return Outcome(True, f"recalled that {handle} is in {place}")
+
+    def _last_seen_kind(self, handle: str) -> str | None:
+        """The room where something that fits its description was seen last (a water, for
+        "a water"; a blue mug, not any mug)."""
+        words = tuple(sorted(w for w in self.memory.properties(handle)
+                             if w not in COMPLEMENT and w not in MARKERS
+                             and w not in MENTAL_MODIFIERS and w != IMAGINED))
+        if self.memory.category(handle) is None or not words:
+            return None
+        found = self.episodic.remembered(words, None, {handle})
+        return self.rooms.location(found[0].waypoint) if found is not None else None
 
     def _recall_nothing(self) -> Outcome:
         nothing = self.memory.new_entity(EntityKind.OBJECT, Origin.DESCRIBED, (NOTHING, RECALLED))
@@ -246,13 +259,15 @@ class Mind:
 
     def _merge(self, keep: str, drop: str) -> None:
         for f in self.memory.facts():
-            if drop not in f.args:
-                continue
+            if drop not in f.args or f.name == IMAGINED:
+                continue  # one that is a thing now is not only imagined
             renamed = Fact(f.name, tuple(keep if a == drop else a for a in f.args))
             conflict = len(f.args) == 1 and f.name in COMPLEMENT and \
                 self.memory.has(COMPLEMENT[f.name], keep)
             if not conflict and renamed not in self.memory.state():
                 self._add(renamed)
+        if not self.memory.has(IMAGINED, drop):
+            self.memory.remove_fact(Fact(IMAGINED, (keep,)))
         self.memory.remove_entity(drop)
         self.transient.entities.discard(drop)
         self.rename(drop, keep)

@@ -60,7 +60,7 @@ class Retrospection:
         episode = segment.episodes[index]
         assert episode.op is not None
         innate = BY_HANDLE.get(episode.op.task)
-        if space.has_model(episode.op) or innate is None or \
+        if space.model(episode.state, episode.op) is not None or innate is None or \
                 innate.family not in (Family.MENTAL, Family.COMMUNICATION):
             return False
         after = segment.episodes[index + 1].state if index + 1 < len(segment.episodes) else \

@@ -161,10 +161,11 @@ class TaskConceptNetwork:
         return f"{self.handle}{node}"
 
     # ---- subtasks -----------------------------------------------------------------------
-    def add_subtask(self, owner: str, template: Op) -> str:
-        """A subtask description under ``owner`` (``task`` or a goal); args use slot ids."""
+    def add_subtask(self, owner: str, template: Op, condition: tuple[Fact, ...] = ()) -> str:
+        """A subtask description under ``owner`` (``task`` or a goal); args use slot ids.
+        ``condition``: when to do it ("If the answer is yes, then ..."), over slot ids."""
         for node in self.nodes_of(NodeKind.SUBTASK):
-            if self.subtask(node) == template:
+            if self.subtask(node) == template and self.subtask_condition(node) == condition:
                 if not self.graph.has_edge(owner, node):
                     self.graph.add_edge(owner, node, kind="subtask")
                 return node
@@ -172,8 +173,14 @@ class TaskConceptNetwork:
         node = f"subtask{number}"
         self.graph.add_node(node, kind=NodeKind.SUBTASK.value, task=template.task,
                             args=[[a.role, a.relation, a.value] for a in template.args])
+        if condition:
+            self.graph.nodes[node]["condition"] = [[f.name, *f.args] for f in condition]
         self.graph.add_edge(owner, node, kind="subtask")
         return node
+
+    def subtask_condition(self, node: str) -> tuple[Fact, ...]:
+        data = self.graph.nodes[node].get("condition", [])
+        return tuple(Fact(str(c[0]), tuple(str(a) for a in c[1:])) for c in data)
 
     def subtask(self, node: str) -> Op:
         data = self.graph.nodes[node]

@@ -42,6 +42,8 @@ class SlotMapper:
     def entity(self, handle: str) -> str:
         """The slot of an entity; a new implicit slot for one described anew, unless the task
         has one with the very same description ("the storage location" again)."""
+        if handle not in self.slot_of and handle not in self.words:
+            return handle  # a constant ("2 meters", "permanently"), not an entity
         if handle not in self.slot_of:
             default = self.words.get(handle, ())
             same = next((s.id for s in self.tcn.slots()
@@ -85,9 +87,13 @@ def learn_procedural_goal(tcn: TaskConceptNetwork, after: str, op: Op, sub: Op,
 
 
 def learn_subtask(tcn: TaskConceptNetwork, owner: str, op: Op, sub: Op,
-                  words: Mapping[str, tuple[str, ...]]) -> str:
-    """Add ``sub`` as a subtask of the task (for the goal ``owner``)."""
-    return tcn.add_subtask(owner, SlotMapper(tcn, op, words).op(sub))
+                  words: Mapping[str, tuple[str, ...]], condition: tuple[Fact, ...] = ()) -> str:
+    """Add ``sub`` as a subtask of the task (for the goal ``owner``), to be done when
+    ``condition`` holds."""
+    mapper = SlotMapper(tcn, op, words)
+    template = mapper.op(sub)
+    return tcn.add_subtask(owner, template, tuple(mapper.fact(c, relation=False)
+                                                  for c in condition))
 
 
 def learn_terminal(tcn: TaskConceptNetwork, after: str) -> None:

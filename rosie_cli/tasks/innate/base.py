@@ -158,7 +158,8 @@ def build_rules(task: InnateTask, variant: AgentVariant) -> list[Rule]:
         if task.modelled:
             rules.append(Rule(RuleKind.ACTION_MODEL, f"innate*model*{stem}*{arity}",
                               op=template, effects=task.effects, innate=True))
-        if task.motor is not None and task.modelled:
+        if task.motor is not None and (task.modelled or _runs_motor(task)):
+            # inside the task, planning can lead up to its command (find, then ask)
             rules.append(Rule(RuleKind.ACTION_MODEL, f"innate*model*{task.primitive}*{arity}",
                               op=primitive_op(task, template), effects=task.effects,
                               innate=True))
@@ -167,6 +168,10 @@ def build_rules(task: InnateTask, variant: AgentVariant) -> list[Rule]:
         rules += _motor_policies(task)
     rules += _strategy_rules(task)
     return rules
+
+
+def _runs_motor(task: InnateTask) -> bool:
+    return task.procedure is None and any(g.executes_motor for g in task.goals)
 
 
 def _strategy_rules(task: InnateTask) -> list[Rule]:

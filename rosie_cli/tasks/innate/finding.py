@@ -15,6 +15,7 @@ from __future__ import annotations
 from rosie_cli.memory.facts import Fact, fact
 from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.schema import Arg, Effect, Op, becomes
+from rosie_cli.memory.vocabulary import IMAGINED
 from rosie_cli.memory.vocabulary import StateWord as S
 from rosie_cli.tasks.innate.base import (
     Family,
@@ -116,12 +117,24 @@ _GOES_THERE = (
     Effect(delete=(fact("current", "?x"),),
            when=Condition((fact("current", "?x"), fact("in", OBJ, "?l"), fact("location", "?l")),
                           distinct=(("?x", "?l"),))),
+    # what it leaves behind is no longer confirmed (confirmed: seen in the current room)
+    Effect(add=(fact(S.NOT_CONFIRMED.value, "?y"),), delete=(fact(S.CONFIRMED.value, "?y"),),
+           when=Condition((fact(S.CONFIRMED.value, "?y"), fact("object", "?y"),
+                           fact("in", OBJ, "?l"), fact("location", "?l")),
+                          ((fact(S.GRABBED.value, "?y"),), (fact("current", "?l"),)),
+                          distinct=(("?y", OBJ),))),
 )
+
+#: Nothing described by what someone thinks of it ("the desired drink") can be found by
+#: looking: it is known by remembering.
+_NOT_MENTAL = ((fact(IMAGINED, OBJ),),)
 
 FIND = InnateTask(
     "find", Family.PERCEPTION,
-    (Variant(Op("find1", (Arg("arg1", OBJ),)), (*_MISSING, fact("object", OBJ))),
-     Variant(Op("find1", (Arg("arg1", OBJ),)), (*_MISSING, fact("person", OBJ)))),
+    (Variant(Op("find1", (Arg("arg1", OBJ),)), (*_MISSING, fact("object", OBJ)),
+             normal_negated=_NOT_MENTAL),
+     Variant(Op("find1", (Arg("arg1", OBJ),)), (*_MISSING, fact("person", OBJ)),
+             normal_negated=_NOT_MENTAL)),
     (GoalSpec((fact(S.CONFIRMED.value, OBJ),)),),
     (becomes(S.CONFIRMED.value, OBJ), becomes(S.VISIBLE.value, OBJ), *_GOES_THERE),
     strategies=STRATEGIES,

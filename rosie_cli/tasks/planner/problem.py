@@ -37,8 +37,12 @@ class Problem:
     goal: tuple[Fact, ...]
     successors: Callable[[State], list[tuple[Op, State]]]
     prefer: Callable[[State, list[Op]], set[Op]] = field(default=lambda s, ops: set())
+    #: when the goal holds, if not simply when all its facts do
+    test: Callable[[State], bool] | None = None
 
     def satisfied(self, state: State) -> bool:
+        if self.test is not None:
+            return self.test(state)
         return all(g in state for g in self.goal)
 
 

@@ -1,0 +1,40 @@
+"""When a goal holds: its facts, or, where an argument is only imagined ("the desired drink"),
+any entity that fits the description (ch. 7.6: the agent plans to give Alice whatever it will
+remember as the desired drink)."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from rosie_cli.memory.facts import Fact, State
+from rosie_cli.memory.matcher import Condition, match
+from rosie_cli.memory.vocabulary import COMPLEMENT, IMAGINED, MIND_MARKS
+
+
+@dataclass(frozen=True)
+class GoalTest:
+    facts: tuple[Fact, ...]
+    pattern: Condition | None = None
+
+    def holds(self, state: State) -> bool:
+        if self.pattern is None:
+            return all(g in state for g in self.facts)
+        return next(match(self.pattern, state), None) is not None
+
+
+def goal_test(desired: Sequence[Fact], state: State) -> GoalTest:
+    """The test of ``desired`` in states like ``state``."""
+    imagined = sorted({a for f in desired for a in f.args if Fact(IMAGINED, (a,)) in state})
+    if not imagined:
+        return GoalTest(tuple(desired))
+    names = {h: f"?g{i}" for i, h in enumerate(imagined, start=1)}
+    positive = [Fact(f.name, tuple(names.get(a, a) for a in f.args)) for f in desired]
+    for handle, var in names.items():
+        positive += [Fact(f.name, (var,)) for f in state
+                     if f.args == (handle,) and _describes(f.name)]
+    return GoalTest(tuple(desired), Condition(tuple(positive)))
+
+
+def _describes(word: str) -> bool:
+    return word not in COMPLEMENT and word not in MIND_MARKS and word != IMAGINED
