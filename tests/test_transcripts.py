@@ -119,3 +119,62 @@ def test_perception_outcomes() -> None:
     assert outcome["questions"] == 1  # where the juice is, once
     scans = [t for t in trace if t.lstrip().startswith("> scan1(")]
     assert len(scans) >= 6  # every room explored was scanned
+
+
+def _questions_after(trace: list[str], line: str) -> int:
+    """Instructor questions (next goal, next subtask, find help) after an instruction."""
+    start = trace.index(f'I: "{line}"')
+    asks = ("R: \"What is the next goal", "R: \"What do I do next", "R: \"I can't find")
+    return sum(1 for t in trace[start:] if t.startswith(asks))
+
+
+def test_store_via_recall_outcomes() -> None:
+    trace, outcome = run_script(TRANSCRIPTS / "store-recall.script")
+    facts = outcome["facts"]
+    assert isinstance(facts, list)
+    assert {"in(ketchup1,fridge1)", "in(mug1,cupboard1)"} <= set(facts)
+    assert outcome["questions"] == 3  # the goal, the recall, and whether there is more
+    assert _questions_after(trace, "Store the green mug.") == 0
+    assert "  > recall1(storage location, green mug)" in trace
+
+
+def test_fetch_outcomes() -> None:
+    trace, outcome = run_script(TRANSCRIPTS / "barracks" / "fetch.script")
+    facts = outcome["facts"]
+    assert isinstance(facts, list)
+    # both brought back to the CO's office (wp02), where the robot started
+    assert {"at(radio1,wp02)", "at(ketchup1,wp02)", "at(robot,wp02)"} <= set(facts)
+    assert _questions_after(trace, "Fetch a ketchup from the messhall.") == 0
+    assert "  > remember1(co's office, starting location)" in trace
+
+
+def test_tell_outcomes() -> None:
+    trace, outcome = run_script(TRANSCRIPTS / "office" / "tell.script")
+    facts = outcome["facts"]
+    assert isinstance(facts, list)
+    assert {'heard(alice1,"The meeting is at 1:00.")', 'heard(bob1,"Lunch is ready.")'} \
+        <= set(facts)
+    assert _questions_after(trace, "Tell Bob a message.") == 0  # the ask task's is not one
+
+
+def test_serve_outcomes() -> None:
+    trace, outcome = run_script(TRANSCRIPTS / "office" / "serve.script")
+    facts = outcome["facts"]
+    assert isinstance(facts, list)
+    assert {"holding(mary1,soda1)", "holding(alice1,water1)",
+            'heard(mary1,"Blue soda?")'} <= set(facts)
+    learned = outcome["learned"]
+    assert isinstance(learned, dict)
+    # Alice's answer was stored as her preference, in semantic memory
+    assert "  > remember1(white water, preferred drink, alice, permanently)" in trace
+    assert _questions_after(trace, "Remember the answered drink as the desired drink.") == 0
+
+
+def test_communicative_and_mental_commands() -> None:
+    trace, outcome = run_script(TRANSCRIPTS / "office" / "communicate.script")
+    facts = outcome["facts"]
+    assert isinstance(facts, list)
+    assert 'heard(alice1,"The meeting is at 1:00.")' in facts
+    assert "activated(microwave1)" not in facts  # it waited until the timer switched it off
+    assert outcome["questions"] == 0  # the ask task's question is not the instructor's
+    assert 'R: "is not present"' in trace and 'R: "This is Alice\'s office."' in trace

@@ -153,8 +153,17 @@ class Grounder:
             return [Arg("arg1", self._ref(bound, self.resolve(query))),
                     Arg("when", cue, command.when.name)]
         assert query.of is not None
-        return [Arg("arg1", self._ref(bound, self.resolve(replace(query, of=None)))),
+        asked = self.resolve(replace(query, of=None))
+        if asked.handle is not None and not self._only_described(asked.handle):
+            # "the office of Charlie" asks which thing it is: a description, not the main
+            # office that happens to be an office too
+            asked = Referent(None, asked.words, phrase=asked.phrase)
+        return [Arg("arg1", self._ref(bound, asked)),
                 Arg("arg2", self._ref(bound, self.resolve(query.of)))]
+
+    def _only_described(self, handle: str) -> bool:
+        entity = self.agent.memory.entity(handle)
+        return entity.anchor is None and entity.origin in (Origin.DESCRIBED, Origin.IMPLICIT)
 
     @staticmethod
     def _ref(bound: Bound, referent: Referent) -> str:

@@ -13,6 +13,7 @@ from enum import StrEnum
 
 from rosie_cli.events import Searched
 from rosie_cli.memory.facts import Fact, State
+from rosie_cli.memory.procedural import RuleKind
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.vocabulary import COMPLEMENT, IMAGINED, MENTAL_MODIFIERS, MIND_MARKS
 from rosie_cli.tasks.goaltest import goal_test
@@ -70,9 +71,27 @@ class Decider:
             return Choice(instructed, How.INSTRUCTED)
         return None
 
+    def _imaginable(self, state: State, seeds: set[str]) -> bool:
+        """Whether something could come to fit each imagined argument of the goal: each word
+        of its description holds of something already, or some action model can make it
+        hold. If not ("the starting location" before anything was remembered as one), no
+        search can succeed, and the agent does not spend one finding that out."""
+        added = {f.name for r in self.rt.rules.of_kind(RuleKind.ACTION_MODEL)
+                 for e in r.effects for f in e.add}
+        for handle in seeds:
+            if Fact(IMAGINED, (handle,)) not in state:
+                continue
+            for word in _description_words(state, handle):
+                held = any(f.args[0] != handle for f in state.named(word) if len(f.args) == 1)
+                if not held and word not in added:
+                    return False
+        return True
+
     def search(self, segment: TaskSegment, space: OperatorSpace, state: State,
                candidates: list[Proposed]) -> tuple[Op, ...]:
         seeds = {a for d in segment.desired for a in d.args} | set(segment.op.entities())
+        if not self._imaginable(state, seeds):
+            return ()
         seeds |= _fitting_imagined(state, seeds)
         handles = self.rt.entity_handles()
         focus = relevant_entities(state, (s for s in seeds if s in handles))
@@ -101,6 +120,11 @@ class Decider:
         self.rt.events.emit(Searched(segment.task, result.outcome.value, result.expanded,
                                      result.elapsed_s, plan))
         return result.plan if result.outcome is Outcome.FOUND else ()
+
+
+def _description_words(state: State, handle: str) -> list[str]:
+    return [f.name for f in state if f.args == (handle,) and f.name not in COMPLEMENT
+            and f.name not in MIND_MARKS and f.name != IMAGINED]
 
 
 def _fitting_imagined(state: State, seeds: set[str]) -> set[str]:

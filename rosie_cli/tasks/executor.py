@@ -161,7 +161,8 @@ class Executor:
             if clause is None:
                 continue
             state = state or self.rt.memory.state()
-            if Fact(clause.relation, (clause.value,)) in state:
+            seen = Fact("visible", (clause.value,)) in state  # seen to hold, not remembered
+            if seen and Fact(clause.relation, (clause.value,)) in state:
                 while self.stack.top is not segment:
                     self.finish(self.stack.top)  # type: ignore[arg-type]
                 self.finish(segment)

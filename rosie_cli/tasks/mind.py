@@ -124,8 +124,9 @@ class Mind:
             self.keep_for_task(nothing.handle)
             return Outcome(True, "nothing was recalled")
         result = self._entity_of(tail)
-        for word in (*self._description(query), RECALLED):
+        for word in self._description(query):
             self._add(Fact(word, (result,)))
+        self._recalled(result)
         if self._mergeable(query) and query != result:
             self._merge(result, query)
         return Outcome(True, f"recalled {tail}")
@@ -143,7 +144,7 @@ class Mind:
             result = moment.held
         if result is None or result not in self.memory:
             return self._recall_nothing()
-        self._add(Fact(RECALLED, (result,)))
+        self._recalled(result)
         return Outcome(True, f"recalled {result}")
 
     def _recall_where(self, handle: str) -> Outcome:
@@ -163,7 +164,7 @@ class Mind:
         room = self.rooms.waypoint_of(place) or entity.room
         self.memory.tell(handle, Fact("in", (handle, place)), room)
         self.relocated()
-        self._add(Fact(RECALLED, (handle,)))
+        self._recalled(handle)
         return Outcome(True, f"recalled that {handle} is in {place}")
 
     def _last_seen_kind(self, handle: str) -> str | None:
@@ -271,6 +272,13 @@ class Mind:
         self.memory.remove_entity(drop)
         self.transient.entities.discard(drop)
         self.rename(drop, keep)
+
+    def _recalled(self, handle: str) -> None:
+        """The result of the latest recall is what "the recalled ..." means now."""
+        for f in self.memory.state().named(RECALLED):
+            if f.args != (handle,) and not self.memory.has(NOTHING, f.args[0]):
+                self.memory.remove_fact(f)
+        self._add(Fact(RECALLED, (handle,)))
 
     def _add(self, f: Fact) -> None:
         if f not in self.memory.state():

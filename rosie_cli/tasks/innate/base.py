@@ -118,10 +118,16 @@ def build_tcn(task: InnateTask) -> TaskConceptNetwork:
     tcn = TaskConceptNetwork(task.handle, task.word, innate=True)
     widest = _model_ops(task)[-1]
     slot_of: dict[str, str] = {}
-    for arg in widest.args:
-        if arg.relation:
-            slot_of[arg.relation] = tcn.add_slot(SlotType.RELATION, arg.role).id
-        slot_of[arg.value] = tcn.add_slot(SlotType.OBJECT, arg.role).id
+    by_role: dict[tuple[str, str], str] = {}
+    for template in _model_ops(task):
+        for arg in template.args:
+            if arg.relation:
+                key = (arg.role, "relation")
+                by_role.setdefault(key, tcn.add_slot(SlotType.RELATION, arg.role).id)
+                slot_of[arg.relation] = by_role[key]
+            key = (arg.role, "value")
+            by_role.setdefault(key, tcn.add_slot(SlotType.OBJECT, arg.role).id)
+            slot_of[arg.value] = by_role[key]
     for spec in task.goals:
         preds = tuple(Fact(slot_of.get(p.name, p.name),
                            tuple(slot_of.get(a, a) for a in p.args)) for p in spec.predicates)
@@ -147,14 +153,13 @@ def build_rules(task: InnateTask, variant: AgentVariant) -> list[Rule]:
         if (task.motor is not None or task.mental) and task.procedure is None:
             own_args = tuple(_arg_pattern(a) for a in v.op.args)
             given = {a.role for a in v.op.args}
-            missing = tuple((_arg_pattern(a),) for a in _model_ops(task)[-1].args
-                            if a.role not in given)
+            missing = tuple((_arg_pattern(a),) for a in _role_args(task) if a.role not in given)
             rules.append(Rule(
                 RuleKind.SUBTASK_PROPOSAL, f"innate*propose*{task.primitive}*{number}",
                 Condition(own_args + v.motor, v.motor_negated + missing), task=stem,
                 op=primitive_op(task, v.op), innate=True))
     for template in _model_ops(task):
-        arity = len(template.args)
+        arity = _pattern_name(task, template)
         if task.modelled:
             rules.append(Rule(RuleKind.ACTION_MODEL, f"innate*model*{stem}*{arity}",
                               op=template, effects=task.effects, innate=True))
@@ -195,7 +200,7 @@ def _motor_policies(task: InnateTask) -> list[Rule]:
         goal = f"{task.handle}goal{number}"
         for v in _model_ops(task):
             out.append(Rule(RuleKind.POLICY, f"innate*prefer*{task.primitive}*{number}*"
-                            f"{len(v.args)}", task=task.handle, goal=goal,
+                            f"{_pattern_name(task, v)}", task=task.handle, goal=goal,
                             op=primitive_op(task, v), innate=True))
     return out
 
@@ -206,12 +211,29 @@ def _arg_pattern(arg: Arg) -> Fact:
 
 
 def _model_ops(task: InnateTask) -> list[Op]:
-    """One model template per arity (the relation stays a variable)."""
-    seen: dict[int, Op] = {}
+    """One model template per argument pattern (the relation stays a variable), fewest
+    arguments first."""
+    seen: dict[tuple[str, ...], Op] = {}
     for v in task.variants:
-        seen.setdefault(len(v.op.args), Op(v.op.task, tuple(
+        seen.setdefault(tuple(a.role for a in v.op.args), Op(v.op.task, tuple(
             Arg(a.role, a.value, "?r" if a.relation else "") for a in v.op.args)))
-    return [seen[k] for k in sorted(seen)]
+    return [seen[k] for k in sorted(seen, key=lambda roles: (len(roles), roles))]
+
+
+def _role_args(task: InnateTask) -> tuple[Arg, ...]:
+    """Every argument role the task takes, in any pattern (its slots)."""
+    out: dict[str, Arg] = {}
+    for template in _model_ops(task):
+        for a in template.args:
+            out.setdefault(a.role, a)
+    return tuple(out.values())
+
+
+def _pattern_name(task: InnateTask, template: Op) -> str:
+    """How rules of one argument pattern are told apart: by arity, or by roles when two
+    patterns have as many arguments."""
+    same = [t for t in _model_ops(task) if len(t.args) == len(template.args)]
+    return str(len(template.args)) if len(same) == 1 else "-".join(a.role for a in template.args)
 
 
 def _motor_goal_rules(task: InnateTask, goal: str) -> list[Rule]:
@@ -221,9 +243,9 @@ def _motor_goal_rules(task: InnateTask, goal: str) -> list[Rule]:
     rules = []
     for template in _model_ops(task):
         given = {a.role for a in template.args}
-        missing = tuple((a.context_fact(),) for a in widest.args if a.role not in given)
+        missing = tuple((a.context_fact(),) for a in _role_args(task) if a.role not in given)
         condition = Condition(tuple(a.context_fact() for a in template.args), missing)
-        suffix = "" if template is widest else f"*{len(template.args)}"
+        suffix = "" if template is widest else f"*{_pattern_name(task, template)}"
         rules.append(Rule(RuleKind.GOAL_ELABORATION, f"innate*elaborate*{goal}{suffix}",
                           condition, task=task.handle, goal=goal,
                           desired=(executed_fact(Op(task.primitive, template.args)),),
@@ -234,10 +256,9 @@ def _motor_goal_rules(task: InnateTask, goal: str) -> list[Rule]:
 def _goal_rules(task: InnateTask) -> list[Rule]:
     rules: list[Rule] = []
     stem = task.handle
-    widest = _model_ops(task)[-1]
     for number, spec in enumerate(task.goals, start=1):
         goal = f"{stem}goal{number}"
-        args = tuple(a.context_fact() for a in widest.args if _mentioned(a, spec))
+        args = tuple(a.context_fact() for a in _role_args(task) if _mentioned(a, spec))
         desired = spec.predicates
         if spec.procedural:
             desired = (finished_fact(task.handle),)

@@ -12,6 +12,7 @@ experience (ch. 7.4). wait lets simulated time pass, for a duration or until a c
 
 from __future__ import annotations
 
+from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.tasks.innate.base import Family, GoalSpec, InnateTask, Variant
 from rosie_cli.tasks.innate.hooks import (
@@ -70,6 +71,9 @@ def _wait_step(view: ProcedureView) -> Op | Step | None:
         return Op("!wait", view.op.args) if not waits else Step.FINISHED
     if sum(seconds(w.args[0].value) for w in waits) >= WAIT_LIMIT_S:
         return Step.FAILED  # it did not happen: a wait that never ends is no help
+    looked = any(op.task == "view1" for op in view.executed)
+    if not looked and Fact("visible", (until.value,)) not in view.state:
+        return Op("view1", (Arg("arg1", until.value),))  # watch it, to see when it happens
     return Op("!wait", (Arg("arg1", WAIT_STEP),))
 
 

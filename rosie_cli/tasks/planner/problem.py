@@ -20,7 +20,7 @@ class Limits:
     """
 
     max_depth: int = 10
-    max_nodes: int = 2500
+    max_nodes: int = 1000
     time_s: float = 10.0
 
 

@@ -1,0 +1,41 @@
+"""Knowledge learned in one run serves in a later run through the knowledge file: rules,
+task concept networks and semantic memory's edges (Permanently remember ...)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from rosie_cli.faces.cli import main
+
+TEACH = """Permanently remember the fridge as the storage location of a ketchup.
+Permanently remember the cupboard as the storage location of a mug.
+Store the ketchup.
+The goal is that the ketchup is in the storage location.
+Recall the storage location of the ketchup.
+You are done.
+"""
+
+
+def run(tmp_path: Path, name: str, text: str, knowledge: Path) -> dict[str, object]:
+    script = tmp_path / f"{name}.script"
+    script.write_text(text, encoding="utf-8")
+    report = tmp_path / f"{name}.json"
+    assert main(["run", str(script), "--knowledge", str(knowledge), "--report",
+                 str(report)]) == 0
+    data = json.loads(report.read_text(encoding="utf-8"))
+    assert isinstance(data, dict)
+    return data
+
+
+def test_a_task_taught_in_one_run_is_done_in_the_next(tmp_path: Path, capsys) -> None:
+    knowledge = tmp_path / "knowledge.json"
+    run(tmp_path, "teach", TEACH, knowledge)
+    saved = json.loads(knowledge.read_text(encoding="utf-8"))
+    assert ["category:mug", "storage location", "category:cupboard"] in saved["edges"]
+    later = run(tmp_path, "use", "Store the green mug.\n", knowledge)
+    facts = later["facts"]
+    assert isinstance(facts, list)
+    assert "in(mug1,cupboard1)" in facts
+    assert later["questions"] == 0  # no question: recall, open, pick up, put down
+    capsys.readouterr()
