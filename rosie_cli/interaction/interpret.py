@@ -171,8 +171,9 @@ class Interpreter:
         op = self.g.task_op(command, bound)
 
         def commit() -> None:
-            if op.task not in BY_HANDLE:
-                self.agent.mind.forget_task()  # what earlier commands thought is done with
+            if op.task not in BY_HANDLE:  # what earlier commands thought is done with
+                self.agent.mind.forget_task(frozenset(r.handle for r in bound.referents
+                                                      if r.handle is not None))
             ground = self.g.materialize(op, bound)
             if ground.task not in self.agent.tcns:
                 self.agent.tcns[ground.task] = teach.new_tcn(command.verb, ground)

@@ -18,6 +18,7 @@ from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.tasks.decide import Choice, Decider, How
 from rosie_cli.tasks.goals import GoalGraph
+from rosie_cli.tasks.goaltest import goal_test
 from rosie_cli.tasks.innate import BY_HANDLE, BY_PRIMITIVE, is_primitive
 from rosie_cli.tasks.innate.base import executed_fact
 from rosie_cli.tasks.innate.communication import ASK_PRIMITIVE
@@ -189,6 +190,7 @@ class Executor:
     def select_goal(self, segment: TaskSegment, node: str) -> None:
         desired = self.goals.elaborate(segment, node)
         segment.new_goal(node, desired)
+        segment.goal_test = goal_test(desired, self.rt.memory.state())
         if segment.start_state is None:
             segment.start_state = self.rt.state_with(segment.context())
 

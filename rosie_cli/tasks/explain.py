@@ -37,9 +37,13 @@ class Explanation:
 
 
 def simulate(space: OperatorSpace, start: State, first: Op, goal: Sequence[Fact],
-             choose: Chooser, max_steps: int, include_first_proposal: bool = False
-             ) -> list[Step] | None:
-    """Steps from ``start`` beginning with ``first`` until ``goal`` holds, or None."""
+             choose: Chooser, max_steps: int, include_first_proposal: bool = False,
+             holds: Callable[[State], bool] | None = None) -> list[Step] | None:
+    """Steps from ``start`` beginning with ``first`` until ``goal`` holds (or ``holds`` says
+    it does), or None."""
+    if holds is None:
+        def holds(state: State) -> bool:
+            return all(g in state for g in goal)
     state = start
     steps: list[Step] = []
     first_proposal = _proposal_of(space, start, first) if include_first_proposal else None
@@ -50,7 +54,7 @@ def simulate(space: OperatorSpace, start: State, first: Op, goal: Sequence[Fact]
         return None
     steps.append(Step(first, modelled, first_proposal))
     state = modelled.application.state
-    while not all(g in state for g in goal):
+    while not holds(state):
         if len(steps) >= max_steps:
             return None
         candidates = [p for p in space.proposals(state) if space.has_model(p.op)]

@@ -22,6 +22,16 @@ class GoalTest:
             return all(g in state for g in self.facts)
         return next(match(self.pattern, state), None) is not None
 
+    def witness(self, state: State) -> tuple[Fact, ...]:
+        """The facts that make the goal hold in ``state`` (with the entity that turned out to
+        fit each imagined argument, and its description)."""
+        if self.pattern is None:
+            return self.facts
+        found = next(match(self.pattern, state), None)
+        if found is None:
+            return self.facts
+        return tuple(f.substitute(found) for f in self.pattern.positive)
+
 
 def goal_test(desired: Sequence[Fact], state: State) -> GoalTest:
     """The test of ``desired`` in states like ``state``."""

@@ -21,6 +21,7 @@ from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.vocabulary import ContextPredicate, is_context
 from rosie_cli.tasks.explain import Explanation, backtrace, simulate
+from rosie_cli.tasks.goaltest import GoalTest
 from rosie_cli.tasks.operators import OperatorSpace, Proposed
 
 
@@ -88,12 +89,18 @@ def _context_args(state: State) -> list[Arg]:
 
 
 def explain_subtask(space: OperatorSpace, episode: Episode, goal: Sequence[Fact],
-                    later: Sequence[Op], max_steps: int) -> Explanation | None:
-    """Explain the episode's subtask: simulate it, then follow the policy (or what was done)."""
+                    later: Sequence[Op], max_steps: int,
+                    test: GoalTest | None = None) -> Explanation | None:
+    """Explain the episode's subtask: simulate it, then follow the policy (or what was done).
+    With ``test``, the goal as it was chosen: an imagined argument may turn out to be another
+    entity on the simulated path than it was in the experience (ch. 7.4.3)."""
     assert episode.op is not None
-    steps = simulate(space, episode.state, episode.op, goal, _chooser(space, later), max_steps)
+    steps = simulate(space, episode.state, episode.op, goal, _chooser(space, later), max_steps,
+                     holds=test.holds if test is not None else None)
     if steps is None:
         return None
+    if test is not None:
+        goal = test.witness(steps[-1].modelled.application.state)
     return backtrace(episode.state, steps, goal, _goal_context(episode.state))
 
 
@@ -158,6 +165,13 @@ def _chooser(space: OperatorSpace, later: Sequence[Op]):
         preferred = space.preferred(state, candidates)
         if preferred:
             return preferred[0][0]
-        wanted = later[index - 1] if 0 < index <= len(later) else None
-        return next((c for c in candidates if c.op == wanted), None)
+        # what was done next, or, if the simulated state makes that unneeded or not
+        # possible (the experience diverged from the models), what was done after it
+        proposed = {c.op: c for c in candidates}
+        done = [op for op in later[max(index - 1, 0):] if op not in chosen]
+        found = next((proposed[op] for op in done if op in proposed), None)
+        if found is not None:
+            chosen.append(found.op)
+        return found
+    chosen: list[Op] = []
     return choose

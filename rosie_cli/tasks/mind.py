@@ -80,11 +80,12 @@ class Mind:
             return self._recall(op.args[0].value, op.args[1].value)
         return Outcome(False, f"I can't do {op.task} in my head")
 
-    def forget_task(self) -> None:
-        """The instructed task ended: what it added to working memory goes."""
+    def forget_task(self, keep: frozenset[str] = frozenset()) -> None:
+        """The instructed task ended: what it added to working memory goes (but not the
+        entities in ``keep``, which the next instruction refers to)."""
         for f in self.transient.facts:
             self.memory.remove_fact(f)
-        for handle in sorted(self.transient.entities):
+        for handle in sorted(self.transient.entities - keep):
             if handle in self.memory:
                 self.memory.remove_entity(handle)
         self.transient = Transient()

@@ -8,14 +8,24 @@ explaining the whole task from its start state, and its goal becomes its action 
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 from rosie_cli.events import Note
+from rosie_cli.memory.schema import Op
 from rosie_cli.memory.vocabulary import is_context
 from rosie_cli.tasks.compile import model_rule
 from rosie_cli.tasks.decide import Decider
 from rosie_cli.tasks.experience import experienced_model
+from rosie_cli.tasks.explain import Explanation
 from rosie_cli.tasks.innate import BY_HANDLE, is_primitive
 from rosie_cli.tasks.innate.base import Family
-from rosie_cli.tasks.learning import explain_subtask, explain_task, policy_rule, precondition_rule
+from rosie_cli.tasks.learning import (
+    Episode,
+    explain_subtask,
+    explain_task,
+    policy_rule,
+    precondition_rule,
+)
 from rosie_cli.tasks.operators import OperatorSpace
 from rosie_cli.tasks.runtime import Runtime
 from rosie_cli.tasks.stack import TaskSegment
@@ -34,21 +44,31 @@ class Retrospection:
         segment.learned_goal = segment.goal  # once per goal reached, however often it is asked
         space = self.decider.space(segment)
         entities = self.rt.entity_handles() | _handles(segment) | self._waypoints()
-        limit = self.rt.config.max_explanation_steps
         for index in range(len(segment.episodes) - 1, -1, -1):
             episode = segment.episodes[index]
             if episode.op is None or episode.policy_chosen or is_primitive(episode.op.task):
                 continue
             later = segment.executed[index + 1:]
-            explanation = explain_subtask(space, episode, segment.desired, later, limit)
+            explanation = self._explain(space, segment, episode, later)
             if explanation is None and self._learn_model(segment, index, space):
-                explanation = explain_subtask(space, episode, segment.desired, later, limit)
+                explanation = self._explain(space, segment, episode, later)
             if explanation is None:
                 self.rt.events.emit(Note(
                     f"could not explain {self.rt.label(episode.op)} for {segment.task}"))
                 continue
             self.rt.learn(policy_rule(segment.task, segment.goal_handle, episode, explanation,
                                       entities))
+
+    def _explain(self, space: OperatorSpace, segment: TaskSegment, episode: Episode,
+                 later: Sequence[Op]) -> Explanation | None:
+        """By the goal as it is now, else by the goal as it was chosen (its imagined
+        arguments fitting whatever fits them on the simulated path)."""
+        limit = self.rt.config.max_explanation_steps
+        found = explain_subtask(space, episode, segment.desired, later, limit)
+        if found is None and segment.goal_test is not None and segment.goal_test.pattern:
+            found = explain_subtask(space, episode, segment.desired, later, limit,
+                                    segment.goal_test)
+        return found
 
     def _waypoints(self) -> frozenset[str]:
         """Waypoints are places, not constants: rules about one hold of any."""

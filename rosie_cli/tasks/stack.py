@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.schema import Arg, Op, goal_facts
+from rosie_cli.tasks.goaltest import GoalTest
 from rosie_cli.tasks.learning import Episode
 from rosie_cli.tasks.tcn import START
 from rosie_cli.world.types import Failure
@@ -45,6 +46,8 @@ class TaskSegment:
     learned_goal: str | None = None
     #: the operator as it was when the task started (its history keeps it so)
     started_as: Op | None = None
+    #: the current goal as it was chosen (imagined arguments as descriptions)
+    goal_test: GoalTest | None = None
 
     @property
     def task(self) -> str:
