@@ -161,8 +161,9 @@ def test_serve_outcomes() -> None:
     trace, outcome = run_script(TRANSCRIPTS / "office" / "serve.script")
     facts = outcome["facts"]
     assert isinstance(facts, list)
-    assert {"holding(mary1,soda1)", "holding(alice1,water1)",
-            'heard(mary1,"Blue soda?")'} <= set(facts)
+    # Mary got the soda (the experimenter took it back later); Alice holds the water
+    assert "  < give1(blue soda, to1(mary))" in trace
+    assert {"holding(alice1,water1)", 'heard(mary1,"Blue soda?")'} <= set(facts)
     learned = outcome["learned"]
     assert isinstance(learned, dict)
     # Alice's answer was stored as her preference, in semantic memory
@@ -178,3 +179,13 @@ def test_communicative_and_mental_commands() -> None:
     assert "activated(microwave1)" not in facts  # it waited until the timer switched it off
     assert outcome["questions"] == 0  # the ask task's question is not the instructor's
     assert 'R: "is not present"' in trace and 'R: "This is Alice\'s office."' in trace
+
+
+def test_deliver_outcomes() -> None:
+    trace, outcome = run_script(TRANSCRIPTS / "office" / "deliver.script")
+    facts = outcome["facts"]
+    assert isinstance(facts, list)
+    assert {"holding(alice1,stapler1)", "holding(bob1,papers1)", "at(book1,wp02)",
+            "at(apple1,wp03)"} <= set(facts)
+    assert outcome["questions"] == 2  # a goal for a person, then one for a place
+    assert _questions_after(trace, "Deliver the papers to Bob.") == 0

@@ -34,6 +34,7 @@ from rosie_cli.memory.working import EntityKind, Origin
 from rosie_cli.tasks import teach
 from rosie_cli.tasks.innate import BY_HANDLE
 from rosie_cli.tasks.innate.communication import MESSAGE
+from rosie_cli.tasks.tcn import START
 
 if TYPE_CHECKING:
     from rosie_cli.agent import Agent
@@ -219,7 +220,8 @@ class Interpreter:
             def learn_goal() -> None:
                 facts = [self.g.materialize_fact(f, bound) for f in predicates]
                 node = teach.learn_goal(tcn, segment.goal, segment.op, facts,
-                                        self.g.words(bound), message.only)
+                                        self.g.words(bound), message.only,
+                                        self._kinds(segment.op, segment.goal))
                 self.g.mention(bound)
                 self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
                 self.agent.executor.select_goal(segment, node)
@@ -247,6 +249,19 @@ class Interpreter:
         raise DialogueError("I asked for the next goal or subtask.", text=_text(message),
                             examples=("The goal is that the fork is on the table.",
                                       "Pick up the fork.", "You are done."))
+
+    def _kinds(self, op: Op, after: str) -> tuple[Fact, ...]:
+        """What the first goal of a task is for: a person or a place among its arguments
+        (delivering to Alice is not delivering to the main office: another goal)."""
+        if after != START:
+            return ()
+        memory = self.agent.memory
+        out = []
+        for arg in op.args:
+            for kind in ("person", "location"):
+                if arg.value in memory and memory.has(kind, arg.value):
+                    out.append(Fact(kind, (arg.value,)))
+        return tuple(out)
 
     def _next_subtask(self, message: Message) -> Commit:
         segment = self.agent.executor.stack.top

@@ -119,6 +119,16 @@ class Anchoring:
             self.memory.set_state(word, entity.handle)
         self.memory.set_state(StateWord.VISIBLE.value, entity.handle)
         self.memory.set_state(StateWord.CONFIRMED.value, entity.handle)
+        self._held_by(entity, percept)
+
+    def _held_by(self, entity: BeliefEntity, percept: Percept) -> None:
+        """Someone seen holding it holds it; seen otherwise, nobody does."""
+        holder = self.memory.by_anchor(percept.held_by) if percept.held_by else None
+        for f in self.memory.state().named("holding"):
+            if f.args[1] == entity.handle and (holder is None or f.args[0] != holder.handle):
+                self.memory.remove_fact(f)
+        if holder is not None:
+            self.memory.add_fact(Fact("holding", (holder.handle, entity.handle)))
 
     def _unseen(self, entity: BeliefEntity, line_of_sight: Sight, in_view: InView,
                 report: AnchorReport) -> None:
@@ -161,6 +171,7 @@ class Anchoring:
         relations += [e.told for e in self.memory.physical() if e.box is None and e.told]
         relations += self._room_relations()
         self.memory.set_relations(relations)
+
         for e in self.memory.physical():
             box = e.box or self._holder_box(e)
             reach = box is not None and self.robot is not None and \

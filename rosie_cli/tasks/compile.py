@@ -8,7 +8,7 @@ their default description (``garbage(?i1)``) and are bound by top-down anchoring
 
 from __future__ import annotations
 
-from rosie_cli.memory.facts import Fact
+from rosie_cli.memory.facts import Fact, parse_fact
 from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Arg, Effect, Op
@@ -82,10 +82,15 @@ def goal_rule(tcn: TaskConceptNetwork, goal: str) -> Rule:
 def next_goal_rules(tcn: TaskConceptNetwork, node: str) -> list[Rule]:
     """One select-next-goal rule per ``next`` edge leaving ``node``."""
     rules = []
-    for target, _condition in tcn.successors(node):
+    sv = SlotVariables(tcn)
+    for target, condition in tcn.successors(node):
+        facts = tuple(parse_fact(c) for c in condition or () if isinstance(c, str)
+                      and not c.startswith("not "))
+        terms = {t for f in facts for t in f.args}
+        when = Condition(sv.binding(terms) + tuple(sv.fact(f) for f in facts))
         rules.append(Rule(RuleKind.SELECT_NEXT_GOAL,
                           f"select*{tcn.goal_handle(node)}*{tcn.goal_handle(target)}*1",
-                          task=tcn.handle, goal=tcn.goal_handle(node),
+                          when, task=tcn.handle, goal=tcn.goal_handle(node),
                           next_goal=tcn.goal_handle(target)))
     return rules
 

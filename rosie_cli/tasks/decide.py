@@ -17,6 +17,8 @@ from rosie_cli.memory.procedural import RuleKind
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.vocabulary import COMPLEMENT, IMAGINED, MENTAL_MODIFIERS, MIND_MARKS
 from rosie_cli.tasks.goaltest import goal_test
+from rosie_cli.tasks.innate import BY_HANDLE
+from rosie_cli.tasks.innate.base import Family
 from rosie_cli.tasks.operators import OperatorSpace, Proposed, project, relevant_entities
 from rosie_cli.tasks.planner import SEARCHES, Outcome, Problem
 from rosie_cli.tasks.runtime import Runtime
@@ -113,7 +115,7 @@ class Decider:
             return {p.op for p, _ in space.preferred(s, proposed)}
 
         problem = Problem(start, segment.desired, successors, prefer,
-                          goal_test(segment.desired, start).holds)
+                          goal_test(segment.desired, start).holds, _think_first)
         result = SEARCHES[self.rt.config.search](problem, self.rt.config.limits)
         self.rt.search_stats.record(result.expanded, result.elapsed_s)
         plan = tuple(self.rt.label(o) for o in result.plan)
@@ -141,3 +143,11 @@ def _fitting_imagined(state: State, seeds: set[str]) -> set[str]:
             pools = [{f.args[0] for f in state.named(w) if len(f.args) == 1} for w in words]
             out |= set.intersection(*pools)
     return out
+
+
+def _think_first(op: Op) -> int:
+    """Thinking and asking before acting: of equally good plans, the one that settles what
+    to do (recall, ask, remember) before doing it."""
+    innate = BY_HANDLE.get(op.task)
+    return 0 if innate is not None and innate.family in (Family.MENTAL, Family.COMMUNICATION) \
+        else 1

@@ -95,8 +95,9 @@ def _models_for(rules: RuleStore, task: str) -> list[Rule]:
 
 
 def relevant_entities(state: State, seeds: Iterable[str]) -> frozenset[str]:
-    """The seeds, what holds them (transitively: the surface or receptacle they are on or in),
-    and the object in the robot's hand: the entities worth planning about."""
+    """The seeds, what holds them (transitively: the surface or receptacle they are on or in;
+    a person holding one), and the object in the robot's hand: the entities worth planning
+    about."""
     spatial = {r.value for r in SpatialRelation}
     out = set(seeds) | {SELF}
     out.update(f.args[0] for f in state.named("grabbed"))
@@ -108,6 +109,9 @@ def relevant_entities(state: State, seeds: Iterable[str]) -> frozenset[str]:
                 if f.args[1] not in out:
                     out.add(f.args[1])
                     frontier.append(f.args[1])
+        for f in state.named("holding"):  # someone holding it
+            if f.args[1] == entity and f.args[0] not in out:
+                out.add(f.args[0])
     return frozenset(out)
 
 

@@ -66,11 +66,14 @@ class SlotMapper:
 
 
 def learn_goal(tcn: TaskConceptNetwork, after: str, op: Op, predicates: list[Fact],
-               words: Mapping[str, tuple[str, ...]], only: bool) -> str:
-    """Add a goal node after ``after``; with ``only`` it leads to the terminal node."""
+               words: Mapping[str, tuple[str, ...]], only: bool,
+               condition: tuple[Fact, ...] = ()) -> str:
+    """Add a goal node after ``after``; with ``only`` it leads to the terminal node.
+    ``condition``: when this goal is the one to choose (deliver to a person, or to a place)."""
     mapper = SlotMapper(tcn, op, words)
     templates = tuple(mapper.fact(p, relation=len(p.args) == 2) for p in predicates)
-    node = tcn.add_goal(after, templates)
+    when = [str(mapper.fact(c, relation=False)) for c in condition] or None
+    node = tcn.add_goal(after, templates, condition=when)
     if only:
         tcn.add_next(node, TERMINAL)
     return node

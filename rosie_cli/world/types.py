@@ -133,6 +133,8 @@ class Percept:
     states: frozenset[str] = frozenset()
     modifiers: frozenset[str] = frozenset()
     room: str | None = None
+    #: the person holding it, when one is (seen in their hand)
+    held_by: str | None = None
 
 
 @dataclass(frozen=True)

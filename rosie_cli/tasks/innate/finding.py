@@ -117,11 +117,18 @@ _GOES_THERE = (
     Effect(delete=(fact("current", "?x"),),
            when=Condition((fact("current", "?x"), fact("in", OBJ, "?l"), fact("location", "?l")),
                           distinct=(("?x", "?l"),))),
-    # what it leaves behind is no longer confirmed (confirmed: seen in the current room)
+    # what it leaves behind is no longer confirmed (confirmed: seen in the current room):
+    # when it is known to be in another room, or it is a person not known to be here
     Effect(add=(fact(S.NOT_CONFIRMED.value, "?y"),), delete=(fact(S.CONFIRMED.value, "?y"),),
            when=Condition((fact(S.CONFIRMED.value, "?y"), fact("object", "?y"),
                            fact("in", OBJ, "?l"), fact("location", "?l")),
                           ((fact(S.GRABBED.value, "?y"),), (fact("current", "?l"),)),
+                          distinct=(("?y", OBJ),))),
+    Effect(add=(fact(S.NOT_CONFIRMED.value, "?y"),), delete=(fact(S.CONFIRMED.value, "?y"),),
+           when=Condition((fact("person", OBJ), fact(S.CONFIRMED.value, "?y"),
+                           fact("object", "?y")),
+                          ((fact(S.GRABBED.value, "?y"),),
+                           (fact("in", OBJ, "?h"), fact("current", "?h"))),
                           distinct=(("?y", OBJ),))),
 )
 

@@ -39,9 +39,12 @@ _IN_THIS_ROOM = Effect(add=(fact("in", OBJ, "?here"),),
 
 PICK_UP_PRE = (fact("grabbable", OBJ), fact(S.NOT_GRABBED.value, OBJ), fact(S.CONFIRMED.value, OBJ),
                HAND_FREE)
+#: what someone else holds is theirs: it is not picked up from them
+NOT_HELD = ((fact("holding", "?p", OBJ),),)
 PICK_UP = InnateTask(
     "pick-up", Family.MANIPULATION,
-    (Variant(_one("pick-up1"), PICK_UP_PRE, SEEN_REACHABLE_O, PICK_UP_PRE + SEEN_REACHABLE_O),),
+    (Variant(_one("pick-up1"), PICK_UP_PRE, SEEN_REACHABLE_O, PICK_UP_PRE + SEEN_REACHABLE_O,
+             normal_negated=NOT_HELD),),
     (GoalSpec((fact(S.GRABBED.value, OBJ),)),),
     (becomes(S.GRABBED.value, OBJ), becomes(S.HOLDING_OBJECT.value, SELF), *_relations_of(OBJ)),
     MotorCommand.PICK_UP,

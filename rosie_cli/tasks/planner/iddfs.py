@@ -67,9 +67,10 @@ class _Search:
         preferred = self.problem.prefer(state, [op for op, _ in children])
         goal = self.problem.goal
 
-        def key(item: tuple[Op, State]) -> tuple[int, int]:
+        def key(item: tuple[Op, State]) -> tuple[int, int, int]:
             op, child = item
-            return (-sum(1 for g in goal if g in child), 0 if op in preferred else 1)
+            return (-sum(1 for g in goal if g in child), 0 if op in preferred else 1,
+                    self.problem.rank(op))
 
         ordered = sorted(children, key=key)
         self._children[state] = ordered

@@ -39,6 +39,8 @@ class Problem:
     prefer: Callable[[State, list[Op]], set[Op]] = field(default=lambda s, ops: set())
     #: when the goal holds, if not simply when all its facts do
     test: Callable[[State], bool] | None = None
+    #: which ops to try first, all else equal (lower first)
+    rank: Callable[[Op], int] = field(default=lambda op: 0)
 
     def satisfied(self, state: State) -> bool:
         if self.test is not None:
