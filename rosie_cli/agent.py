@@ -118,14 +118,7 @@ class Agent:
     def resume(self) -> None:
         pause = self.executor.run()
         if pause.kind is PauseKind.IDLE:
-            if self.executor.last_root not in INNATE_HANDLES:
-                self.mind.forget_task()  # a learned task's thoughts end with it
-            failed, self.executor.failed_task = self.executor.failed_task, None
-            if any(s.purpose is Purpose.EXECUTE_TASK for s in self.discourse):
-                self.discourse.clear()
-                if failed is not None:
-                    self.events.emit(AgentSaid(templates.could_not(*failed)))
-                self.events.emit(AgentSaid(templates.READY))
+            self._idle()
             return
         if pause.kind in (PauseKind.STOPPED, PauseKind.GAVE_UP):
             task = pause.segment.task if pause.segment else ""
@@ -156,6 +149,17 @@ class Agent:
         question = Segment(purpose, Satisfaction.LEARNING_EVENT, segment.op, segment.depth)
         self.discourse.push(question)
         self.events.emit(AgentSaid(text, question.question))
+
+    def _idle(self) -> None:
+        """Every task is done: a learned task's thoughts end with it; say so."""
+        if self.executor.last_root not in INNATE_HANDLES:
+            self.mind.forget_task()
+        failed, self.executor.failed_task = self.executor.failed_task, None
+        if any(s.purpose is Purpose.EXECUTE_TASK for s in self.discourse):
+            self.discourse.clear()
+            if failed is not None:
+                self.events.emit(AgentSaid(templates.could_not(*failed)))
+            self.events.emit(AgentSaid(templates.READY))
 
     def _renamed(self, old: str, new: str) -> None:
         """Two entities became one (remember, recall)."""
