@@ -39,3 +39,17 @@ def test_a_task_taught_in_one_run_is_done_in_the_next(tmp_path: Path, capsys) ->
     assert "in(mug1,cupboard1)" in facts
     assert later["questions"] == 0  # no question: recall, open, pick up, put down
     capsys.readouterr()
+
+
+def test_dump_and_diff_show_semantic_edges(tmp_path: Path, capsys) -> None:
+    before = tmp_path / "before.json"
+    after = tmp_path / "after.json"
+    run(tmp_path, "one", "Store the ketchup.\n", before)  # a knowledge file with no edge
+    run(tmp_path, "two", TEACH, after)
+    capsys.readouterr()
+    assert main(["dump", "--knowledge", str(after)]) == 0
+    dumped = capsys.readouterr().out
+    assert "edge category:ketchup --storage location--> category:fridge" in dumped
+    main(["diff", str(before), str(after)])
+    changes = capsys.readouterr().out
+    assert "+ edge category:mug --storage location--> category:cupboard added" in changes

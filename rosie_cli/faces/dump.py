@@ -6,6 +6,7 @@ from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.persistence import Knowledge, rule_to_data
 from rosie_cli.memory.procedural import Rule, RuleKind
+from rosie_cli.memory.semantic import Edge
 from rosie_cli.tasks.tcn import NodeKind, TaskConceptNetwork
 
 
@@ -71,7 +72,15 @@ def dump_text(knowledge: Knowledge) -> str:
             lines += ["", f"# {kind.value} rules ({len(rules)})"]
             for rule in rules:
                 lines += rule_text(rule)
+    if knowledge.edges:
+        lines += ["", f"# semantic memory edges ({len(knowledge.edges)})"]
+        lines += [edge_text(e) for e in sorted(knowledge.edges)]
     return "\n".join(lines) + "\n"
+
+
+def edge_text(edge: Edge) -> str:
+    """``mary --preferred drink--> soda``: the learned edge, long-term instances by name."""
+    return f"edge {edge.head} --{edge.label}--> {edge.tail}"
 
 
 def diff(a: Knowledge, b: Knowledge) -> list[str]:
@@ -96,6 +105,9 @@ def diff(a: Knowledge, b: Knowledge) -> list[str]:
             out.append(f"~ {rules_a[name].kind.value} rule {name} changed")
             out += ["    was " + t.strip() for t in rule_text(rules_a[name])[1:]]
             out += ["    now " + t.strip() for t in rule_text(rules_b[name])[1:]]
+    edges_a, edges_b = set(a.edges), set(b.edges)
+    out += [f"+ {edge_text(e)} added" for e in sorted(edges_b - edges_a)]
+    out += [f"- {edge_text(e)} removed" for e in sorted(edges_a - edges_b)]
     return out
 
 
