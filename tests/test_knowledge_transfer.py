@@ -53,3 +53,12 @@ def test_dump_and_diff_show_semantic_edges(tmp_path: Path, capsys) -> None:
     main(["diff", str(before), str(after)])
     changes = capsys.readouterr().out
     assert "+ edge category:mug --storage location--> category:cupboard added" in changes
+
+
+def test_answers_when_nothing_was_asked_are_refused(tmp_path: Path, capsys) -> None:
+    script = tmp_path / "idle.script"
+    script.write_text('A water.\n"Hello."\nSay "Hello.".\n', encoding="utf-8")
+    assert main(["run", str(script)]) == 0
+    trace = capsys.readouterr().out.splitlines()
+    assert trace.count("? I didn't ask anything.") == 2
+    assert 'R: "Hello."' in trace  # and the session goes on

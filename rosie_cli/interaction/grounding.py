@@ -230,12 +230,12 @@ class Grounder:
                 continue
             same = next((bound.handles[i] for i, r in enumerate(bound.referents[:index])
                          if r.is_new and r.words == referent.words and i in bound.handles
-                         and r.sentence is None and not r.abstract), None)
-            if same is not None and referent.sentence is None and not referent.abstract:
+                         and r.sentence is None), None)
+            if same is not None and referent.sentence is None:
                 bound.handles[index] = same
                 continue
             bound.handles[index] = self.new_entity(referent)
-            if bound.transient or referent.sentence is not None or referent.abstract:
+            if bound.transient or referent.sentence is not None:
                 self.agent.mind.keep_for_task(bound.handles[index])
 
     def new_entity(self, referent: Referent) -> str:

@@ -305,6 +305,6 @@ def _idle_complaint(message: Message) -> str:
         return "I'm not learning a task right now; give me a task first."
     if isinstance(message, Done):
         return "I'm not doing anything right now."
-    if isinstance(message, YesNo | Unknown):
+    if isinstance(message, YesNo | Unknown | Answer):
         return "I didn't ask anything."
     return "I can't take that in right now."

@@ -37,8 +37,6 @@ class Referent:
     remembered: tuple[RoomSnapshot, RememberedEntity] | None = None
     #: a new message holding this quoted sentence
     sentence: str | None = None
-    #: a description taken as such, never anything in the world (an edge's label)
-    abstract: bool = False
 
     @property
     def is_new(self) -> bool:

@@ -48,6 +48,13 @@ class Op:
     def substitute(self, bindings: Bindings) -> Op:
         return Op(self.task, tuple(a.substitute(bindings) for a in self.args))
 
+    def renamed(self, names: dict[str, str]) -> Op:
+        """The op with entity handles renamed (two entities became one)."""
+        if not names:
+            return self
+        return Op(self.task, tuple(Arg(a.role, names.get(a.value, a.value), a.relation)
+                                   for a in self.args))
+
     def arg(self, role: str) -> Arg | None:
         return next((a for a in self.args if a.role == role), None)
 

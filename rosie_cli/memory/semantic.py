@@ -129,6 +129,3 @@ class SemanticEdges:
 
     def all(self) -> list[Edge]:
         return sorted(Edge(h, label, t) for (h, label), t in self._tails.items())
-
-    def __len__(self) -> int:
-        return len(self._tails)

@@ -15,8 +15,8 @@ from rosie_cli.events import Searched
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.procedural import RuleKind
 from rosie_cli.memory.schema import Op
-from rosie_cli.memory.vocabulary import COMPLEMENT, IMAGINED, MENTAL_MODIFIERS, MIND_MARKS
-from rosie_cli.tasks.goaltest import goal_test
+from rosie_cli.memory.vocabulary import IMAGINED
+from rosie_cli.tasks.goaltest import description_words, goal_test
 from rosie_cli.tasks.innate import BY_HANDLE
 from rosie_cli.tasks.innate.base import Family
 from rosie_cli.tasks.operators import OperatorSpace, Proposed, project, relevant_entities
@@ -83,7 +83,7 @@ class Decider:
         for handle in seeds:
             if Fact(IMAGINED, (handle,)) not in state:
                 continue
-            for word in _description_words(state, handle):
+            for word in description_words(state, handle):
                 held = any(f.args[0] != handle for f in state.named(word) if len(f.args) == 1)
                 if not held and word not in added:
                     return False
@@ -124,11 +124,6 @@ class Decider:
         return result.plan if result.outcome is Outcome.FOUND else ()
 
 
-def _description_words(state: State, handle: str) -> list[str]:
-    return [f.name for f in state if f.args == (handle,) and f.name not in COMPLEMENT
-            and f.name not in MIND_MARKS and f.name != IMAGINED]
-
-
 def _fitting_imagined(state: State, seeds: set[str]) -> set[str]:
     """Entities that could turn out to be an imagined argument (any drink, for "the desired
     drink"): the plan may well be about one of them."""
@@ -136,9 +131,7 @@ def _fitting_imagined(state: State, seeds: set[str]) -> set[str]:
     for handle in seeds:
         if Fact(IMAGINED, (handle,)) not in state:
             continue
-        words = [f.name for f in state if f.args == (handle,) and f.name not in COMPLEMENT
-                 and f.name not in MIND_MARKS and f.name not in MENTAL_MODIFIERS
-                 and f.name != IMAGINED]
+        words = description_words(state, handle, mental=False)
         if words:
             pools = [{f.args[0] for f in state.named(w) if len(f.args) == 1} for w in words]
             out |= set.intersection(*pools)

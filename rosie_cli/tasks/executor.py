@@ -207,7 +207,7 @@ class Executor:
     def _primitive(self, segment: TaskSegment, op: Op, counted: bool = True) -> Pause | None:
         self._renamed.clear()
         result = self._act(op)
-        decided, op = op, _renamed(op, self._renamed)  # it may have merged its own arguments
+        decided, op = op, op.renamed(self._renamed)  # it may have merged its own arguments
         repeats = segment.executed.count(op) + 1
         if result.ok and counted and repeats >= self.rt.config.max_repeats:
             segment.episodes.pop()
@@ -298,9 +298,3 @@ class Executor:
         segment.instructed = op
         segment.plan.clear()
 
-
-def _renamed(op: Op, renames: dict[str, str]) -> Op:
-    if not renames:
-        return op
-    return Op(op.task, tuple(Arg(a.role, renames.get(a.value, a.value), a.relation)
-                             for a in op.args))

@@ -9,7 +9,7 @@ from dataclasses import dataclass
 
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.matcher import Condition, match
-from rosie_cli.memory.vocabulary import COMPLEMENT, IMAGINED, MIND_MARKS
+from rosie_cli.memory.vocabulary import COMPLEMENT, IMAGINED, MENTAL_MODIFIERS, MIND_MARKS
 
 
 @dataclass(frozen=True)
@@ -41,10 +41,13 @@ def goal_test(desired: Sequence[Fact], state: State) -> GoalTest:
     names = {h: f"?g{i}" for i, h in enumerate(imagined, start=1)}
     positive = [Fact(f.name, tuple(names.get(a, a) for a in f.args)) for f in desired]
     for handle, var in names.items():
-        positive += [Fact(f.name, (var,)) for f in state
-                     if f.args == (handle,) and _describes(f.name)]
+        positive += [Fact(w, (var,)) for w in description_words(state, handle)]
     return GoalTest(tuple(desired), Condition(tuple(positive)))
 
 
-def _describes(word: str) -> bool:
-    return word not in COMPLEMENT and word not in MIND_MARKS and word != IMAGINED
+def description_words(state: State, handle: str, mental: bool = True) -> list[str]:
+    """The unary words that describe an entity (not its momentary states, nor the mind's
+    marks); without ``mental``, not what someone thinks of it either ("desired")."""
+    return [f.name for f in state if f.args == (handle,) and f.name not in COMPLEMENT
+            and f.name not in MIND_MARKS and f.name != IMAGINED
+            and (mental or f.name not in MENTAL_MODIFIERS)]

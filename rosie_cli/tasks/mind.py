@@ -21,8 +21,9 @@ from rosie_cli.memory.ontology import Ontology
 from rosie_cli.memory.rooms import RoomContext
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.semantic import CATEGORY_KEY, NAME_KEY, Edge, SemanticEdges
-from rosie_cli.memory.vocabulary import COMPLEMENT, IMAGINED, MENTAL_MODIFIERS
+from rosie_cli.memory.vocabulary import COMPLEMENT, IMAGINED, MIND_MARKS
 from rosie_cli.memory.working import EntityKind, Origin, WorkingMemory
+from rosie_cli.tasks.goaltest import description_words
 from rosie_cli.tasks.innate.mental import NOTHING, PERMANENTLY, RECALLED
 from rosie_cli.world.types import Failure
 
@@ -30,7 +31,7 @@ from rosie_cli.world.types import Failure
 ANSWERED = "answered"
 OFFICE = "office"
 STORAGE = "storage location"
-MARKERS = frozenset({RECALLED, ANSWERED, "message", "current"})
+MARKERS = MIND_MARKS | {"message", "current"}
 
 
 @dataclass(frozen=True)
@@ -120,10 +121,7 @@ class Mind:
     def _recall(self, query: str, owner: str) -> Outcome:
         tail = self.edges.recall(self._keys(owner), self.label(query))
         if tail is None:
-            nothing = self.memory.new_entity(EntityKind.OBJECT, Origin.DESCRIBED,
-                                             (NOTHING, RECALLED))
-            self.keep_for_task(nothing.handle)
-            return Outcome(True, "nothing was recalled")
+            return self._recall_nothing()
         result = self._entity_of(tail)
         for word in self._description(query):
             self._add(Fact(word, (result,)))
@@ -171,9 +169,7 @@ class Mind:
     def _last_seen_kind(self, handle: str) -> str | None:
         """The room where something that fits its description was seen last (a water, for
         "a water"; a blue mug, not any mug)."""
-        words = tuple(sorted(w for w in self.memory.properties(handle)
-                             if w not in COMPLEMENT and w not in MARKERS
-                             and w not in MENTAL_MODIFIERS and w != IMAGINED))
+        words = tuple(sorted(description_words(self.memory.state(), handle, mental=False)))
         if self.memory.category(handle) is None or not words:
             return None
         found = self.episodic.remembered(words, None, {handle})

@@ -6,7 +6,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass, field
 
 from rosie_cli.memory.facts import Fact, State
-from rosie_cli.memory.schema import Arg, Op, goal_facts
+from rosie_cli.memory.schema import Op, goal_facts
 from rosie_cli.tasks.goaltest import GoalTest
 from rosie_cli.tasks.learning import Episode
 from rosie_cli.tasks.tcn import START
@@ -64,8 +64,7 @@ class TaskSegment:
     def rename(self, old: str, new: str) -> None:
         """Refer to entity ``new`` wherever this task referred to ``old``."""
         def op(o: Op) -> Op:
-            return Op(o.task, tuple(Arg(a.role, new if a.value == old else a.value, a.relation)
-                                    for a in o.args))
+            return o.renamed({old: new})
 
         def fact(f: Fact) -> Fact:
             return Fact(f.name, tuple(new if a == old else a for a in f.args))
