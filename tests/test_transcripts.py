@@ -189,3 +189,16 @@ def test_deliver_outcomes() -> None:
             "at(apple1,wp03)"} <= set(facts)
     assert outcome["questions"] == 2  # a goal for a person, then one for a place
     assert _questions_after(trace, "Deliver the papers to Bob.") == 0
+
+
+def test_relieving_officer_outcomes() -> None:
+    trace, outcome = run_script(TRANSCRIPTS / "barracks" / "relieve.script")
+    facts = outcome["facts"]
+    assert isinstance(facts, list)
+    # the answer became an entity that the remembered description now refers to
+    assert "> remember1(mercer, relieving officer)" in trace
+    assert 'heard(mercer1,"I am relieved.")' in facts
+    assert outcome["questions"] == 0  # the agent's own question is not an instructor question
+    # waiting for someone to come is staying put: the robot never left the messhall (wp04)
+    assert "at(robot,wp04)" in facts
+    assert 'R: "I couldn\'t wait: it did not happen in ten minutes."' in trace

@@ -63,6 +63,7 @@ FAILURE_REASONS: dict[Failure, str] = {
     Failure.BAD_DESTINATION: "I can't put it there",
     Failure.NOT_A_PERSON: "that is not a person",
     Failure.NOT_HEARD: "nobody was there to hear it",
+    Failure.NEVER_HAPPENED: "it did not happen in ten minutes",
 }
 
 

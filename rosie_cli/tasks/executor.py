@@ -123,7 +123,9 @@ class Executor:
         if step is Step.FINISHED:
             segment.done.add(finished_fact(segment.task))
             return None
-        if step is Step.FAILED:
+        if step in (Step.FAILED, Step.TIMED_OUT):
+            if step is Step.TIMED_OUT:
+                segment.last_failure = Failure.NEVER_HAPPENED
             self.finish(segment, failed=True)
             return None
         choice = Choice(step, How.PROCEDURE) if step is not None else \

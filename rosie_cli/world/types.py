@@ -101,6 +101,7 @@ class Failure(StrEnum):
     BAD_DESTINATION = "bad-destination"
     NOT_A_PERSON = "not-a-person"
     NOT_HEARD = "not-heard"
+    NEVER_HAPPENED = "never-happened"
 
 
 @dataclass(frozen=True)

@@ -27,6 +27,7 @@ class Step(StrEnum):
 
     FINISHED = "finished"
     FAILED = "failed"
+    TIMED_OUT = "timed-out"  # failed: what it waited for did not happen
 
 
 @dataclass(frozen=True)

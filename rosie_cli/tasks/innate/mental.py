@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Arg, Op
+from rosie_cli.memory.vocabulary import StateWord as S
 from rosie_cli.tasks.innate.base import Family, GoalSpec, InnateTask, Variant
 from rosie_cli.tasks.innate.hooks import (
     MotorCall,
@@ -70,10 +71,13 @@ def _wait_step(view: ProcedureView) -> Op | Step | None:
     if until is None:
         return Op("!wait", view.op.args) if not waits else Step.FINISHED
     if sum(seconds(w.args[0].value) for w in waits) >= WAIT_LIMIT_S:
-        return Step.FAILED  # it did not happen: a wait that never ends is no help
+        return Step.TIMED_OUT  # it did not happen: a wait that never ends is no help
     looked = any(op.task == "view1" for op in view.executed)
-    if not looked and Fact("visible", (until.value,)) not in view.state:
-        return Op("view1", (Arg("arg1", until.value),))  # watch it, to see when it happens
+    visible = Fact(S.VISIBLE.value, (until.value,))
+    if not looked and until.relation != S.VISIBLE.value and visible not in view.state:
+        # watch it, to see when it happens; but waiting until someone is visible is waiting
+        # here for them to come, not going to look for them
+        return Op("view1", (Arg("arg1", until.value),))
     return Op("!wait", (Arg("arg1", WAIT_STEP),))
 
 
