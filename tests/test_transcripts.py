@@ -158,17 +158,39 @@ def test_tell_outcomes() -> None:
 
 
 def test_serve_outcomes() -> None:
-    trace, outcome = run_script(TRANSCRIPTS / "office" / "serve.script")
-    facts = outcome["facts"]
+    path = TRANSCRIPTS / "office" / "serve.script"
+    lines = read_script(path)
+    tests_start = next(i for i, line in enumerate(lines) if line.text == "place soda1 on table1"
+                       and any(x.text == "Serve Bob." for x in lines[:i]))
+    session = Session(SessionConfig(world=world_of(path)))
+    try:
+        runner = ScriptRunner(session)
+        runner.run(lines[:tests_start])
+        taught = session.outcome()
+        trace = runner.run(lines[tests_start:])
+        tested = session.outcome()
+    finally:
+        session.close()
+    facts = tested["facts"]
     assert isinstance(facts, list)
-    # Mary got the soda (the experimenter took it back later); Alice holds the water
+    # teaching 1 and 2: Mary got the soda; Alice's answer was stored as her preference
     assert "  < give1(blue soda, to1(mary))" in trace
-    assert {"holding(alice1,water1)", 'heard(mary1,"Blue soda?")'} <= set(facts)
-    learned = outcome["learned"]
-    assert isinstance(learned, dict)
-    # Alice's answer was stored as her preference, in semantic memory
     assert "  > remember1(white water, preferred drink, alice, permanently)" in trace
-    assert _questions_after(trace, "Remember the answered drink as the desired drink.") == 0
+    assert _questions_after(trace, "Remember the answered drink as the desired drink.") == 1
+    # teaching 3: Bob declined his known preference; one instruction, then no more questions
+    assert 'R: "Water?"' in trace
+    assert _questions_after(trace, "An orange juice.") == 0
+    assert "  > remember1(orange juice, preferred drink, bob, permanently)" in trace
+    # the three tests: no instructor question, no search, nothing learned
+    assert _questions_after(trace, "Serve Charlie.") == 0
+    searches = [o["search"] for o in (taught, tested)]
+    assert isinstance(searches[0], dict) and isinstance(searches[1], dict)
+    assert searches[0]["searches"] > 0 and searches[1]["searches"] == searches[0]["searches"]
+    assert tested["learned"] == taught["learned"]
+    assert {"holding(mary1,soda1)", "holding(alice1,juice1)", 'heard(mary1,"Blue soda?")'} \
+        <= set(facts)
+    assert "  > remember1(blue soda, preferred drink, charlie, permanently)" in trace
+    assert "  > remember1(orange juice, preferred drink, alice, permanently)" in trace
 
 
 def test_communicative_and_mental_commands() -> None:

@@ -242,6 +242,9 @@ class Grounder:
         """A new entity from a description: its categories with their supercategories and
         affordances (ch. 5.1); a proper name that is not a place names a person."""
         if referent.sentence is not None:
+            same = self._implicit_message(referent.sentence)
+            if same is not None:  # the very question the task asks: asking it is asking that
+                return same
             words = [w for w in referent.words if not is_quoted(w)] or [MESSAGE]
             message = self.agent.memory.new_entity(EntityKind.MESSAGE, Origin.DESCRIBED, words)
             self.agent.memory.add_fact(Fact(SENTENCE, (message.handle, referent.sentence)))
@@ -264,6 +267,14 @@ class Grounder:
             self.agent.memory.add_fact(Fact(IMAGINED, (entity.handle,)))
         self.agent.memory.unseen_states(entity.handle)
         return entity.handle
+
+    def _implicit_message(self, sentence: str) -> str | None:
+        """A message a running task already holds (its implicit argument) with this sentence."""
+        memory = self.agent.memory
+        for f in memory.state().named(SENTENCE):
+            if f.args[1] == sentence and memory.entity(f.args[0]).origin is Origin.IMPLICIT:
+                return f.args[0]
+        return None
 
     def mention(self, bound: Bound) -> None:
         """Add the message's referents to the dialogue, the first one (the object of a command,

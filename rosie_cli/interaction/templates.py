@@ -81,12 +81,20 @@ class Describer:
         self.memory = memory
         self.colors = frozenset(colors)
         self.modifiers = frozenset(modifiers) - {"current", "grabbed", "recalled"}
+        #: how each entity was last described, for one that has since been forgotten (or
+        #: become one with another) and is still named in a note
+        self._last: dict[str, str] = {}
 
     def entity(self, handle: str) -> str:
         """A message by its sentence; a description not (yet) of anything seen with its
         modifiers ("preferred drink", "answered soda"); else colour and category, or a name."""
         if handle not in self.memory:
-            return handle
+            return self._last.get(handle, handle)
+        text = self._entity(handle)
+        self._last[handle] = text
+        return text
+
+    def _entity(self, handle: str) -> str:
         state = self.memory.state()
         sentence = next((f.args[1] for f in state.named_first("sentence", handle)), None)
         if sentence is not None:

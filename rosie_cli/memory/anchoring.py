@@ -145,6 +145,9 @@ class Anchoring:
         entity.told = None
         entity.room = None
         self.memory.set_state(StateWord.NOT_CONFIRMED.value, entity.handle)
+        for f in self.memory.state().named("holding"):  # not in their hands any more either
+            if f.args[1] == entity.handle:
+                self.memory.remove_fact(f)
         report.missing.append(entity.handle)
 
     def _proprioception(self, robot: RobotState) -> None:

@@ -14,7 +14,7 @@ from rosie_cli.memory.episodic import EpisodicMemory, RememberedEntity, RoomSnap
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.ontology import Ontology
 from rosie_cli.memory.semantic import Building
-from rosie_cli.memory.vocabulary import StateWord
+from rosie_cli.memory.vocabulary import IMAGINED, MENTAL_MODIFIERS, OUTCOMES, StateWord
 from rosie_cli.memory.working import BeliefEntity, EntityKind, Origin, WorkingMemory
 
 CURRENT = "current"
@@ -24,6 +24,10 @@ WAYPOINT = "waypoint"
 _MOMENTARY = frozenset({StateWord.VISIBLE.value, StateWord.NOT_VISIBLE.value,
                         StateWord.CONFIRMED.value, StateWord.NOT_CONFIRMED.value,
                         StateWord.REACHABLE.value, StateWord.NOT_REACHABLE.value})
+
+#: What the agent's tasks thought of a thing (desired, recalled, imagined): it ends with the
+#: task, so a thing brought back from a snapshot does not bring it back.
+_THOUGHTS = MENTAL_MODIFIERS | OUTCOMES | {IMAGINED}
 
 
 class RoomContext:
@@ -98,10 +102,43 @@ class RoomContext:
             remembered.handle, EntityKind(remembered.kind), Origin(remembered.origin),
             remembered.anchor, remembered.box, waypoint)
         for f in remembered.facts:
-            self.memory.add_fact(f)
+            if f.name not in _THOUGHTS:  # what a task thought of it then is not so now
+                self.memory.add_fact(f)
         self.memory.set_state(StateWord.NOT_CONFIRMED.value, entity.handle)
         self.memory.set_state(StateWord.NOT_VISIBLE.value, entity.handle)
         return entity
+
+    def recollect(self, words: frozenset[str], limit: int | None = None) -> list[str]:
+        """Bring back into mind what fits ``words`` and was last seen in another room (the
+        latest snapshot of each room, the most recent first; nothing in mind already; at most
+        ``limit`` of them), so that a plan can be about it: a drink in the kitchen, seen from
+        Bob's office; the fridge, when a juice's storage location is recalled."""
+        latest = {s.waypoint: s for s in self.episodic.snapshots}
+        seen: set[str] = set()
+        out: list[str] = []
+        for snapshot in sorted(latest.values(), key=lambda s: s.time_s, reverse=True):
+            for remembered in snapshot.entities:
+                if remembered.handle in seen or remembered.handle in self.memory or (
+                        remembered.anchor and self.memory.by_anchor(remembered.anchor)):
+                    continue
+                seen.add(remembered.handle)
+                unary = {f.name for f in remembered.facts if len(f.args) == 1}
+                if snapshot.waypoint != self.current and words <= unary:
+                    entity = self.restore(remembered, snapshot.waypoint)
+                    place = self.location(snapshot.waypoint)
+                    if place is not None:
+                        self.memory.add_fact(Fact("in", (entity.handle, place)))
+                    out.append(entity.handle)
+                    if limit is not None and len(out) >= limit:
+                        return out
+        return out
+
+    def forget(self, handles: list[str]) -> None:
+        """Put out of mind again what :meth:`recollect` brought back (the plan was not about
+        it after all)."""
+        for handle in handles:
+            if handle in self.memory:
+                self.memory.remove_entity(handle)
 
     def _arrive(self, waypoint: str) -> None:
         snapshot = self.episodic.latest(waypoint)

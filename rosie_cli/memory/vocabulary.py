@@ -63,6 +63,9 @@ def is_context(name: str) -> bool:
 #: Marks the agent's mind puts on a thing it thought about (it recalled it, it is the answer):
 #: perception never reports them, so they do not stop a percept from matching.
 MIND_MARKS = frozenset({"recalled", "answered", "answer"})
+#: Words of what a mental or communicative subtask brings about (an answer, what was recalled,
+#: that nothing was): a task's description of one is not a thing until the subtask is done.
+OUTCOMES = MIND_MARKS | {"nothing"}
 #: Words that describe a thing by what someone thinks of it ("the desired drink"): no percept
 #: can show that, so such a description anchors only by remembering (ch. 7.3.5).
 MENTAL_MODIFIERS = frozenset({"desired", "preferred", "starting", "storage", "relieving",

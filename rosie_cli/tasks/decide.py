@@ -91,18 +91,48 @@ class Decider:
 
     def search(self, segment: TaskSegment, space: OperatorSpace, state: State,
                candidates: list[Proposed]) -> tuple[Op, ...]:
+        """A plan from here; if there is none with what is in mind, one with what was seen
+        elsewhere that could be an imagined argument (the drinks in the kitchen, for the
+        desired drink), which is brought back to mind for it (and put out of mind if there
+        is still none)."""
         seeds = {a for d in segment.desired for a in d.args} | set(segment.op.entities())
         if not self._imaginable(state, seeds):
             return ()
-        seeds |= _fitting_imagined(state, seeds)
+        plan, outcome = self._search(segment, space, state, seeds)
+        if outcome is not Outcome.EXHAUSTED or self.rt.mind is None:
+            return plan
+        recalled: list[str] = []
+        for handle in sorted(h for h in seeds if Fact(IMAGINED, (h,)) in state):
+            words = frozenset(description_words(state, handle, mental=False))
+            if words:
+                recalled += self.rt.mind.rooms.recollect(words)
+        if not recalled:
+            return ()
+        plan, outcome = self._search(segment, space, self.rt.state_with(segment.context()),
+                                     seeds)
+        if outcome is not Outcome.FOUND:
+            self.rt.mind.rooms.forget(recalled)
+        return plan
+
+    def _search(self, segment: TaskSegment, space: OperatorSpace, state: State,
+                seeds: set[str]) -> tuple[tuple[Op, ...], Outcome]:
+        seeds = seeds | _fitting_imagined(state, seeds)
         handles = self.rt.entity_handles()
         focus = relevant_entities(state, (s for s in seeds if s in handles))
         start = project(state, focus, handles)
         failed = {op for op, n in segment.failures.items() if n >= self.rt.config.max_failures}
 
+        proposed_in: dict[State, list[Proposed]] = {}  # each state's proposals, matched once
+
+        def proposals(s: State) -> list[Proposed]:
+            found = proposed_in.get(s)
+            if found is None:
+                found = proposed_in[s] = space.proposals(s)
+            return found
+
         def successors(s: State) -> list[tuple[Op, State]]:
             out = []
-            for p in space.proposals(s):
+            for p in proposals(s):
                 if p.op in failed:
                     continue
                 modelled = space.model(s, p.op)
@@ -111,8 +141,9 @@ class Decider:
             return out
 
         def prefer(s: State, ops: list[Op]) -> set[Op]:
-            proposed = [p for p in space.proposals(s) if p.op in ops]
-            return {p.op for p, _ in space.preferred(s, proposed)}
+            wanted = set(ops)
+            return {p.op for p, _ in space.preferred(s, [p for p in proposals(s)
+                                                         if p.op in wanted])}
 
         problem = Problem(start, segment.desired, successors, prefer,
                           goal_test(segment.desired, start).holds, _think_first)
@@ -121,7 +152,7 @@ class Decider:
         plan = tuple(self.rt.label(o) for o in result.plan)
         self.rt.events.emit(Searched(segment.task, result.outcome.value, result.expanded,
                                      result.elapsed_s, plan))
-        return result.plan if result.outcome is Outcome.FOUND else ()
+        return (result.plan if result.outcome is Outcome.FOUND else ()), result.outcome
 
 
 def _fitting_imagined(state: State, seeds: set[str]) -> set[str]:

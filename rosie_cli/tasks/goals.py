@@ -10,7 +10,7 @@ from __future__ import annotations
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.matcher import match_all
 from rosie_cli.memory.procedural import RuleKind
-from rosie_cli.memory.vocabulary import IMAGINED, MENTAL_MODIFIERS
+from rosie_cli.memory.vocabulary import IMAGINED, MENTAL_MODIFIERS, OUTCOMES
 from rosie_cli.memory.working import EntityKind, Origin
 from rosie_cli.tasks.compile import goal_rule, next_goal_rules
 from rosie_cli.tasks.innate.communication import description_fact, is_quoted
@@ -64,8 +64,8 @@ class GoalGraph:
         """Make sure each implicit argument's description matches some believed entity."""
         state = self.rt.memory.state()
         for slot in tcn.slots():
-            if not slot.implicit or not slot.default:
-                continue
+            if not slot.implicit or not slot.default or set(slot.default) & OUTCOMES:
+                continue  # an answer, what was recalled: there when a subtask brings it
             facts = [description_fact(w, "?x") for w in slot.default]
             if next(match_all(facts, state), None) is not None:
                 continue

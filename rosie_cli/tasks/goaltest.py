@@ -9,7 +9,13 @@ from dataclasses import dataclass
 
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.matcher import Condition, match
-from rosie_cli.memory.vocabulary import COMPLEMENT, IMAGINED, MENTAL_MODIFIERS, MIND_MARKS
+from rosie_cli.memory.vocabulary import (
+    COMPLEMENT,
+    IMAGINED,
+    MENTAL_MODIFIERS,
+    MIND_MARKS,
+    ContextPredicate,
+)
 
 
 @dataclass(frozen=True)
@@ -51,3 +57,27 @@ def description_words(state: State, handle: str, mental: bool = True) -> list[st
     return [f.name for f in state if f.args == (handle,) and f.name not in COMPLEMENT
             and f.name not in MIND_MARKS and f.name != IMAGINED
             and (mental or f.name not in MENTAL_MODIFIERS)]
+
+
+def goal_as_it_fits(state: State) -> State:
+    """``state`` with each imagined argument of the goal (``^goal``) replaced by an entity that
+    has come to fit its description (the soda, once remembered as the desired drink), so that
+    policies about the goal apply on a simulated path as they would have in the experience."""
+    goal = ContextPredicate.GOAL.value
+    changed: dict[Fact, Fact] = {}
+    for g in state.named(goal):
+        args = tuple(_fitting(state, a) if Fact(IMAGINED, (a,)) in state else a
+                     for a in g.args)
+        if args != g.args:
+            changed[g] = Fact(g.name, args)
+    if not changed:
+        return state
+    return State((state.facts - changed.keys()) | frozenset(changed.values()))
+
+
+def _fitting(state: State, handle: str) -> str:
+    words = description_words(state, handle)
+    pattern = Condition(tuple(Fact(w, ("?x",)) for w in words), ((Fact(IMAGINED, ("?x",)),),))
+    found = next((b["?x"] for b in match(pattern, state) if b["?x"] != handle), None) \
+        if words else None
+    return found or handle

@@ -12,7 +12,7 @@ came from a task argument becomes a variable unless a rule in the explanation fi
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from rosie_cli.memory.facts import SELF, Fact, State
@@ -21,7 +21,7 @@ from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.vocabulary import ContextPredicate, is_context
 from rosie_cli.tasks.explain import Explanation, backtrace, simulate
-from rosie_cli.tasks.goaltest import GoalTest
+from rosie_cli.tasks.goaltest import GoalTest, goal_as_it_fits
 from rosie_cli.tasks.operators import OperatorSpace, Proposed
 
 
@@ -95,8 +95,9 @@ def explain_subtask(space: OperatorSpace, episode: Episode, goal: Sequence[Fact]
     With ``test``, the goal as it was chosen: an imagined argument may turn out to be another
     entity on the simulated path than it was in the experience (ch. 7.4.3)."""
     assert episode.op is not None
-    steps = simulate(space, episode.state, episode.op, goal, _chooser(space, later), max_steps,
-                     holds=test.holds if test is not None else None)
+    view = goal_as_it_fits if test is not None else None
+    steps = simulate(space, episode.state, episode.op, goal, _chooser(space, later, view),
+                     max_steps, holds=test.holds if test is not None else None)
     if steps is None:
         return None
     if test is not None:
@@ -145,9 +146,13 @@ def _negations(explanation: Explanation, v: Variablizer,
     """The absence tests the explanation relied on, that held in the start state too (one
     that held only after an earlier step changed things is that step's doing)."""
     out: list[tuple[Fact, ...]] = []
+    present = {a for f in start for a in f.args} if start is not None else None
     for conj in explanation.absent:
         if start is not None and next(match_all(conj, start), None) is not None:
             continue
+        if present is not None and any(a in v.entities and a not in present
+                                       for f in conj for a in f.args):
+            continue  # about something a later step brings about: nothing to test now
         local = {t: f"?_{t[1:]}" for f in conj for t in f.variables()}
         renamed = tuple(v.fact(f.substitute(local)) for f in conj)
         if renamed not in out:
@@ -159,10 +164,12 @@ def _goal_context(state: State) -> dict[Fact, Fact]:
     return {Fact(c.args[0], c.args[1:]): c for c in state.named(ContextPredicate.GOAL.value)}
 
 
-def _chooser(space: OperatorSpace, later: Sequence[Op]):
-    """Choose the next simulated step: what a policy prefers, else what was actually done."""
+def _chooser(space: OperatorSpace, later: Sequence[Op],
+             view: Callable[[State], State] | None = None):
+    """Choose the next simulated step: what a policy prefers (in the state as ``view`` shows
+    it to policies), else what was actually done."""
     def choose(state: State, candidates: list[Proposed], index: int) -> Proposed | None:
-        preferred = space.preferred(state, candidates)
+        preferred = space.preferred(view(state) if view is not None else state, candidates)
         if preferred:
             return preferred[0][0]
         # what was done next, or, if the simulated state makes that unneeded or not

@@ -222,17 +222,23 @@ class Mind:
             words: tuple[str, ...] = ("person",)
         else:
             category = key[len(CATEGORY_KEY):]
-            found = self._best_of(category)
+            found = self._best_of(category) or next(
+                iter(self.rooms.recollect(frozenset({category}), limit=1)), None)
             if found is not None:
                 return found
-            words = self.ontology.lineage(category) if category in self.ontology else (category,)
+            # as for a description (ch. 5.1): with its supercategories and affordances
+            words = (*self.ontology.lineage(category), *self.ontology.affordances(category)) \
+                if category in self.ontology else (category,)
         entity = self.memory.new_entity(EntityKind.OBJECT, Origin.DESCRIBED, words)
         self.memory.unseen_states(entity.handle)
         return entity.handle
 
     def _best_of(self, category: str) -> str | None:
-        """A believed entity of the category: one that was seen first, the earliest."""
-        candidates = [e for e in self.memory.entities() if self.memory.has(category, e.handle)]
+        """A believed entity of the category: one that was seen first, the earliest; not one
+        that someone holds (Alice's water is not the water Bob prefers)."""
+        held = {f.args[1] for f in self.memory.state().named("holding")}
+        candidates = [e for e in self.memory.entities()
+                      if self.memory.has(category, e.handle) and e.handle not in held]
         seen = [e for e in candidates if e.anchor is not None]
         pool = seen or candidates
         return pool[0].handle if pool else None

@@ -85,8 +85,10 @@ class Retrospection:
             return False
         after = segment.episodes[index + 1].state if index + 1 < len(segment.episodes) else \
             self.rt.state_with(segment.context())
+        tcn = self.rt.tcns.get(segment.task)
+        descriptions = tuple(s.default for s in tcn.slots() if s.default) if tcn else ()
         model = experienced_model(episode.op, episode.state, after, self.rt.memory.ontology,
-                                  self.rt.modifiers)
+                                  self.rt.modifiers, descriptions)
         return model is not None and self.rt.learn(model) is not None
 
     def after_task(self, segment: TaskSegment) -> None:

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from rosie_cli.memory.facts import Fact, State, fact
 from rosie_cli.memory.schema import Arg, Effect, Op
+from rosie_cli.memory.vocabulary import MENTAL_MODIFIERS, MIND_MARKS
 from rosie_cli.memory.vocabulary import StateWord as S
 from rosie_cli.tasks.innate.base import Family, GoalSpec, InnateTask, Variant
 from rosie_cli.tasks.innate.hooks import MotorCall, MotorContext
@@ -80,9 +81,15 @@ def _describe(op: Op, ctx: MotorContext) -> MotorCall | str:
 
 
 def question_of(state: State, handle: str, describe: str) -> str:
-    """What ask says: a question's sentence, or a confirmation of an entity ("Soda?")."""
+    """What ask says: a question's sentence, or a confirmation of an entity ("Soda?"), by
+    what it is: what the agent thinks of it (preferred, recalled) is not for the person."""
     sentence = sentence_of(state, handle)
-    return sentence if sentence is not None else f"{describe[:1].upper()}{describe[1:]}?"
+    if sentence is not None:
+        return sentence
+    words = [w for w in describe.split() if w not in MENTAL_MODIFIERS | MIND_MARKS] or \
+        describe.split()
+    spoken = " ".join(words)
+    return f"{spoken[:1].upper()}{spoken[1:]}?"
 
 
 def _ask(op: Op, ctx: MotorContext) -> MotorCall | str:

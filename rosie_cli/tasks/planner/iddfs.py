@@ -27,6 +27,7 @@ class _Search:
         self.expanded = 0
         self.cut_off = False
         self._children: dict[State, list[tuple[Op, State]]] = {}
+        self._goal_holds: dict[State, bool] = {}
 
     def run(self) -> Result:
         if self.problem.satisfied(self.problem.start):
@@ -43,8 +44,14 @@ class _Search:
             return self._result(Outcome.TIMEOUT, (), 0)
         return self._result(Outcome.EXHAUSTED, (), self.limits.max_depth)
 
+    def _satisfied(self, state: State) -> bool:
+        found = self._goal_holds.get(state)
+        if found is None:
+            found = self._goal_holds[state] = self.problem.satisfied(state)
+        return found
+
     def _dls(self, state: State, depth: int, seen: dict[State, int]) -> list[Op] | None:
-        if self.problem.satisfied(state):
+        if self._satisfied(state):
             return []
         if depth == 0:
             self.cut_off = True
