@@ -17,12 +17,14 @@ You are done.
 """
 
 
-def run(tmp_path: Path, name: str, text: str, knowledge: Path) -> dict[str, object]:
+def run(tmp_path: Path, name: str, text: str, knowledge: Path,
+        world: str | None = None) -> dict[str, object]:
     script = tmp_path / f"{name}.script"
     script.write_text(text, encoding="utf-8")
     report = tmp_path / f"{name}.json"
+    where = ["--world", world] if world else []
     assert main(["run", str(script), "--knowledge", str(knowledge), "--report",
-                 str(report)]) == 0
+                 str(report), *where]) == 0
     data = json.loads(report.read_text(encoding="utf-8"))
     assert isinstance(data, dict)
     return data
@@ -62,3 +64,24 @@ def test_answers_when_nothing_was_asked_are_refused(tmp_path: Path, capsys) -> N
     trace = capsys.readouterr().out.splitlines()
     assert trace.count("? I didn't ask anything.") == 2
     assert 'R: "Hello."' in trace  # and the session goes on
+
+
+def test_serve_taught_in_one_run_serves_someone_else_in_the_next(tmp_path: Path,
+                                                                 capsys) -> None:
+    """The three teaching interactions of serve (transcripts/office/serve.script, up to its
+    tests) in one run; in the next, Charlie is served with no instructor question: the rules,
+    the task network and the preferences come from the knowledge file."""
+    script = (Path(__file__).parent.parent / "transcripts" / "office" / "serve.script")
+    teaching = script.read_text(encoding="utf-8").split("# Three tests")[0]
+    knowledge = tmp_path / "knowledge.json"
+    run(tmp_path, "teach", teaching, knowledge, world="office")
+    saved = json.loads(knowledge.read_text(encoding="utf-8"))
+    assert ["name:bob", "preferred drink", "category:juice"] in saved["edges"]
+    later = run(tmp_path, "use", "Go to the kitchen.\nScan.\nServe Charlie.\nA soda.\n",
+                knowledge, world="office")
+    facts = later["facts"]
+    assert isinstance(facts, list) and "holding(charlie1,soda1)" in facts
+    assert later["questions"] == 0
+    search = later["search"]
+    assert isinstance(search, dict) and search["searches"] == 0
+    capsys.readouterr()
