@@ -93,6 +93,10 @@ def test_dump_and_diff(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> No
     assert main(["dump", "--knowledge", str(second)]) == 0
     text = capsys.readouterr().out
     assert "task move1 (move)" in text and "prefer put-down1(?o, ?r(?d))" in text
+    assert main(["dump", str(second)]) == 0  # the file may be given as it is
+    assert capsys.readouterr().out == text
+    assert main(["dump", str(first), "--knowledge", str(second)]) == 2
+    assert "give the knowledge file once" in capsys.readouterr().err
     assert main(["dump", "--knowledge", str(second), "--format", "json"]) == 0
     assert json.loads(capsys.readouterr().out)["format"] == "rosie-cli-knowledge"
     assert main(["diff", str(first), str(first)]) == 0

@@ -2,7 +2,7 @@
 
     rosie [--world W] [--knowledge FILE] [--seed N] [--agent normal|strict]
     rosie run SCRIPT... [--world W] [--knowledge FILE] [--report FILE.json] [--check GOLDEN]
-    rosie dump [--knowledge FILE] [--format text|json]
+    rosie dump [FILE | --knowledge FILE] [--format text|json]
     rosie diff A B
     rosie bench moves [--n 100] [--seed S] [--agent normal|strict|both] [--report FILE.json]
 
@@ -136,16 +136,22 @@ def _write_report(path: Path, report: dict[str, object]) -> None:
 
 def _dump(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(prog="rosie dump", description="Print learned knowledge "
-                                     "(without --knowledge: the innate knowledge).")
+                                     "(without a knowledge file: the innate knowledge).")
+    parser.add_argument("file", type=Path, nargs="?", metavar="KNOWLEDGE",
+                        help="the knowledge file (the same as --knowledge)")
     parser.add_argument("--knowledge", type=Path)
     parser.add_argument("--format", choices=("text", "json"), default="text")
     parser.add_argument("--agent", choices=("normal", "strict"), default="normal",
                         help="which innate preconditions to show without --knowledge")
     ns = parser.parse_args(argv)
+    from rosie_cli.errors import UsageError
     from rosie_cli.faces.dump import dump_text
     from rosie_cli.memory.persistence import load_knowledge
 
-    knowledge = load_knowledge(ns.knowledge) if ns.knowledge else _innate(ns.agent)
+    if ns.file is not None and ns.knowledge is not None and ns.file != ns.knowledge:
+        raise UsageError("give the knowledge file once: rosie dump FILE")
+    path = ns.file or ns.knowledge
+    knowledge = load_knowledge(path) if path else _innate(ns.agent)
     sys.stdout.write(knowledge.to_json() if ns.format == "json" else dump_text(knowledge))
     return 0
 
