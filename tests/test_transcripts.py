@@ -224,3 +224,14 @@ def test_relieving_officer_outcomes() -> None:
     # waiting for someone to come is staying put: the robot never left the messhall (wp04)
     assert "at(robot,wp04)" in facts
     assert 'R: "I couldn\'t wait: it did not happen in ten minutes."' in trace
+
+
+def test_bad_talk_and_thought_get_clear_answers() -> None:
+    trace, outcome = run_script(TRANSCRIPTS / "office" / "bad-input.script")
+    assert trace.count('R: "I couldn\'t wait: I don\'t know which one that is yet."') == 1
+    assert 'R: "I couldn\'t ask: I don\'t know which one that is yet."' in trace
+    assert 'R: "I couldn\'t give: that is not a person."' in trace
+    assert "? I didn't ask anything." in trace  # the failed ask asked nobody
+    assert outcome["questions"] == 0
+    facts = outcome["facts"]
+    assert isinstance(facts, list) and 'heard(alice1,"The meeting is at 1:00.")' in facts

@@ -64,6 +64,7 @@ FAILURE_REASONS: dict[Failure, str] = {
     Failure.NOT_A_PERSON: "that is not a person",
     Failure.NOT_HEARD: "nobody was there to hear it",
     Failure.NEVER_HAPPENED: "it did not happen in ten minutes",
+    Failure.ONLY_DESCRIBED: "I don't know which one that is yet",
 }
 
 

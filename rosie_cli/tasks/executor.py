@@ -21,6 +21,7 @@ from rosie_cli.tasks.goals import GoalGraph
 from rosie_cli.tasks.goaltest import goal_test
 from rosie_cli.tasks.innate import BY_HANDLE, BY_PRIMITIVE, is_primitive
 from rosie_cli.tasks.innate.base import executed_fact
+from rosie_cli.tasks.innate.checks import failed_check
 from rosie_cli.tasks.innate.communication import ASK_PRIMITIVE
 from rosie_cli.tasks.innate.finding import ASK_HELP, RETRY_ELSEWHERE
 from rosie_cli.tasks.innate.hooks import Step, finished_fact
@@ -113,6 +114,12 @@ class Executor:
     def _cycle(self, segment: TaskSegment) -> Pause | None:
         if self._end_clause_reached():
             return None
+        if segment.decisions == 1 and not segment.executed:
+            failure = failed_check(segment.op, self.rt.memory.state())
+            if failure is not None:  # not a person to give to; only a description to ask
+                segment.last_failure = failure
+                self.finish(segment, failed=True)
+                return None
         if self._satisfied(segment):
             check = self._unseen_evidence(segment)
             if check is None:

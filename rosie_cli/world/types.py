@@ -102,6 +102,7 @@ class Failure(StrEnum):
     NOT_A_PERSON = "not-a-person"
     NOT_HEARD = "not-heard"
     NEVER_HAPPENED = "never-happened"
+    ONLY_DESCRIBED = "only-described"
 
 
 @dataclass(frozen=True)

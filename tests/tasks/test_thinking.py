@@ -95,3 +95,20 @@ def test_drinks_seen_elsewhere_come_back_to_mind_without_old_thoughts() -> None:
         assert water not in memory
     finally:
         session.close()
+
+
+def test_innate_tasks_check_their_arguments_before_starting() -> None:
+    from rosie_cli.tasks.innate.checks import failed_check
+    from rosie_cli.world.types import Failure
+
+    state = State([fact("person", "bob"), fact("table", "t"), fact("imagined", "pref"),
+                   fact("soda", "s")])
+    give = Op("give1", (Arg("arg1", "s"), Arg("arg2", "t", "to")))
+    assert failed_check(give, state) is Failure.NOT_A_PERSON
+    assert failed_check(Op("give1", (Arg("arg1", "s"), Arg("arg2", "bob", "to"))), state) \
+        is None
+    ask = Op("ask1", (Arg("arg1", "pref"), Arg("arg2", "bob")))
+    assert failed_check(ask, state) is Failure.ONLY_DESCRIBED
+    assert failed_check(Op("wait1", (Arg("until", "pref", "visible"),)), state) \
+        is Failure.ONLY_DESCRIBED
+    assert failed_check(Op("wait1", (Arg("arg1", "10 seconds"),)), state) is None
