@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from rosie_cli.agent import Agent
+from rosie_cli.interaction.discourse import Purpose
 from rosie_cli.memory.procedural import RuleKind
 from rosie_cli.memory.vocabulary import SpatialRelation
 from rosie_cli.tasks.tcn import NodeKind, TaskConceptNetwork
@@ -83,6 +84,18 @@ def stack(agent: Agent) -> list[StackRow]:
                              tuple(str(d) for d in segment.desired),
                              tuple(agent.describer.op(o) for o in segment.plan)))
     return rows
+
+
+def answer_from(agent: Agent) -> str | None:
+    """Whose answer the agent waits for when its ask task asked someone ("Bob"); None when it
+    waits on the instructor, or on nothing."""
+    waiting = agent.discourse.waiting
+    if waiting is None or waiting.purpose is not Purpose.GET_ANSWER or waiting.task is None:
+        return None
+    person = waiting.task.arg("arg2")
+    name = agent.memory.name_of(person.value) if person is not None and \
+        person.value in agent.memory else None
+    return name.capitalize() if name else None
 
 
 def learned_counts(agent: Agent) -> dict[str, int]:

@@ -15,7 +15,7 @@ from rosie_cli.faces.repl.keys import make_key_bindings
 from rosie_cli.faces.repl.state import ReplState
 from rosie_cli.faces.repl.style import make_style
 from rosie_cli.faces.repl.toolbar import sim_time, toolbar_parts
-from rosie_cli.session import Session
+from rosie_cli.session import Session, SessionConfig
 
 if TYPE_CHECKING:
     from conftest import Recorder
@@ -62,6 +62,19 @@ def test_toolbar_tells_the_state(session: Session, recorder: Recorder) -> None:
     state.verbose = True
     text = "".join(part[1] for part in toolbar_parts(state))
     assert "1 task," in text and "ready" in text and "verbose" in text
+
+
+def test_toolbar_says_whose_answer_the_agent_waits_for(recorder: Recorder) -> None:
+    session = Session(SessionConfig(world="office"))
+    try:
+        state = ReplState(session, recorder.console)
+        session.say('Ask Alice "What drink would you like?".')
+        assert "waiting for Alice's answer" in "".join(p[1] for p in toolbar_parts(state))
+        session.say("A water.")
+        session.say('Ask "Who is my relieving officer?"')
+        assert "waiting for your answer" in "".join(p[1] for p in toolbar_parts(state))
+    finally:
+        session.close()
 
 
 def test_sim_time() -> None:

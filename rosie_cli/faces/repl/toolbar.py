@@ -25,8 +25,10 @@ def toolbar_parts(state: ReplState) -> StyleAndTextTuples:
     session = state.session
     learned = views.learned_counts(session.agent)
     clock = session.sim.clock
-    waiting = ("class:bottom-toolbar.waiting", "waiting for your answer") if session.waiting \
-        else ("class:bottom-toolbar.idle", "ready")
+    person = views.answer_from(session.agent)
+    whose = f"{person}'s" if person else "your"
+    waiting = ("class:bottom-toolbar.waiting", f"waiting for {whose} answer") \
+        if session.waiting else ("class:bottom-toolbar.idle", "ready")
     parts: StyleAndTextTuples = [
         ("class:bottom-toolbar.key", " world "), ("", session.sim.spec.name),
         ("class:bottom-toolbar.key", "  agent "), ("", session.config.agent.variant.value),
