@@ -231,6 +231,7 @@ def test_bad_talk_and_thought_get_clear_answers() -> None:
     assert trace.count('R: "I couldn\'t wait: I don\'t know which one that is yet."') == 1
     assert 'R: "I couldn\'t ask: I don\'t know which one that is yet."' in trace
     assert 'R: "I couldn\'t give: that is not a person."' in trace
+    assert 'R: "I only know it as the relieving officer."' in trace
     assert "? I didn't ask anything." in trace  # the failed ask asked nobody
     assert outcome["questions"] == 0
     facts = outcome["facts"]

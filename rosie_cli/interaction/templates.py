@@ -5,6 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 from rosie_cli.memory.schema import Op
+from rosie_cli.memory.vocabulary import IMAGINED
 from rosie_cli.memory.working import EntityKind, WorkingMemory
 from rosie_cli.world.types import Failure
 
@@ -118,6 +119,8 @@ class Describer:
         if entity.kind is EntityKind.LOCATION:
             where = _place(name) if name else self.entity(handle)
             return f"This is {where}." if memory.has("current", handle) else f"It is {where}."
+        if memory.has(IMAGINED, handle):  # nothing is it yet
+            return f"I only know it as the {self.entity(handle)}."
         what = name.capitalize() if name else _a(self.entity(handle))
         parts = [f"It is {what}"]
         if memory.has("grabbed", handle):
