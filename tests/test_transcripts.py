@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from rosie_cli.faces.script import ScriptRunner, check, read_script
+from rosie_cli.faces.script import ScriptRunner, check, parse_script, read_script
 from rosie_cli.session import Session, SessionConfig
 
 from .conftest import TRANSCRIPTS
@@ -236,3 +236,23 @@ def test_bad_talk_and_thought_get_clear_answers() -> None:
     assert outcome["questions"] == 0
     facts = outcome["facts"]
     assert isinstance(facts, list) and 'heard(alice1,"The meeting is at 1:00.")' in facts
+
+
+def test_serve_someone_who_already_holds_the_drink_they_confirm() -> None:
+    """After teaching, Bob (who holds the orange juice he now prefers) confirms it: the goal
+    holds once the answer is remembered, so nothing is fetched and nothing asked (the planner
+    keeps the answer in view, not only the drinks)."""
+    lines = read_script(TRANSCRIPTS / "office" / "serve.script")
+    cut = next(i for i, line in enumerate(lines) if line.text == "place soda1 on table1"
+               and any(x.text == "Serve Bob." for x in lines[:i]))
+    session = Session(SessionConfig(world="office"))
+    try:
+        trace = ScriptRunner(session).run(
+            [*lines[:cut], *parse_script("Go to the kitchen.\nServe Bob.\nYes.\n")])
+    finally:
+        session.close()
+    last = len(trace) - 1 - trace[::-1].index('I: "Serve Bob."')
+    asks = ("R: \"What is the next goal", "R: \"What do I do next", "R: \"I can't find")
+    assert not any(t.startswith(asks) for t in trace[last:])
+    assert 'R: "Orange juice?"' in trace[last:] and "pick-up1" not in "".join(trace[last:])
+    assert trace[-1] == 'R: "I\'m ready for a new task."'

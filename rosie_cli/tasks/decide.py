@@ -15,7 +15,7 @@ from rosie_cli.events import Searched
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.procedural import RuleKind
 from rosie_cli.memory.schema import Op
-from rosie_cli.memory.vocabulary import IMAGINED
+from rosie_cli.memory.vocabulary import IMAGINED, OUTCOMES
 from rosie_cli.tasks.goaltest import description_words, goal_test
 from rosie_cli.tasks.innate import BY_HANDLE
 from rosie_cli.tasks.innate.base import Family
@@ -116,7 +116,7 @@ class Decider:
 
     def _search(self, segment: TaskSegment, space: OperatorSpace, state: State,
                 seeds: set[str]) -> tuple[tuple[Op, ...], Outcome]:
-        seeds = seeds | _fitting_imagined(state, seeds)
+        seeds = seeds | _fitting_imagined(state, seeds) | _thoughts(state)
         handles = self.rt.entity_handles()
         focus = relevant_entities(state, (s for s in seeds if s in handles))
         start = project(state, focus, handles)
@@ -167,6 +167,12 @@ def _fitting_imagined(state: State, seeds: set[str]) -> set[str]:
             pools = [{f.args[0] for f in state.named(w) if len(f.args) == 1} for w in words]
             out |= set.intersection(*pools)
     return out
+
+
+def _thoughts(state: State) -> set[str]:
+    """What the mind has come up with (an answer, what was recalled, that nothing was): a
+    plan may well depend on it ("if the answer is yes, then remember ...")."""
+    return {f.args[0] for f in state if f.name in OUTCOMES and len(f.args) == 1}
 
 
 def _think_first(op: Op) -> int:
