@@ -21,6 +21,7 @@ from rosie_cli.tasks.innate import BY_HANDLE
 from rosie_cli.tasks.innate.base import Family
 from rosie_cli.tasks.operators import OperatorSpace, Proposed, project, relevant_entities
 from rosie_cli.tasks.planner import SEARCHES, Outcome, Problem
+from rosie_cli.tasks.reachable import could_reach
 from rosie_cli.tasks.runtime import Runtime
 from rosie_cli.tasks.stack import TaskSegment
 
@@ -145,8 +146,10 @@ class Decider:
             return {p.op for p, _ in space.preferred(s, [p for p in proposals(s)
                                                          if p.op in wanted])}
 
-        problem = Problem(start, segment.desired, successors, prefer,
-                          goal_test(segment.desired, start).holds, _think_first)
+        holds = goal_test(segment.desired, start).holds
+        if not could_reach(space, start, holds, self.rt.config.limits.max_depth):
+            return (), Outcome.EXHAUSTED  # no plan can do it: no search needed to know
+        problem = Problem(start, segment.desired, successors, prefer, holds, _think_first)
         result = SEARCHES[self.rt.config.search](problem, self.rt.config.limits)
         self.rt.search_stats.record(result.expanded, result.elapsed_s)
         plan = tuple(self.rt.label(o) for o in result.plan)

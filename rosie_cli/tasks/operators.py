@@ -50,6 +50,12 @@ class OperatorSpace:
             r for r in rules.get(RuleKind.SUBTASK_PROPOSAL, task)
         ] + rules.of_kind(RuleKind.TASK_PROPOSAL)
 
+    def proposal_rules(self) -> list[Rule]:
+        return self._proposal_rules
+
+    def models(self, task: str) -> list[Rule]:
+        return _models_for(self.rules, task)
+
     def proposals(self, state: State) -> list[Proposed]:
         """Every proposed subtask in ``state``, deduplicated, in a deterministic order."""
         found: dict[Op, Proposed] = {}

@@ -58,3 +58,49 @@ def test_preferred_ops_are_tried_first() -> None:
     problem = Problem(State([fact("start")]), (goal,), successors, lambda s, ops: {b})
     result = SEARCHES["iddfs"](problem, Limits())
     assert result.plan == (b,)
+
+
+def _space(executed_ask: bool = False):
+    from rosie_cli.memory.matcher import Condition
+    from rosie_cli.memory.procedural import Rule, RuleKind, RuleStore
+    from rosie_cli.memory.schema import Effect
+    from rosie_cli.tasks.innate.base import executed_fact
+    from rosie_cli.tasks.operators import OperatorSpace
+
+    ask = Op("ask1", (Arg("arg1", "?q"), Arg("arg2", "?p")))
+    remember = Op("remember1", (Arg("arg1", "?a"), Arg("arg2", "?d")))
+    rules = RuleStore()
+    for rule in (
+        Rule(RuleKind.SUBTASK_PROPOSAL, "p-ask", Condition(
+            (fact("question", "?q"), fact("person", "?p")),
+            ((executed_fact(ask),), (fact("busy", "?p"),))), task="t1", op=ask),
+        Rule(RuleKind.SUBTASK_PROPOSAL, "p-rem", Condition(
+            (fact("answer", "?a"), fact("yes", "?a"), fact("slot", "?d"))), task="t1",
+            op=remember),
+        Rule(RuleKind.ACTION_MODEL, "m-ask", op=Op("ask1", (Arg("arg1", "?a1"),
+                                                           Arg("arg2", "?a2"))),
+             effects=(Effect(add=(fact("answer", "y"), fact("yes", "y"))),)),
+        Rule(RuleKind.ACTION_MODEL, "m-rem", op=Op("remember1", (Arg("arg1", "?a1"),
+                                                                Arg("arg2", "?a2"))),
+             effects=(Effect(add=(fact("desired", "?a1"),)),)),
+    ):
+        rules.add(rule)
+    start = [fact("question", "q"), fact("person", "p"), fact("slot", "d"), fact("busy", "p")]
+    if executed_ask:
+        start.append(executed_fact(Op("ask1", (Arg("arg1", "q"), Arg("arg2", "p")))))
+    return OperatorSpace(rules, "t1", None), State(start)
+
+
+def test_a_relaxed_look_ahead_tells_a_hopeless_goal_without_searching() -> None:
+    from rosie_cli.tasks.reachable import could_reach
+
+    def holds(s: State) -> bool:
+        return fact("desired", "y") in s
+
+    space, start = _space()
+    # ask, then remember the yes: reachable (the absence test "busy" is relaxed away)
+    assert could_reach(space, start, holds, rounds=4)
+    assert could_reach(space, start, holds, rounds=1)  # undecided in one round: search
+    space, asked = _space(executed_ask=True)
+    # ... but once asked (and no yes came), nothing the agent can do gives a yes
+    assert not could_reach(space, asked, holds, rounds=10)
