@@ -26,8 +26,6 @@ _PERCEPTUAL = frozenset({StateWord.VISIBLE.value, StateWord.NOT_VISIBLE.value,
 _QUOTED = frozenset({"sentence"})
 #: Tasks whose outcome depends on what was asked or recalled: their models are specific to it.
 _DEPENDS_ON_THE_QUESTION = frozenset({"ask1", "recall1"})
-
-
 #: What marks an entity as the result of the subtask (Table B.4 and B.5).
 _RESULT_MARKS = frozenset({"answered", "recalled"})
 
