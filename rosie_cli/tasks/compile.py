@@ -12,6 +12,7 @@ from rosie_cli.memory.facts import Fact, parse_fact
 from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Arg, Effect, Op
+from rosie_cli.memory.vocabulary import OUTCOMES
 from rosie_cli.tasks.innate.base import executed_fact
 from rosie_cli.tasks.innate.communication import description_fact
 from rosie_cli.tasks.tcn import START, TERMINAL, NodeKind, SlotType, TaskConceptNetwork, is_slot
@@ -137,8 +138,9 @@ def model_rule(tcn: TaskConceptNetwork) -> Rule | None:
     template = Op(tcn.handle, tuple(
         Arg(role, sv.var[slots["value"]], sv.var.get(slots.get("relation", ""), ""))
         for role, slots in _roles(tcn).items()))
-    implicit = tuple(description_fact(w, sv.var[s.id]) for s in tcn.slots() if s.implicit
-                     for w in s.default)
+    # the implicit arguments it needs (not what it brings about itself: its answer)
+    implicit = tuple(description_fact(w, sv.var[s.id]) for s in tcn.slots()
+                     if s.implicit and not set(s.default) & OUTCOMES for w in s.default)
     effects = (Effect(add=tuple(sv.fact(p) for p in tcn.predicates(goal))),)
     return Rule(RuleKind.ACTION_MODEL, f"model*{tcn.handle}*1", Condition(implicit),
                 op=template, effects=effects)
