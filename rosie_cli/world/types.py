@@ -84,7 +84,8 @@ class MotorCommand(StrEnum):
 
 
 class Failure(StrEnum):
-    """Why a motor command did not succeed."""
+    """Why a motor command did not succeed (and, the last two, why a wait or an innate task
+    with arguments it cannot take did not: the agent says them the same way)."""
 
     UNKNOWN_TARGET = "unknown-target"
     NOT_VISIBLE = "not-visible"
