@@ -1,9 +1,9 @@
 """Matching conjunctions of fact patterns against a state: a backtracking join.
 
 Variables are bound left to right, always extending the most selective pattern next (the one
-with the fewest candidate facts under the current bindings), so a rule with a dozen conditions
-still looks at only a handful of facts. Negated conjunctions are tested by absence once every
-positive pattern is bound.
+with the fewest candidate facts under the current bindings, found from its name and first
+argument alone), so a rule with a dozen conditions still looks at only a handful of facts.
+Negated conjunctions are tested by absence once every positive pattern is bound.
 """
 
 from __future__ import annotations
@@ -77,12 +77,30 @@ def unify(pattern: Fact, ground: Fact, bindings: Bindings) -> dict[str, str] | N
 
 def candidates(pattern: Fact, state: State) -> Sequence[Fact]:
     """Facts of ``state`` that could match ``pattern`` (already substituted)."""
-    if is_var(pattern.name):
-        return [f for name in state.names() for f in state.named(name)
-                if len(f.args) == len(pattern.args)]
-    if pattern.args and not is_var(pattern.args[0]):
-        return state.named_first(pattern.name, pattern.args[0])
-    return state.named(pattern.name)
+    return _candidates(pattern.name, pattern.args[0] if pattern.args else None,
+                       len(pattern.args), state)
+
+
+def _candidates(name: str, first: str | None, arity: int, state: State) -> Sequence[Fact]:
+    if is_var(name):
+        return [f for n in state.names() for f in state.named(n) if len(f.args) == arity]
+    if first is not None and not is_var(first):
+        return state.named_first(name, first)
+    return state.named(name)
+
+
+#: The variables of each pattern (patterns are few and reused: rule conditions).
+_VARIABLES: dict[Fact, tuple[str, ...]] = {}
+_MOST_PATTERNS = 50_000
+
+
+def _variables_of(pattern: Fact) -> tuple[str, ...]:
+    found = _VARIABLES.get(pattern)
+    if found is None:
+        if len(_VARIABLES) > _MOST_PATTERNS:  # a long session's one-off patterns
+            _VARIABLES.clear()
+        found = _VARIABLES[pattern] = tuple(dict.fromkeys(pattern.variables()))
+    return found
 
 
 def _join(pending: list[Fact], state: State, bindings: dict[str, str]) -> Iterator[
@@ -90,19 +108,24 @@ def _join(pending: list[Fact], state: State, bindings: dict[str, str]) -> Iterat
     if not pending:
         yield bindings
         return
-    options: list[tuple[int, int, Fact, Sequence[Fact]]] = []
+    best: tuple[int, int, Sequence[Fact]] | None = None
     for index, pattern in enumerate(pending):
-        concrete = pattern.substitute(bindings)
-        if concrete.is_ground():
+        if all(v in bindings for v in _variables_of(pattern)):
+            concrete = pattern.substitute(bindings)
             if concrete not in state:
                 return
-            options.append((0, index, concrete, (concrete,)))
+            best = (0, index, (concrete,))
             break
-        found = candidates(concrete, state)
+        name = bindings.get(pattern.name, pattern.name)
+        first = bindings.get(pattern.args[0], pattern.args[0]) if pattern.args else None
+        found = _candidates(name, first, len(pattern.args), state)
         if not found:
             return
-        options.append((len(found), index, concrete, found))
-    _, index, concrete, found = min(options, key=lambda o: (o[0], o[1]))
+        if best is None or len(found) < best[0]:
+            best = (len(found), index, found)
+    assert best is not None
+    _, index, found = best
+    concrete = pending[index].substitute(bindings)
     rest = pending[:index] + pending[index + 1:]
     for ground in found:
         extended = unify(concrete, ground, bindings)
