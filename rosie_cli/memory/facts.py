@@ -8,7 +8,7 @@ is a variable.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator, Mapping
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from typing import NamedTuple
 
 Bindings = Mapping[str, str]
@@ -87,8 +87,16 @@ class State:
         return self._hash
 
     def changed(self, add: Iterable[Fact] = (), delete: Iterable[Fact] = ()) -> State:
-        """A new state: this one minus ``delete`` plus ``add``."""
-        return State((self.facts - frozenset(delete)) | frozenset(add))
+        """A new state: this one minus ``delete`` plus ``add`` (indexed from this one's index,
+        if it has one: search makes many states that differ from their parent in a few facts)."""
+        gone = frozenset(delete) & self.facts
+        new = frozenset(add) - self.facts
+        child = State((self.facts - gone) | new)
+        if self._by_name is not None and self._by_first is not None:
+            child._by_name = _reindexed(self._by_name, gone, new, lambda f: f.name)
+            child._by_first = _reindexed(self._by_first, gone, new,
+                                         lambda f: (f.name, f.args[0]) if f.args else None)
+        return child
 
     def named(self, name: str) -> tuple[Fact, ...]:
         if self._by_name is None:
@@ -120,3 +128,24 @@ class State:
                 by_first.setdefault((f.name, f.args[0]), []).append(f)
         self._by_name = {k: tuple(v) for k, v in by_name.items()}
         self._by_first = {k: tuple(v) for k, v in by_first.items()}
+
+
+def _reindexed(index: dict, gone: frozenset[Fact], new: frozenset[Fact],
+               key: Callable[[Fact], object]) -> dict:
+    """``index`` without the facts ``gone`` and with the facts ``new``, by ``key``."""
+    if not gone and not new:
+        return index
+    out = dict(index)
+    for f in gone:
+        k = key(f)
+        if k is not None:
+            kept = tuple(g for g in out[k] if g != f)
+            if kept:
+                out[k] = kept
+            else:
+                del out[k]
+    for f in new:
+        k = key(f)
+        if k is not None:
+            out[k] = (*out.get(k, ()), f)
+    return out
