@@ -108,6 +108,9 @@ class Session:
     def stack(self) -> list[views.StackRow]:
         return views.stack(self.agent)
 
+    def edges(self) -> list[views.EdgeRow]:
+        return views.edges(self.agent)
+
     def outcome(self) -> dict[str, object]:
         """Outcome figures for reports: questions, world, learned knowledge, time."""
         questions = sum(1 for e in self.events.events

@@ -98,6 +98,23 @@ def answer_from(agent: Agent) -> str | None:
     return name.capitalize() if name else None
 
 
+@dataclass(frozen=True)
+class EdgeRow:
+    head: str
+    label: str
+    tail: str
+    learned: bool
+
+
+def edges(agent: Agent) -> list[EdgeRow]:
+    """Semantic memory: what was remembered permanently, then what came with the map."""
+    def node(key: str) -> str:
+        return key.partition(":")[2] or key
+    return [EdgeRow(node(e.head), e.label, node(e.tail), learned)
+            for learned, found in ((True, agent.edges.all()), (False, agent.edges.given()))
+            for e in found]
+
+
 def learned_counts(agent: Agent) -> dict[str, int]:
     """Counts of learned knowledge by kind: tasks, goals, and rules of each kind."""
     learned_tasks = [t for t in agent.tcns.values() if not t.innate]

@@ -31,7 +31,7 @@ from rosie_cli.events import (
 )
 from rosie_cli.faces import trace
 from rosie_cli.tasks.tcn import START, NodeKind, Slot, SlotType, TaskConceptNetwork
-from rosie_cli.views import BeliefRow, StackRow, TaskRow
+from rosie_cli.views import BeliefRow, EdgeRow, StackRow, TaskRow
 
 MAX_EXAMPLES = 3
 
@@ -201,6 +201,14 @@ def stack_table(rows: Iterable[StackRow]) -> Table:
     for row in rows:
         table.add_row(str(row.depth), row.label, row.goal, ", ".join(row.desired),
                       ", ".join(row.plan))
+    return table
+
+
+def edges_table(rows: Iterable[EdgeRow]) -> Table:
+    """``:memory``: semantic memory's edges (preferences, storage locations, offices)."""
+    table = _table("Semantic memory", ("of", "what", "is", "from"))
+    for row in rows:
+        table.add_row(row.head, row.label, row.tail, "remembered" if row.learned else "the map")
     return table
 
 

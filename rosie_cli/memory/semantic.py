@@ -129,3 +129,7 @@ class SemanticEdges:
 
     def all(self) -> list[Edge]:
         return sorted(Edge(h, label, t) for (h, label), t in self._tails.items())
+
+    def given(self) -> list[Edge]:
+        """The edges that came with the map (not learned, not saved)."""
+        return sorted(Edge(h, label, t) for (h, label), t in self._given.items())

@@ -94,6 +94,29 @@ def test_world_tasks_stack_and_tcn(drive: Drive, recorder: Recorder) -> None:
     assert "move1  (learned task 'move')" in text and "goal1 (move1goal1): $2($1,$3)" in text
 
 
+def test_memory_shows_what_is_remembered_for_good(drive: Drive, recorder: Recorder) -> None:
+    drive(":memory", "Permanently remember the fridge as the storage location of a soda.",
+          ":memory")
+    text = recorder.text
+    assert "Nothing is in semantic memory yet" in text
+    assert "Semantic memory" in text and "storage location" in text and "remembered" in text
+
+
+def test_memory_shows_what_came_with_the_map(recorder: Recorder, tmp_path: Path) -> None:
+    office = Session(SessionConfig(world="office"))
+    try:
+        keys = ":memory" + ENTER + CTRL_D
+        with create_pipe_input() as pipe:
+            pipe.send_text(keys)
+            run_repl(office, recorder.console, knowledge=None,
+                     history_path=tmp_path / "history", input=pipe,
+                     output=DummyOutput())
+    finally:
+        office.close()
+    text = recorder.text
+    assert "alice" in text and "office" in text and "the map" in text
+
+
 def test_meta_misuse_is_shown(drive: Drive, recorder: Recorder) -> None:
     drive(":tcn nosuch", ":tcn", ":save", ":frobnicate", ":", ":tasks")
     text = recorder.text

@@ -78,6 +78,16 @@ def _tcn(state: ReplState, args: list[str]) -> Outcome:
     return Outcome.CONTINUE
 
 
+def _memory(state: ReplState, args: list[str]) -> Outcome:
+    rows = state.session.edges()
+    if not rows:
+        render_note(state.console, "Nothing is in semantic memory yet (Permanently remember "
+                    "the soda as the preferred drink of Mary.).")
+    else:
+        state.console.print(render.edges_table(rows))
+    return Outcome.CONTINUE
+
+
 def _stack(state: ReplState, args: list[str]) -> Outcome:
     rows = state.session.stack()
     if not rows:
@@ -109,6 +119,8 @@ COMMANDS: dict[str, MetaCommand] = {c.name: c for c in (
     MetaCommand("world", ":world", "what the agent believes about the world", _world),
     MetaCommand("tasks", ":tasks", "the tasks the agent knows", _tasks),
     MetaCommand("tcn", ":tcn TASK", "a task's concept network and goal graph", _tcn, 1, 1),
+    MetaCommand("memory", ":memory", "what the agent remembers for good (semantic memory)",
+                _memory),
     MetaCommand("stack", ":stack", "the task stack now", _stack),
     MetaCommand("save", ":save [FILE]", "save what was learned (to FILE or --knowledge)",
                 _save, 0, 1),
