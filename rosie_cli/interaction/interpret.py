@@ -158,6 +158,7 @@ class Interpreter:
 
             def go() -> None:
                 ground = self.g.materialize(sub, bound)
+                self.g.ensure_tcn(message.verb, ground)  # help may be a task still to learn
                 self.g.mention(bound)
                 self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
                 self.agent.executor.instructed_subtask(segment, ground)

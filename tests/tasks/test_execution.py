@@ -78,3 +78,19 @@ def test_an_object_gone_from_where_it_is_seen_is_no_longer_confirmed(
     assert soda.box is None, "its place is in plain view and it is not there"
     assert memory.has("not-confirmed", soda.handle)
     assert memory.relations_of(soda.handle) == []  # not even which room: it is lost
+
+
+def test_help_finding_something_may_be_a_task_still_to_learn() -> None:
+    """Asked for help finding a ketchup (there is none in the office building), the instructor
+    names a task the agent does not know yet: once exploring has not found it either, that
+    task is a subtask to learn, as any new task is (this used to crash)."""
+    office = Session(SessionConfig(world="office"))
+    try:
+        office.say("Find the ketchup.")
+        assert office.waiting
+        events = office.say("Serve Charlie.")
+        said = [e.text for e in events if isinstance(e, AgentSaid)]
+        assert said[-1] == "What is the next goal or subtask of serve?"
+        assert "serve1" in office.agent.tcns
+    finally:
+        office.close()
