@@ -1,0 +1,51 @@
+"""Random sessions never break the agent: instructions, answers and experimenter actions in
+any order either work or get a clear message (a RosieError), and the session goes on.
+
+A few fixed seeds run here; the same kind of generator over hundreds of seeds is how a crash
+was found (help for find naming a task not learned yet; its own test is in
+tests/tasks/test_execution.py)."""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+
+from rosie_cli.errors import RosieError
+from rosie_cli.session import Session, SessionConfig
+
+OFFICE = [
+    "Serve Mary.", "Serve Alice.", "Serve Charlie.", "Yes.", "No.", "A water.", "A soda.",
+    '"I will be late."', "The goal is that Mary is holding the desired drink.",
+    "Recall the preferred drink of Mary.", "Ask Mary the preferred drink.",
+    'Ask Alice "What drink would you like?".',
+    "If the answer is yes, then remember the preferred drink as the desired drink.",
+    'If nothing was recalled then ask Alice "What drink would you like?".',
+    "Remember the answered drink as the desired drink.", "You are done.",
+    "Permanently remember the soda as the preferred drink of Bob.", "Go to the kitchen.",
+    "Scan.", "Pick up the soda.", "Give the soda to Alice.", "Give the soda to the table.",
+    "Describe the held object.", 'Say "Hello." to Bob.', "Wait for ten seconds.",
+    "Wait until the relieving officer is visible.", "Find the ketchup.", "Find the water.",
+    "Put down the soda.", "Tell Bob a message.", "Deliver the stapler to Bob.", "Blorp.",
+    "!place soda1 on table1", "!teleport bob1 0 0 0 kitchen", "!close fridge1",
+]
+
+
+@pytest.mark.parametrize("seed", [1038, 7, 21])
+def test_random_office_sessions_never_break(seed: int) -> None:
+    rng = random.Random(seed)
+    session = Session(SessionConfig(world="office", seed=seed))
+    try:
+        for _ in range(25):
+            line = rng.choice(OFFICE)
+            try:
+                if line.startswith("!"):
+                    session.experiment(line[1:])
+                else:
+                    session.say(line)
+            except RosieError:
+                pass  # a clear message for the instructor; the session goes on
+        if not session.waiting:  # and it still does what it is told
+            assert any("scan1" in str(e) for e in session.say("Scan."))
+    finally:
+        session.close()
