@@ -31,7 +31,7 @@ OFFICE = [
 ]
 
 
-@pytest.mark.parametrize("seed", [1038, 7, 21])
+@pytest.mark.parametrize("seed", [30, 7, 1038])  # 30 ends idle; most end waiting on a question
 def test_random_office_sessions_never_break(seed: int) -> None:
     rng = random.Random(seed)
     session = Session(SessionConfig(world="office", seed=seed))
