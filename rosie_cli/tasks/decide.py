@@ -53,7 +53,9 @@ class Decider:
         state = self.rt.state_with(segment.context())
         space = self.space(segment)
         limit = self.rt.config.max_failures
-        candidates = [c for c in space.proposals(state) if segment.failures.get(c.op, 0) < limit]
+        circle = segment.done_from.get(self.rt.memory.state(), set())
+        candidates = [c for c in space.proposals(state)
+                      if segment.failures.get(c.op, 0) < limit and c.op not in circle]
         instructed = segment.instructed
         if instructed is not None and any(c.op == instructed for c in candidates):
             return Choice(instructed, How.INSTRUCTED)
@@ -122,6 +124,7 @@ class Decider:
         focus = relevant_entities(state, (s for s in seeds if s in handles))
         start = project(state, focus, handles)
         failed = {op for op, n in segment.failures.items() if n >= self.rt.config.max_failures}
+        circle = segment.done_from.get(self.rt.memory.state(), set())
 
         proposed_in: dict[State, list[Proposed]] = {}  # each state's proposals, matched once
 
@@ -134,7 +137,7 @@ class Decider:
         def successors(s: State) -> list[tuple[Op, State]]:
             out = []
             for p in proposals(s):
-                if p.op in failed:
+                if p.op in failed or (s is start and p.op in circle):
                     continue
                 modelled = space.model(s, p.op)
                 if modelled is not None:

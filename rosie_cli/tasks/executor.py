@@ -208,6 +208,7 @@ class Executor:
         state = self.rt.state_with(segment.context())
         chosen_by_rule = choice.how in (How.INNATE, How.POLICY, How.PROCEDURE)
         segment.episodes.append(Episode(state, choice.op, chosen_by_rule))
+        segment.deciding = (self.rt.memory.state(), choice.op)
         if is_primitive(choice.op.task):
             return self._primitive(segment, choice.op, counted=choice.how is not How.PROCEDURE)
         self.start(choice.op)
@@ -277,6 +278,9 @@ class Executor:
         retrospective learning replays (entities may have become one since)."""
         if segment.instructed == op:
             segment.instructed = None
+        if segment.deciding is not None and segment.deciding[1] == (history or op):
+            segment.done_from.setdefault(segment.deciding[0], set()).add(history or op)
+            segment.deciding = None
         if not is_primitive(op.task) and not self.procedures.runs(segment.task) and \
                 segment.executed.count(op) + 1 >= self.rt.config.max_repeats:
             # done again and again and the goal still not reached: it does not help here

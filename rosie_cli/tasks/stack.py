@@ -48,6 +48,11 @@ class TaskSegment:
     started_as: Op | None = None
     #: the current goal as it was chosen (imagined arguments as descriptions)
     goal_test: GoalTest | None = None
+    #: the world as it was when the subtask being done was chosen, and that subtask
+    deciding: tuple[State, Op] | None = None
+    #: subtasks done from a world state, by that state: back in it, doing one of them again
+    #: would go round in a circle (put the spoon down to open the fridge, pick it up again...)
+    done_from: dict[State, set[Op]] = field(default_factory=dict)
 
     @property
     def task(self) -> str:

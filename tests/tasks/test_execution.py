@@ -94,3 +94,19 @@ def test_help_finding_something_may_be_a_task_still_to_learn() -> None:
         assert "serve1" in office.agent.tcns
     finally:
         office.close()
+
+
+def test_a_circle_of_subtasks_is_broken() -> None:
+    """The strict agent at the closed fridge with the spoon in its hand puts the spoon down
+    (to free its hand), and a policy picks it up again: back in a state it has been in, it does
+    not do again what it did there, so it opens the fridge instead. (Before, it went round
+    until doing it again counted as failing, and then could not pick the spoon up at all: the
+    one failure of ``rosie bench moves --seed 1``, task 28.)"""
+    from rosie_cli.faces.moves import MovesExperiment
+    from rosie_cli.tasks.innate.base import AgentVariant
+
+    result = MovesExperiment(AgentVariant.STRICT, 28, 1).run()
+    spoon = result.tasks[27]
+    assert spoon.command == "Move the spoon into the fridge." and spoon.success
+    steps = [task for depth, task in spoon.decomposition if depth == 1]
+    assert steps.count("put-down1") <= 3 and "open1" in steps
