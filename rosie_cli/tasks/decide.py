@@ -8,6 +8,7 @@ fails too, there is no choice and the agent must ask.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from enum import StrEnum
 
@@ -125,30 +126,7 @@ class Decider:
         start = project(state, focus, handles)
         failed = {op for op, n in segment.failures.items() if n >= self.rt.config.max_failures}
         circle = segment.done_from.get(self.rt.memory.state(), set())
-
-        proposed_in: dict[State, list[Proposed]] = {}  # each state's proposals, matched once
-
-        def proposals(s: State) -> list[Proposed]:
-            found = proposed_in.get(s)
-            if found is None:
-                found = proposed_in[s] = space.proposals(s)
-            return found
-
-        def successors(s: State) -> list[tuple[Op, State]]:
-            out = []
-            for p in proposals(s):
-                if p.op in failed or (s is start and p.op in circle):
-                    continue
-                modelled = space.model(s, p.op)
-                if modelled is not None:
-                    out.append((p.op, modelled.application.state))
-            return out
-
-        def prefer(s: State, ops: list[Op]) -> set[Op]:
-            wanted = set(ops)
-            return {p.op for p, _ in space.preferred(s, [p for p in proposals(s)
-                                                         if p.op in wanted])}
-
+        successors, prefer = _expansion(space, start, failed, circle)
         holds = goal_test(segment.desired, start).holds
         if not could_reach(space, start, holds, self.rt.config.limits.max_depth):
             return (), Outcome.EXHAUSTED  # no plan can do it: no search needed to know
@@ -159,6 +137,37 @@ class Decider:
         self.rt.events.emit(Searched(segment.task, result.outcome.value, result.expanded,
                                      result.elapsed_s, plan))
         return (result.plan if result.outcome is Outcome.FOUND else ()), result.outcome
+
+
+def _expansion(space: OperatorSpace, start: State, failed: set[Op], circle: set[Op]) -> tuple[
+        Callable[[State], list[tuple[Op, State]]], Callable[[State, list[Op]], set[Op]]]:
+    """A search's successor function (modelled proposals, not the ops that failed too often,
+    nor at the start one that would go round in a circle) and its policy preference; each
+    state's proposals are matched once for both."""
+    proposed_in: dict[State, list[Proposed]] = {}
+
+    def proposals(s: State) -> list[Proposed]:
+        found = proposed_in.get(s)
+        if found is None:
+            found = proposed_in[s] = space.proposals(s)
+        return found
+
+    def successors(s: State) -> list[tuple[Op, State]]:
+        out = []
+        for p in proposals(s):
+            if p.op in failed or (s is start and p.op in circle):
+                continue
+            modelled = space.model(s, p.op)
+            if modelled is not None:
+                out.append((p.op, modelled.application.state))
+        return out
+
+    def prefer(s: State, ops: list[Op]) -> set[Op]:
+        wanted = set(ops)
+        return {p.op for p, _ in space.preferred(s, [p for p in proposals(s)
+                                                     if p.op in wanted])}
+
+    return successors, prefer
 
 
 def _fitting_imagined(state: State, seeds: set[str]) -> set[str]:

@@ -47,6 +47,15 @@ class ProcedureView:
     def current_waypoint(self) -> str | None:
         return self.robot.waypoint if self.robot is not None else None
 
+    def start_waypoint(self) -> str | None:
+        """Where the robot was when the task began (a route is planned from there)."""
+        if self.start is None:
+            return None
+        for current in self.start.named("current"):
+            for f in self.start.named_first("waypoint", current.args[0]):
+                return f.args[1]
+        return None
+
 
 Procedure = Callable[[ProcedureView], "Op | Step | None"]
 

@@ -111,7 +111,7 @@ def _next_edge(view: ProcedureView) -> Op | Step | None:
     """go-to-next-waypoint: drive leg by leg; a leg that cannot be driven is skipped unless it
     is the last one."""
     target = view.op.args[0].value
-    building, here = view.building, _first_waypoint(view) or view.current_waypoint()
+    building, here = view.building, view.start_waypoint() or view.current_waypoint()
     if building is None or here is None or target not in building.places or \
             here not in building.places:
         return Step.FAILED
@@ -126,16 +126,6 @@ def _next_edge(view: ProcedureView) -> Op | Step | None:
         if leg not in done and leg not in failed:
             return Op("go-to-xy1", (Arg("arg1", leg),))
     return Step.FAILED
-
-
-def _first_waypoint(view: ProcedureView) -> str | None:
-    """Where the robot was when the task began (the legs are planned from there)."""
-    if view.start is None:
-        return None
-    for current in view.start.named("current"):
-        for f in view.start.named_first("waypoint", current.args[0]):
-            return f.args[1]
-    return None
 
 
 def _at_waypoint(name: str, procedure: Procedure) -> InnateTask:

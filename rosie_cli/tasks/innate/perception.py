@@ -67,7 +67,7 @@ def _explore_step(view: ProcedureView) -> Op | Step | None:
     building, here = view.building, view.current_waypoint()
     if building is None or here is None:
         return Step.FAILED
-    position = _start_waypoint(view) or here
+    position = view.start_waypoint() or here
     scanned: set[str] = set()
     for op in view.executed:
         if op.task == "go-to-waypoint1":
@@ -81,15 +81,6 @@ def _explore_step(view: ProcedureView) -> Op | Step | None:
     if nearest is None:
         return Step.FINISHED
     return Op("go-to-waypoint1", (Arg("arg1", nearest),))
-
-
-def _start_waypoint(view: ProcedureView) -> str | None:
-    if view.start is None:
-        return None
-    for current in view.start.named("current"):
-        for f in view.start.named_first("waypoint", current.args[0]):
-            return f.args[1]
-    return None
 
 
 EXPLORE = InnateTask(
