@@ -26,6 +26,7 @@ class PhysicalKind(StrEnum):
     OBJECT = "object"
     PERSON = "person"
     OBSTACLE = "obstacle"
+    DOOR = "door"
 
 
 HOLLOW_KINDS = frozenset({PhysicalKind.RECEPTACLE, PhysicalKind.DRAWER, PhysicalKind.BASIN})
@@ -58,8 +59,8 @@ class CategoryInfo:
 
     @property
     def openable(self) -> bool:
-        """It can be opened and closed (a receptacle with a door, or a drawer)."""
-        return self.receptacle and self.door
+        """It can be opened and closed (a receptacle with a door, a drawer, a door)."""
+        return (self.receptacle and self.door) or self.kind is PhysicalKind.DOOR
 
     @property
     def furniture(self) -> bool:

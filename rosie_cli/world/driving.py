@@ -168,6 +168,8 @@ class Driver:
             box = entity.box
             if entity.id == robot.held or box.bottom >= robot.height or box.top <= 0.0:
                 continue
+            if entity.kind is PhysicalKind.DOOR and entity.is_open:
+                continue
             if not _near(box, lo, hi):
                 continue
             radius = None

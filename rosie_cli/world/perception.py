@@ -79,7 +79,7 @@ class Perception:
         if entity_id == self._scene.robot.held:
             return True
         entity = self._scene.entities.get(entity_id)
-        if entity is None or self._scene.room_of(entity_id) != self._scene.robot_room():
+        if entity is None or self._scene.robot_room() not in self._scene.rooms_of(entity_id):
             return False
         return entity_id in self._visible([entity], self.view())
 
@@ -107,7 +107,7 @@ class Perception:
         scene = self._scene
         room = scene.robot_room()
         return [e for i, e in scene.entities.items()
-                if i != scene.robot.held and scene.room_of(i) == room]
+                if i != scene.robot.held and room in scene.rooms_of(i)]
 
     def _visible(self, candidates: list[Entity], view: ViewVolume) -> set[str]:
         camera = (view.x, view.y, view.z)
@@ -129,6 +129,11 @@ class Perception:
         return {owner for owner, count in reached.items()
                 if count >= max(1, math.ceil(VISIBLE_FRACTION * cast[owner] - 1e-9))}
 
+    def _room(self, entity_id: str) -> str | None:
+        """The region the entity is seen in: the robot's, for a door between it and another."""
+        here, rooms = self._scene.robot_room(), self._scene.rooms_of(entity_id)
+        return here if here in rooms else self._scene.room_of(entity_id)
+
     def _percept(self, entity: Entity) -> Percept:
         return Percept(
             id=entity.id,
@@ -139,7 +144,7 @@ class Perception:
             name=entity.name,
             states=entity.states(),
             modifiers=entity.modifiers,
-            room=self._scene.room_of(entity.id),
+            room=self._room(entity.id),
             held_by=next((p for p, held in self._scene.person_holding.items()
                           if held == entity.id), None),
         )

@@ -3,8 +3,10 @@
 One pybullet client (DIRECT mode, no GUI, no stepping) per scene, so several simulations can
 live in one process. Every entity has a main body; receptacles with a door and drawers have a
 second body (the door panel or the drawer's cover) that is *parked* far below the floor while
-the receptacle is open. A held object's body is parked too, so that it never blocks a ray; the
-robot has no body in the ray world at all (a probe body is moved in only for collision queries).
+the receptacle is open. A door (the leaf in a doorway) has only its main body, parked while the
+door is open; it belongs to the regions on both sides of its doorway. A held object's body is
+parked too, so that it never blocks a ray; the robot has no body in the ray world at all (a
+probe body is moved in only for collision queries).
 An object a person holds stays in the ray world, in front of the person, and moves with them.
 """
 
@@ -25,6 +27,8 @@ from rosie_cli.world.types import Box
 PARK_Z = -100.0
 WALL_ID = "#wall"
 COLLISION_SLOP = 0.005
+#: How far beyond its leaf the regions on either side of a door are looked for (m).
+DOOR_SIDE = 0.2
 MIN_HALF = 0.001
 _Vec = tuple[float, float, float]
 _Panel = tuple[_Vec, _Vec]  # (half extents, local centre)
@@ -211,7 +215,7 @@ class Scene:
 
     def _place_bodies(self, entity: Entity) -> None:
         b = entity.box
-        if entity.id == self.robot.held:
+        if entity.id == self.robot.held or (entity.kind is PhysicalKind.DOOR and entity.is_open):
             self._reset(self._main[entity.id], (b.x, b.y, PARK_Z), 0.0)
         else:
             self._reset(self._main[entity.id], (b.x, b.y, b.z), b.yaw)
@@ -294,6 +298,23 @@ class Scene:
             return self.room_of(person)
         box = self.entities[entity_id].box
         return self.spec.room_at(box.x, box.y)
+
+    def rooms_of(self, entity_id: str) -> tuple[str, ...]:
+        """The regions an entity is in: both sides of its doorway for a door, else the one."""
+        entity = self.entities[entity_id]
+        if entity.kind is PhysicalKind.DOOR:
+            found = self._door_sides(entity)
+            if found:
+                return found
+        room = self.room_of(entity_id)
+        return (room,) if room is not None else ()
+
+    def _door_sides(self, door: Entity) -> tuple[str, ...]:
+        box, step = door.box, door.box.length / 2 + DOOR_SIDE
+        dx, dy = math.cos(box.yaw) * step, math.sin(box.yaw) * step
+        sides = (self.spec.room_at(box.x - dx, box.y - dy),
+                 self.spec.room_at(box.x + dx, box.y + dy))
+        return tuple(dict.fromkeys(r for r in sides if r is not None))
 
     def robot_room(self) -> str | None:
         return self.spec.room_at(self.robot.x, self.robot.y)

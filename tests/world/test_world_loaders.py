@@ -113,6 +113,38 @@ def test_info_inline_names_and_repeated_names(tmp_path: Path) -> None:
     assert spec.object("plate2").grabbable is None  # type: ignore[union-attr]
 
 
+def test_door_lines_make_doors_and_edge_doors_doorways(tmp_path: Path) -> None:
+    path = tmp_path / "doors.info"
+    path.write_text(
+        "robot 1 1 0\nregion 1 2 2 0 4 4\nregion 2 6 2 0 4 4\nregion 3 2 6 0 4 4\n"
+        "region 4 6 6 0 4 4\n"
+        "wall 4 0 4 1.5\nwall 4 2.5 4 6\nwall 4 6.6 4 8\nwall 0 4 3.3 4\nwall 4.7 4 8 4\n"
+        "door 1 2 door 4 2 0\n"          # a closed door that fills its 1 m gap
+        "door 3 4 door 4 7 0 0.8 open\n"  # an open one, 0.8 m wide (the gap is 1.4 m)
+        "edge 1 3 door 4 4 1.571\n"      # a doorway: no door
+        "Table 2 2 0 0 1 1 1 0\n"
+    )
+    spec = load_world_spec(str(path))
+    doors = [o for o in spec.objects if o.category == "door"]
+    assert [o.id for o in spec.objects] == ["table1", "door1", "door2"]  # after the objects
+    closed, opened = doors
+    assert closed.state is ObjectState.CLOSED and opened.state is ObjectState.OPEN
+    assert (closed.box.x, closed.box.y, closed.box.yaw) == pytest.approx((4.0, 2.0, 0.0))
+    assert closed.box.width == pytest.approx(1.0 - 0.1, abs=0.02)  # between the walls' faces
+    assert opened.box.width == pytest.approx(0.8) and opened.box.height == pytest.approx(2.1)
+    assert [e.kind for e in spec.edges] == [EdgeKind.DOOR] * 3
+
+
+def test_doors_of_test_env_are_open_doors_in_both_rooms(maps_dir: Path) -> None:
+    from rosie_cli.world.simulation import Simulation
+
+    with Simulation.load(maps_dir / "test_env.info") as sim:
+        doors = {e.id: e for e in sim.scene.entities.values() if e.category == "door"}
+        assert sorted(doors) == ["door1", "door2"] and all(d.is_open for d in doors.values())
+        assert sim.scene.rooms_of("door1") == ("wp01", "wp08")
+        assert "open(door1)" in sim.facts()
+
+
 @pytest.mark.parametrize(
     ("text", "line", "fragment"),
     [

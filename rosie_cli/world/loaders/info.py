@@ -14,6 +14,7 @@ from pathlib import Path
 
 from rosie_cli.errors import WorldFileError
 from rosie_cli.world.catalogue import Catalogue, default_catalogue
+from rosie_cli.world.loaders.doors import door_box
 from rosie_cli.world.loaders.info_lines import (
     EdgeRecord,
     ObjectRecord,
@@ -26,6 +27,7 @@ from rosie_cli.world.spec import (
     EdgeKind,
     EdgeSpec,
     ObjectSpec,
+    ObjectState,
     RobotSpec,
     RoomSpec,
     WallSpec,
@@ -34,6 +36,8 @@ from rosie_cli.world.spec import (
     waypoint_id,
 )
 from rosie_cli.world.types import Box
+
+DOOR = "door"
 
 
 @dataclass
@@ -94,15 +98,28 @@ def load_info(path: Path, catalogue: Catalogue | None = None) -> WorldSpec:
         robot = RobotSpec(rx * s, ry * s, ryaw)
     ids = _IdAllocator()
     objects = tuple(_object(rec, s, ids, catalogue) for rec in parsed.objects)
+    walls = tuple(WallSpec(x1 * s, y1 * s, x2 * s, y2 * s) for x1, y1, x2, y2 in parsed.walls)
+    edges = tuple(_edge(e, s) for e in parsed.edges)
+    doors = tuple(_door(edge, ids, walls) for edge, record in zip(edges, parsed.edges,
+                                                                strict=True) if record.leaf)
     return WorldSpec(
         name=path.stem,
         source=str(path),
         robot=robot,
         rooms=rooms,
-        edges=tuple(_edge(e, s) for e in parsed.edges),
-        walls=tuple(WallSpec(x1 * s, y1 * s, x2 * s, y2 * s) for x1, y1, x2, y2 in parsed.walls),
-        objects=objects,
+        edges=edges,
+        walls=walls,
+        objects=objects + doors,
     )
+
+
+def _door(edge: EdgeSpec, ids: _IdAllocator, walls: tuple[WallSpec, ...]) -> ObjectSpec:
+    """The door of a ``door`` line: a leaf filling the doorway, open if the line says so
+    (ids ``door1``, ``door2``... after every object of the map)."""
+    assert edge.x is not None and edge.y is not None
+    box = door_box(edge.x, edge.y, edge.yaw, edge.width, walls)
+    state = ObjectState.OPEN if edge.is_open else ObjectState.CLOSED
+    return ObjectSpec(ids.numbered(DOOR), DOOR, box, state=state)
 
 
 def _room(record: RegionRecord, s: float, names: dict[str, str]) -> RoomSpec:

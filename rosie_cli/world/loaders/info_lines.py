@@ -31,6 +31,8 @@ class EdgeRecord:
     door: tuple[float, float, float] | None = None
     width: float | None = None
     is_open: bool = True
+    #: a ``door`` line: the doorway has a door (open only if the line says so)
+    leaf: bool = False
 
 
 @dataclass(frozen=True)
@@ -182,11 +184,11 @@ def _wallchain(line: _Line, lines: list[_Line], index: int, parsed: ParsedInfo) 
     return index
 
 
-def _door_tail(line: _Line, start: int) -> tuple[tuple[float, float, float], float | None, bool]:
+def _door_tail(line: _Line, start: int, is_open: bool = True
+               ) -> tuple[tuple[float, float, float], float | None, bool]:
     door = (line.num(start, "the door X"), line.num(start + 1, "the door Y"),
             line.num(start + 2, "the door YAW (radians)"))
     width: float | None = None
-    is_open = True
     for token in line.tokens[start + 3:]:
         lowered = token.lower()
         if lowered in ("open", "closed"):
@@ -217,8 +219,8 @@ def _door(line: _Line, parsed: ParsedInfo) -> None:
     if len(line.tokens) < 7 or line.tokens[3].lower() != "door":
         raise line.error("expected 'door A B door X Y YAW [WIDTH] [open]'")
     a, b = line.integer(1, "region A"), line.integer(2, "region B")
-    door, width, is_open = _door_tail(line, 4)
-    parsed.edges.append(EdgeRecord(a, b, door, width, is_open))
+    door, width, is_open = _door_tail(line, 4, is_open=False)
+    parsed.edges.append(EdgeRecord(a, b, door, width, is_open, leaf=True))
 
 
 def _name(line: _Line, parsed: ParsedInfo) -> None:
