@@ -1,9 +1,12 @@
 """Approaching a target: ``MOVE_TO`` drives to a place to stand beside it, within the region.
 
-The robot drives kinematically within its current region to the nearest collision-free
-stand-off pose from which the target is reachable, preferring (among the nearest few) one from
-which the target is also visible; for a receptacle or its contents, poses in front of the
-opening come first. A target in another region fails with ``NO_PATH``.
+The robot drives along a planned route (:mod:`rosie_cli.world.navigation`) to the nearest
+collision-free stand-off pose of its current region that a route leads to and from which the
+target is reachable, preferring (among the nearest few) one from which the target is also
+visible; for a receptacle or its contents, poses in front of the opening come first. A target
+in another region fails with ``NO_PATH``. When there is no place to stand, the failure names
+what is in the way (``CommandResult.blocker``), and says so when it is something the robot can
+change: an open drawer or door that, closed, would leave room.
 """
 
 from __future__ import annotations
@@ -12,10 +15,11 @@ import math
 from dataclasses import replace
 
 from rosie_cli.world.catalogue import PhysicalKind
-from rosie_cli.world.driving import DRIVE_SPEED, Driver, failed, succeeded
+from rosie_cli.world.driving import Driver, failed, succeeded
 from rosie_cli.world.entities import Entity
 from rosie_cli.world.geometry import footprint_distance, heading_to, to_local
 from rosie_cli.world.handling import container_of, supports_of
+from rosie_cli.world.navigation import NoRoute, Route
 from rosie_cli.world.perception import Perception
 from rosie_cli.world.placement import Pose, front_poses, nearest_first, ring_poses
 from rosie_cli.world.scene import Scene
@@ -38,13 +42,6 @@ class Approach:
         self._perception = perception
         self._driver = driver
 
-    def _path_length(self, x: float, y: float) -> float | None:
-        """Length of the way to (x, y) within the current region (None: no way)."""
-        robot = self._scene.robot
-        if self._scene.spec.room_at(x, y) != self._scene.robot_room():
-            return None
-        return math.hypot(x - robot.x, y - robot.y)
-
     def move_to(self, entity: Entity, believed: Box | None = None,
                 elsewhere: bool = False) -> CommandResult:
         """Stand beside the entity; or beside where the agent believes it is (``believed``),
@@ -62,10 +59,46 @@ class Approach:
             return failed(command, Failure.NO_PATH,
                           f"{entity.id} is in {there}, the robot in {here}: drive to "
                           f"{there} first")
-        pose = self._standoff(entity, elsewhere)
-        if pose is None:
-            return failed(command, Failure.NO_PATH, f"no free place to stand beside {entity.id}")
-        return succeeded(command, self._drive_to(pose, entity.box), f"moved to {entity.id}")
+        found = self._standoff(entity, elsewhere)
+        if found is None:
+            return self._no_place(entity)
+        return succeeded(command, self._drive_to(found, entity.box), f"moved to {entity.id}")
+
+    def _no_place(self, entity: Entity) -> CommandResult:
+        """Why there is no place to stand: a route blocked on the way, or what takes every
+        place within reach (an open drawer or door the robot could close, first)."""
+        command = MotorCommand.MOVE_TO
+        robot = self._scene.robot
+        navigator = self._driver.navigator
+        obstacles = navigator.obstacles()
+        room = self._scene.robot_room()
+        blocked: list[str] = []
+        for tier in self._standoff_tiers(entity):
+            for pose in nearest_first(tier, robot.x, robot.y):
+                if self._scene.spec.room_at(pose.x, pose.y) != room or \
+                        footprint_distance(pose.x, pose.y, entity.box) > robot.reach:
+                    continue
+                if not self._scene.robot_collides(pose.x, pose.y):
+                    route = navigator.route(pose.x, pose.y)
+                    if isinstance(route, NoRoute) and route.blockers:
+                        return CommandResult(command, False, 0.0, Failure.NO_PATH,
+                                             f"the way to {entity.id} is blocked by "
+                                             f"{', '.join(route.blockers)}", route.blockers[0])
+                    continue
+                blocked += [b for b in obstacles.blockers(pose.x, pose.y, pose.x, pose.y,
+                                                          navigator.clearance)
+                            if b not in blocked and b != entity.id]
+        changeable = [b for b in blocked if self._closable(b)]
+        if changeable:
+            return CommandResult(command, False, 0.0, Failure.NO_PATH,
+                                 f"the open {changeable[0]} is in the way of every place to "
+                                 f"stand beside {entity.id}", changeable[0])
+        return failed(command, Failure.NO_PATH, f"no free place to stand beside {entity.id}")
+
+    def _closable(self, entity_id: str) -> bool:
+        """Something open that the robot could close (a drawer slid out, a door)."""
+        other = self._scene.entities.get(entity_id)
+        return other is not None and other.is_open is True
 
     def _standoff_tiers(self, entity: Entity) -> list[list[Pose]]:
         """Candidate poses, best tier first: in front of openings, else all around."""
@@ -96,13 +129,14 @@ class Approach:
             tiers.append(around)
         return tiers
 
-    def _standoff(self, entity: Entity, elsewhere: bool = False) -> Pose | None:
-        """The nearest free pose from which the entity is reachable, preferring poses from
-        which it would also be visible (at most ``VISIBILITY_TRIES`` per tier are looked from),
-        then better tiers; if it is visible from none, the nearest of the best tier."""
+    def _standoff(self, entity: Entity, elsewhere: bool = False) -> Route | None:
+        """The route to the nearest free pose a route leads to and from which the entity is
+        reachable, preferring poses from which it would also be visible (at most
+        ``VISIBILITY_TRIES`` per tier are looked from), then better tiers; if it is visible
+        from none, the route to the nearest of the best tier."""
         robot = self._scene.robot
         room = self._scene.robot_room()
-        fallback: Pose | None = None
+        fallback: Route | None = None
         for tier in self._standoff_tiers(entity):
             tries = 0
             for pose in nearest_first(tier, robot.x, robot.y):
@@ -112,14 +146,24 @@ class Approach:
                     continue
                 if footprint_distance(pose.x, pose.y, entity.box) > robot.reach:
                     continue
-                if self._scene.robot_collides(pose.x, pose.y):
+                route = self._route(pose)
+                if route is None:
                     continue
-                fallback = fallback or pose
+                fallback = fallback or route
                 if tries < VISIBILITY_TRIES:
                     tries += 1
                     if self._visible_from(pose, entity):
-                        return pose
+                        return route
         return fallback
+
+    def _route(self, pose: Pose) -> Route | None:
+        """The route to a free pose (None if it is taken or no route leads there)."""
+        if self._scene.robot_collides(pose.x, pose.y):
+            return None
+        route = self._driver.navigator.route(pose.x, pose.y)
+        if isinstance(route, NoRoute) or route.goal != (pose.x, pose.y):
+            return None
+        return route
 
     def look_from_elsewhere(self, entity: Entity, believed: Box) -> float | None:
         """Stand where the believed place of the entity is in sight (not blocked by other
@@ -141,18 +185,16 @@ class Approach:
                     continue
                 tries += 1
                 if self._place_in_sight_from(pose, believed):
-                    return self._drive_to(pose, believed)
+                    route = self._route(pose)
+                    if route is not None:
+                        return self._drive_to(route, believed)
         return None
 
-    def _drive_to(self, pose: Pose, facing: Box) -> float:
-        robot = self._scene.robot
-        distance = self._path_length(pose.x, pose.y) or 0.0
-        duration = 0.0
-        if distance > 1e-6:
-            duration += self._driver.turn_to(heading_to(robot.x, robot.y, pose.x, pose.y))
-        robot.x, robot.y = pose.x, pose.y
-        duration += distance / DRIVE_SPEED
-        return duration + self._driver.turn_to(heading_to(pose.x, pose.y, facing.x, facing.y))
+    def _drive_to(self, route: Route, facing: Box) -> float:
+        """Drive the route, then face the box; the time it took."""
+        duration = self._driver.follow(route)
+        x, y = route.goal
+        return duration + self._driver.turn_to(heading_to(x, y, facing.x, facing.y))
 
     def _place_in_sight_from(self, pose: Pose, place: Box) -> bool:
         robot = self._scene.robot

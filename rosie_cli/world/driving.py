@@ -1,11 +1,13 @@
-"""Driving the robot's base: turning, driving straight to a point or a distance, stopping.
+"""Driving the robot's base: turning, driving along a planned route or a distance, stopping.
 
-Driving is kinematic, but the path is checked: the robot's disc swept along the straight
-segment must keep clear of the walls, of every entity that stands in the robot's height (solid
-boxes; receptacles count as their whole box, people as upright cylinders; the held object does
-not count) and must stay inside the regions of the map. Regions meet at their borders, and the
-walls of a map have gaps at its doorways, so that driving through a doorway is driving straight
-from one region into the next. A robot that already touches something may drive away from it.
+Driving is kinematic, but the way is checked: the robot's disc swept along it must keep clear
+of the walls and of everything that stands in the robot's height
+(:mod:`rosie_cli.world.clearance`), and stay inside the regions of the map. ``GO_TO_XY``
+drives along the route the motion planner finds (:mod:`rosie_cli.world.navigation`): around
+furniture and people, through the passages between regions, to the nearest free spot when the
+point itself is taken; it fails, without moving, only when there is no way, and then says what
+is in the way. ``DRIVE`` goes straight along the heading as far as it is free. A robot that
+already touches something may drive away from it.
 
 Durations: turning at ``TURN_SPEED``, driving at ``DRIVE_SPEED``. A held object moves with the
 robot.
@@ -14,50 +16,21 @@ robot.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
-from rosie_cli.world.catalogue import PhysicalKind
-from rosie_cli.world.geometry import (
-    angle_between,
-    footprint_distance,
-    heading_to,
-    normalize_angle,
-    segment_box_distance,
-    segment_point_distance,
-)
+import numpy as np
+
+from rosie_cli.world.clearance import Obstacles, footprints
+from rosie_cli.world.geometry import angle_between, heading_to, normalize_angle
+from rosie_cli.world.navigation import Navigator, NoRoute, Route
 from rosie_cli.world.scene import COLLISION_SLOP, Scene
-from rosie_cli.world.types import Box, CommandResult, Failure, MotorCommand
+from rosie_cli.world.types import CommandResult, Failure, MotorCommand
 
 DRIVE_SPEED = 0.5
 TURN_SPEED = math.radians(90.0)
 DRIVE_STEP = 0.05
 """Driving a distance stops at the last free position on a grid of this step (m)."""
 
-_AWAY = 0.001
-WALL = "a wall"
 OUTSIDE = "the edge of the map"
-
-_Point = tuple[float, float]
-
-
-@dataclass(frozen=True)
-class _Obstacle:
-    """Something the robot's disc must keep clear of: a box footprint, or a disc (people)."""
-
-    name: str
-    box: Box
-    radius: float | None = None
-
-    def distance(self, a: _Point, b: _Point) -> float:
-        """Distance from the segment a-b to the obstacle's footprint."""
-        if self.radius is not None:
-            return segment_point_distance(a, b, (self.box.x, self.box.y)) - self.radius
-        return segment_box_distance(a, b, self.box)
-
-    def point_distance(self, p: _Point) -> float:
-        if self.radius is not None:
-            return math.hypot(p[0] - self.box.x, p[1] - self.box.y) - self.radius
-        return footprint_distance(p[0], p[1], self.box)
 
 
 class Driver:
@@ -65,6 +38,7 @@ class Driver:
 
     def __init__(self, scene: Scene) -> None:
         self._scene = scene
+        self.navigator = Navigator(scene)
 
     # ------------------------------------------------------------------ turning
 
@@ -86,23 +60,35 @@ class Driver:
     # ------------------------------------------------------------------ driving
 
     def go_to_xy(self, x: float, y: float) -> CommandResult:
-        """Face the point and drive straight to it, or fail without moving."""
+        """Drive to the point along the planned route, or fail without moving."""
         command = MotorCommand.GO_TO_XY
         robot = self._scene.robot
         where = f"({x:g}, {y:g})"
         if self._scene.spec.room_at(x, y) is None:
             return failed(command, Failure.NO_PATH, f"{where} is outside every region of the map")
-        length = math.hypot(x - robot.x, y - robot.y)
-        if length < 1e-9:
+        if math.hypot(x - robot.x, y - robot.y) < 1e-9:
             return succeeded(command, 0.0, f"already at {where}")
-        heading = heading_to(robot.x, robot.y, x, y)
-        free, blocker = self.free_run(heading, length)
-        if blocker is not None:
-            return failed(command, Failure.NO_PATH,
-                          f"the way to {where} is blocked by {blocker} after {free:.2f} m")
-        duration = self.turn_to(heading) + length / DRIVE_SPEED
-        self._place(x, y)
+        route = self.navigator.route(x, y)
+        if isinstance(route, NoRoute):
+            return _no_route(command, where, route)
+        duration = self.follow(route)
+        if route.goal != (x, y):
+            return succeeded(command, duration, f"drove to ({route.goal[0]:.2f}, "
+                                                f"{route.goal[1]:.2f}), the free spot nearest "
+                                                f"{where}")
         return succeeded(command, duration, f"drove to {where}")
+
+    def follow(self, route: Route) -> float:
+        """Drive through the route's points; the time it took (facing the last leg)."""
+        robot = self._scene.robot
+        duration = 0.0
+        for x, y in route.points:
+            length = math.hypot(x - robot.x, y - robot.y)
+            if length < 1e-9:
+                continue
+            duration += self.turn_to(heading_to(robot.x, robot.y, x, y)) + length / DRIVE_SPEED
+            self._place(x, y)
+        return duration
 
     def drive(self, distance: float) -> CommandResult:
         """Drive straight along the heading (backward if negative) as far as it is free."""
@@ -136,81 +122,37 @@ class Driver:
         (the whole length, None), or (the last free multiple of ``DRIVE_STEP``, what is in
         the way)."""
         robot = self._scene.robot
-        start = (robot.x, robot.y)
-        dx, dy = math.cos(heading), math.sin(heading)
-        end = (start[0] + dx * length, start[1] + dy * length)
-        in_way = [o for o in self.obstacles(start, end) if self._blocks(o, start, end)]
-        regions_ok = self._in_regions(start, end)
-        if not in_way and regions_ok:
-            return length, None
-        steps = math.ceil(length / DRIVE_STEP - 1e-9)
-        previous = start
+        clearance = robot.radius - COLLISION_SLOP
+        steps = max(1, math.ceil(length / DRIVE_STEP - 1e-9))
+        done = np.minimum(np.arange(steps + 1) * DRIVE_STEP, length)
+        xs = robot.x + math.cos(heading) * done
+        ys = robot.y + math.sin(heading) * done
+        obstacles = Obstacles(footprints(self._scene))
+        near = obstacles.subset(obstacles.near(float(xs.min()) - 1, float(ys.min()) - 1,
+                                               float(xs.max()) + 1, float(ys.max()) + 1))
+        clear = near.clear(xs[:-1], ys[:-1], xs[1:], ys[1:], clearance, from_start=True)
+        spec = self._scene.spec
         for step in range(1, steps + 1):
-            done = min(step * DRIVE_STEP, length)
-            point = (start[0] + dx * done, start[1] + dy * done)
-            blocker = next((o.name for o in in_way if self._blocks(o, previous, point)), None)
-            if blocker is None and self._scene.spec.room_at(*point) is None:
-                blocker = OUTSIDE
-            if blocker is not None:
-                return (step - 1) * DRIVE_STEP, blocker
-            previous = point
+            x, y = float(xs[step]), float(ys[step])
+            if not clear[step - 1]:
+                blockers = near.blockers(float(xs[step - 1]), float(ys[step - 1]), x, y,
+                                         clearance, from_start=True)
+                return (step - 1) * DRIVE_STEP, blockers[0] if blockers else OUTSIDE
+            if spec.room_at(x, y) is None:
+                return (step - 1) * DRIVE_STEP, OUTSIDE
         return length, None
 
-    def obstacles(self, a: _Point, b: _Point) -> list[_Obstacle]:
-        """Walls and entities near the segment a-b that stand in the robot's height."""
-        scene = self._scene
-        robot = scene.robot
-        reach = robot.radius + 0.01
-        lo = (min(a[0], b[0]) - reach, min(a[1], b[1]) - reach)
-        hi = (max(a[0], b[0]) + reach, max(a[1], b[1]) + reach)
-        found = [_Obstacle(WALL, box) for box in scene.wall_boxes if _near(box, lo, hi)]
-        for entity in scene.entities.values():
-            box = entity.box
-            if entity.id == robot.held or box.bottom >= robot.height or box.top <= 0.0:
-                continue
-            if entity.kind is PhysicalKind.DOOR and entity.is_open:
-                continue
-            if not _near(box, lo, hi):
-                continue
-            radius = None
-            if entity.kind is PhysicalKind.PERSON:
-                radius = max(min(box.length, box.width) / 2, 0.001)
-            found.append(_Obstacle(entity.id, box, radius))
-        return found
 
-    def _blocks(self, obstacle: _Obstacle, a: _Point, b: _Point) -> bool:
-        """Whether the robot's disc swept from a to b would run into the obstacle; a disc
-        that touches it already at ``a`` is blocked only when it moves closer (or when its
-        centre is inside the obstacle)."""
-        clearance = self._scene.robot.radius - COLLISION_SLOP
-        at_start = obstacle.point_distance(a)
-        if at_start <= 0.0:
-            return True
-        if at_start < clearance:
-            length = math.hypot(b[0] - a[0], b[1] - a[1])
-            if length < 1e-12:
-                return False
-            t = min(_AWAY / length, 1.0)
-            nudged = (a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t)
-            return obstacle.point_distance(nudged) < at_start - 1e-12
-        return obstacle.distance(a, b) < clearance
-
-    def _in_regions(self, a: _Point, b: _Point) -> bool:
-        """Whether the whole segment lies in regions of the map (checked every step)."""
-        spec = self._scene.spec
-        for room in spec.rooms:
-            if room.contains(*a) and room.contains(*b):
-                return True  # a rectangle holds the whole segment between two of its points
-        length = math.hypot(b[0] - a[0], b[1] - a[1])
-        steps = max(1, math.ceil(length / DRIVE_STEP))
-        return all(spec.room_at(a[0] + (b[0] - a[0]) * i / steps,
-                                a[1] + (b[1] - a[1]) * i / steps) is not None
-                   for i in range(steps + 1))
-
-
-def _near(box: Box, lo: _Point, hi: _Point) -> bool:
-    hx, hy = box.half_extents_xy()
-    return box.x - hx < hi[0] and lo[0] < box.x + hx and box.y - hy < hi[1] and lo[1] < box.y + hy
+def _no_route(command: MotorCommand, where: str, why: NoRoute) -> CommandResult:
+    """The failure for a point the robot cannot get to, naming what is in the way."""
+    blocker = why.blockers[0] if why.blockers else None
+    if why.reason == "taken":
+        detail = f"{where} is taken by {blocker or 'something'} and nothing near it is free"
+    elif blocker is not None:
+        detail = f"the way to {where} is blocked by {', '.join(why.blockers)}"
+    else:
+        detail = f"there is no way to {where}"
+    return CommandResult(command, False, 0.0, Failure.NO_PATH, detail, blocker)
 
 
 def succeeded(command: MotorCommand, duration: float, detail: str) -> CommandResult:

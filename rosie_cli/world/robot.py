@@ -40,6 +40,7 @@ from rosie_cli.world.handling import (
     set_open,
     slide_blocker,
 )
+from rosie_cli.world.navigation import Navigator
 from rosie_cli.world.perception import Perception, robot_state
 from rosie_cli.world.placement import (
     SPOT_CLEARANCE,
@@ -83,6 +84,11 @@ class RobotController:
         self._driver = Driver(scene)
         self._approach = Approach(scene, perception, self._driver)
         self._social = Social(scene, perception)
+
+    @property
+    def navigator(self) -> Navigator:
+        """The motion planner the base drives with."""
+        return self._driver.navigator
 
     def state(self) -> RobotState:
         return robot_state(self._scene)

@@ -115,6 +115,8 @@ class CommandResult:
     duration_s: float
     failure: Failure | None = None
     detail: str = ""
+    #: the world id of what was in the way, when something was (a wall: None)
+    blocker: str | None = None
 
 
 @dataclass(frozen=True)

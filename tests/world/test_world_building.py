@@ -24,7 +24,7 @@ SHARED_MAPS = sorted(p.name for p in Path(__file__).resolve().parents[3].joinpat
 #: guide-building: the conference room's table covers the room's centre (its waypoint);
 #: interior-guard: the quarters' waypoint is 6 m east of and 1.5 m in from its doorway, and the
 #: straight way between them clips the end of the wall beside the doorway and the light switch.
-BLOCKED = {"guide-building.info": {("wp03", "wp06")}, "interior-guard.info": {("wp01", "wp11")}}
+BLOCKED: dict[str, set[tuple[str, str]]] = {}
 
 
 def test_builtin_worlds_are_listed() -> None:
@@ -128,7 +128,8 @@ def test_export_round_trip_of_every_builtin_world(name: str) -> None:
 
 def passage_failures(sim: Simulation) -> set[tuple[str, str]]:
     """Passages (a, b) the robot cannot drive, either way, from waypoint to waypoint by
-    GO_TO_XY through the doorway point (straight for an open edge)."""
+    GO_TO_XY through the doorway point (straight for an open edge); it starts at the free spot
+    nearest the waypoint."""
     known = sim.known_map()
     failing: set[tuple[str, str]] = set()
     for passage in known.passages:
@@ -136,9 +137,11 @@ def passage_failures(sim: Simulation) -> set[tuple[str, str]]:
             here, there = known.region(start), known.region(goal)
             assert here is not None and there is not None
             robot = sim.scene.robot
-            robot.x, robot.y = here.x, here.y
+            spot = sim.robot.navigator.free_spot(here.x, here.y)  # the waypoint may be taken
+            assert spot is not None
+            robot.x, robot.y = spot
             legs = ([passage.door] if passage.door else []) + [(there.x, there.y)]
-            ok = not sim.scene.robot_collides(here.x, here.y) and all(
+            ok = not sim.scene.robot_collides(*spot) and all(
                 sim.robot.execute(MotorCommand.GO_TO_XY, x=x, y=y).ok for x, y in legs)
             if not ok or sim.robot.state().waypoint != goal:
                 failing.add((passage.a, passage.b))

@@ -38,18 +38,28 @@ def test_go_to_xy_turns_drives_and_takes_time(two_rooms: Simulation) -> None:
     assert two_rooms.robot.execute(GO, x=3.0, y=2.0).duration_s == 0.0  # already there
 
 
-@pytest.mark.parametrize(("x", "y", "blocker"), [
-    (6.0, 3.5, "a wall"),    # straight through the wall between the rooms
-    (3.0, 3.7, "table1"),    # the table stands on the way
+@pytest.mark.parametrize(("x", "y", "around"), [
+    (6.0, 3.5, "a wall"),    # through the wall between the rooms: by the doorway instead
+    (3.0, 3.6, "table1"),    # the table stands on the straight way
     (0.6, 3.5, "bob1"),      # so does Bob
 ])
-def test_go_to_xy_blocked_does_not_move(
-    two_rooms: Simulation, x: float, y: float, blocker: str
+def test_go_to_xy_goes_around_what_is_in_the_way(
+    two_rooms: Simulation, x: float, y: float, around: str
 ) -> None:
-    before = pose(two_rooms)
+    straight = math.hypot(x - 1.0, y - 1.0)
     result = two_rooms.robot.execute(GO, x=x, y=y)
+    assert result.ok, result.detail
+    assert pose(two_rooms)[:2] == pytest.approx((x, y))
+    assert result.duration_s > straight / 0.5  # a longer way than the straight line
+
+
+def test_go_to_xy_blocked_does_not_move(two_rooms: Simulation) -> None:
+    two_rooms.experiment("teleport ball1 4.0 2.0 0")  # fills the doorway
+    before = pose(two_rooms)
+    result = two_rooms.robot.execute(GO, x=6.0, y=1.0)
     assert refused(two_rooms, result, before), result
-    assert blocker in result.detail
+    assert result.detail == "the way to (6, 1) is blocked by ball1"
+    assert result.blocker == "ball1"
 
 
 def test_go_to_xy_outside_every_region(two_rooms: Simulation) -> None:
@@ -108,9 +118,13 @@ def test_drive_stops_at_the_edge_of_the_map(
 
 def test_driving_away_from_something_it_touches(two_rooms: Simulation) -> None:
     sim = two_rooms
-    sim.scene.robot.x, sim.scene.robot.y = 3.5, 1.0  # 0.1 m closer to the wall than allowed
-    assert sim.robot.execute(GO, x=3.9, y=1.0).failure is Failure.NO_PATH
-    assert sim.robot.execute(GO, x=2.5, y=1.0).ok
+    sim.scene.robot.x, sim.scene.robot.y = 3.67, 1.0  # 0.28 m from the wall's face: touching
+    result = sim.robot.execute(DRIVE, distance=0.2)  # closer still: refused
+    assert result.failure is Failure.NO_PATH and "drove 0.00 of 0.20 m" in result.detail
+    result = sim.robot.execute(GO, x=3.9, y=1.0)  # too close to the wall: the nearest free spot
+    assert result.ok and "the free spot nearest (3.9, 1)" in result.detail
+    assert sim.robot.state().x == pytest.approx(3.65, abs=0.01)
+    assert sim.robot.execute(GO, x=2.5, y=1.0).ok  # away from it
 
 
 def test_stop_and_missing_arguments(two_rooms: Simulation) -> None:
