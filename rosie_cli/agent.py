@@ -18,6 +18,7 @@ from rosie_cli.interaction import templates
 from rosie_cli.interaction.discourse import DiscourseStack, Purpose, Satisfaction, Segment
 from rosie_cli.interaction.interpret import Interpreter
 from rosie_cli.interaction.reference import Dialogue, Resolver
+from rosie_cli.interaction.trouble import Words, english_verbs
 from rosie_cli.memory.anchoring import Anchoring
 from rosie_cli.memory.episodic import EpisodicMemory, Moment
 from rosie_cli.memory.matcher import Condition
@@ -34,6 +35,7 @@ from rosie_cli.tasks.innate import BY_HANDLE, INNATE_TASKS
 from rosie_cli.tasks.innate.base import Family, build_rules, build_tcn, executed_fact
 from rosie_cli.tasks.mind import Mind
 from rosie_cli.tasks.runtime import AgentConfig, Runtime
+from rosie_cli.tasks.stack import TaskSegment
 from rosie_cli.tasks.tcn import TaskConceptNetwork
 from rosie_cli.world.types import KnownMap
 
@@ -62,8 +64,10 @@ class Agent:
             self.rules.extend(build_rules(task, config.variant))
         self.describer = templates.Describer(self.memory, lexicon.classes[WordClass.COLOR].values(),
                                              lexicon.classes[WordClass.MODIFIER].values())
+        self.words = Words(self.describer, english_verbs(lexicon.classes[WordClass.VERB],
+                                                         lexicon.phrasal_verbs))
         runtime = Runtime(self.memory, self.rules, self.tcns, self.body, events,
-                          self.describer.op, config, rng, self.building)
+                          self.describer.op, config, rng, self.building, voice=self.words)
         self.runtime = runtime
         self.executor = Executor(runtime, interrupted)
         self.discourse = DiscourseStack()
@@ -145,10 +149,16 @@ class Agent:
         purpose, text = (
             (Purpose.LEARN_NEXT_GOAL, templates.next_goal_question(segment.task))
             if pause.kind is PauseKind.ASK_NEXT_GOAL
-            else (Purpose.LEARN_NEXT_SUBTASK, templates.next_subtask_question(segment.task)))
+            else (Purpose.LEARN_NEXT_SUBTASK, self._next_subtask_question(segment)))
         question = Segment(purpose, Satisfaction.LEARNING_EVENT, segment.op, segment.depth)
         self.discourse.push(question)
         self.events.emit(AgentSaid(text, question.question))
+
+    def _next_subtask_question(self, segment: TaskSegment) -> str:
+        """What to do next; after a failure, why it cannot go on and that it can stop."""
+        if segment.problem is not None:
+            return self.words.stuck(segment.problem, segment.task)
+        return templates.next_subtask_question(segment.task)
 
     def _idle(self) -> None:
         """Every task is done: a learned task's thoughts end with it; say so."""
@@ -158,7 +168,7 @@ class Agent:
         if any(s.purpose is Purpose.EXECUTE_TASK for s in self.discourse):
             self.discourse.clear()
             if failed is not None:
-                self.events.emit(AgentSaid(templates.could_not(*failed)))
+                self.events.emit(AgentSaid(self.words.could_not(failed)))
             self.events.emit(AgentSaid(templates.READY))
 
     def _renamed(self, old: str, new: str) -> None:

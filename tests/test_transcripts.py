@@ -87,7 +87,7 @@ def test_navigation_outcomes() -> None:
     assert isinstance(facts, list)
     assert "at(robot,wp02)" in facts  # the main office, the last place it was sent
     assert outcome["questions"] == 0
-    assert 'R: "I couldn\'t drive: something is in the way."' in trace
+    assert 'R: "I couldn\'t drive 2 meters: Alice is in the way."' in trace
     assert '? I don\'t know the word "attic".' in trace
     assert "    > go-to-next-waypoint1(wp09)" in trace  # through the central hallway
 
@@ -229,8 +229,9 @@ def test_relieving_officer_outcomes() -> None:
 def test_bad_talk_and_thought_get_clear_answers() -> None:
     trace, outcome = run_script(TRANSCRIPTS / "office" / "bad-input.script")
     assert trace.count('R: "I couldn\'t wait: I don\'t know which one that is yet."') == 1
-    assert 'R: "I couldn\'t ask: I don\'t know which one that is yet."' in trace
-    assert 'R: "I couldn\'t give: that is not a person."' in trace
+    assert 'R: "I couldn\'t ask Bob the preferred drink: I don\'t know which one that is yet."' \
+        in trace
+    assert 'R: "I couldn\'t give the blue soda to the table: that is not a person."' in trace
     assert 'R: "I only know it as the relieving officer."' in trace
     assert "? I didn't ask anything." in trace  # the failed ask asked nobody
     assert outcome["questions"] == 0

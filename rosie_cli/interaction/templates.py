@@ -69,12 +69,6 @@ FAILURE_REASONS: dict[Failure, str] = {
 }
 
 
-def could_not(task: str, failure: Failure | None = None) -> str:
-    reason = FAILURE_REASONS.get(failure) if failure is not None else None
-    return f"I couldn't {task_word(task)}: {reason}." if reason else \
-        f"I couldn't {task_word(task)}."
-
-
 class Describer:
     """Descriptions of believed entities and task operators, as the trace shows them."""
 

@@ -20,6 +20,7 @@ from rosie_cli.memory.facts import SELF, Fact
 from rosie_cli.memory.ontology import Affordance, Ontology
 from rosie_cli.memory.rooms import RoomContext
 from rosie_cli.memory.vocabulary import (
+    BLOCKS,
     IMAGINED,
     MENTAL_MODIFIERS,
     MIND_MARKS,
@@ -111,6 +112,8 @@ class Anchoring:
 
     # ---- per-entity updates -------------------------------------------------------------
     def _refresh(self, entity: BeliefEntity, percept: Percept, time_s: float) -> None:
+        if entity.box is not None and entity.box != percept.box:
+            self._moved(entity.handle)
         entity.box = percept.box
         entity.told = None
         entity.room = percept.room or (self.robot.waypoint if self.robot else None)
@@ -120,6 +123,12 @@ class Anchoring:
         self.memory.set_state(StateWord.VISIBLE.value, entity.handle)
         self.memory.set_state(StateWord.CONFIRMED.value, entity.handle)
         self._held_by(entity, percept)
+
+    def _moved(self, handle: str) -> None:
+        """It is not where it was: what was known to be in the way there is not any more."""
+        for f in self.memory.state().named(BLOCKS):
+            if handle in f.args:
+                self.memory.remove_fact(f)
 
     def _held_by(self, entity: BeliefEntity, percept: Percept) -> None:
         """Someone seen holding it holds it; seen otherwise, nobody does."""

@@ -70,6 +70,9 @@ OUTCOMES = MIND_MARKS | {"nothing"}
 #: can show that, so such a description anchors only by remembering (ch. 7.3.5).
 MENTAL_MODIFIERS = frozenset({"desired", "preferred", "starting", "storage", "relieving",
                               "current", "other"})
+#: Failure knowledge (ch. 7.2.2): ``blocks(x, y)``, the open x is in the way of every place to
+#: stand beside y (an open drawer under the counter); closing x would make room.
+BLOCKS = "blocks"
 #: The fact that an entity exists only as such a description so far: perception cannot anchor
 #: it and looking cannot find it; it becomes a thing when remembered as one.
 IMAGINED = "imagined"

@@ -13,7 +13,7 @@ from typing import Protocol
 from rosie_cli.memory.anchoring import LINE_OF_SIGHT_MISSING, Anchoring, AnchorReport
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Op
-from rosie_cli.memory.vocabulary import StateWord
+from rosie_cli.memory.vocabulary import BLOCKS, StateWord
 from rosie_cli.memory.working import WorkingMemory
 from rosie_cli.tasks.innate import BY_PRIMITIVE
 from rosie_cli.tasks.innate.hooks import MotorCall, MotorContext
@@ -89,6 +89,8 @@ class Body:
         else:
             assert task.motor is not None
             result = self._send(task.motor, op)
+        if result.command is MotorCommand.MOVE_TO and op.args:
+            self._obstructed(op.args[0].value, result)
         if result.ok and result.command is MotorCommand.PUT_DOWN:
             self._placed(op)
         elif result.ok and result.command in (MotorCommand.GIVE, MotorCommand.SAY):
@@ -112,6 +114,29 @@ class Body:
             return  # the place is hidden from here: it may well be there
         memory.lose(handle)
         self.anchoring.recompute_spatial()
+
+    def handle_of(self, world_id: str | None) -> str | None:
+        """The entity a percept id is the anchor of (None if none, or no id)."""
+        entity = self.memory.by_anchor(world_id) if world_id is not None else None
+        return entity.handle if entity is not None else None
+
+    def _obstructed(self, target: str, result: CommandResult) -> None:
+        """Failure knowledge: something open is in the way of every place to stand beside the
+        target (until it is closed, or the robot got there after all). The robot looks at
+        what the controller says is in the way, so it sees whether it is open."""
+        memory = self.memory
+        if result.ok:
+            for f in memory.state().named(BLOCKS):
+                if f.args[1] == target:
+                    memory.remove_fact(f)
+            return
+        if result.blocker is None or target not in memory:
+            return
+        self.robot.execute(MotorCommand.FACE, result.blocker)  # look at what is in the way
+        self.perceive()
+        blocker = self.handle_of(result.blocker)
+        if blocker is not None and memory.has(StateWord.OPEN.value, blocker):
+            memory.add_fact(Fact(BLOCKS, (blocker, target)))
 
     def _addressed(self, op: Op, command: MotorCommand) -> None:
         """Action knowledge: the person it gave something to holds it; the person it spoke

@@ -16,6 +16,7 @@ from enum import StrEnum
 from rosie_cli.events import AgentSaid, Note, TaskEnded, TaskStarted
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.schema import Arg, Op
+from rosie_cli.memory.vocabulary import BLOCKS
 from rosie_cli.tasks.decide import Choice, Decider, How
 from rosie_cli.tasks.goals import GoalGraph
 from rosie_cli.tasks.goaltest import goal_test
@@ -30,7 +31,7 @@ from rosie_cli.tasks.mind import Outcome
 from rosie_cli.tasks.procedures import Procedures
 from rosie_cli.tasks.retrospect import Retrospection
 from rosie_cli.tasks.runtime import Runtime
-from rosie_cli.tasks.stack import TaskSegment, TaskStack
+from rosie_cli.tasks.stack import Problem, TaskSegment, TaskStack
 from rosie_cli.tasks.tcn import START, TERMINAL
 from rosie_cli.world.types import Failure
 
@@ -66,8 +67,8 @@ class Executor:
         self.retro = Retrospection(runtime, self.decider)
         self.procedures = Procedures(runtime)
         self.interrupted = interrupted
-        #: the instructed task that failed last, and why its motor command failed (if it did)
-        self.failed_task: tuple[str, Failure | None] | None = None
+        #: the instructed task that failed last, and why
+        self.failed_task: Problem | None = None
         #: the task last instructed at the top of the stack
         self.last_root: str | None = None
         self._renamed: dict[str, str] = {}
@@ -118,6 +119,7 @@ class Executor:
             failure = failed_check(segment.op, self.rt.memory.state())
             if failure is not None:  # not a person to give to; only a description to ask
                 segment.last_failure = failure
+                segment.problem = Problem(segment.op, failure)
                 self.finish(segment, failed=True)
                 return None
         if self._satisfied(segment):
@@ -133,6 +135,7 @@ class Executor:
         if step in (Step.FAILED, Step.TIMED_OUT):
             if step is Step.TIMED_OUT:
                 segment.last_failure = Failure.NEVER_HAPPENED
+                segment.problem = Problem(segment.op, Failure.NEVER_HAPPENED)
             self.finish(segment, failed=True)
             return None
         choice = Choice(step, How.PROCEDURE) if step is not None else \
@@ -230,6 +233,7 @@ class Executor:
         else:
             segment.episodes.pop()
             segment.last_failure = result.failure
+            segment.problem = Problem(op, result.failure, result.blocker)
             self._failed(segment, op, result.detail or (result.failure.value
                                                          if result.failure else "failed"))
         return None
@@ -243,7 +247,11 @@ class Executor:
         said, self.rt.body.said = self.rt.body.said, None
         if said and result.ok:
             self.rt.events.emit(AgentSaid(said))
-        return Outcome(result.ok, result.detail or "", result.failure)
+        blocker = self.rt.body.handle_of(result.blocker)
+        if blocker is not None and op.args and self.rt.voice is not None and \
+                Fact(BLOCKS, (blocker, op.args[0].value)) in self.rt.memory.state():
+            self.rt.events.emit(AgentSaid(self.rt.voice.obstructed(blocker, op.args[0].value)))
+        return Outcome(result.ok, result.detail or "", result.failure, blocker)
 
     def answered(self, segment: TaskSegment) -> None:
         """The answer to the question the ask task asked came: its primitive is done."""
@@ -264,11 +272,14 @@ class Executor:
             self.retro.after_task(segment)
         self.rt.events.emit(TaskEnded(segment.depth, segment.label, failed))
         parent = self.stack.top
+        inner = segment.problem or Problem(segment.op, segment.last_failure)
         if parent is None:
-            self.failed_task = (segment.task, segment.last_failure) if failed else None
+            self.failed_task = Problem(segment.op, inner.failure, inner.blocker) \
+                if failed else None
             return
         if failed:
             parent.episodes.pop()
+            parent.problem = Problem(segment.op, inner.failure, inner.blocker)
             self._failed(parent, segment.op, "the subtask failed")
         else:
             self._completed(parent, segment.op, segment.started_as)
@@ -276,6 +287,7 @@ class Executor:
     def _completed(self, segment: TaskSegment, op: Op, history: Op | None = None) -> None:
         """``op`` is done (as it reads now); ``history``: as it was decided, which is what
         retrospective learning replays (entities may have become one since)."""
+        segment.problem = None
         if segment.instructed == op:
             segment.instructed = None
         if segment.deciding is not None and segment.deciding[1] == (history or op):

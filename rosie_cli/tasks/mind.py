@@ -41,6 +41,8 @@ class Outcome:
     ok: bool
     detail: str = ""
     failure: Failure | None = None
+    #: what was in the way (an entity handle), when something was
+    blocker: str | None = None
 
 
 @dataclass

@@ -5,6 +5,7 @@ from __future__ import annotations
 import random
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
+from typing import Protocol
 
 from rosie_cli.events import EventLog, Learned
 from rosie_cli.memory.facts import Fact, State
@@ -48,6 +49,14 @@ class SearchStats:
         self.longest_s = max(self.longest_s, elapsed_s)
 
 
+class Voice(Protocol):
+    """The agent's words for what happens while it works (the interaction layer gives them)."""
+
+    def obstructed(self, blocker: str, target: str) -> str:
+        """That something open is in the way of every place to stand beside the target."""
+        ...
+
+
 @dataclass
 class Runtime:
     memory: WorkingMemory
@@ -63,6 +72,7 @@ class Runtime:
     mind: Mind | None = None
     #: the lexicon's modifier words (what makes a description specific)
     modifiers: frozenset[str] = frozenset()
+    voice: Voice | None = None
 
     def state_with(self, context: Iterable[Fact]) -> State:
         """The belief state plus a task context."""

@@ -13,6 +13,16 @@ from rosie_cli.tasks.tcn import START
 from rosie_cli.world.types import Failure
 
 
+@dataclass(frozen=True)
+class Problem:
+    """Why a subtask of a task failed: the subtask (as the task knows it), why its innermost
+    command failed, and what was in the way (an entity handle), when something was."""
+
+    op: Op
+    failure: Failure | None = None
+    blocker: str | None = None
+
+
 @dataclass
 class TaskSegment:
     """A task being executed: its operator, current goal and what happened under it."""
@@ -40,6 +50,8 @@ class TaskSegment:
     label: str = ""
     #: why its last motor command failed
     last_failure: Failure | None = None
+    #: why the last subtask it tried failed (until one succeeds)
+    problem: Problem | None = None
     #: the question (the ask primitive) waiting for its answer
     awaiting: Op | None = None
     #: the goal whose subtasks retrospective learning has explained

@@ -104,7 +104,8 @@ class Driver:
         if blocker is not None:
             return CommandResult(command, False, duration, Failure.NO_PATH,
                                  f"drove {free:.2f} of {length:.2f} m {way}: "
-                                 f"{blocker} is in the way")
+                                 f"{blocker} is in the way",
+                                 blocker if blocker in self._scene.entities else None)
         return succeeded(command, duration, f"drove {length:g} m {way}")
 
     def stop(self) -> CommandResult:

@@ -338,6 +338,10 @@ class RobotController:
         problem = self._access(command, entity)
         if problem is not None:
             return problem
+        robot = self._scene.robot
+        if not want and entity.kind is PhysicalKind.DOOR and \
+                circle_hits_box(robot.x, robot.y, robot.radius, entity.box):
+            return failed(command, Failure.NO_ROOM, f"the robot stands in the way of {entity.id}")
         stepped = 0.0
         if want and entity.kind is PhysicalKind.DRAWER:
             blocker = slide_blocker(self._scene, entity)

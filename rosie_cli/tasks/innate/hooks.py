@@ -43,9 +43,14 @@ class ProcedureView:
     start: State | None
     #: steps that failed too often to be tried again
     failed: frozenset[Op] = frozenset()
+    #: where the agent believes an entity is (None: unknown)
+    where: Callable[[str], Box | None] | None = None
 
     def current_waypoint(self) -> str | None:
         return self.robot.waypoint if self.robot is not None else None
+
+    def box(self, handle: str) -> Box | None:
+        return self.where(handle) if self.where is not None else None
 
     def start_waypoint(self) -> str | None:
         """Where the robot was when the task began (a route is planned from there)."""

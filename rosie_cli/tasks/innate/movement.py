@@ -2,11 +2,13 @@
 
 As in Rosie, most have no proposal rule or action model: the agent cannot predict precisely how
 "turn right" changes what it believes, so they are not used in planning (a procedure may still
-contain them). The exceptions are approach (goal: reachable) and go-to-location (goal: the
-location is the current one), which the planner can use. go-to-location goes to the location's
-waypoint; go-to-waypoint finds the way with A* over the waypoint graph and goes one edge at a
-time with go-to-next-waypoint, which drives through the doorway (if any) and on to the next
-waypoint with go-to-xy.
+contain them). The exceptions are approach (goal: reachable; not proposed while it is known
+that something open is in the way of every place to stand, so that planning closes it first)
+and go-to-location (goal: the location is the current one), which the planner can use.
+go-to-location goes to the location's waypoint; go-to-waypoint finds the way with A* over the
+waypoint graph and goes one edge at a time with go-to-next-waypoint, which drives through the
+doorway (if any: opening the door there first when it is closed) and on to the next waypoint
+with go-to-xy, which plans the way around what is in it.
 """
 
 from __future__ import annotations
@@ -17,8 +19,10 @@ from rosie_cli.memory.facts import fact
 from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.schema import Arg, Effect, Op, becomes
 from rosie_cli.memory.semantic import Building
+from rosie_cli.memory.vocabulary import BLOCKS
 from rosie_cli.memory.vocabulary import StateWord as S
 from rosie_cli.tasks.innate.base import Family, GoalSpec, InnateTask, Strategy, Variant
+from rosie_cli.tasks.innate.doorways import closed_door_at, opening_step
 from rosie_cli.tasks.innate.hooks import (
     MotorCall,
     MotorContext,
@@ -39,10 +43,13 @@ IN_CLOSED = (fact("in", OBJ, "?c"), fact(S.CLOSED.value, "?c"))
 HERE = (fact("in", OBJ, "?here"), fact("current", "?here"))
 
 _PRE = (fact(S.CONFIRMED.value, OBJ), fact(S.NOT_REACHABLE.value, OBJ))
+#: not while something open is in the way of every place to stand (close it first)
+_UNBLOCKED = ((fact(BLOCKS, "?x", OBJ), fact(S.OPEN.value, "?x")),)
 
 APPROACH = InnateTask(
     "approach", Family.MOVEMENT,
-    (Variant(Op("approach1", (Arg("arg1", OBJ),)), _PRE, (), (fact(S.CONFIRMED.value, OBJ),)),),
+    (Variant(Op("approach1", (Arg("arg1", OBJ),)), _PRE, (), (fact(S.CONFIRMED.value, OBJ),),
+             motor_negated=_UNBLOCKED, normal_negated=_UNBLOCKED),),
     (GoalSpec((fact(S.REACHABLE.value, OBJ),)),),
     (
         becomes(S.REACHABLE.value, OBJ),
@@ -102,14 +109,14 @@ def _legs(view: ProcedureView, building: Building, here: str, target: str,
     first = point(start.x, start.y)
     robot = view.robot
     away = robot is not None and math.hypot(robot.x - start.x, robot.y - start.y) > NEAR
-    if first in done or (not done and away):
+    if first in done or (not view.executed and away):
         legs.insert(0, first)
     return legs
 
 
 def _next_edge(view: ProcedureView) -> Op | Step | None:
-    """go-to-next-waypoint: drive leg by leg; a leg that cannot be driven is skipped unless it
-    is the last one."""
+    """go-to-next-waypoint: drive leg by leg (opening a closed door on the way first); a leg
+    that cannot be driven is skipped unless it is the last one."""
     target = view.op.args[0].value
     building, here = view.building, view.start_waypoint() or view.current_waypoint()
     if building is None or here is None or target not in building.places or \
@@ -119,6 +126,10 @@ def _next_edge(view: ProcedureView) -> Op | Step | None:
     legs = _legs(view, building, here, target, done)
     if legs[-1] in done:
         return Step.FINISHED
+    doorway = building.door(here, target)
+    door = closed_door_at(view, *doorway) if doorway is not None else None
+    if door is not None:  # a closed door on the way: open it first
+        return opening_step(view, door)
     failed = {op.args[0].value for op in view.failed if op.task == "go-to-xy1"}
     if legs[-1] in failed:
         return Step.FAILED

@@ -1,5 +1,7 @@
 """Innate steering tasks (Table B.2): drive, turn, orient, stop. Each has the goal of executing
 its motor command; none has a proposal rule or an action model, so the planner never uses them.
+drive is a procedure: a distance is its motor command, done once; ``drive(through(door))``
+drives through a door (``tasks/innate/doorways.py``).
 """
 
 from __future__ import annotations
@@ -9,7 +11,15 @@ import math
 from rosie_cli.memory.facts import fact
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.tasks.innate.base import Family, GoalSpec, InnateTask, Variant
-from rosie_cli.tasks.innate.hooks import MotorCall, MotorContext, MotorMapping, measure_value
+from rosie_cli.tasks.innate.doorways import through_step
+from rosie_cli.tasks.innate.hooks import (
+    MotorCall,
+    MotorContext,
+    MotorMapping,
+    ProcedureView,
+    Step,
+    measure_value,
+)
 from rosie_cli.world.types import MotorCommand
 
 #: Headings of the cardinal directions (north is +y).
@@ -61,7 +71,21 @@ def _stop(op: Op, ctx: MotorContext) -> MotorCall | str:
     return MotorCall(MotorCommand.STOP)
 
 
-DRIVE = _command("drive", MotorCommand.DRIVE, _drive, "arg1")
+def _drive_step(view: ProcedureView) -> Op | Step | None:
+    """drive a distance (its motor command, once), or drive through a door."""
+    through = view.op.arg("arg2")
+    if through is not None:
+        return through_step(view, through.value)
+    primitive = Op("!drive", view.op.args)
+    return Step.FINISHED if primitive in view.executed else primitive
+
+
+DRIVE = InnateTask(
+    "drive", Family.MOVEMENT,
+    (Variant(Op("drive1", (Arg("arg1", "?arg1"),)), ()),
+     Variant(Op("drive1", (Arg("arg2", "?d", "through"),)), (), proposed=False)),
+    (GoalSpec(procedural=True),), motor=MotorCommand.DRIVE, modelled=False,
+    procedure=_drive_step, motor_mapping=_drive)
 TURN = _command("turn", MotorCommand.TURN, _turn, "arg1")
 ORIENT = _command("orient", MotorCommand.TURN, _orient, "arg1")
 STOP = _command("stop", MotorCommand.STOP, _stop)

@@ -1,0 +1,96 @@
+"""The agent's words for what went wrong: what it could not do, why, and what the instructor can
+do about it (the issue's rule: a session never derails silently).
+
+A problem (``tasks.stack.Problem``) names the subtask that failed, why its innermost command
+failed and what was in the way. The agent says it in one line: "I couldn't go to the storage
+room: the brown box is in the way." When it then needs the instructor, the question says what
+they can do: tell it the next step, or "Stop.".
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+from rosie_cli.interaction.templates import FAILURE_REASONS, Describer, task_word
+from rosie_cli.memory.schema import Op
+from rosie_cli.memory.vocabulary import StateWord
+from rosie_cli.memory.working import EntityKind
+from rosie_cli.tasks.stack import Problem
+from rosie_cli.world.types import Failure
+
+STOP_HINT = '(Or say "Stop.")'
+#: How a relation reads before its argument in a task's description.
+_RELATION_WORDS = {"on": "onto", "in": "into"}
+_CONTEXT_ROLES = frozenset({"until", "when", "mode"})
+
+
+class Words:
+    """Sentences about problems, in the words of the agent's describer and lexicon."""
+
+    def __init__(self, describer: Describer, verbs: Mapping[str, str]) -> None:
+        self.describer = describer
+        #: task word -> the English verb that says it (``go-to-location`` -> ``go``)
+        self.verbs = verbs
+
+    def obstructed(self, blocker: str, target: str) -> str:
+        return f"The open {self.describer.entity(blocker)} is in the way of " \
+               f"{self._the(target)}."
+
+    def could_not(self, problem: Problem) -> str:
+        """``I couldn't go to the kitchen: the door is closed.``"""
+        reason = self.reason(problem)
+        doing = self.doing(problem.op)
+        return f"I couldn't {doing}: {reason}." if reason else f"I couldn't {doing}."
+
+    def stuck(self, problem: Problem, task: str) -> str:
+        """Why it cannot go on with ``task``, then the question and what else one can say."""
+        return f"{self.could_not(problem)} What do I do next for {task_word(task)}? " \
+               f"{STOP_HINT}"
+
+    def reason(self, problem: Problem) -> str | None:
+        memory = self.describer.memory
+        blocker = problem.blocker
+        if blocker is not None and blocker in memory:
+            if memory.has(StateWord.CLOSED.value, blocker) and memory.has("door", blocker):
+                return f"{self._the(blocker)} is closed"
+            return f"{self._the(blocker)} is in the way"
+        if problem.failure is Failure.NO_PATH and blocker is None:
+            return "there is no way there" if problem.op.task.startswith("go-to") else \
+                FAILURE_REASONS[Failure.NO_PATH]
+        return FAILURE_REASONS.get(problem.failure) if problem.failure is not None else None
+
+    def doing(self, op: Op) -> str:
+        """The task in words: ``go to the kitchen``, ``pick up the red apple``, ``drive 2
+        meters``."""
+        word = task_word(op.task)
+        parts = [self.verbs.get(word, word.replace("-", " "))]
+        memory = self.describer.memory
+        # the one asked comes first ("ask Bob the preferred drink")
+        ordered = sorted(op.args, key=lambda a: 0 if a.role == "arg2" and not a.relation else 1)
+        for arg in ordered:
+            if arg.role in _CONTEXT_ROLES:
+                continue
+            if arg.value not in memory:
+                parts.append(arg.value)  # a constant: "2 meters", "left"
+                continue
+            if arg.relation:
+                parts.append(_RELATION_WORDS.get(arg.relation, arg.relation))
+            parts.append(self._the(arg.value))
+        return " ".join(parts)
+
+    def _the(self, handle: str) -> str:
+        memory = self.describer.memory
+        name = memory.name_of(handle)
+        if name is not None:
+            entity = memory.entity(handle)
+            return name.capitalize() if entity.kind is EntityKind.PERSON else f"the {name}"
+        return f"the {self.describer.entity(handle)}"
+
+
+def english_verbs(verbs: Mapping[str, str], phrasal: Mapping[str, str]) -> dict[str, str]:
+    """Task word -> the verb that says it: a phrasal verb first (``pick-up`` -> ``pick up``),
+    else the first verb of the lexicon with that meaning (``go-to-location`` -> ``go``)."""
+    out: dict[str, str] = {}
+    for words, meaning in (*phrasal.items(), *verbs.items()):
+        out.setdefault(meaning, words)
+    return out
