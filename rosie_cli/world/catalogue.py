@@ -50,6 +50,9 @@ class CategoryInfo:
     size: tuple[float, float, float] | None = None
     shape: str | None = None
     timer: float | None = None
+    #: the state it starts in when a Rosie map (``.info``) says nothing (see ``info_state``
+    #: in ``data/catalogue.toml``); None: the loaders' default (closed, off)
+    info_state: str | None = None
 
     @property
     def receptacle(self) -> bool:
@@ -78,7 +81,13 @@ _PROPERTY_TYPES: dict[str, type] = {
     "size": list,
     "shape": str,
     "timer": float,
+    "info_state": str,
 }
+
+#: The state words ``info_state`` may give: what an openable thing, an activatable thing
+#: can start as.
+OPENABLE_STATES = frozenset({"open", "closed"})
+ACTIVATABLE_STATES = frozenset({"activated", "not-activated"})
 
 
 def _bad(message: str) -> WorldFileError:
@@ -101,6 +110,9 @@ def _properties(table: dict[str, Any], where: str) -> dict[str, Any]:
             value = tuple(float(v) for v in value)
         if key == "timer" and not value > 0:
             raise _bad(f"{where}.timer: expected a number of seconds > 0, got {value!r}")
+        if key == "info_state" and value not in OPENABLE_STATES | ACTIVATABLE_STATES:
+            raise _bad(f"{where}.info_state: expected one of "
+                       f"{', '.join(sorted(OPENABLE_STATES | ACTIVATABLE_STATES))}, got {value!r}")
         props[key] = value
     return props
 
@@ -127,7 +139,12 @@ class Catalogue:
         props = {**self._kind_props[kind], **own}
         if props.get("timer") is not None and not props.get("activatable"):
             raise _bad(f"categories.{word}.timer: only an activatable thing can have a timer")
-        return CategoryInfo(category=word, kind=kind, **props)
+        info = CategoryInfo(category=word, kind=kind, **props)
+        state = info.info_state
+        if state is not None and not ((state in OPENABLE_STATES and info.openable) or
+                                      (state in ACTIVATABLE_STATES and info.activatable)):
+            raise _bad(f"categories.{word}.info_state: a {word} cannot be {state}")
+        return info
 
     def canonical(self, word: str) -> str:
         """The catalogue's word for a category (aliases resolved, lower case)."""

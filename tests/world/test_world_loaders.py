@@ -9,7 +9,9 @@ from pathlib import Path
 import pytest
 
 from rosie_cli.errors import WorldFileError
+from rosie_cli.world.catalogue import Catalogue, default_catalogue
 from rosie_cli.world.loaders import builtin_worlds, load_world_spec
+from rosie_cli.world.simulation import Simulation
 from rosie_cli.world.spec import EdgeKind, ObjectState
 from rosie_cli.world.types import Box
 
@@ -96,6 +98,61 @@ def test_blocksworld_box_objects(maps_dir: Path) -> None:
     assert pantry is not None and pantry.state is ObjectState.CLOSED
     block = spec.object("block1")
     assert block is not None and block.color == "red" and block.shape == "cube"
+
+
+#: The state each openable or activatable category starts in when a map line says nothing.
+INFO_INITIAL = {
+    "pantry": ObjectState.OPEN, "fridge": ObjectState.CLOSED, "drawer": ObjectState.CLOSED,
+    "cupboard": ObjectState.CLOSED, "cabinet": ObjectState.CLOSED,
+    "microwave": ObjectState.CLOSED, "stove": ObjectState.NOT_ACTIVATED,
+    "alarm": ObjectState.NOT_ACTIVATED, "button": ObjectState.NOT_ACTIVATED,
+}
+
+
+@pytest.mark.parametrize("name", SHARED_MAPS)
+def test_every_shared_map_starts_as_the_original_reads_it(maps_dir: Path, name: str) -> None:
+    spec = load_world_spec(str(maps_dir / f"{name}.info"))
+    with Simulation.load(maps_dir / f"{name}.info") as sim:
+        for obj in spec.objects:
+            entity = sim.scene.entities[obj.id]
+            if name == "blocksworld" and obj.id == "pantry1":  # its line says door2 closed2
+                assert obj.state is ObjectState.CLOSED and entity.is_open is False
+            elif obj.category in INFO_INITIAL:
+                assert obj.state is INFO_INITIAL[obj.category], obj.id
+            if obj.category == "pantry" and obj.state is ObjectState.OPEN:
+                assert entity.is_open is True
+            if obj.category in ("fridge", "drawer", "cupboard"):
+                assert entity.is_open is False
+            if obj.category == "lightswitch":  # its line says on or off
+                assert entity.is_on is (obj.state is ObjectState.ACTIVATED)
+
+
+def test_the_initial_states_of_kitchen_info(maps_dir: Path) -> None:
+    """Fig. 8.1: the mug goes into the pantry with no opening; the drawer must be opened;
+    Table 7.3: the fridge too."""
+    with Simulation.load(maps_dir / "kitchen.info") as sim:
+        facts = set(sim.facts())
+    assert {"open(pantry1)", "closed(fridge1)", "closed(drawer1)", "closed(cupboard1)",
+            "closed(microwave1)"} <= facts
+    assert not any(f.startswith("activated(") for f in facts)
+
+
+def test_native_files_keep_their_own_default(world_file: Callable[..., Path]) -> None:
+    path = world_file('[robot]\nat = [1, 1]\n[[objects]]\ncategory = "pantry"\n'
+                      'at = [3, 3, 0]\nsize = [0.8, 1.8, 2.0]\n')
+    with Simulation.load(str(path)) as sim:
+        assert sim.scene.entities["pantry1"].is_open is False
+    with Simulation.load("office") as sim:
+        assert "closed(pantry1)" in sim.facts()
+
+
+def test_a_state_in_the_line_wins_over_the_category(tmp_path: Path) -> None:
+    path = tmp_path / "shut.info"
+    path.write_text("robot 1 1 0\nregion 1 2 2 0 4 4\nPantry 3 2 0 180 0.8 1.8 2.0 1 closed\n"
+                    "Fridge 1 3 0 0 0.8 1.0 2.0 1 open\n")
+    spec = load_world_spec(str(path))
+    assert spec.object("pantry1").state is ObjectState.CLOSED  # type: ignore[union-attr]
+    assert spec.object("fridge1").state is ObjectState.OPEN  # type: ignore[union-attr]
 
 
 def test_info_inline_names_and_repeated_names(tmp_path: Path) -> None:
@@ -300,3 +357,18 @@ def test_cooler_button_alarm_and_modifiers(maps_dir: Path) -> None:
     barracks = load_world_spec(str(maps_dir / "barracks.info"))
     alarm = barracks.object("alarm1")
     assert alarm is not None and alarm.modifiers == ("firey",) and alarm.color == "red"
+
+
+@pytest.mark.parametrize(
+    ("table", "fragment"),
+    [
+        ({"kind": "object", "info_state": "open"}, "a cup cannot be open"),
+        ({"kind": "receptacle", "door": False, "info_state": "closed"}, "cannot be closed"),
+        ({"kind": "receptacle", "info_state": "ajar"}, "expected one of"),
+        ({"kind": "receptacle", "info_state": "activated"}, "cannot be activated"),
+    ],
+)
+def test_the_catalogue_checks_initial_states(table: dict[str, object], fragment: str) -> None:
+    with pytest.raises(WorldFileError, match=fragment):
+        Catalogue({"categories": {"cup": table}})
+    assert default_catalogue().info("pantry").info_state == "open"

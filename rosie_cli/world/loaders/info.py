@@ -3,7 +3,9 @@
 The format is line based (see ``shared/rosie-maps/README.md``). Lines are turned into raw
 records first (:mod:`rosie_cli.world.loaders.info_lines`), then into a :class:`WorldSpec`
 here: ids are assigned in file order, ``scale`` is applied to every coordinate and size, and
-room names come from ``name`` lines in the file or in the sidecar.
+room names come from ``name`` lines in the file or in the sidecar. A thing whose line gives no
+state starts as the original agent reads it (the catalogue's ``info_state``: a pantry open, a
+fridge closed); native world files do not use that.
 """
 
 from __future__ import annotations
@@ -13,7 +15,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from rosie_cli.errors import WorldFileError
-from rosie_cli.world.catalogue import Catalogue, default_catalogue
+from rosie_cli.world.catalogue import Catalogue, CategoryInfo, default_catalogue
 from rosie_cli.world.loaders.info_lines import (
     EdgeRecord,
     ObjectRecord,
@@ -26,6 +28,7 @@ from rosie_cli.world.spec import (
     EdgeKind,
     EdgeSpec,
     ObjectSpec,
+    ObjectState,
     RobotSpec,
     RoomSpec,
     WallSpec,
@@ -143,12 +146,18 @@ def _object(rec: ObjectRecord, s: float, ids: _IdAllocator, catalogue: Catalogue
         name=summary.name,
         modifiers=summary.modifiers,
         grabbable=summary.grabbable,
-        state=rec.state or summary.state,
+        state=rec.state or summary.state or _initial_state(info),
         person=rec.person,
         rgb=rec.rgb,
         properties=tuple(sorted(dict(rec.properties + summary.properties).items())),
         line=rec.line,
     )
+
+
+def _initial_state(info: CategoryInfo) -> ObjectState | None:
+    """The state a category starts in when its line says nothing, as the original agent reads
+    its maps (the catalogue's ``info_state``: a pantry starts open)."""
+    return ObjectState(info.info_state) if info.info_state is not None else None
 
 
 def _object_id(
