@@ -140,12 +140,25 @@ def make_entity(spec: ObjectSpec, catalogue: Catalogue) -> Entity:
     return entity
 
 
-def person_hand_box(person: Box, obj: Box) -> Box:
+def person_hand_box(person: Box, obj: Box, across: float = 0.0) -> Box:
     """Where an object a person holds is: in front of the person (along the person's
-    heading), just clear of the person's cylinder, centred ~1.0 m high, turned as they are."""
+    heading), just clear of the person's cylinder, centred ~1.0 m high, turned as they are;
+    ``across`` (m) to the person's left of the middle."""
     radius = min(person.length, person.width) / 2
-    x, y = to_world(radius + HAND_GAP + obj.length / 2, 0.0, person)
+    x, y = to_world(radius + HAND_GAP + obj.length / 2, across, person)
     return Box(x, y, HAND_HEIGHT, person.yaw, obj.length, obj.width, obj.height)
+
+
+def hand_layout(person: Box, objs: list[Box]) -> list[Box]:
+    """Where the things a person holds are, in the order given: side by side in front of the
+    person, a small gap between them, the row centred on the person's heading."""
+    total = sum(o.width for o in objs) + HAND_GAP * max(len(objs) - 1, 0)
+    left = total / 2
+    boxes = []
+    for obj in objs:
+        boxes.append(person_hand_box(person, obj, left - obj.width / 2))
+        left -= obj.width + HAND_GAP
+    return boxes
 
 
 @dataclass

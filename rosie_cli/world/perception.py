@@ -140,6 +140,5 @@ class Perception:
             states=entity.states(),
             modifiers=entity.modifiers,
             room=self._scene.room_of(entity.id),
-            held_by=next((p for p, held in self._scene.person_holding.items()
-                          if held == entity.id), None),
+            held_by=self._scene.holder_of(entity.id),
         )

@@ -205,14 +205,14 @@ class RobotController:
             return failed(command, Failure.HAND_FULL, f"the gripper already holds {held}")
         if not entity.grabbable:
             return failed(command, Failure.NOT_GRABBABLE, f"{entity.id} cannot be picked up")
-        holder = self._scene.holder_of(entity.id)
-        if holder is not None:
-            return failed(command, Failure.NOT_GRABBABLE, f"{holder} is holding {entity.id}")
         problem = self._access(command, entity)
         if problem is not None:
             return problem
+        holder = self._scene.holder_of(entity.id)  # taken from a person's hands: theirs no more
+        self._scene.let_go(entity.id)
         self._scene.hold(entity.id, angle_between(self._scene.robot.yaw, entity.box.yaw))
-        return succeeded(command, DURATIONS[command], f"picked up {entity.id}")
+        source = f" from {holder}" if holder is not None else ""
+        return succeeded(command, DURATIONS[command], f"picked up {entity.id}{source}")
 
     def _put_down(
         self, entity: Entity, relation: Relation | None, destination: str | None

@@ -5,7 +5,8 @@ live in one process. Every entity has a main body; receptacles with a door and d
 second body (the door panel or the drawer's cover) that is *parked* far below the floor while
 the receptacle is open. A held object's body is parked too, so that it never blocks a ray; the
 robot has no body in the ray world at all (a probe body is moved in only for collision queries).
-An object a person holds stays in the ray world, in front of the person, and moves with them.
+What a person holds (any number of things) stays in the ray world, side by side in front of the
+person, and moves with them.
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ from typing import Any
 
 from rosie_cli.errors import WorldFileError
 from rosie_cli.world.catalogue import Catalogue, PhysicalKind
-from rosie_cli.world.entities import Entity, RobotBody, make_entity, person_hand_box
+from rosie_cli.world.entities import Entity, RobotBody, hand_layout, make_entity
 from rosie_cli.world.spec import WorldSpec
 from rosie_cli.world.types import Box
 
@@ -117,8 +118,8 @@ class Scene:
         self._main: dict[str, int] = {}
         self._closure: dict[str, tuple[int, _Vec]] = {}
         self.robot = RobotBody.from_spec(spec.robot)
-        #: person id -> the object the person holds (one at most)
-        self.person_holding: dict[str, str] = {}
+        #: person id -> the objects the person holds, in the order they got them (never empty)
+        self.person_holding: dict[str, list[str]] = {}
         #: person id -> what the person heard the robot say, in order
         self.heard: dict[str, list[str]] = {}
         self.wall_boxes: list[Box] = [wall.box() for wall in spec.walls]
@@ -250,32 +251,48 @@ class Scene:
     def holder_of(self, entity_id: str) -> str | None:
         """The person who holds the entity, or None."""
         for person, held in self.person_holding.items():
-            if held == entity_id:
+            if entity_id in held:
                 return person
         return None
 
+    def held_by(self, person_id: str) -> list[str]:
+        """What the person holds, in the order they got it."""
+        return list(self.person_holding.get(person_id, ()))
+
     def give(self, person_id: str) -> str | None:
-        """The robot hands what it holds to the person, who holds it in front of them."""
+        """The robot hands what it holds to the person, who holds it in front of them, beside
+        what they hold already."""
         held = self.robot.held
-        self.robot.held = None
         if held is not None:
-            self.person_holding[person_id] = held
-            self._carry(person_id)
+            self.hand_to(person_id, held)
         return held
 
+    def hand_to(self, person_id: str, entity_id: str) -> None:
+        """The person holds the entity now (whoever held it before lets go)."""
+        self.let_go(entity_id)
+        self.person_holding.setdefault(person_id, []).append(entity_id)
+        self._carry(person_id)
+
     def let_go(self, entity_id: str) -> None:
-        """Whoever holds the entity stops holding it (it stays where it is)."""
+        """Whoever holds the entity stops holding it (it stays where it is; what else a person
+        holds closes up)."""
         if self.robot.held == entity_id:
             self.robot.held = None
             self._place_bodies(self.entities[entity_id])
         person = self.holder_of(entity_id)
         if person is not None:
-            del self.person_holding[person]
+            self.person_holding[person].remove(entity_id)
+            if self.person_holding[person]:
+                self._carry(person)
+            else:
+                del self.person_holding[person]
 
     def _carry(self, person_id: str) -> None:
-        entity = self.entities[self.person_holding[person_id]]
-        entity.box = person_hand_box(self.entities[person_id].box, entity.box)
-        self._place_bodies(entity)
+        held = [self.entities[i] for i in self.person_holding[person_id]]
+        boxes = hand_layout(self.entities[person_id].box, [e.box for e in held])
+        for entity, box in zip(held, boxes, strict=True):
+            entity.box = box
+            self._place_bodies(entity)
 
     def update_held(self) -> None:
         held = self.robot.held

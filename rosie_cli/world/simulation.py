@@ -83,7 +83,8 @@ class Simulation:
         facts: set[str] = set()
         if held is not None:
             facts.add(f"grabbed({held})")
-        facts.update(f"holding({p},{o})" for p, o in scene.person_holding.items())
+        facts.update(f"holding({p},{o})" for p, held in scene.person_holding.items()
+                     for o in held)
         facts.update(f"heard({p},{quoted(text)})"
                      for p, texts in scene.heard.items() for text in texts)
         room = scene.robot_room()

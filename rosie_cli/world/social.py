@@ -1,11 +1,12 @@
 """Commands about people and time: ``GIVE``, ``SAY`` and ``WAIT`` (ch. 7.3.4, 7.6).
 
-``GIVE`` hands the held object to a person who is visible and within reach and whose hands are
-free; the person then holds it in front of them (``holding(PERSON,OBJ)``), and it moves with
-them. ``SAY`` speaks a sentence: to the instructor when there is no target, else to a person,
-who hears it (``heard(PERSON,"...")``) only if they are in the robot's region; said to someone
-who is not there, it fails with ``NOT_HEARD`` but takes its time, since the robot did say it.
-``WAIT`` lets time pass (the clock's timers go off on the way).
+``GIVE`` hands the held object to a person who is visible and within reach; the person then
+holds it in front of them (``holding(PERSON,OBJ)``), beside whatever else they hold (a person
+holds any number of things), and it moves with them. ``SAY`` speaks a sentence: to the
+instructor when there is no target, else to a person, who hears it (``heard(PERSON,"...")``)
+only if they are in the robot's region; said to someone who is not there, it fails with
+``NOT_HEARD`` but takes its time, since the robot did say it. ``WAIT`` lets time pass (the
+clock's timers go off on the way).
 """
 
 from __future__ import annotations
@@ -57,9 +58,6 @@ class Social:
             return failed(command, Failure.NOT_VISIBLE, f"{person.id} is not visible")
         if not is_reachable(robot_state(self._scene), person.box):
             return failed(command, Failure.NOT_REACHABLE, f"{person.id} is out of reach")
-        holding = self._scene.person_holding.get(person.id)
-        if holding is not None:
-            return failed(command, Failure.HAND_FULL, f"{person.id} is already holding {holding}")
         self._scene.give(person.id)
         return succeeded(command, GIVE_S, f"gave {entity.id} to {person.id}")
 

@@ -10,7 +10,7 @@ import pytest
 from rosie_cli.errors import ExperimenterError, WorldFileError
 from rosie_cli.world.catalogue import Catalogue, default_catalogue
 from rosie_cli.world.clock import SimClock
-from rosie_cli.world.geometry import footprint_distance, is_reachable
+from rosie_cli.world.geometry import footprint_distance, is_reachable, overlaps
 from rosie_cli.world.simulation import Simulation
 from rosie_cli.world.types import CommandResult, Failure, MotorCommand, Relation
 
@@ -57,7 +57,7 @@ def test_give_hands_the_object_to_the_person(office: Simulation) -> None:
     assert result.detail == "gave soda1 to mary1"
     assert office.clock.now_s > before
     assert office.robot.state().grabbed is None
-    assert office.scene.person_holding == {"mary1": "soda1"}
+    assert office.scene.person_holding == {"mary1": ["soda1"]}
     mary, soda = office.scene.entities["mary1"].box, office.scene.entities["soda1"].box
     assert soda.z == pytest.approx(1.0)
     assert (soda.x - mary.x, soda.y - mary.y) == pytest.approx((0.4, 0.0))  # Mary faces east
@@ -112,21 +112,72 @@ def test_give_failures(office: Simulation) -> None:
         robot.execute(GIVE, destination="mary1")
 
 
-def test_a_person_holds_one_thing_at_most(office: Simulation) -> None:
+def give_apple_too(sim: Simulation) -> CommandResult:
+    fetch(sim, "apple1")
+    assert sim.robot.execute(MOVE, "mary1").ok
+    return sim.robot.execute(GIVE, "apple1", destination="mary1")
+
+
+def test_a_person_holds_several_things_side_by_side(office: Simulation) -> None:
     assert give_soda_to_mary(office).ok
-    fetch(office, "apple1")
+    result = give_apple_too(office)
+    assert result.ok and result.detail == "gave apple1 to mary1"
+    assert office.robot.state().grabbed is None
+    assert office.scene.person_holding == {"mary1": ["soda1", "apple1"]}
+    assert {"holding(mary1,soda1)", "holding(mary1,apple1)"} <= set(office.facts())
+    mary = office.scene.entities["mary1"].box
+    soda, apple = office.scene.entities["soda1"].box, office.scene.entities["apple1"].box
+    assert soda.z == apple.z == pytest.approx(1.0)
+    assert soda.x == apple.x == pytest.approx(mary.x + 0.4)  # in front of her (she faces east)
+    assert soda.y - apple.y == pytest.approx(0.25)  # side by side, 5 cm apart
+    assert (soda.y + apple.y) / 2 == pytest.approx(mary.y)  # the row centred on her
+    assert not overlaps(soda, apple)
+    assert office.robot.execute(FACE, "apple1").ok  # from beside her the soda hid it
+    visible = office.perception.visible_ids()
+    assert {"soda1", "apple1"} <= visible
+    assert {p.id: p.held_by for p in office.perception.frame().percepts
+            if p.id in ("soda1", "apple1")} == {"soda1": "mary1", "apple1": "mary1"}
+
+
+def test_a_third_thing_and_what_is_left_close_up(office: Simulation) -> None:
+    assert give_soda_to_mary(office).ok and give_apple_too(office).ok
+    fetch(office, "fork1")
     assert office.robot.execute(MOVE, "mary1").ok
-    result = office.robot.execute(GIVE, "apple1", destination="mary1")
-    assert failed(result, Failure.HAND_FULL)
-    assert result.detail == "mary1 is already holding soda1"
-    assert office.robot.state().grabbed == "apple1"
-    assert office.scene.person_holding == {"mary1": "soda1"}
+    assert office.robot.execute(GIVE, "fork1", destination="mary1").ok
+    held = office.scene.held_by("mary1")
+    assert held == ["soda1", "apple1", "fork1"]
+    boxes = [office.scene.entities[i].box for i in held]
+    assert all(not overlaps(a, b) for i, a in enumerate(boxes) for b in boxes[i + 1:])
+    office.experiment("place apple1 on table1")
+    assert office.scene.held_by("mary1") == ["soda1", "fork1"]
+    mary = office.scene.entities["mary1"].box
+    soda, fork = office.scene.entities["soda1"].box, office.scene.entities["fork1"].box
+    assert (soda.y + fork.y) / 2 == pytest.approx(mary.y)  # centred again
+    assert "holding(mary1,apple1)" not in office.facts()
 
 
-def test_what_a_person_holds_cannot_be_taken(office: Simulation) -> None:
-    assert give_soda_to_mary(office).ok
+def test_the_robot_takes_what_a_person_holds(office: Simulation) -> None:
+    assert give_soda_to_mary(office).ok and give_apple_too(office).ok
     result = office.robot.execute(PICK, "soda1")
-    assert failed(result, Failure.NOT_GRABBABLE) and result.detail == "mary1 is holding soda1"
+    assert result.ok and result.detail == "picked up soda1 from mary1"
+    assert office.robot.state().grabbed == "soda1"
+    assert office.scene.held_by("mary1") == ["apple1"]
+    facts = set(office.facts())
+    assert "holding(mary1,soda1)" not in facts and "holding(mary1,apple1)" in facts
+    assert "grabbed(soda1)" in facts
+    held_by = {p.id: p.held_by for p in office.perception.frame().percepts}
+    assert "soda1" in held_by and held_by["soda1"] is None
+
+
+def test_taking_from_a_person_needs_sight_and_reach(office: Simulation) -> None:
+    assert give_soda_to_mary(office).ok
+    office.experiment("teleport robot 4.5 4.5 0")
+    result = office.robot.execute(PICK, "soda1")
+    assert not result.ok and result.failure in (Failure.NOT_VISIBLE, Failure.NOT_REACHABLE)
+    assert office.scene.held_by("mary1") == ["soda1"]
+    assert office.robot.execute(MOVE, "soda1").ok
+    assert office.robot.execute(PICK, "soda1").ok
+    assert not office.scene.person_holding
 
 
 def test_nothing_goes_on_what_a_person_holds(kitchen: Simulation) -> None:

@@ -144,13 +144,17 @@ def build_tcn(task: InnateTask) -> TaskConceptNetwork:
 def build_rules(task: InnateTask, variant: AgentVariant) -> list[Rule]:
     rules: list[Rule] = []
     stem = task.handle
+    primitives: set[tuple[Op, tuple[Fact, ...], tuple[tuple[Fact, ...], ...]]] = set()
     for number, v in enumerate(task.variants, start=1):
         if task.modelled and v.proposed:
             extra = v.strict_extra if variant is AgentVariant.STRICT else ()
             rules.append(Rule(RuleKind.TASK_PROPOSAL, f"innate*propose*{stem}*{number}",
                               Condition(v.normal + extra, v.normal_negated), op=v.op,
                               innate=True))
-        if (task.motor is not None or task.mental) and task.procedure is None:
+        motor_key = (v.op, v.motor, v.motor_negated)  # variants that differ only in proposal
+        if (task.motor is not None or task.mental) and task.procedure is None \
+                and motor_key not in primitives:
+            primitives.add(motor_key)
             own_args = tuple(_arg_pattern(a) for a in v.op.args)
             given = {a.role for a in v.op.args}
             missing = tuple((_arg_pattern(a),) for a in _role_args(task) if a.role not in given)

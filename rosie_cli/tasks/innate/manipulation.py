@@ -4,6 +4,16 @@ Proposal conditions are those of the 'normal' agent: the objects involved need o
 confirmed; the motor command that performs the task needs them visible and reachable, so inside
 the task the agent plans (approach, view, open) to meet them. The 'strict' agent's proposals
 also require visible and reachable (ch. 7.5).
+
+What a person holds is theirs. The robot takes it only when told to: the motor command picks up
+from a person's hands (they then no longer hold it), and an instructed ``Pick up the apple.``
+plans up to it like any pick-up; but planning proposes picking up something a person holds
+only when the task it plans for is about that very thing, i.e. the thing is that task's own
+argument or its goal names it (``OWN_THING``: a pick-up variant with ``holding(?p, ?o)`` and
+that context fact). The plain variant keeps ``not holding(?p, ?o)``, so a plan for another goal
+(serving Bob) never takes Mary's drink from her, and a description that only fits her drink
+(an imagined "desired drink") is not that thing. Taking it deletes ``holding(?p, ?o)`` in the
+action model.
 """
 
 from __future__ import annotations
@@ -11,6 +21,7 @@ from __future__ import annotations
 from rosie_cli.memory.facts import SELF, Fact, fact
 from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.schema import Arg, Effect, Op, becomes
+from rosie_cli.memory.vocabulary import ContextPredicate
 from rosie_cli.memory.vocabulary import StateWord as S
 from rosie_cli.tasks.innate.base import Family, GoalSpec, InnateTask, Variant
 from rosie_cli.world.types import MotorCommand
@@ -39,14 +50,37 @@ _IN_THIS_ROOM = Effect(add=(fact("in", OBJ, "?here"),),
 
 PICK_UP_PRE = (fact("grabbable", OBJ), fact(S.NOT_GRABBED.value, OBJ), fact(S.CONFIRMED.value, OBJ),
                HAND_FREE)
-#: what someone else holds is theirs: it is not picked up from them
-NOT_HELD = ((fact("holding", "?p", OBJ),),)
+HOLDER = "?p"
+HELD = fact("holding", HOLDER, OBJ)
+#: what someone else holds is theirs: planning does not take it from them on its own
+NOT_HELD = ((HELD,),)
+#: ... unless the task being planned for is about that very thing: it is the task's own
+#: argument, or its goal names it (``Give the apple to Bob.`` while Mary holds the apple; a
+#: taught task whose goal is that the apple is on the table). A plan for any other goal
+#: (serving Bob a drink) never snatches Mary's.
+OWN_THING = (
+    (fact(ContextPredicate.ARG1.value, OBJ),),
+    (fact(ContextPredicate.GOAL.value, "?g", OBJ),),
+    (fact(ContextPredicate.GOAL.value, "?g", OBJ, "?y"),),
+    (fact(ContextPredicate.GOAL.value, "?g", "?y", OBJ),),
+)
+
+
+def _pick_up_variant(*extra: Fact, negated: tuple[tuple[Fact, ...], ...] = ()) -> Variant:
+    pre = PICK_UP_PRE + extra
+    return Variant(_one("pick-up1"), pre, SEEN_REACHABLE_O, PICK_UP_PRE + SEEN_REACHABLE_O,
+                   normal_negated=negated)
+
+
+#: Taking back from someone: it is no longer theirs.
+_NOT_THEIRS = Effect(delete=(HELD,), when=Condition((HELD,)))
 PICK_UP = InnateTask(
     "pick-up", Family.MANIPULATION,
-    (Variant(_one("pick-up1"), PICK_UP_PRE, SEEN_REACHABLE_O, PICK_UP_PRE + SEEN_REACHABLE_O,
-             normal_negated=NOT_HELD),),
+    (_pick_up_variant(negated=NOT_HELD),
+     *(_pick_up_variant(HELD, *own) for own in OWN_THING)),
     (GoalSpec((fact(S.GRABBED.value, OBJ),)),),
-    (becomes(S.GRABBED.value, OBJ), becomes(S.HOLDING_OBJECT.value, SELF), *_relations_of(OBJ)),
+    (becomes(S.GRABBED.value, OBJ), becomes(S.HOLDING_OBJECT.value, SELF), *_relations_of(OBJ),
+     _NOT_THEIRS),
     MotorCommand.PICK_UP,
 )
 
