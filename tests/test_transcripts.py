@@ -256,3 +256,31 @@ def test_serve_someone_who_already_holds_the_drink_they_confirm() -> None:
     assert not any(t.startswith(asks) for t in trace[last:])
     assert 'R: "Orange juice?"' in trace[last:] and "pick-up1" not in "".join(trace[last:])
     assert trace[-1] == 'R: "I\'m ready for a new task."'
+
+
+def test_people_outcomes() -> None:
+    """Alice is given two things and holds both; one is taken back from her and given to Bob;
+    then the other, since Bob's task is about that very soda."""
+    trace, outcome = run_script(TRANSCRIPTS / "office" / "people.script")
+    facts = outcome["facts"]
+    assert isinstance(facts, list)
+    assert {"holding(bob1,apple1)", "holding(bob1,soda1)"} <= set(facts)
+    assert not any(f.startswith("holding(alice1,") for f in facts)
+    assert outcome["questions"] == 0
+    gave_soda = trace.index('I: "Give the soda to Alice."')
+    took_apple = trace.index('I: "Pick up the apple."', gave_soda)
+    assert "> pick-up1(red apple)" in trace[took_apple + 1]
+
+
+def test_harness_outcomes() -> None:
+    """The original harness's lines change the world as the native verbs would; the bad ones
+    change nothing and the session goes on."""
+    trace, outcome = run_script(TRANSCRIPTS / "office" / "harness.script")
+    facts = outcome["facts"]
+    assert isinstance(facts, list)
+    assert {"in(soda1,fridge1)", "closed(fridge1)", "activated(lightswitch1)",
+            "holding(mary1,apple1)", "at(mary1,wp02)", "in(fork1,drawer1)"} <= set(facts)
+    assert sum(1 for line in trace if line.startswith("! CMD") and ": error: " in line) == 7
+    assert "# moved soda1 to (1.9, 12) on the floor in wp03 (conference room) " \
+           "(soda1_12 is soda1)" in trace
+    assert trace[-1] == 'R: "I\'m ready for a new task."'

@@ -2,8 +2,10 @@
 
 One instructor utterance per line; ``#`` starts a comment; blank lines are ignored. When the
 agent asks, the next utterance answers it. ``!CMD`` is an experimenter's action on the world,
-done while the agent waits for input; ``!skip`` ignores the agent's next message (it becomes an
-informational line, so a golden check does not compare it).
+done while the agent waits for input: a native verb (``!place fork1 on table1``) or the
+original harness's form (``!CMD move soda1_12 wp03 .``, whose result, with what each handle was
+read as, follows as an informational line); ``!skip`` ignores the agent's next message (it
+becomes an informational line, so a golden check does not compare it).
 """
 
 from __future__ import annotations
@@ -15,9 +17,10 @@ from enum import StrEnum
 from pathlib import Path
 
 from rosie_cli.errors import ExperimenterError, InputError, ScriptFileError
-from rosie_cli.events import AgentSaid, Event, ExperimenterFailed, Note, Rejected
+from rosie_cli.events import AgentSaid, Event, ExperimenterDid, ExperimenterFailed, Note, Rejected
 from rosie_cli.faces import trace
 from rosie_cli.session import Session
+from rosie_cli.world.harness import CMD_WORD
 
 SKIP = "skip"
 
@@ -97,6 +100,8 @@ class ScriptRunner:
             events = self.session.experiment(line.text)
         except ExperimenterError as error:
             events = [ExperimenterFailed(line.text, error.message)]
+        if line.text.upper().split()[:1] == [CMD_WORD]:  # what the handles were read as
+            events += [Note(e.result) for e in events if isinstance(e, ExperimenterDid)]
         self._emit(events)
 
     def _emit(self, events: list[Event]) -> None:

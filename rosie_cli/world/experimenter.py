@@ -8,8 +8,13 @@ drawer, or just behind the middle of an open-top basin (so it is not hidden unde
 rim), and never further back than the robot can reach from the front.
 ``teleport OBJ X Y Z [ROOM]``: without ROOM, X Y Z are world coordinates; with ROOM (a
 waypoint id or a room name), X and Y are relative to that room's centre. Z is always the
-height of the object's base above the floor. Placing or teleporting an object the robot or a
-person holds takes it out of their hands; a teleported person carries what they hold.
+height of the object's base above the floor. ``move OBJ ROOM`` puts an object or a person on
+the floor of the room (a waypoint id or a room name), clear of the robot's way, or, if the floor
+has no room for an object, on a surface there (:mod:`rosie_cli.world.relocation`); ``move robot
+ROOM`` puts the robot at the room's waypoint. ``give OBJ PERSON`` puts the object in the
+person's hands, beside what they hold. Placing, teleporting or moving an object the robot or a
+person holds takes it out of their hands; a teleported or moved person carries what they hold.
+The original harness's ``CMD ...`` lines are read by :mod:`rosie_cli.world.harness`.
 """
 
 from __future__ import annotations
@@ -21,7 +26,7 @@ from enum import StrEnum
 from rosie_cli.errors import ExperimenterError
 from rosie_cli.world.catalogue import PhysicalKind
 from rosie_cli.world.clock import SimClock
-from rosie_cli.world.entities import Entity, person_hand_box
+from rosie_cli.world.entities import Entity, hand_layout
 from rosie_cli.world.geometry import circle_hits_box, grown, overlaps
 from rosie_cli.world.handling import (
     deep_in_reach,
@@ -30,8 +35,11 @@ from rosie_cli.world.handling import (
     set_open,
     slide_blocker,
 )
+from rosie_cli.world.harness import CMD_WORD, Harness
 from rosie_cli.world.placement import SPOT_CLEARANCE
+from rosie_cli.world.relocation import floor_spot, robot_spot
 from rosie_cli.world.scene import Scene
+from rosie_cli.world.spec import RoomSpec
 from rosie_cli.world.timers import switch
 from rosie_cli.world.types import Box, Relation
 
@@ -47,6 +55,8 @@ class Verb(StrEnum):
     ON = "on"
     OFF = "off"
     TELEPORT = "teleport"
+    MOVE = "move"
+    GIVE = "give"
     SET_TIME = "set-time"
     WAIT = "wait"
 
@@ -58,6 +68,8 @@ USAGE = {
     Verb.ON: "on OBJ",
     Verb.OFF: "off OBJ",
     Verb.TELEPORT: "teleport OBJ X Y Z [ROOM]",
+    Verb.MOVE: "move OBJ ROOM",
+    Verb.GIVE: "give OBJ PERSON",
     Verb.SET_TIME: "set-time H M",
     Verb.WAIT: "wait SECONDS",
 }
@@ -91,13 +103,20 @@ class Experimenter:
         self._scene = scene
         self._clock = clock
         self._line = ""
+        self._harness = Harness(scene, self._run)
 
     def apply(self, line: str) -> str:
-        """Apply one command; return what happened, in the past tense."""
+        """Apply one command (native, or the original harness's ``CMD ...``); return what
+        happened, in the past tense."""
         self._line = line.strip().removeprefix("!").strip()
         words = self._line.split()
         if not words:
             raise self._error("empty experimenter command", hint=self._verbs())
+        if words[0].upper() == CMD_WORD:
+            return self._harness.apply(words[1:], self._line)
+        return self._run(words)
+
+    def _run(self, words: list[str]) -> str:
         verb = self._verb(words[0])
         args = words[1:]
         if verb is Verb.PLACE:
@@ -108,6 +127,10 @@ class Experimenter:
             return self._switch(verb, args)
         if verb is Verb.TELEPORT:
             return self._teleport(args)
+        if verb is Verb.MOVE:
+            return self._move(args)
+        if verb is Verb.GIVE:
+            return self._give(args)
         if verb is Verb.SET_TIME:
             return self._set_time(args)
         return self._wait(args)
@@ -119,7 +142,8 @@ class Experimenter:
 
     @staticmethod
     def _verbs() -> str:
-        return "verbs: " + ", ".join(USAGE[v] for v in Verb)
+        return "verbs: " + ", ".join(USAGE[v] for v in Verb) + \
+            "; or the original harness's CMD lines (CMD move OBJ ROOM .)"
 
     def _verb(self, word: str) -> Verb:
         try:
@@ -164,17 +188,21 @@ class Experimenter:
         holder = self._scene.holder_of(dest.id)
         if holder is not None:
             raise self._error(f"{holder} is holding {dest.id}: nothing can be placed {word} it")
+        spot = self._spot(obj, dest, relation)
+        if spot is None:
+            raise self._error(f"impossible placement: no free spot for {obj.id} {word} {dest.id}")
+        self._put(obj, spot)
+        return f"placed {obj.id} {word} {dest.id}"
+
+    def _spot(self, obj: Entity, dest: Entity, relation: Relation) -> Box | None:
+        """Where ``place`` puts the object on or in the destination (see the docstring)."""
         toward: tuple[float, float] | None = front_of(dest)
         if relation is Relation.IN and dest.kind is PhysicalKind.DRAWER:
             toward = None
         elif relation is Relation.IN and dest.kind is PhysicalKind.BASIN:
             toward = deep_in_reach(dest)
-        spot = find_spot(self._scene, obj, dest, relation, toward=toward,
+        return find_spot(self._scene, obj, dest, relation, toward=toward,
                          accept=lambda box: _near_front(box, dest.box))
-        if spot is None:
-            raise self._error(f"impossible placement: no free spot for {obj.id} {word} {dest.id}")
-        self._put(obj, spot)
-        return f"placed {obj.id} {word} {dest.id}"
 
     def _put(self, obj: Entity, box: Box) -> None:
         if self._scene.robot.held == obj.id:
@@ -220,15 +248,20 @@ class Experimenter:
         x, y, z = (float(v) for v in values if v is not None)
         room_word = " ".join(args[4:])
         if room_word:
-            room = self._scene.spec.room_named(room_word)
-            if room is None:
-                rooms = ", ".join(r.id + (f" ({r.name})" if r.name else "")
-                                  for r in self._scene.spec.rooms) or "none"
-                raise self._error(f"no room {room_word!r}; rooms: {rooms}")
+            room = self._room(room_word)
             x, y = room.x + x, room.y + y
         if args[0].lower() == ROBOT_WORD:
             return self._teleport_robot(x, y)
         return self._teleport_entity(self._entity(args[0]), x, y, z)
+
+    def _room(self, word: str) -> RoomSpec:
+        room = self._scene.spec.room_named(word)
+        if room is None:
+            rooms = ", ".join(r.id + (f" ({r.name})" if r.name else "")
+                              for r in self._scene.spec.rooms) or "none"
+            raise self._error(f"no room {word!r}; rooms: {rooms}",
+                              hint="a room is named by its waypoint id (wp03) or its name")
+        return room
 
     def _teleport_robot(self, x: float, y: float) -> str:
         robot = self._scene.robot
@@ -246,15 +279,70 @@ class Experimenter:
                 f"{entity.id} is furniture: only objects, people and the robot can be teleported"
             )
         box = entity.box.moved_to(x, y, z + entity.box.height / 2)
-        carried = self._scene.person_holding.get(entity.id)  # goes with the person
-        ignore = {entity.id, self._scene.robot.held, carried}
+        carried = self._scene.held_by(entity.id)  # goes with the person
+        ignore = {entity.id, self._scene.robot.held, *carried}
         self._check_free(entity.id, box, ignore)
-        if carried is not None:
-            self._check_free(carried, person_hand_box(box, self._scene.entities[carried].box),
-                             ignore)
+        boxes = hand_layout(box, [self._scene.entities[c].box for c in carried])
+        for carried_id, carried_box in zip(carried, boxes, strict=True):
+            self._check_free(carried_id, carried_box, ignore)
         self._put(entity, box)
         room = self._scene.room_of(entity.id)
         return f"teleported {entity.id} to ({x:g}, {y:g}, {z:g}) in {room}"
+
+    def _move(self, args: list[str]) -> str:
+        if len(args) < 2:
+            raise self._error(f"wrong arguments for move: expected '{USAGE[Verb.MOVE]}'",
+                              hint=USAGE[Verb.MOVE])
+        room = self._room(" ".join(args[1:]))
+        where = room.id + (f" ({room.name})" if room.name else "")
+        if args[0].lower() == ROBOT_WORD:
+            point = robot_spot(self._scene, room)
+            if point is None:
+                raise self._error(f"impossible placement: no free place for the robot in {where}")
+            self._scene.robot.x, self._scene.robot.y = point
+            self._scene.update_held()
+            return f"moved the robot to ({point[0]:g}, {point[1]:g}) in {where}"
+        entity = self._entity(args[0])
+        if entity.kind not in _TELEPORTABLE:
+            raise self._error(
+                f"{entity.id} is furniture: only objects, people and the robot can be moved")
+        spot = floor_spot(self._scene, entity.id, room)
+        if spot is not None:
+            self._put(entity, spot)
+            floor = "" if entity.kind is PhysicalKind.PERSON else " on the floor"
+            return f"moved {entity.id} to ({spot.x:g}, {spot.y:g}){floor} in {where}"
+        for surface in self._surfaces(room) if entity.kind is not PhysicalKind.PERSON else ():
+            placed = self._spot(entity, surface, Relation.ON)
+            if placed is not None:
+                self._put(entity, placed)
+                return f"moved {entity.id} onto {surface.id} in {where}"
+        raise self._error(f"impossible placement: no free spot for {entity.id} in {where}")
+
+    def _surfaces(self, room: RoomSpec) -> list[Entity]:
+        """The furniture of a room things can be put on, nearest its centre first."""
+        found = [e for e in self._scene.entities.values()
+                 if e.info.surface and e.info.furniture and self._scene.room_of(e.id) == room.id]
+        return sorted(found, key=lambda e: (round(math.hypot(e.box.x - room.x,
+                                                             e.box.y - room.y), 6), e.id))
+
+    def _give(self, args: list[str]) -> str:
+        self._arity(Verb.GIVE, args, (2,))
+        obj, person = self._entity(args[0]), self._entity(args[1])
+        if person.kind is not PhysicalKind.PERSON:
+            raise self._error(f"{person.id} is a {person.category}, not a person",
+                              hint=USAGE[Verb.GIVE])
+        if not obj.grabbable:
+            raise self._error(f"{obj.id} cannot be held: only what the robot can pick up can "
+                              "be given to someone")
+        if self._scene.holder_of(obj.id) == person.id:
+            return f"{person.id} was already holding {obj.id}"
+        carried = [*self._scene.held_by(person.id), obj.id]
+        ignore = {person.id, self._scene.robot.held, *carried}
+        boxes = hand_layout(person.box, [self._scene.entities[c].box for c in carried])
+        for carried_id, box in zip(carried, boxes, strict=True):
+            self._check_free(carried_id, box, ignore)
+        self._scene.hand_to(person.id, obj.id)
+        return f"gave {obj.id} to {person.id}"
 
     def _check_free(self, entity_id: str, box: Box, ignore: set[str | None]) -> None:
         """Refuse a box that would overlap anything but ``ignore``, a wall or the robot."""

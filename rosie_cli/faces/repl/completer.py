@@ -12,6 +12,7 @@ from prompt_toolkit.document import Document
 from rosie_cli.faces.repl import meta
 from rosie_cli.session import Session
 from rosie_cli.world.experimenter import ROBOT_WORD, Verb
+from rosie_cli.world.harness import CMD_WORD
 
 EXPERIMENT_PREFIX = "!"
 _WORD = re.compile(r"[A-Za-z][A-Za-z-]*$")
@@ -59,7 +60,7 @@ class RosieCompleter(Completer):
     def _experiment(self, text: str) -> Iterator[Completion]:
         words = text.split(" ")
         if len(words) == 1:
-            yield from _matching(words[0], [v.value for v in Verb])
+            yield from _matching(words[0], [v.value for v in Verb] + [CMD_WORD])
             return
         ids = [str(o["id"]) for o in self.session.sim.objects()] + [ROBOT_WORD, "on", "in"]
         if words[-1]:

@@ -55,7 +55,8 @@ def help_rows() -> list[tuple[str, str]]:
     """What :help lists: every meta-command, then the other kinds of input and keys."""
     rows = [(command.usage, command.summary) for command in COMMANDS.values()]
     return rows + [
-        ("!CMD", "an experimenter's action on the world (e.g. !place fork1 on table1)"),
+        ("!CMD", "an experimenter's action on the world (e.g. !place fork1 on table1, or "
+                 "the original harness's !CMD move soda1_12 wp03 .)"),
         ("anything else", "said to the agent (e.g. Move the fork onto the table.)"),
         ("Ctrl-C", "clear the line; while the agent works: ask it to stop"),
         ("Ctrl-D", "quit (on an empty line)"),
