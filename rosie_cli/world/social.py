@@ -2,11 +2,11 @@
 
 ``GIVE`` hands the held object to a person who is visible and within reach; the person then
 holds it in front of them (``holding(PERSON,OBJ)``), beside whatever else they hold (a person
-holds any number of things), and it moves with them. ``SAY`` speaks a sentence: to the
-instructor when there is no target, else to a person, who hears it (``heard(PERSON,"...")``)
-only if they are in the robot's region; said to someone who is not there, it fails with
-``NOT_HEARD`` but takes its time, since the robot did say it. ``WAIT`` lets time pass (the
-clock's timers go off on the way).
+holds any number of things) unless that row would run into something (``NO_ROOM``), and it
+moves with them. ``SAY`` speaks a sentence: to the instructor when there is no target, else to
+a person, who hears it (``heard(PERSON,"...")``) only if they are in the robot's region; said
+to someone who is not there, it fails with ``NOT_HEARD`` but takes its time, since the robot
+did say it. ``WAIT`` lets time pass (the clock's timers go off on the way).
 """
 
 from __future__ import annotations
@@ -15,9 +15,10 @@ import math
 
 from rosie_cli.world.catalogue import PhysicalKind
 from rosie_cli.world.driving import failed, succeeded
-from rosie_cli.world.entities import Entity
-from rosie_cli.world.geometry import is_reachable
+from rosie_cli.world.entities import Entity, hand_layout
+from rosie_cli.world.geometry import grown, is_reachable, overlaps
 from rosie_cli.world.perception import Perception, robot_state
+from rosie_cli.world.placement import SPOT_CLEARANCE
 from rosie_cli.world.scene import Scene
 from rosie_cli.world.types import CommandResult, Failure, MotorCommand
 
@@ -58,8 +59,26 @@ class Social:
             return failed(command, Failure.NOT_VISIBLE, f"{person.id} is not visible")
         if not is_reachable(robot_state(self._scene), person.box):
             return failed(command, Failure.NOT_REACHABLE, f"{person.id} is out of reach")
+        blocker = self._in_the_way(person, entity)
+        if blocker is not None:
+            return failed(command, Failure.NO_ROOM, f"no room in front of {person.id} for "
+                                                    f"{entity.id}: {blocker} is in the way")
         self._scene.give(person.id)
         return succeeded(command, GIVE_S, f"gave {entity.id} to {person.id}")
+
+    def _in_the_way(self, person: Entity, entity: Entity) -> str | None:
+        """What would overlap the things the person holds, with ``entity`` among them."""
+        held = [*self._scene.held_by(person.id), entity.id]
+        boxes = hand_layout(person.box, [self._scene.entities[i].box for i in held])
+        skip = {person.id, *held}
+        for box in boxes:
+            padded = grown(box, -SPOT_CLEARANCE / 2)
+            for other_id, other in self._scene.entities.items():
+                if other_id not in skip and overlaps(padded, other.box):
+                    return other_id
+            if any(overlaps(padded, wall) for wall in self._scene.wall_boxes):
+                return "a wall"
+        return None
 
     def say(self, target: str | None, text: str | None) -> CommandResult:
         """Say ``text`` to the person ``target`` (None: to the instructor)."""

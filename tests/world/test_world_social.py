@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
@@ -12,7 +13,7 @@ from rosie_cli.world.catalogue import Catalogue, default_catalogue
 from rosie_cli.world.clock import SimClock
 from rosie_cli.world.geometry import footprint_distance, is_reachable, overlaps
 from rosie_cli.world.simulation import Simulation
-from rosie_cli.world.types import CommandResult, Failure, MotorCommand, Relation
+from rosie_cli.world.types import Box, CommandResult, Failure, MotorCommand, Relation
 
 MOVE, FACE, PICK, PUT = (MotorCommand.MOVE_TO, MotorCommand.FACE, MotorCommand.PICK_UP,
                          MotorCommand.PUT_DOWN)
@@ -381,3 +382,14 @@ def test_the_catalogue_checks_timers() -> None:
     with pytest.raises(WorldFileError, match="timer"):
         Catalogue({"categories": {"oven": {"kind": "receptacle", "activatable": True,
                                            "timer": 0}}})
+
+
+def test_no_room_in_her_hands_when_the_row_would_run_into_something(office: Simulation) -> None:
+    # Mary just north of the sink, facing it: what she would hold is over the sink's rim
+    office.scene.move("mary1", Box(1.95, 1.3, 0.9, -math.pi / 2, 0.5, 0.5, 1.8))
+    fetch(office, "soda1")
+    assert office.robot.execute(MOVE, "mary1").ok
+    result = office.robot.execute(GIVE, "soda1", destination="mary1")
+    assert failed(result, Failure.NO_ROOM), result
+    assert result.detail == "no room in front of mary1 for soda1: sink1 is in the way"
+    assert office.robot.state().grabbed == "soda1" and not office.scene.person_holding
