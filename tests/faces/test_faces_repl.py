@@ -8,12 +8,15 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 import pytest
+from prompt_toolkit.completion import CompleteEvent
+from prompt_toolkit.document import Document
 from prompt_toolkit.input import create_pipe_input
 from prompt_toolkit.output import DummyOutput
 
 from rosie_cli.errors import InputError
 from rosie_cli.faces.repl import meta, run_repl
 from rosie_cli.faces.repl.app import default_history_path, interruptible
+from rosie_cli.faces.repl.completer import make_completer
 from rosie_cli.session import Session, SessionConfig
 
 if TYPE_CHECKING:
@@ -77,6 +80,26 @@ def test_experimenter_lines(drive: Drive, recorder: Recorder) -> None:
     drive("!place fork1 on counter1", "!place zz on counter1")
     assert "! place fork1 on counter1  (placed fork1 on counter1)" in recorder.lines()
     assert "no object 'zz' in this world" in recorder.text
+
+
+def test_the_original_harness_lines(drive: Drive, recorder: Recorder, session: Session) -> None:
+    drive("!CMD set-pred fridge1_37 is-open1 open2 .", "!CMD move . soda1 wp01",
+          "!CMD set-time 8 15 .")
+    assert "open(fridge1)" in session.sim.facts()
+    assert "opened fridge1 (fridge1_37 is fridge1)" in recorder.text
+    assert "a '.' ends a CMD line" in recorder.text
+    assert session.sim.clock.time_of_day() == (8, 15)  # the session went on
+
+
+def test_completion_of_experimenter_verbs(session: Session) -> None:
+    completer = make_completer(session)
+
+    def offered(text: str) -> set[str]:
+        return {c.text for c in completer.get_completions(Document(text), CompleteEvent())}
+
+    assert {"CMD", "close"} <= offered("!c")
+    assert offered("!CMD set") == {"set-pred", "set-time"}
+    assert "fork1" in offered("!CMD open fo")
 
 
 def test_help_lists_every_command(drive: Drive, recorder: Recorder) -> None:

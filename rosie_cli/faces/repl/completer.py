@@ -1,5 +1,6 @@
 """Completion: meta-commands after ``:``, task names after ``:tcn``, file names after ``:save``,
-the experimenter's verbs and object ids after ``!``, and otherwise the agent's known words."""
+the experimenter's verbs (native, or after ``!CMD`` the original harness's) and object ids
+after ``!``, and otherwise the agent's known words."""
 
 from __future__ import annotations
 
@@ -12,7 +13,7 @@ from prompt_toolkit.document import Document
 from rosie_cli.faces.repl import meta
 from rosie_cli.session import Session
 from rosie_cli.world.experimenter import ROBOT_WORD, Verb
-from rosie_cli.world.harness import CMD_WORD
+from rosie_cli.world.harness import CMD_WORD, CmdVerb
 
 EXPERIMENT_PREFIX = "!"
 _WORD = re.compile(r"[A-Za-z][A-Za-z-]*$")
@@ -62,6 +63,11 @@ class RosieCompleter(Completer):
         if len(words) == 1:
             yield from _matching(words[0], [v.value for v in Verb] + [CMD_WORD])
             return
+        if words[0].upper() == CMD_WORD:  # the original harness's form: !CMD VERB ARGS .
+            words = words[1:]
+            if len(words) == 1:
+                yield from _matching(words[0], [v.value for v in CmdVerb])
+                return
         ids = [str(o["id"]) for o in self.session.sim.objects()] + [ROBOT_WORD, "on", "in"]
         if words[-1]:
             yield from _matching(words[-1], ids)
