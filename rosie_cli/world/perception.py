@@ -145,6 +145,5 @@ class Perception:
             states=entity.states(),
             modifiers=entity.modifiers,
             room=self._room(entity.id),
-            held_by=next((p for p, held in self._scene.person_holding.items()
-                          if held == entity.id), None),
+            held_by=self._scene.holder_of(entity.id),
         )
