@@ -59,10 +59,15 @@ class Anchoring:
         if self.rooms is not None:
             self.rooms.enter(frame.robot.waypoint, frame.time_s)
         seen: set[str] = set()
+        moved: dict[str, tuple[Box, Box]] = {}
         for percept in sorted(frame.percepts, key=lambda p: p.id):
             entity = self._anchor(percept, report)
+            before = entity.box
             self._refresh(entity, percept, frame.time_s)
             seen.add(entity.handle)
+            if before is not None and entity.box is not None and before != entity.box:
+                moved[entity.handle] = (before, entity.box)
+        self._carry_contents(moved, seen)
         for entity in self.memory.physical():
             if entity.handle not in seen:
                 self._unseen(entity, line_of_sight, in_view, report)
@@ -123,6 +128,22 @@ class Anchoring:
         self.memory.set_state(StateWord.VISIBLE.value, entity.handle)
         self.memory.set_state(StateWord.CONFIRMED.value, entity.handle)
         self._held_by(entity, percept)
+
+    def _carry_contents(self, moved: dict[str, tuple[Box, Box]], seen: set[str]) -> None:
+        """What is believed in a container that moved moved with it (a drawer slid shut with
+        the fork in it): unless seen elsewhere now, it is believed where the container took
+        it."""
+        for f in self.memory.state().named(SpatialRelation.IN.value):
+            thing, holder = f.args
+            if holder not in moved or thing in seen or thing not in self.memory:
+                continue
+            entity = self.memory.entity(thing)
+            if entity.box is None:
+                continue
+            before, after = moved[holder]
+            b = entity.box
+            entity.box = b.moved_to(b.x + after.x - before.x, b.y + after.y - before.y,
+                                    b.z + after.z - before.z)
 
     def _moved(self, handle: str) -> None:
         """It is not where it was: what was known to be in the way there is not any more."""

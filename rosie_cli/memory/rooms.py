@@ -77,8 +77,10 @@ class RoomContext:
 
     def _leave(self, waypoint: str, time_s: float) -> None:
         inside = [e for e in self.memory.physical() if e.room == waypoint]
-        self.episodic.store(RoomSnapshot(waypoint, time_s,
-                                         tuple(self._remember(e) for e in inside)))
+        held = {f.args[0] for f in self.memory.state().named(StateWord.GRABBED.value)}
+        # what the robot holds goes with it: it is not left in the room's snapshot
+        self.episodic.store(RoomSnapshot(waypoint, time_s, tuple(
+            self._remember(e) for e in inside if e.handle not in held)))
         kept = self.keep()
         for entity in inside:
             if entity.handle in kept:
@@ -148,4 +150,16 @@ class RoomContext:
             if remembered.handle in self.memory or (
                     remembered.anchor and self.memory.by_anchor(remembered.anchor)):
                 continue
+            if self._seen_since(remembered, snapshot):
+                continue  # it was seen in another room after this one was left
             self.restore(remembered, waypoint)
+
+    def _seen_since(self, remembered: RememberedEntity, snapshot: RoomSnapshot) -> bool:
+        """Whether a later snapshot of another room has the entity."""
+        for later in self.episodic.snapshots:
+            if later.time_s <= snapshot.time_s or later.waypoint == snapshot.waypoint:
+                continue
+            if any(e.handle == remembered.handle or (e.anchor and e.anchor == remembered.anchor)
+                   for e in later.entities):
+                return True
+        return False

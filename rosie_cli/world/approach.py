@@ -104,7 +104,11 @@ class Approach:
         """Candidate poses, best tier first: in front of openings, else all around."""
         container = container_of(self._scene, entity)
         if container is not None:
-            return self._opening_tiers(container, strict=True)
+            tiers = self._opening_tiers(container, strict=True)
+            if container.kind is PhysicalKind.DRAWER and not container.is_open:
+                # in a closed drawer: in front of it as it is (opening it steps back)
+                tiers.append(front_poses(container.box, self._scene.robot.radius))
+            return tiers
         if entity.info.receptacle:
             return self._opening_tiers(entity, strict=False)
         return [self._around(entity)]
