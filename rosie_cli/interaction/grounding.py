@@ -179,8 +179,8 @@ class Grounder:
             allowed = [{a.role for a in v.op.args} for v in innate.variants]
             if given in allowed:
                 return
-        elif given == expected:
-            return
+        elif given <= expected and expected - given <= tcn.optional_roles():
+            return  # what it leaves out only says where to look ("Fetch a stapler.")
         word = tcn.word
         if "arg1" in expected and "arg1" not in given:
             raise DialogueError(f"What should I {word}?", text=command.text)

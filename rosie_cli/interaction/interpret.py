@@ -222,7 +222,7 @@ class Interpreter:
                 facts = [self.g.materialize_fact(f, bound) for f in predicates]
                 node = teach.learn_goal(tcn, segment.goal, segment.op, facts,
                                         self.g.words(bound), message.only,
-                                        self._kinds(segment.op, segment.goal))
+                                        self._kinds(segment.op, segment.goal, facts))
                 self.g.mention(bound)
                 self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
                 self.agent.executor.select_goal(segment, node)
@@ -251,14 +251,16 @@ class Interpreter:
                             examples=("The goal is that the fork is on the table.",
                                       "Pick up the fork.", "You are done."))
 
-    def _kinds(self, op: Op, after: str) -> tuple[Fact, ...]:
-        """What the first goal of a task is for: a person or a place among its arguments
-        (delivering to Alice is not delivering to the main office: another goal)."""
+    def _kinds(self, op: Op, after: str, goal: list[Fact]) -> tuple[Fact, ...]:
+        """What the first goal of a task is for: a person or a place among the arguments it
+        is about (delivering to Alice is not delivering to the main office: another goal;
+        where a radio is fetched from is not what fetching it brings about)."""
         if after != START:
             return ()
         memory = self.agent.memory
+        mentioned = {a for f in goal for a in f.args}
         out = []
-        for arg in op.args:
+        for arg in (a for a in op.args if a.value in mentioned):
             for kind in ("person", "location"):
                 if arg.value in memory and memory.has(kind, arg.value):
                     out.append(Fact(kind, (arg.value,)))

@@ -22,7 +22,7 @@ from typing import Any
 
 import networkx as nx
 
-from rosie_cli.memory.facts import Fact
+from rosie_cli.memory.facts import Fact, parse_fact
 from rosie_cli.memory.schema import Arg, Op
 
 
@@ -105,6 +105,25 @@ class TaskConceptNetwork:
 
     def signature(self) -> tuple[str, ...]:
         return tuple(sorted({s.role for s in self.slots() if s.role}))
+
+    def optional_roles(self) -> frozenset[str]:
+        """Roles no goal or subtask uses (only where to look: "fetch a radio from the sentry
+        post"), so a command may leave them out; none before the task has a goal."""
+        goals = list(self.nodes_of(NodeKind.GOAL))
+        if not goals:
+            return frozenset()
+        used: set[str] = set()
+        for goal in goals:
+            used.update(t for p in self.predicates(goal) for t in (p.name, *p.args))
+        for _, _, data in self.graph.edges(data=True):
+            if data.get("kind") == "next":
+                used.update(_condition_terms(data.get("condition")))
+        for node, template in self.subtasks():
+            used.update(t for a in template.args for t in (a.value, a.relation))
+            used.update(t for f in self.subtask_condition(node) for t in f.args)
+        roles = {s.role: s.id for s in self.slots() if s.role is not None}
+        needed = {s.role for s in self.slots() if s.role is not None and s.id in used}
+        return frozenset(roles) - needed
 
     def bind(self, op: Op) -> dict[str, str]:
         """Slot -> value for the explicit arguments of a task operator."""
@@ -214,3 +233,15 @@ def _node_key(node: str) -> tuple[int, str, int]:
     number = int(node[len(stem):] or 0)
     rank = {"$": 1, "goal": 3, "subtask": 5}.get(stem, 6)
     return (rank, stem, number)
+
+
+def _condition_terms(condition: Any) -> set[str]:
+    """The terms of a goal edge's condition (strings like ``person($2)``, or ``not ...``)."""
+    terms: set[str] = set()
+    for part in condition or ():
+        if not isinstance(part, str):
+            continue
+        for text in part.removeprefix("not ").split(" and "):
+            f = parse_fact(text.strip())
+            terms.update((f.name, *f.args))
+    return terms
