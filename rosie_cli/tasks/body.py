@@ -148,6 +148,12 @@ class Body:
         name = "holding" if command is MotorCommand.GIVE else "heard"
         args = (person.value, thing) if command is MotorCommand.GIVE else (thing, person.value)
         self.memory.add_fact(Fact(name, args))
+        if command is MotorCommand.GIVE and thing in self.memory:
+            # it is in their hands now, not where the robot's hand was (perhaps out of sight
+            # behind them): not missing from there
+            given = self.memory.entity(thing)
+            given.box, given.told = None, None
+            given.room = self.memory.entity(person.value).room
 
     def _placed(self, op: Op) -> None:
         """Action knowledge (ch. 5.4, agent A2): what it just put somewhere is there, even if
