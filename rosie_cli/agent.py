@@ -65,7 +65,7 @@ class Agent:
         self.describer = templates.Describer(self.memory, lexicon.classes[WordClass.COLOR].values(),
                                              lexicon.classes[WordClass.MODIFIER].values())
         self.words = Words(self.describer, english_verbs(lexicon.classes[WordClass.VERB],
-                                                         lexicon.phrasal_verbs))
+                                                         lexicon.phrasal_verbs), self.tcns)
         runtime = Runtime(self.memory, self.rules, self.tcns, self.body, events,
                           self.describer.op, config, rng, self.building, voice=self.words)
         self.runtime = runtime
@@ -157,7 +157,7 @@ class Agent:
     def _next_subtask_question(self, segment: TaskSegment) -> str:
         """What to do next; after a failure, why it cannot go on and that it can stop."""
         if segment.problem is not None:
-            return self.words.stuck(segment.problem, segment.task)
+            return self.words.stuck(segment.problem, segment.op)
         return templates.next_subtask_question(segment.task)
 
     def _idle(self) -> None:

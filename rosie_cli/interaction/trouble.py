@@ -16,6 +16,7 @@ from rosie_cli.memory.schema import Op
 from rosie_cli.memory.vocabulary import StateWord
 from rosie_cli.memory.working import EntityKind
 from rosie_cli.tasks.stack import Problem
+from rosie_cli.tasks.tcn import TaskConceptNetwork
 from rosie_cli.world.types import Failure
 
 STOP_HINT = '(Or say "Stop.")'
@@ -27,10 +28,18 @@ _CONTEXT_ROLES = frozenset({"until", "when", "mode"})
 class Words:
     """Sentences about problems, in the words of the agent's describer and lexicon."""
 
-    def __init__(self, describer: Describer, verbs: Mapping[str, str]) -> None:
+    def __init__(self, describer: Describer, verbs: Mapping[str, str],
+                 tcns: Mapping[str, TaskConceptNetwork] | None = None) -> None:
         self.describer = describer
         #: task word -> the English verb that says it (``go-to-location`` -> ``go``)
         self.verbs = verbs
+        #: the tasks it knows (a learned task's word is its verb)
+        self.tcns = tcns or {}
+
+    def _said(self, task: str) -> bool:
+        """Whether a task has words of its own: a verb of the lexicon, or a learned task."""
+        tcn = self.tcns.get(task)
+        return task_word(task) in self.verbs or (tcn is not None and not tcn.innate)
 
     def obstructed(self, blocker: str, target: str) -> str:
         return f"The open {self.describer.entity(blocker)} is in the way of " \
@@ -42,9 +51,12 @@ class Words:
         doing = self.doing(problem.op)
         return f"I couldn't {doing}: {reason}." if reason else f"I couldn't {doing}."
 
-    def stuck(self, problem: Problem, task: str) -> str:
-        """Why it cannot go on with ``task``, then the question and what else one can say."""
-        return f"{self.could_not(problem)} What do I do next for {task_word(task)}? " \
+    def stuck(self, problem: Problem, task: Op) -> str:
+        """Why it cannot go on with ``task``, then the question and what else one can say.
+        A step with no words of its own (go-to-waypoint) is said as the task it is for."""
+        if not self._said(problem.op.task):
+            problem = Problem(task, problem.failure, problem.blocker)
+        return f"{self.could_not(problem)} What do I do next for {task_word(task.task)}? " \
                f"{STOP_HINT}"
 
     def reason(self, problem: Problem) -> str | None:

@@ -91,4 +91,4 @@ def test_keys_and_style(session: Session, recorder: Recorder) -> None:
 def test_help_rows_cover_the_table() -> None:
     usages = [usage for usage, _ in meta.help_rows()]
     assert usages[:len(meta.COMMANDS)] == [c.usage for c in meta.COMMANDS.values()]
-    assert "Ctrl-D" in usages and "!CMD" in usages
+    assert "Ctrl-D" in usages and "!CMD" in usages and "Stop." in usages

@@ -58,6 +58,8 @@ def help_rows() -> list[tuple[str, str]]:
         ("!CMD", "an experimenter's action on the world (e.g. !place fork1 on table1, or "
                  "the original harness's !CMD move soda1_12 wp03 .)"),
         ("anything else", "said to the agent (e.g. Move the fork onto the table.)"),
+        ("Stop.", "said to the agent: give up the task it is doing, even while it asks what "
+                  "to do next"),
         ("Ctrl-C", "clear the line; while the agent works: ask it to stop"),
         ("Ctrl-D", "quit (on an empty line)"),
         ("F2", "toggle verbose (same as :verbose)"),
