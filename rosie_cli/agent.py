@@ -8,7 +8,7 @@ it is done, needs the instructor, or is stopped.
 from __future__ import annotations
 
 import random
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import replace
 
 from rosie_cli.events import AgentSaid, EventLog
@@ -49,6 +49,8 @@ class Agent:
         self.lexicon = lexicon
         self.ontology = ontology
         self.parser = SentenceParser(lexicon)
+        #: words taught as verbs of new tasks (word -> task word), saved with the knowledge
+        self.verbs: dict[str, str] = {}
         self.memory = WorkingMemory(ontology)
         self.episodic = EpisodicMemory()
         self.building = Building(known_map) if known_map is not None else None
@@ -113,7 +115,14 @@ class Agent:
         self.body.perceive()
         commit = self.interpreter.interpret(readings)
         commit()
-        self.resume()
+        if not self.discourse.clarifying:  # else it asked what the sentence means
+            self.resume()
+
+    def learn_verbs(self, words: Iterable[str]) -> None:
+        """Words taught as the verbs of new tasks: the parser knows them from now on."""
+        self.verbs.update({w: w for w in words})
+        self.lexicon = self.lexicon.with_verbs(self.verbs)
+        self.parser = SentenceParser(self.lexicon)
 
     def resume(self) -> None:
         pause = self.executor.run()

@@ -75,7 +75,15 @@ def dump_text(knowledge: Knowledge) -> str:
     if knowledge.edges:
         lines += ["", f"# semantic memory edges ({len(knowledge.edges)})"]
         lines += [edge_text(e) for e in sorted(knowledge.edges)]
+    if knowledge.verbs:
+        lines += ["", f"# verbs taught ({len(knowledge.verbs)})"]
+        lines += [verb_text(w, t) for w, t in sorted(knowledge.verbs.items())]
     return "\n".join(lines) + "\n"
+
+
+def verb_text(word: str, task: str) -> str:
+    """``verb guide (task guide)``: a word taught as the verb of a new task."""
+    return f"verb {word} (task {task})"
 
 
 def edge_text(edge: Edge) -> str:
@@ -108,6 +116,9 @@ def diff(a: Knowledge, b: Knowledge) -> list[str]:
     edges_a, edges_b = set(a.edges), set(b.edges)
     out += [f"+ {edge_text(e)} added" for e in sorted(edges_b - edges_a)]
     out += [f"- {edge_text(e)} removed" for e in sorted(edges_a - edges_b)]
+    verbs_a, verbs_b = set(a.verbs.items()), set(b.verbs.items())
+    out += [f"+ {verb_text(*v)} added" for v in sorted(verbs_b - verbs_a)]
+    out += [f"- {verb_text(*v)} removed" for v in sorted(verbs_a - verbs_b)]
     return out
 
 

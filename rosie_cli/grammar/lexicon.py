@@ -1,4 +1,9 @@
-"""The lexicon: words by class, with their canonical meanings, loaded from ``lexicon.toml``."""
+"""The lexicon: words by class, with their canonical meanings, loaded from ``lexicon.toml``.
+
+Some entries are generated from the data rather than listed: number words from twenty-one to
+ninety-nine from the tens and the units (``twenty-five``, ``twenty five``), plural nouns from
+the nouns (``forks``), and the possessives of the world's proper names (``mary's``).
+"""
 
 from __future__ import annotations
 
@@ -18,6 +23,9 @@ class WordClass(StrEnum):
     DET = "determiners"
     PRONOUN = "pronouns"
     NOUN = "nouns"
+    #: nouns that can stand without a determiner, as a kind: the mass nouns of the lexicon
+    #: ("Remember juice as ...") and the plurals generated from the nouns ("Store forks.")
+    KIND = "kinds"
     COLOR = "colors"
     MODIFIER = "modifiers"
     STATE = "states"
@@ -32,10 +40,28 @@ class WordClass(StrEnum):
     UNIT = "units"
     VERB = "verbs"
     NAME = "names"
+    #: a proper name's possessive, ``mary's`` -> mary (generated from the names)
+    OWNER = "owners"
 
     @property
     def terminal(self) -> str:
         return self.name
+
+
+class Table(StrEnum):
+    """Tables of multi-word meanings that are not word classes."""
+
+    #: verb + particle -> task ("pick up" -> pick-up)
+    PHRASAL = "phrasal_verbs"
+    #: a verb directly followed by this word means another task ("drive to" -> go-to-location)
+    SENSES = "verb_senses"
+    #: a verb that, with a quoted sentence, means this task ("tell" + "..." -> say)
+    QUOTE_VERBS = "quote_verbs"
+    #: verbs whose first object is the person asked, not a destination ("Ask Mary the drink.")
+    RECIPIENT_VERBS = "recipient_verbs"
+    #: number words beyond those read ("hundred"): not words of the lexicon, but the parser
+    #: says to write the number in digits
+    LARGE_NUMBERS = "large_numbers"
 
 
 # Word classes that become grammar terminals (pronouns are literal words in the grammar).
@@ -44,10 +70,10 @@ TERMINAL_CLASSES = tuple(c for c in WordClass if c is not WordClass.PRONOUN)
 
 @dataclass(frozen=True)
 class Lexicon:
-    """Words of each class mapped to meanings, plus phrasal verbs (``pick up`` -> pick-up)."""
+    """Words of each class mapped to meanings, plus the tables of multi-word meanings."""
 
     classes: Mapping[WordClass, Mapping[str, str]]
-    phrasal_verbs: Mapping[str, str]
+    tables: Mapping[Table, Mapping[str, str]]
     fingerprint: str = field(default="")
 
     @classmethod
@@ -58,30 +84,58 @@ class Lexicon:
     @classmethod
     def from_toml(cls, text: str) -> Lexicon:
         data = tomllib.loads(text)
-        classes = {c: MappingProxyType(dict(data.get(c.value, {}))) for c in WordClass}
-        phrasal = MappingProxyType(dict(data.get("phrasal_verbs", {})))
-        return cls(MappingProxyType(classes), phrasal, _fingerprint(classes, phrasal))
+        classes = {c: dict(data.get(c.value, {})) for c in WordClass}
+        classes[WordClass.NUMBER].update(_compound_numbers(data.get("numbers", {}),
+                                                           data.get("number_words", {})))
+        classes[WordClass.KIND] = {**_plurals(classes[WordClass.NOUN],
+                                              data.get("irregular_plurals", {})),
+                                   **data.get("mass_nouns", {})}
+        tables = {t: dict(data.get(t.value, {})) for t in Table}
+        return cls.build(classes, tables)
+
+    @classmethod
+    def build(cls, classes: Mapping[WordClass, Mapping[str, str]],
+              tables: Mapping[Table, Mapping[str, str]]) -> Lexicon:
+        frozen = {c: MappingProxyType(dict(classes.get(c, {}))) for c in WordClass}
+        frozen_tables = {t: MappingProxyType(dict(tables.get(t, {}))) for t in Table}
+        return cls(MappingProxyType(frozen), MappingProxyType(frozen_tables),
+                   _fingerprint(frozen, frozen_tables))
+
+    @property
+    def phrasal_verbs(self) -> Mapping[str, str]:
+        return self.tables[Table.PHRASAL]
 
     def with_names(self, names: Mapping[str, str]) -> Lexicon:
-        """A lexicon that also knows these proper names (word -> name handle)."""
+        """A lexicon that also knows these proper names (word -> name handle), and their
+        possessives (``mary's``)."""
         classes = dict(self.classes)
         merged = dict(classes[WordClass.NAME])
-        merged.update({w.lower(): h for w, h in names.items()})
-        classes[WordClass.NAME] = MappingProxyType(merged)
-        return Lexicon(MappingProxyType(classes), self.phrasal_verbs,
-                       _fingerprint(classes, self.phrasal_verbs))
+        merged.update({_normal(w): h for w, h in names.items()})
+        classes[WordClass.NAME] = merged
+        classes[WordClass.OWNER] = {f"{w}'s": h for w, h in merged.items()
+                                    if not w.endswith("s") and "'" not in w}
+        return Lexicon.build(classes, self.tables)
+
+    def with_verbs(self, verbs: Mapping[str, str]) -> Lexicon:
+        """A lexicon that also knows these verbs (word -> task word): words taught as verbs."""
+        classes = dict(self.classes)
+        classes[WordClass.VERB] = {**classes[WordClass.VERB],
+                                   **{_normal(w): t for w, t in verbs.items()}}
+        return Lexicon.build(classes, self.tables)
 
     def meaning(self, word_class: WordClass, word: str) -> str:
         return self.classes[word_class][_normal(word)]
 
+    def table(self, table: Table, key: str) -> str | None:
+        return self.tables[table].get(_normal(key))
+
     def words(self) -> frozenset[str]:
         """Every single word that occurs in some entry (multi-word entries split)."""
         out: set[str] = set()
-        for entries in self.classes.values():
+        tables = (m for t, m in self.tables.items() if t is not Table.LARGE_NUMBERS)
+        for entries in (*self.classes.values(), *tables):
             for entry in entries:
                 out.update(entry.split())
-        for entry in self.phrasal_verbs:
-            out.update(entry.split())
         return frozenset(out)
 
     def terminal_regex(self, word_class: WordClass) -> str:
@@ -93,11 +147,42 @@ class Lexicon:
         return rf"(?:{alternatives})(?![a-z0-9'-])"
 
 
+def _compound_numbers(numbers: Mapping[str, str], kinds: Mapping[str, list[str]]
+                      ) -> dict[str, str]:
+    """``twenty-five`` and ``twenty five`` (25) for every tens word and unit word."""
+    out = {}
+    for ten in kinds.get("tens", []):
+        for unit in kinds.get("units", []):
+            value = str(int(numbers[ten]) + int(numbers[unit]))
+            out[f"{ten}-{unit}"] = out[f"{ten} {unit}"] = value
+    return out
+
+
+def _plurals(nouns: Mapping[str, str], irregular: Mapping[str, str]) -> dict[str, str]:
+    """The plural of every noun entry (of its last word), unless that is a noun itself."""
+    out = {}
+    for entry, category in nouns.items():
+        *first, last = entry.split()
+        plural = " ".join([*first, irregular.get(last) or _plural(last)])
+        if plural not in nouns:
+            out[plural] = category
+    return out
+
+
+def _plural(word: str) -> str:
+    if word.endswith(("s", "x", "z", "ch", "sh")):
+        return word + "es"
+    if word.endswith("y") and word[-2:-1] not in "aeiou":
+        return word[:-1] + "ies"
+    return word + "s"
+
+
 def _normal(word: str) -> str:
     return " ".join(word.lower().split())
 
 
-def _fingerprint(classes: Mapping[WordClass, Mapping[str, str]], phrasal: Mapping[str, str]) -> str:
+def _fingerprint(classes: Mapping[WordClass, Mapping[str, str]],
+                 tables: Mapping[Table, Mapping[str, str]]) -> str:
     parts = [f"{c.value}:{sorted(m.items())}" for c, m in sorted(classes.items())]
-    text = repr((parts, sorted(phrasal.items())))
-    return hashlib.sha1(text.encode("utf-8")).hexdigest()
+    parts += [f"{t.value}:{sorted(m.items())}" for t, m in sorted(tables.items())]
+    return hashlib.sha1(repr(parts).encode("utf-8")).hexdigest()

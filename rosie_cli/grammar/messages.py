@@ -89,6 +89,10 @@ class Command:
     when: GoalPredicate | None = None
 
 
+#: The predicate of "there is a NP": something fitting the description is in mind.
+EXISTS = "exists"
+
+
 @dataclass(frozen=True)
 class GoalPredicate:
     """One conjunct of a goal: ``name(subject[, object])``; ``object`` None for a property."""
@@ -128,6 +132,27 @@ class Answer:
 
 
 @dataclass(frozen=True)
+class Placement:
+    """``On.``, ``Into the box.``: which relation is meant, the answer to "Should I put it on
+    or in the stove?"; ``target`` when the answer names the destination again."""
+
+    relation: str
+    target: NounPhrase | None = None
+    text: str = ""
+
+
+@dataclass(frozen=True)
+class NewVerb:
+    """A command whose verb is a word no lexicon entry knows, and not a typo of one
+    ("Guide Alice."): the agent may learn it as the verb of a new task."""
+
+    word: str
+    start: int
+    end: int
+    text: str = ""
+
+
+@dataclass(frozen=True)
 class Statement:
     """A fact told to the agent: "The stapler is in the copy room." """
 
@@ -158,4 +183,4 @@ class YesNo:
 
 
 Message = (Command | Conditional | GoalDescription | Statement | Done | YesNo | Unknown
-           | Answer)
+           | Answer | Placement | NewVerb)

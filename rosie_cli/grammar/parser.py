@@ -11,8 +11,8 @@ from lark.exceptions import VisitError
 from lark.visitors import CollapseAmbiguities
 
 from rosie_cli.errors import InputError, ParseError, Span, UnknownWordError
-from rosie_cli.grammar.lexicon import TERMINAL_CLASSES, Lexicon, WordClass
-from rosie_cli.grammar.messages import Message
+from rosie_cli.grammar.lexicon import TERMINAL_CLASSES, Lexicon, Table, WordClass
+from rosie_cli.grammar.messages import Command, Conditional, Message, NewVerb
 from rosie_cli.grammar.transformer import MessageBuilder
 
 WORD = re.compile(r"[a-z0-9][a-z0-9'-]*(?:\.\d+)?")
@@ -40,6 +40,19 @@ def _terminal_block(lexicon: Lexicon) -> str:
 _PARSERS: dict[str, tuple[Lark, frozenset[str]]] = {}
 
 
+def _stand_ins(lexicon: Lexicon) -> list[str]:
+    """Verbs that can stand in for an unknown word to see whether it is in a verb's place:
+    single words of no other class, first word of no multi-word entry, each the only word of
+    its meaning (so the reading shows where the verb came from)."""
+    verbs = lexicon.classes[WordClass.VERB]
+    meanings = [m for m in verbs.values()]
+    others = {w for c, entries in lexicon.classes.items() if c is not WordClass.VERB
+              for entry in entries for w in entry.split()}
+    firsts = {k.split()[0] for m in lexicon.tables.values() for k in m}
+    return sorted(w for w, m in verbs.items() if " " not in w and w not in others
+                  and w not in firsts and meanings.count(m) == 1)
+
+
 def _build(lexicon: Lexicon) -> tuple[Lark, frozenset[str]]:
     """The Lark parser for this lexicon (built once per distinct lexicon in a process)."""
     cached = _PARSERS.get(lexicon.fingerprint)
@@ -64,18 +77,29 @@ class SentenceParser:
     def __init__(self, lexicon: Lexicon) -> None:
         self.lexicon = lexicon
         self._lark, self._known = _build(lexicon)
+        self._stand_ins = _stand_ins(lexicon)
 
     def parse(self, text: str) -> Message:
         """The preferred reading of the sentence."""
         return self.readings(text)[0]
 
     def readings(self, text: str) -> list[Message]:
-        """Every reading of the sentence, preferred first (at least one, or an error)."""
+        """Every reading of the sentence, preferred first (at least one, or an error). A
+        command whose verb is a word no entry knows, and not a typo of one, is one
+        :class:`NewVerb` reading."""
         sentence = text.strip().translate(_CURLY_QUOTES)
         quotes = _quote_spans(sentence)
         lowered = _masked(sentence.lower(), quotes)
         self._check_characters(sentence, lowered)
-        self._check_words(sentence, lowered)
+        unknown = self._unknown_word(sentence, lowered)
+        if unknown is not None:
+            new = self._new_verb(sentence, lowered, unknown)
+            if new is None:
+                raise unknown
+            return [new]
+        return self._parsed(sentence, lowered)
+
+    def _parsed(self, sentence: str, lowered: str) -> list[Message]:
         try:
             tree = self._lark.parse(lowered)
         except UnexpectedInput as error:
@@ -106,18 +130,43 @@ class SentenceParser:
                     text=sentence, span=Span(i, i + 1), examples=ALL_EXAMPLES[:2],
                 )
 
-    def _check_words(self, sentence: str, lowered: str) -> None:
+    def _unknown_word(self, sentence: str, lowered: str) -> UnknownWordError | None:
+        """The error for the first word no entry knows (with the known words it is close to),
+        or None."""
         for match in WORD.finditer(lowered):
             word = match.group()
-            if word in self._known or NUMBER.fullmatch(word):
+            if word in self._known or NUMBER.fullmatch(word) or _contracted(word, self._known):
                 continue
             close = difflib.get_close_matches(word, sorted(self._known), n=3, cutoff=0.75)
             hint = f"Did you mean {_or_list(close)}?" if close else ""
-            raise UnknownWordError(
-                f'I don\'t know the word "{sentence[match.start():match.end()]}".',
-                hint=hint, text=sentence, span=Span(match.start(), match.end()), word=word,
-                examples=_examples_for(lowered, self.lexicon),
-            )
+            large = self.lexicon.table(Table.LARGE_NUMBERS, word)
+            if large is not None:
+                hint = f"I read number words up to ninety-nine; write larger numbers in " \
+                       f"digits, e.g. {large}."
+            return unknown_word_error(sentence, Span(match.start(), match.end()), word, hint,
+                                      _examples_for(lowered, self.lexicon))
+        return None
+
+    def _new_verb(self, sentence: str, lowered: str, unknown: UnknownWordError
+                  ) -> NewVerb | None:
+        """The unknown word as the verb of a command: with a known verb in its place, the
+        sentence reads as a command of that verb (and every other word is known)."""
+        span = unknown.span
+        stand_in = next((v for v in self._stand_ins if v not in lowered), None)
+        if unknown.hint or span is None or stand_in is None:
+            return None
+        replaced = lowered[:span.start] + stand_in + lowered[span.end:]
+        if self._unknown_word(replaced, replaced) is not None:
+            return None
+        meaning = self.lexicon.meaning(WordClass.VERB, stand_in)
+        try:
+            readings = self._parsed(replaced, replaced)
+        except InputError:
+            return None
+        commands = [r.command if isinstance(r, Conditional) else r for r in readings]
+        if not any(isinstance(c, Command) and c.verb == meaning for c in commands):
+            return None
+        return NewVerb(unknown.word, span.start, span.end, text=sentence)
 
     def _grammar_error(self, sentence: str, error: UnexpectedInput) -> ParseError:
         examples = _examples_for(sentence.lower(), self.lexicon)
@@ -134,6 +183,18 @@ class SentenceParser:
             f'I don\'t understand the sentence from "{word}" on.',
             text=sentence, span=span, examples=examples,
         )
+
+
+def unknown_word_error(sentence: str, span: Span, word: str, hint: str = "",
+                       examples: tuple[str, ...] = ALL_EXAMPLES) -> UnknownWordError:
+    """``I don't know the word "guide".``, the word marked."""
+    return UnknownWordError(f'I don\'t know the word "{sentence[span.start:span.end]}".',
+                            hint=hint, text=sentence, span=span, word=word, examples=examples)
+
+
+def _contracted(word: str, known: frozenset[str]) -> bool:
+    """``it's``: a known word with ``'s`` (the grammar decides whether it reads)."""
+    return word.endswith("'s") and word[:-2] in known
 
 
 def _quote_spans(sentence: str) -> list[Span]:
@@ -199,11 +260,13 @@ def _ranked(tree: Tree) -> list[Tree]:
     return sorted(readings, key=_reading_cost)
 
 
-def _reading_cost(tree: Tree) -> tuple[int, int, int]:
+def _reading_cost(tree: Tree) -> tuple[int, int, int, int]:
     """Prefer a relation phrase attached to the verb (a destination) over one inside a noun
-    phrase, a destination's own noun phrase unrestricted, and phrasal-verb readings."""
+    phrase, a destination's own noun phrase unrestricted, and phrasal-verb readings; then the
+    reading of fewer, longer words: a proper name or a multi-word entry over the same words
+    read one by one ("the storage room" is the room of that name, not a room for storage)."""
     nested = sum(1 for d in tree.find_data("destination") for _ in d.find_data("restriction"))
     restrictions = sum(1 for _ in tree.find_data("restriction"))
-    particles = sum(1 for _ in tree.scan_values(lambda v: isinstance(v, Token)
-                                                 and v.type == "PARTICLE"))
-    return (nested, restrictions, -particles)
+    tokens = list(tree.scan_values(lambda v: isinstance(v, Token)))
+    particles = sum(1 for t in tokens if t.type == "PARTICLE")
+    return (nested, restrictions, -particles, len(tokens))

@@ -9,8 +9,9 @@ from lark import Token, Transformer, Tree, v_args
 from lark.tree import Meta
 
 from rosie_cli.errors import ParseError, Span
-from rosie_cli.grammar.lexicon import Lexicon, WordClass
+from rosie_cli.grammar.lexicon import Lexicon, Table, WordClass
 from rosie_cli.grammar.messages import (
+    EXISTS,
     Answer,
     Command,
     Conditional,
@@ -21,6 +22,7 @@ from rosie_cli.grammar.messages import (
     Measure,
     Message,
     NounPhrase,
+    Placement,
     RelationPhrase,
     Statement,
     Unknown,
@@ -31,7 +33,8 @@ _DETERMINERS = {"the": Determiner.THE, "a": Determiner.A, "this": Determiner.THI
 
 
 class _Please:
-    """Marker for a leading "please" (or "first", "then"); carries no meaning."""
+    """Marker for courtesy and sequence words ("please", "could you", "first", "then"); they
+    carry no meaning."""
 
 
 class _Of:
@@ -53,7 +56,7 @@ class MessageBuilder(Transformer[Token, Any]):
     def build(self, tree: Tree) -> Message:
         message = self.transform(tree)
         if not isinstance(message, Command | Conditional | GoalDescription | Statement | Done
-                          | YesNo | Unknown | Answer):
+                          | YesNo | Unknown | Answer | Placement):
             raise ParseError("I could not make sense of that sentence.", text=self.sentence)
         return message
 
@@ -70,7 +73,14 @@ class MessageBuilder(Transformer[Token, Any]):
     def _strip(children: list[Any]) -> list[Any]:
         return [c for c in children if not isinstance(c, _Please)]
 
-    def _verb(self, token: Token, particle: Token | None = None) -> str:
+    def _verb(self, token: Token, particle: Token | None = None, after: str | None = None
+              ) -> str:
+        """The task a verb means; with a particle, the phrasal verb's; ``after``: the meaning
+        of the word right after the verb ("drive to" is going somewhere)."""
+        if after is not None:
+            sense = self.lexicon.table(Table.SENSES, f"{token} {after}")
+            if sense is not None:
+                return sense
         if particle is None:
             return self._word(WordClass.VERB, token)
         phrase = f"{str(token).lower()} {str(particle).lower()}"
@@ -83,6 +93,13 @@ class MessageBuilder(Transformer[Token, Any]):
             )
         return self.lexicon.phrasal_verbs[phrase]
 
+    def _recipient(self, verb: str, person: NounPhrase, **rest: Any) -> Command:
+        """``Ask Mary the drink``: the person asked; for any other verb the person is where
+        it goes ("Give Mary the soda." is "Give the soda to Mary.")."""
+        if self.lexicon.table(Table.RECIPIENT_VERBS, verb) is not None:
+            return Command(verb, recipient=person, **rest)
+        return Command(verb, destination=RelationPhrase("to", person), **rest)
+
     # ---- sentences ----------------------------------------------------------------------
     def start(self, meta: Meta, children: list[Any]) -> Message:
         return children[0]
@@ -90,7 +107,7 @@ class MessageBuilder(Transformer[Token, Any]):
     def please(self, meta: Meta, children: list[Any]) -> _Please:
         return _Please()
 
-    def marker(self, meta: Meta, children: list[Any]) -> _Please:
+    def opening(self, meta: Meta, children: list[Any]) -> _Please:
         return _Please()
 
     def command(self, meta: Meta, children: list[Any]) -> Command:
@@ -113,7 +130,11 @@ class MessageBuilder(Transformer[Token, Any]):
 
     def place_action(self, meta: Meta, children: list[Any]) -> Command:
         verb, dest = children
-        return Command(self._verb(verb), None, dest)
+        return Command(self._verb(verb, after=dest.relation), None, dest)
+
+    def particle_action(self, meta: Meta, children: list[Any]) -> Command:
+        verb, particle = children
+        return Command(self._verb(verb, particle))
 
     def particle_first_action(self, meta: Meta, children: list[Any]) -> Command:
         verb, particle, obj, *rest = children
@@ -130,35 +151,43 @@ class MessageBuilder(Transformer[Token, Any]):
 
     def cardinal_action(self, meta: Meta, children: list[Any]) -> Command:
         verb, cardinal = children
-        return Command(self._verb(verb), concept=self._word(WordClass.CARDINAL, cardinal))
+        concept = self._word(WordClass.CARDINAL, cardinal)
+        return Command(self._verb(verb, after=concept), concept=concept)
 
     def measure_action(self, meta: Meta, children: list[Any]) -> Command:
         verb, *rest = children
         motion = next((c for c in rest if _is(c, "MOTION")), None)
         measure = next(c for c in rest if isinstance(c, Measure))
         concept = self._word(WordClass.MOTION, motion) if motion is not None else None
-        return Command(self._verb(verb), concept=concept, measure=measure)
+        return Command(self._verb(verb, after=concept), concept=concept, measure=measure)
 
     def duration_action(self, meta: Meta, children: list[Any]) -> Command:
         verb, measure = children
         return Command(self._verb(verb), measure=measure)
 
+    def _quote_verb(self, token: Token) -> str:
+        """``tell`` with a quoted sentence is saying it."""
+        return self.lexicon.table(Table.QUOTE_VERBS, str(token)) or self._verb(token)
+
     def quote_action(self, meta: Meta, children: list[Any]) -> Command:
-        verb, quote, *rest = children
-        return Command(self._verb(verb), destination=rest[0] if rest else None,
+        verb, *rest = children
+        quote = next(c for c in rest if _is(c, "QUOTE"))
+        destination = next((c for c in rest if isinstance(c, RelationPhrase)), None)
+        return Command(self._quote_verb(verb), destination=destination,
                        quote=self._quote(quote))
 
     def ask_action(self, meta: Meta, children: list[Any]) -> Command:
         verb, person, quote = children
-        return Command(self._verb(verb), recipient=person, quote=self._quote(quote))
+        return self._recipient(self._quote_verb(verb), person, quote=self._quote(quote))
 
     def recipient_action(self, meta: Meta, children: list[Any]) -> Command:
         verb, person, obj = children
-        return Command(self._verb(verb), obj, recipient=person)
+        return self._recipient(self._verb(verb), person, object=obj)
 
     def remember_action(self, meta: Meta, children: list[Any]) -> Command:
+        """``Remember A as B``, ``Remember that A is B``."""
         permanently = _has(children, "PERMANENTLY")
-        verb, obj, alias = [c for c in children if not _is(c, "PERMANENTLY")]
+        verb, obj, alias = [c for c in children if not (_is(c, "PERMANENTLY") or _is(c, "BE"))]
         return Command(self._verb(verb), obj, alias=alias, permanently=permanently)
 
     def when_action(self, meta: Meta, children: list[Any]) -> Command:
@@ -169,11 +198,23 @@ class MessageBuilder(Transformer[Token, Any]):
         condition, command = children
         return Conditional(condition, command, text=self.sentence)
 
+    def existence(self, meta: Meta, children: list[Any]) -> GoalPredicate:
+        return GoalPredicate(EXISTS, children[0])
+
     def quote_answer(self, meta: Meta, children: list[Any]) -> Answer:
         return Answer(quote=self._quote(children[0]), text=self.sentence)
 
     def np_answer(self, meta: Meta, children: list[Any]) -> Answer:
         return Answer(np=children[0], text=self.sentence)
+
+    def placement(self, meta: Meta, children: list[Any]) -> Placement:
+        relation, *rest = children
+        return Placement(self._relation(relation), rest[0] if rest else None,
+                         text=self.sentence)
+
+    def _relation(self, token: Token) -> str:
+        word_class = WordClass.DIRECTION if token.type == "DIRECTION" else WordClass.RELATION
+        return self._word(word_class, token)
 
     def _quote(self, token: Token) -> str:
         """The quoted sentence as typed (the parser masked its words)."""
@@ -193,11 +234,10 @@ class MessageBuilder(Transformer[Token, Any]):
 
     def destination(self, meta: Meta, children: list[Any]) -> RelationPhrase:
         relation, target = children
-        word_class = WordClass.DIRECTION if relation.type == "DIRECTION" else WordClass.RELATION
-        return RelationPhrase(self._word(word_class, relation), target)
+        return RelationPhrase(self._relation(relation), target)
 
     def goal_description(self, meta: Meta, children: list[Any]) -> GoalDescription:
-        only = any(isinstance(c, Token) and c.type == "ONLY" for c in children)
+        only = any(_is(c, "ONLY") or _is(c, "ENDING") for c in children)
         clauses = tuple(c for c in children if isinstance(c, GoalPredicate))
         return GoalDescription(clauses, only=only, text=self.sentence)
 
@@ -230,6 +270,10 @@ class MessageBuilder(Transformer[Token, Any]):
         person, obj = _content(children)
         return GoalPredicate("holding", person, obj, negated)
 
+    def seen_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
+        """``you see the stapler``: the stapler is visible."""
+        return GoalPredicate("visible", children[0])
+
     def heard_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
         person, message = children
         return GoalPredicate("heard", message, person)  # heard(message, person), as in 7.3.4.1
@@ -260,6 +304,29 @@ class MessageBuilder(Transformer[Token, Any]):
             text=self._text(meta),
             of=owner.np if owner is not None else None,
         )
+
+    def kind_np(self, meta: Meta, children: list[Any]) -> NounPhrase:
+        """A bare mass or plural noun is the kind: ``juice``, ``forks`` read as ``a juice``,
+        ``a fork``."""
+        middle = list(children)
+        owner = middle.pop() if middle and isinstance(middle[-1], _Of) else None
+        restriction = middle.pop() if middle and isinstance(middle[-1], RelationPhrase) else None
+        noun = middle.pop()
+        colors = tuple(self._word(WordClass.COLOR, c) for c in middle)
+        return NounPhrase(
+            Determiner.A, head=self._word(WordClass.KIND, noun), adjectives=colors,
+            restriction=restriction, text=self._text(meta),
+            of=owner.np if owner is not None else None,
+        )
+
+    def owned_np(self, meta: Meta, children: list[Any]) -> NounPhrase:
+        """``Mary's preferred drink`` is ``the preferred drink of Mary``."""
+        owner, *adjectives, noun = children
+        name = owner.value[:owner.value.rindex("'")] if "'" in owner.value else owner.value
+        of = NounPhrase(Determiner.NAME, name=self._word(WordClass.OWNER, owner),
+                        text=self.sentence[owner.start_pos:(owner.start_pos or 0) + len(name)])
+        return NounPhrase(Determiner.THE, head=self._word(WordClass.NOUN, noun),
+                          adjectives=tuple(adjectives), text=self._text(meta), of=of)
 
     def of(self, meta: Meta, children: list[Any]) -> _Of:
         return _Of(children[0])

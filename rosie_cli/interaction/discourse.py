@@ -11,9 +11,13 @@ from __future__ import annotations
 from collections.abc import Iterator
 from dataclasses import dataclass
 from enum import StrEnum
+from typing import TYPE_CHECKING
 
 from rosie_cli.events import QuestionKind
 from rosie_cli.memory.schema import Op
+
+if TYPE_CHECKING:
+    from rosie_cli.interaction.clarify import Clarification
 
 
 class Purpose(StrEnum):
@@ -23,6 +27,8 @@ class Purpose(StrEnum):
     GET_FIND_HELP = "get-find-help"
     #: the ask task asked someone a question (not the instructor's knowledge: not counted)
     GET_ANSWER = "get-answer"
+    #: the agent asked what the instructor's last sentence means ("on or in?", "a new task?")
+    CLARIFY = "clarify"
 
 
 class Satisfaction(StrEnum):
@@ -34,6 +40,7 @@ _QUESTIONS = {
     Purpose.LEARN_NEXT_GOAL: QuestionKind.NEXT_GOAL_OR_SUBTASK,
     Purpose.LEARN_NEXT_SUBTASK: QuestionKind.NEXT_SUBTASK,
     Purpose.GET_FIND_HELP: QuestionKind.FIND_HELP,
+    Purpose.CLARIFY: QuestionKind.CLARIFICATION,
 }
 
 
@@ -46,6 +53,8 @@ class Segment:
     depth: int | None = None
     #: The entity the question is about (the one to find).
     about: str | None = None
+    #: What a clarification question is about: the sentence in doubt, and what was asked.
+    clarification: Clarification | None = None
 
     @property
     def question(self) -> QuestionKind | None:
@@ -87,3 +96,15 @@ class DiscourseStack:
         """The question the agent is waiting on, if any."""
         top = self.top
         return top if top is not None and top.purpose is not Purpose.EXECUTE_TASK else None
+
+    @property
+    def clarifying(self) -> bool:
+        """Whether the agent asked what the instructor's last sentence means."""
+        top = self.top
+        return top is not None and top.purpose is Purpose.CLARIFY
+
+    def beneath(self) -> Segment | None:
+        """The question waiting under a clarification (what the sentence in doubt answers)."""
+        below = self._segments[-2] if len(self._segments) > 1 else None
+        return below if below is not None and below.purpose is not Purpose.EXECUTE_TASK \
+            else None

@@ -10,7 +10,16 @@ from typing import TYPE_CHECKING
 
 from rosie_cli.errors import DialogueError, InputError
 from rosie_cli.events import Note
-from rosie_cli.grammar.messages import Command, GoalPredicate, NounPhrase, RelationPhrase
+from rosie_cli.grammar.messages import (
+    EXISTS,
+    Command,
+    GoalPredicate,
+    NounPhrase,
+    RelationPhrase,
+)
+from rosie_cli.interaction import templates
+from rosie_cli.interaction.clarify import Doubt, Unclear
+from rosie_cli.interaction.destination import IN, ON, TO, meant_relation
 from rosie_cli.interaction.reference import Referent
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Arg, Op
@@ -26,6 +35,7 @@ from rosie_cli.tasks.innate.communication import (
     quoted,
 )
 from rosie_cli.tasks.innate.mental import PERMANENTLY
+from rosie_cli.tasks.tcn import NEGATED
 
 if TYPE_CHECKING:
     from rosie_cli.agent import Agent
@@ -113,11 +123,24 @@ class Grounder:
             args.append(Arg("arg2", self._ref(bound, self.resolve(command.recipient)), relation))
         if command.destination is not None:
             target = self.resolve(command.destination.target)
-            args.append(Arg("arg2", self._ref(bound, target), command.destination.relation))
+            relation = self._destination(command, target)
+            args.append(Arg("arg2", self._ref(bound, target), relation))
         if command.until is not None:
             subject = self._ref(bound, self.resolve(command.until.subject))
             args.append(Arg("until", subject, command.until.name))
         return args
+
+    def _destination(self, command: Command, target: Referent) -> str:
+        """A destination's relation; what ``to`` means is decided by the target (it may be
+        truly ambiguous: then the agent asks)."""
+        assert command.destination is not None
+        if command.destination.relation != TO:
+            return command.destination.relation
+        relation = meant_relation(command, target, self.agent.memory, self.agent.ontology)
+        if relation is None:
+            raise Unclear(Doubt.RELATION, templates.relation_question(target.phrase or "it"),
+                          (ON, IN))
+        return relation
 
     def _remember_args(self, command: Command, bound: Bound) -> list[Arg]:
         """``Remember A as B``: two descriptions of one thing; permanently, ``B`` is the label
@@ -126,6 +149,8 @@ class Grounder:
             raise DialogueError("What should I remember, and as what?", text=command.text,
                                 examples=("Remember the current location as the starting "
                                           "location.",))
+        if not command.permanently and command.alias.of is not None:
+            raise Unclear(Doubt.PERMANENCE, templates.PERMANENT_QUESTION)
         thing = self.resolve(command.object)
         first = Arg("arg1", self._ref(bound, thing))
         if not command.permanently:
@@ -205,6 +230,16 @@ class Grounder:
         name = COMPLEMENT.get(p.name, p.name) if p.negated else p.name
         return Fact(name, (subject,))
 
+    def condition(self, p: GoalPredicate, bound: Bound) -> list[Fact]:
+        """The facts of a condition. ``there is a NP``: something in mind fits the description
+        and is more than a description; what fits nothing in mind stays hypothetical (creating
+        it would make the condition true by itself)."""
+        if p.name != EXISTS:
+            return [self.predicate(p, bound)]
+        referent = self.agent.resolver.in_mind(p.subject)
+        slot = f"#{bound.add(referent)}"
+        return [*(Fact(w, (slot,)) for w in referent.words), Fact(NEGATED + IMAGINED, (slot,))]
+
     def materialize(self, op: Op, bound: Bound) -> Op:
         self.create(bound)
         return Op(op.task, tuple(Arg(a.role, _handle(a.value, bound), a.relation)
@@ -221,6 +256,9 @@ class Grounder:
             if referent.handle is not None:
                 bound.handles[index] = referent.handle
                 continue
+            if referent.hypothetical:
+                bound.handles[index] = f"there?{index}"
+                continue
             if referent.remembered is not None:
                 snapshot, remembered = referent.remembered
                 if remembered.handle not in self.agent.memory:
@@ -230,7 +268,7 @@ class Grounder:
                 continue
             same = next((bound.handles[i] for i, r in enumerate(bound.referents[:index])
                          if r.is_new and r.words == referent.words and i in bound.handles
-                         and r.sentence is None), None)
+                         and r.sentence is None and not r.hypothetical), None)
             if same is not None and referent.sentence is None:
                 bound.handles[index] = same
                 continue
@@ -283,7 +321,8 @@ class Grounder:
             if referent.note:
                 self.agent.events.emit(Note(referent.note))
         for index in reversed(range(len(bound.referents))):
-            self.agent.dialogue.mention(bound.handles[index])
+            if not bound.referents[index].hypothetical:
+                self.agent.dialogue.mention(bound.handles[index])
 
     def words(self, bound: Bound) -> dict[str, tuple[str, ...]]:
         out: dict[str, tuple[str, ...]] = {}

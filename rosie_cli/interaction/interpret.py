@@ -11,7 +11,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
-from rosie_cli.errors import DialogueError, InputError
+from rosie_cli.errors import DialogueError, InputError, Span
 from rosie_cli.events import AgentSaid
 from rosie_cli.grammar.messages import (
     Answer,
@@ -20,21 +20,24 @@ from rosie_cli.grammar.messages import (
     Done,
     GoalDescription,
     Message,
+    NewVerb,
     Statement,
     Unknown,
     YesNo,
 )
+from rosie_cli.grammar.parser import unknown_word_error
 from rosie_cli.interaction import templates
+from rosie_cli.interaction.clarify import Clarifier, Unclear
 from rosie_cli.interaction.discourse import Purpose, Satisfaction, Segment
 from rosie_cli.interaction.grounding import Bound, Grounder
 from rosie_cli.interaction.reference import Referent
-from rosie_cli.memory.facts import Fact
+from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.working import EntityKind, Origin
 from rosie_cli.tasks import teach
 from rosie_cli.tasks.innate import BY_HANDLE
 from rosie_cli.tasks.innate.communication import MESSAGE
-from rosie_cli.tasks.tcn import START
+from rosie_cli.tasks.tcn import NEGATED, START
 
 if TYPE_CHECKING:
     from rosie_cli.agent import Agent
@@ -47,19 +50,28 @@ class Interpreter:
     def __init__(self, agent: Agent) -> None:
         self.agent = agent
         self.g = Grounder(agent)
+        self.clarifier = Clarifier(agent, self._interpret, self.interpret)
 
     # ---- entry --------------------------------------------------------------------------
     def interpret(self, readings: list[Message]) -> Commit:
+        """The commit of the first reading that makes sense here; a reading that cannot be
+        taken without asking which is meant is asked about."""
         waiting = self.agent.discourse.waiting
         errors: list[InputError] = []
         for message in readings:
             try:
                 return self._interpret(message, waiting)
+            except Unclear as unclear:
+                return self.clarifier.ask(unclear, message, waiting)
             except InputError as error:
                 errors.append(error)
         raise errors[0]
 
     def _interpret(self, message: Message, waiting: Segment | None) -> Commit:
+        if waiting is not None and waiting.purpose is Purpose.CLARIFY:
+            return self.clarifier.answer(message, waiting)
+        if isinstance(message, NewVerb):
+            return self._new_verb(message, waiting)
         if waiting is not None and isinstance(message, Command) and message.verb == "stop" \
                 and message.object is None:
             return self.agent.stop
@@ -77,6 +89,13 @@ class Interpreter:
         if waiting.purpose is Purpose.GET_ANSWER:
             return self._answer(message)
         return self._next_subtask(message)
+
+    def _new_verb(self, message: NewVerb, waiting: Segment | None) -> Commit:
+        """A word no entry knows as a command's verb: offered as a new task's verb when the
+        agent is ready for a new task; while it waits for an answer, an unknown word."""
+        if waiting is None:
+            return self.clarifier.new_verb(message, waiting)
+        raise unknown_word_error(message.text, Span(message.start, message.end), message.word)
 
     # ---- the answer to a question the ask task asked (Table B.4) ------------------------
     def _answer(self, message: Message) -> Commit:
@@ -272,7 +291,7 @@ class Interpreter:
             command = message.command if isinstance(message, Conditional) else message
             bound = Bound()
             sub = self._subtask_op(command, bound)
-            condition = [self.g.predicate(message.condition, bound)] \
+            condition = self.g.condition(message.condition, bound) \
                 if isinstance(message, Conditional) else []
 
             def learn_step() -> None:
@@ -284,7 +303,7 @@ class Interpreter:
                 self.g.mention(bound)
                 self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
                 self.agent.compile_subtask(tcn, step, ground)
-                if all(f in self.agent.memory.state() for f in when):
+                if _holds(when, self.agent.memory.state()):
                     self.agent.executor.instructed_subtask(segment, ground)
                 else:
                     self.agent.events.emit(AgentSaid(templates.NOTED))
@@ -296,6 +315,12 @@ class Interpreter:
             return give_up
         raise DialogueError(f"I asked what to do next for {tcn.word}.", text=_text(message),
                             examples=("Pick up the fork.", "Open the fridge."))
+
+def _holds(condition: tuple[Fact, ...], state: State) -> bool:
+    """Whether a subtask's condition holds now (a ``not`` fact: that it does not hold)."""
+    return all((Fact(f.name[len(NEGATED):], f.args) not in state) if f.name.startswith(NEGATED)
+               else f in state for f in condition)
+
 
 def _text(message: Message) -> str:
     return getattr(message, "text", "")

@@ -19,7 +19,7 @@ from rosie_cli.errors import ReferenceError_
 from rosie_cli.grammar.messages import Determiner, NounPhrase
 from rosie_cli.memory.episodic import EpisodicMemory, RememberedEntity, RoomSnapshot
 from rosie_cli.memory.facts import Fact, State
-from rosie_cli.memory.vocabulary import StateWord
+from rosie_cli.memory.vocabulary import IMAGINED, StateWord
 from rosie_cli.memory.working import WorkingMemory
 
 
@@ -37,6 +37,9 @@ class Referent:
     remembered: tuple[RoomSnapshot, RememberedEntity] | None = None
     #: a new message holding this quoted sentence
     sentence: str | None = None
+    #: only a description of what a condition asks for ("if there is a preferred drink"):
+    #: never made an entity (it would make the condition true by itself)
+    hypothetical: bool = False
 
     @property
     def is_new(self) -> bool:
@@ -80,6 +83,17 @@ class Resolver:
             if candidates:
                 return self._pick(np, candidates, self._words(np))
         return self._remembered(np) or Referent(None, self._words(np), np.name, np.text)
+
+    def in_mind(self, np: NounPhrase) -> Referent:
+        """Something in mind that fits the description and is more than a description
+        (``there is a preferred drink``), else a hypothetical referent; nothing is created and
+        no random choice is made (the dialogue first, then what is visible, then the rest)."""
+        state = self.memory.state()
+        fitting = [h for h in self._matching(np, state) if Fact(IMAGINED, (h,)) not in state]
+        for candidates in self._tiers(fitting, state):
+            if candidates:
+                return Referent(candidates[0], self._words(np), phrase=np.text)
+        return Referent(None, self._words(np), np.name, np.text, hypothetical=True)
 
     def _pronoun(self, np: NounPhrase, state: State) -> Referent:
         for handle in reversed(self.dialogue.mentioned):

@@ -38,6 +38,16 @@ def find_help_question(description: str, named: bool = False) -> str:
     return f"I can't find {what}, can you help?"
 
 
+def new_verb_question(word: str) -> str:
+    return f'I don\'t know the word "{word}". Is it a new task?'
+
+
+def relation_question(target: str) -> str:
+    """``Should I put it on or in the stove?``"""
+    return f"Should I put it on or in {target}?"
+
+
+PERMANENT_QUESTION = "Should I remember that permanently?"
 READY = "I'm ready for a new task."
 NOTED = "Okay."
 STOPPED = "I stopped."

@@ -26,7 +26,8 @@ if TYPE_CHECKING:
     from rosie_cli.tasks.tcn import TaskConceptNetwork
 
 FORMAT = "rosie-cli-knowledge"
-VERSION = 2
+#: 3: words taught as verbs ("verbs"); version 2 files (without them) are read as well
+VERSION = 3
 
 
 @dataclass
@@ -38,6 +39,8 @@ class Knowledge:
     agent: str = "normal"
     #: long-term edges of semantic memory (``Permanently remember ...``)
     edges: list[Edge] = field(default_factory=list)
+    #: words taught as the verbs of new tasks ("Guide Alice." ... "Yes."): word -> task word
+    verbs: dict[str, str] = field(default_factory=dict)
 
     @classmethod
     def of(cls, agent: Agent) -> Knowledge:
@@ -51,7 +54,7 @@ class Knowledge:
             if innate is None or data != build_tcn(innate).to_data():
                 tasks[handle] = data
         return cls(tasks, agent.rules.learned(), agent.config.variant.value,
-                   agent.edges.all())
+                   agent.edges.all(), dict(agent.verbs))
 
     def install(self, agent: Agent) -> None:
         from rosie_cli.tasks.tcn import TaskConceptNetwork
@@ -61,6 +64,8 @@ class Knowledge:
         agent.rules.extend(self.rules)
         for edge in self.edges:
             agent.edges.remember(edge)
+        if self.verbs:
+            agent.learn_verbs(sorted(self.verbs))
 
     def tcn(self, handle: str) -> TaskConceptNetwork:
         from rosie_cli.tasks.tcn import TaskConceptNetwork
@@ -75,6 +80,7 @@ class Knowledge:
             "tasks": [self.tasks[h] for h in sorted(self.tasks)],
             "rules": [rule_to_data(r) for r in sorted(self.rules, key=lambda r: r.name)],
             "edges": [[e.head, e.label, e.tail] for e in sorted(self.edges)],
+            "verbs": dict(sorted(self.verbs.items())),
         }
 
     def to_json(self) -> str:
@@ -128,10 +134,11 @@ def parse_knowledge(text: str, source: str = "") -> Knowledge:
         rules = [rule_from_data(r) for r in data["rules"]]
         agent = str(data.get("agent", "normal"))
         edges = [Edge(str(h), str(label), str(t)) for h, label, t in data.get("edges", [])]
-    except (KeyError, TypeError, ValueError, IndexError) as error:
+        verbs = {str(w): str(t) for w, t in data.get("verbs", {}).items()}  # version 3
+    except (KeyError, TypeError, ValueError, IndexError, AttributeError) as error:
         raise KnowledgeFileError(f"the file's contents are damaged ({error!r})",
                                  path=source) from None
-    return Knowledge(tasks, rules, agent, edges)
+    return Knowledge(tasks, rules, agent, edges, verbs)
 
 
 # ---- rules as JSON ----------------------------------------------------------------------

@@ -15,7 +15,15 @@ from rosie_cli.memory.schema import Arg, Effect, Op
 from rosie_cli.memory.vocabulary import OUTCOMES
 from rosie_cli.tasks.innate.base import executed_fact
 from rosie_cli.tasks.innate.communication import description_fact
-from rosie_cli.tasks.tcn import START, TERMINAL, NodeKind, SlotType, TaskConceptNetwork, is_slot
+from rosie_cli.tasks.tcn import (
+    NEGATED,
+    START,
+    TERMINAL,
+    NodeKind,
+    SlotType,
+    TaskConceptNetwork,
+    is_slot,
+)
 
 
 class SlotVariables:
@@ -105,13 +113,15 @@ def subtask_rule(tcn: TaskConceptNetwork, node: str, preconditions: Rule | None)
     condition = tcn.subtask_condition(node)
     terms = {t for a in template.args for t in (a.value, a.relation)}
     terms |= {t for c in condition for t in c.args}
-    positive = sv.binding(terms) + tuple(sv.fact(c) for c in condition)
-    negated: tuple[tuple[Fact, ...], ...] = ()
+    held = tuple(c for c in condition if not c.name.startswith(NEGATED))
+    positive = sv.binding(terms) + tuple(sv.fact(c) for c in held)
+    negated: tuple[tuple[Fact, ...], ...] = tuple(
+        (sv.fact(Fact(c.name[len(NEGATED):], c.args)),) for c in condition if c not in held)
     if preconditions is not None and preconditions.op is not None:
         renaming = _rename_to(preconditions.op, op)
         positive += tuple(p.substitute(renaming) for p in preconditions.condition.positive)
-        negated = tuple(tuple(p.substitute(renaming) for p in c)
-                        for c in preconditions.condition.negated)
+        negated += tuple(tuple(p.substitute(renaming) for p in c)
+                         for c in preconditions.condition.negated)
     return Rule(RuleKind.SUBTASK_PROPOSAL, f"propose*{tcn.handle}*{op.task}*1",
                 Condition(tuple(dict.fromkeys(positive)), negated), task=tcn.handle, op=op)
 

@@ -25,6 +25,10 @@ import networkx as nx
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Arg, Op
 
+#: A subtask condition fact named ``not <name>`` must not hold ("if there is a preferred drink":
+#: one that is more than a description, ``not imagined``).
+NEGATED = "not "
+
 
 class NodeKind(StrEnum):
     TASK = "task"
@@ -163,7 +167,8 @@ class TaskConceptNetwork:
     # ---- subtasks -----------------------------------------------------------------------
     def add_subtask(self, owner: str, template: Op, condition: tuple[Fact, ...] = ()) -> str:
         """A subtask description under ``owner`` (``task`` or a goal); args use slot ids.
-        ``condition``: when to do it ("If the answer is yes, then ..."), over slot ids."""
+        ``condition``: when to do it ("If the answer is yes, then ..."), over slot ids; a fact
+        named ``not <name>`` must not hold."""
         for node in self.nodes_of(NodeKind.SUBTASK):
             if self.subtask(node) == template and self.subtask_condition(node) == condition:
                 if not self.graph.has_edge(owner, node):

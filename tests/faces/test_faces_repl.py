@@ -61,10 +61,10 @@ def test_bad_input_is_shown_and_the_session_goes_on(drive: Drive, recorder: Reco
 
 def test_pending_events_are_shown_at_start(session: Session, drive: Drive,
                                            recorder: Recorder) -> None:
-    with pytest.raises(InputError):
-        session.say("Blorp.")
+    with pytest.raises(InputError):  # ("Blorp." alone would be asked about as a new verb)
+        session.say("Blorp the zig.")
     drive()
-    assert recorder.lines()[1] == 'I: "Blorp."'
+    assert recorder.lines()[1] == 'I: "Blorp the zig."'
 
 
 def test_empty_lines_are_ignored(session: Session, drive: Drive, recorder: Recorder) -> None:
