@@ -260,13 +260,15 @@ def _ranked(tree: Tree) -> list[Tree]:
     return sorted(readings, key=_reading_cost)
 
 
-def _reading_cost(tree: Tree) -> tuple[int, int, int, int]:
+def _reading_cost(tree: Tree) -> tuple[int, int, int, int, int]:
     """Prefer a relation phrase attached to the verb (a destination) over one inside a noun
     phrase, a destination's own noun phrase unrestricted, and phrasal-verb readings; then the
     reading of fewer, longer words: a proper name or a multi-word entry over the same words
-    read one by one ("the storage room" is the room of that name, not a room for storage)."""
+    read one by one ("the storage room" is the room of that name, not a room for storage);
+    then a proper name over a bare noun of the same word ("Pepper", someone's name)."""
     nested = sum(1 for d in tree.find_data("destination") for _ in d.find_data("restriction"))
     restrictions = sum(1 for _ in tree.find_data("restriction"))
     tokens = list(tree.scan_values(lambda v: isinstance(v, Token)))
     particles = sum(1 for t in tokens if t.type == "PARTICLE")
-    return (nested, restrictions, -particles, len(tokens))
+    kinds = sum(1 for t in tokens if t.type == WordClass.KIND.terminal)
+    return (nested, restrictions, -particles, len(tokens), kinds)

@@ -21,6 +21,7 @@ from rosie_cli.events import AgentSaid, QuestionKind, Rejected
 from rosie_cli.grammar.messages import (
     Command,
     Conditional,
+    Determiner,
     Message,
     NewVerb,
     Placement,
@@ -168,8 +169,12 @@ def _with_command(message: Message, change: Callable[[Command], Command]) -> Mes
 
 
 def _placed(command: Command, relation: str, answer: Placement) -> Command:
+    """The destination with the relation chosen; "it" in the answer is what was asked about
+    ("On top of it."), another noun phrase a destination named anew ("Into the box.")."""
     assert command.destination is not None
-    target = answer.target or command.destination.target
+    target = answer.target
+    if target is None or target.determiner is Determiner.IT:
+        target = command.destination.target
     return replace(command, destination=RelationPhrase(relation, target))
 
 

@@ -41,6 +41,7 @@ if TYPE_CHECKING:
     from rosie_cli.agent import Agent
 
 _NOT_TASKS = {"pick": "pick up", "switch": "switch on", "set": "set down"}
+NOTHING = "nothing"
 #: Commands whose new entities are thoughts about this task, not things in the world.
 _MENTAL_WORDS = frozenset({"remember", "recall", "ask", "say", "describe"})
 
@@ -126,6 +127,11 @@ class Grounder:
             relation = self._destination(command, target)
             args.append(Arg("arg2", self._ref(bound, target), relation))
         if command.until is not None:
+            if command.until.subject.head == NOTHING:
+                raise DialogueError("I can't go on until I see nothing: say what to look for.",
+                                    text=command.text,
+                                    examples=("Scan until you see the mug.",
+                                              "Explore until the stapler is visible."))
             subject = self._ref(bound, self.resolve(command.until.subject))
             args.append(Arg("until", subject, command.until.name))
         return args

@@ -28,7 +28,7 @@ from rosie_cli.grammar.parser import SentenceParser
 @pytest.fixture(scope="module")
 def parser() -> SentenceParser:
     names = {"mary": "mary", "dana": "dana", "alice": "alice", "storage room": "storage room",
-             "living room": "living room", "kitchen": "kitchen"}
+             "living room": "living room", "kitchen": "kitchen", "pepper": "pepper"}
     return SentenceParser(Lexicon.load().with_names(names))
 
 
@@ -135,6 +135,20 @@ def test_a_name_made_of_lexicon_words_is_read_as_the_name(parser: SentenceParser
     target = message.destination.target
     assert target.determiner is Determiner.NAME and target.name in ("storage room",
                                                                     "living room")
+
+
+def test_a_name_that_is_a_noun_is_read_as_the_name(parser: SentenceParser) -> None:
+    message = parser.parse("Give the soda to Pepper.")
+    assert isinstance(message, Command) and message.destination is not None
+    assert message.destination.target == NounPhrase(Determiner.NAME, name="pepper",
+                                                    text="Pepper")
+    # and as an object too: the person, not a pepper (the condiment, as a kind)
+    named = parser.parse("Describe Pepper.")
+    assert isinstance(named, Command) and named.object is not None
+    assert named.object.name == "pepper"
+    bare = SentenceParser(Lexicon.load()).parse("Describe pepper.")  # nobody called so
+    assert isinstance(bare, Command) and bare.object is not None
+    assert (bare.object.determiner, bare.object.head) == (Determiner.A, "pepper")
 
 
 def test_to_stays_to_in_the_grammar(parser: SentenceParser) -> None:
