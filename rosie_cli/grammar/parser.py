@@ -12,7 +12,7 @@ from lark.visitors import CollapseAmbiguities
 
 from rosie_cli.errors import InputError, ParseError, Span, UnknownWordError
 from rosie_cli.grammar.lexicon import TERMINAL_CLASSES, Lexicon, Table, WordClass
-from rosie_cli.grammar.messages import Command, Conditional, Message, NewVerb
+from rosie_cli.grammar.messages import Command, Message, NewVerb
 from rosie_cli.grammar.transformer import MessageBuilder
 
 WORD = re.compile(r"[a-z0-9][a-z0-9'-]*(?:\.\d+)?")
@@ -150,7 +150,9 @@ class SentenceParser:
     def _new_verb(self, sentence: str, lowered: str, unknown: UnknownWordError
                   ) -> NewVerb | None:
         """The unknown word as the verb of a command: with a known verb in its place, the
-        sentence reads as a command of that verb (and every other word is known)."""
+        sentence reads as a command of that verb (and every other word is known). Only a
+        command: a conditional step is said while a task is taught, when an unknown word is
+        only that (see interaction/interpret.py)."""
         span = unknown.span
         stand_in = next((v for v in self._stand_ins if v not in lowered), None)
         if unknown.hint or span is None or stand_in is None:
@@ -163,8 +165,7 @@ class SentenceParser:
             readings = self._parsed(replaced, replaced)
         except InputError:
             return None
-        commands = [r.command if isinstance(r, Conditional) else r for r in readings]
-        if not any(isinstance(c, Command) and c.verb == meaning for c in commands):
+        if not any(isinstance(r, Command) and r.verb == meaning for r in readings):
             return None
         return NewVerb(unknown.word, span.start, span.end, text=sentence)
 

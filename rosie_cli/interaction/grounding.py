@@ -144,8 +144,10 @@ class Grounder:
             return command.destination.relation
         relation = meant_relation(command, target, self.agent.memory, self.agent.ontology)
         if relation is None:
-            raise Unclear(Doubt.RELATION, templates.relation_question(target.phrase or "it"),
-                          (ON, IN))
+            what = target.phrase
+            if target.handle is not None and what.lower() in ("", "it", "this"):
+                what = f"the {self.agent.describer.entity(target.handle)}"
+            raise Unclear(Doubt.RELATION, templates.relation_question(what), (ON, IN))
         return relation
 
     def _remember_args(self, command: Command, bound: Bound) -> list[Arg]:

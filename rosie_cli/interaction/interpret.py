@@ -316,6 +316,7 @@ class Interpreter:
         raise DialogueError(f"I asked what to do next for {tcn.word}.", text=_text(message),
                             examples=("Pick up the fork.", "Open the fridge."))
 
+
 def _holds(condition: tuple[Fact, ...], state: State) -> bool:
     """Whether a subtask's condition holds now (a ``not`` fact: that it does not hold)."""
     return all((Fact(f.name[len(NEGATED):], f.args) not in state) if f.name.startswith(NEGATED)

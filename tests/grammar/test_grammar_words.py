@@ -172,7 +172,6 @@ def test_a_placement_answers_on_or_in(parser: SentenceParser, text: str, relatio
 @pytest.mark.parametrize(("text", "word", "start"), [
     ("Polish the table.", "polish", 0), ("Guide Alice.", "guide", 0),
     ("Please polish the table.", "polish", 7), ("Polish.", "polish", 0),
-    ("If there is a fork then polish the table.", "polish", 24),
 ])
 def test_an_unknown_word_in_a_verb_place_may_be_a_new_verb(parser: SentenceParser, text: str,
                                                            word: str, start: int) -> None:
@@ -185,6 +184,7 @@ def test_an_unknown_word_in_a_verb_place_may_be_a_new_verb(parser: SentenceParse
     ("Moev the fork.", 'Did you mean "move"?'),  # a typo of a known verb
     ("Go to the attic.", ""),  # not in a verb's place
     ("Polish the zorp.", ""),  # another word no entry knows
+    ("If there is a fork then polish the table.", ""),  # a step: said while teaching
 ])
 def test_an_unknown_word_that_is_not_a_new_verb(parser: SentenceParser, text: str,
                                                 hint: str) -> None:
