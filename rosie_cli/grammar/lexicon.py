@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from enum import StrEnum
 from importlib import resources
 from types import MappingProxyType
+from typing import Any
 
 
 class WordClass(StrEnum):
@@ -139,12 +140,42 @@ class Lexicon:
         return frozenset(out)
 
     def terminal_regex(self, word_class: WordClass) -> str:
-        """A regular expression matching any entry of the class, longest entries first."""
-        entries = sorted(self.classes[word_class], key=lambda w: (-len(w), w))
+        """A regular expression matching any entry of the class as whole words, the longest
+        entry first; written as a tree of common prefixes, so that matching it at a position
+        (the parser does, for every word class it expects there) is quick."""
+        entries = self.classes[word_class]
         if not entries:
             return r"(?!x)x"
-        alternatives = "|".join(r"\s+".join(map(re.escape, e.split())) for e in entries)
-        return rf"(?:{alternatives})(?![a-z0-9'-])"
+        trie: dict[str, Any] = {}
+        for entry in entries:
+            node = trie
+            for unit in _units(entry):
+                node = node.setdefault(unit, {})
+            node[""] = {}
+        return rf"{_trie_regex(trie)}(?![a-z0-9'-])"
+
+
+def _units(entry: str) -> list[str]:
+    """An entry as regex pieces: each character escaped, the spaces between words ``\\s+``."""
+    out: list[str] = []
+    for i, word in enumerate(entry.split()):
+        if i:
+            out.append(r"\s+")
+        out += [re.escape(ch) for ch in word]
+    return out
+
+
+def _trie_regex(node: dict[str, Any]) -> str:
+    """The regex of a prefix tree: longer continuations are tried before an entry ends."""
+    branches = sorted((unit, child) for unit, child in node.items() if unit)
+    ends = "" in node
+    if not branches:
+        return ""
+    alternatives = [unit + _trie_regex(child) for unit, child in branches]
+    body = alternatives[0] if len(alternatives) == 1 else f"(?:{'|'.join(alternatives)})"
+    if ends:
+        return f"(?:{body})?"
+    return body
 
 
 def _compound_numbers(numbers: Mapping[str, str], kinds: Mapping[str, list[str]]

@@ -205,3 +205,22 @@ def test_a_learned_verb_is_a_verb(parser: SentenceParser) -> None:
     taught = SentenceParser(parser.lexicon.with_verbs({"polish": "polish"}))
     message = taught.parse("Polish the table.")
     assert isinstance(message, Command) and message.verb == "polish"
+
+
+def test_each_terminal_matches_its_entries_whole_and_longest_first() -> None:
+    import re
+
+    from rosie_cli.grammar.lexicon import WordClass
+
+    lexicon = Lexicon.load().with_names({"mary": "mary", "storage room": "storage room"})
+    for word_class in WordClass:
+        regex = re.compile(lexicon.terminal_regex(word_class))
+        for entry in lexicon.classes[word_class]:
+            spaced = entry.replace(" ", "   ")
+            match = regex.match(spaced + " x")
+            assert match is not None and match.group() == spaced, (word_class, entry)
+            assert regex.match(entry + "x") is None or \
+                regex.match(entry + "x").group() != entry  # type: ignore[union-attr]
+    relation = re.compile(lexicon.terminal_regex(WordClass.RELATION))
+    assert relation.match("on top of the table").group() == "on top of"  # type: ignore
+    assert relation.match("on the table").group() == "on"  # type: ignore[union-attr]
