@@ -204,7 +204,7 @@ def _crosses(ax: Array, ay: Array, dx: Array, dy: Array, hl: Array, hw: Array
     for a, d, h in ((ax, dx, hl), (ay, dy, hw)):
         flat = np.abs(d) < 1e-12
         inside &= ~flat | (np.abs(a) <= h)
-        with np.errstate(divide="ignore", invalid="ignore"):
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             t1 = np.where(flat, -np.inf, (-h - a) / d)
             t2 = np.where(flat, np.inf, (h - a) / d)
         lo = np.maximum(lo, np.minimum(t1, t2))

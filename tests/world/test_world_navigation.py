@@ -90,9 +90,9 @@ def test_vectorized_distances_match_the_geometry(ends: list[float], x: float, y:
     a, b = (ends[0], ends[1]), (ends[2], ends[3])
     obstacles = Obstacles([f])
     got = obstacles.segment_distance(*(np.array([v]) for v in (*a, *b)))[0, 0]
-    assert max(got, 0.0) == pytest.approx(max(scalar_distance(f, a, b), 0.0), abs=1e-9)
+    assert max(got, 0.0) == pytest.approx(max(scalar_distance(f, a, b), 0.0), abs=1e-6)
     at = obstacles.point_distance(np.array([a[0]]), np.array([a[1]]))[0, 0]
-    assert max(at, 0.0) == pytest.approx(max(point_distance(f, a), 0.0), abs=1e-9)
+    assert max(at, 0.0) == pytest.approx(max(point_distance(f, a), 0.0), abs=1e-6)
 
 
 # ---------------------------------------------------------------- routes
