@@ -109,7 +109,7 @@ def test_an_answer_naming_another_place_and_stop(house: Session) -> None:
 
 def test_to_what_affords_neither_is_refused(house: Session) -> None:
     with pytest.raises(DialogueError, match="neither a surface nor a receptacle"):
-        house.say("Move the mug to the box.")
+        house.say("Move the mug to the stapler.")
     assert not house.waiting and "move1" not in house.agent.tcns
 
 

@@ -28,3 +28,18 @@ def test_unknown_supercategory_is_reported_with_its_line() -> None:
     with pytest.raises(FileProblem) as caught:
         Ontology.from_text("entity1 entity none1\n  fork1 fork utensil1\n", "o.txt")
     assert caught.value.line == 2 and "utensil1" in caught.value.message
+
+
+def test_the_agent_and_the_world_agree_on_what_things_afford() -> None:
+    """What the ontology says a category affords (the agent plans with it) is what the world's
+    catalogue simulates: no 'put it on the oven' planned that the world refuses."""
+    from rosie_cli.world.catalogue import default_catalogue
+
+    catalogue, ontology = default_catalogue(), default_ontology()
+    for category in catalogue.categories():
+        assert category in ontology, category
+        info, affords = catalogue.info(category), set(ontology.affordances(category))
+        simulated = {"surface": info.surface, "receptacle": info.receptacle,
+                     "openable": info.openable, "grabbable": info.grabbable}
+        for affordance, yes in simulated.items():
+            assert yes == (affordance in affords), (category, affordance)

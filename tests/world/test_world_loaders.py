@@ -104,7 +104,7 @@ def test_blocksworld_box_objects(maps_dir: Path) -> None:
 INFO_INITIAL = {
     "pantry": ObjectState.OPEN, "fridge": ObjectState.CLOSED, "drawer": ObjectState.CLOSED,
     "cupboard": ObjectState.CLOSED, "cabinet": ObjectState.CLOSED,
-    "microwave": ObjectState.CLOSED, "stove": ObjectState.NOT_ACTIVATED,
+    "microwave": ObjectState.CLOSED, "stove": ObjectState.CLOSED,
     "alarm": ObjectState.NOT_ACTIVATED, "button": ObjectState.NOT_ACTIVATED,
 }
 
