@@ -17,11 +17,20 @@ from rosie_cli.faces.script import ScriptRunner, read_script
 from rosie_cli.session import Session, SessionConfig
 
 TRANSCRIPTS = Path(__file__).resolve().parents[1] / "transcripts"
+TEST_WORLDS = TRANSCRIPTS.parent / "tests" / "worlds"
+
+
+def world_of(path: Path) -> str | None:
+    """As the golden tests run them: the folder's built-in world, or our test world of its
+    name."""
+    if path.parent == TRANSCRIPTS:
+        return None
+    own = TEST_WORLDS / f"{path.parent.name}.world"
+    return str(own) if own.exists() else path.parent.name
 
 
 def run_once(path: Path) -> tuple[float, int, float]:
-    world = None if path.parent == TRANSCRIPTS else path.parent.name
-    session = Session(SessionConfig(world=world))
+    session = Session(SessionConfig(world=world_of(path)))
     try:
         lines = read_script(path)
         started = time.perf_counter()

@@ -11,6 +11,8 @@ from rosie_cli.session import Session, SessionConfig
 
 ROOT = Path(__file__).resolve().parents[1]
 TRANSCRIPTS = ROOT / "transcripts"
+#: worlds of our own that transcripts run in (transcripts/annex/ in tests/worlds/annex.world)
+TEST_WORLDS = ROOT / "tests" / "worlds"
 SHARED_MAPS = ROOT.parent / "shared" / "rosie-maps"
 
 

@@ -16,13 +16,18 @@ import pytest
 from rosie_cli.faces.script import ScriptRunner, check, parse_script, read_script
 from rosie_cli.session import Session, SessionConfig
 
-from .conftest import TRANSCRIPTS
+from .conftest import TEST_WORLDS, TRANSCRIPTS
 
 SCRIPTS = sorted(TRANSCRIPTS.rglob("*.script"))
 
 
 def world_of(script: Path) -> str | None:
-    return None if script.parent == TRANSCRIPTS else script.parent.name
+    """None (the default kitchen) at the top; in a subfolder, the built-in world of its name,
+    or our own test world of its name (tests/worlds/NAME.world)."""
+    if script.parent == TRANSCRIPTS:
+        return None
+    own = TEST_WORLDS / f"{script.parent.name}.world"
+    return str(own) if own.exists() else script.parent.name
 
 
 def run_script(path: Path) -> tuple[list[str], dict[str, object]]:

@@ -55,7 +55,7 @@ class Words:
         """Why it cannot go on with ``task``, then the question and what else one can say.
         A step with no words of its own (go-to-waypoint) is said as the task it is for."""
         if not self._said(problem.op.task):
-            problem = Problem(task, problem.failure, problem.blocker)
+            problem = problem.of(task)
         return f"{self.could_not(problem)} What do I do next for {task_word(task.task)}? " \
                f"{STOP_HINT}"
 
@@ -66,9 +66,9 @@ class Words:
             if memory.has(StateWord.CLOSED.value, blocker) and memory.has("door", blocker):
                 return f"{self._the(blocker)} is closed"
             return f"{self._the(blocker)} is in the way"
-        if problem.failure is Failure.NO_PATH and blocker is None:
-            return "there is no way there" if problem.op.task.startswith("go-to") else \
-                FAILURE_REASONS[Failure.NO_PATH]
+        if problem.failure is Failure.NO_PATH and not problem.obstructed and \
+                problem.op.task.startswith("go-to"):
+            return "there is no way there"
         return FAILURE_REASONS.get(problem.failure) if problem.failure is not None else None
 
     def doing(self, op: Op) -> str:

@@ -91,6 +91,8 @@ class Body:
             result = self._send(task.motor, op)
         if result.command is MotorCommand.MOVE_TO and op.args:
             self._obstructed(op.args[0].value, result)
+        elif result.command is MotorCommand.GO_TO_XY and not result.ok:
+            self._look_at_blocker(result)
         if result.ok and result.command is MotorCommand.PUT_DOWN:
             self._placed(op)
         elif result.ok and result.command in (MotorCommand.GIVE, MotorCommand.SAY):
@@ -132,11 +134,20 @@ class Body:
             return
         if result.blocker is None or target not in memory:
             return
-        self.robot.execute(MotorCommand.FACE, result.blocker)  # look at what is in the way
-        self.perceive()
+        self._look_at_blocker(result)
         blocker = self.handle_of(result.blocker)
         if blocker is not None and memory.has(StateWord.OPEN.value, blocker):
             memory.add_fact(Fact(BLOCKS, (blocker, target)))
+
+    def _look_at_blocker(self, result: CommandResult) -> None:
+        """Look at what the controller says is in the way (unless it is in sight), so that the
+        agent knows it: what it is, and whether it is open."""
+        seen = self.handle_of(result.blocker)
+        if result.blocker is None or (seen is not None and
+                                      self.memory.has(StateWord.VISIBLE.value, seen)):
+            return
+        self.robot.execute(MotorCommand.FACE, result.blocker)
+        self.perceive()
 
     def _addressed(self, op: Op, command: MotorCommand) -> None:
         """Action knowledge: the person it gave something to holds it; the person it spoke

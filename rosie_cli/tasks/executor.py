@@ -72,6 +72,8 @@ class Executor:
         #: the task last instructed at the top of the stack
         self.last_root: str | None = None
         self._renamed: dict[str, str] = {}
+        #: the last command that failed, since the last one that succeeded
+        self._cause: Problem | None = None
 
     # ---- entry points -------------------------------------------------------------------
     def start(self, op: Op) -> TaskSegment:
@@ -229,11 +231,13 @@ class Executor:
             segment.awaiting = op  # done when the answer comes
             return Pause(PauseKind.AWAIT_ANSWER, segment, op.args[0].value)
         elif result.ok:
+            self._cause = None
             self._completed(segment, op, decided)
         else:
             segment.episodes.pop()
             segment.last_failure = result.failure
-            segment.problem = Problem(op, result.failure, result.blocker)
+            segment.problem = Problem(op, result.failure, result.blocker, result.obstructed)
+            self._cause = segment.problem
             self._failed(segment, op, result.detail or (result.failure.value
                                                          if result.failure else "failed"))
         return None
@@ -251,7 +255,8 @@ class Executor:
         if blocker is not None and op.args and self.rt.voice is not None and \
                 Fact(BLOCKS, (blocker, op.args[0].value)) in self.rt.memory.state():
             self.rt.events.emit(AgentSaid(self.rt.voice.obstructed(blocker, op.args[0].value)))
-        return Outcome(result.ok, result.detail or "", result.failure, blocker)
+        return Outcome(result.ok, result.detail or "", result.failure, blocker,
+                       result.blocker is not None)
 
     def answered(self, segment: TaskSegment) -> None:
         """The answer to the question the ask task asked came: its primitive is done."""
@@ -273,13 +278,16 @@ class Executor:
         self.rt.events.emit(TaskEnded(segment.depth, segment.label, failed))
         parent = self.stack.top
         inner = segment.problem or Problem(segment.op, segment.last_failure)
+        if inner.failure is None and inner.blocker is None and self._cause is not None:
+            # it failed for no reason of its own (a step it gave up on): the last command
+            # that failed says why
+            inner = self._cause.of(inner.op)
         if parent is None:
-            self.failed_task = Problem(segment.op, inner.failure, inner.blocker) \
-                if failed else None
+            self.failed_task = inner.of(segment.op) if failed else None
             return
         if failed:
             parent.episodes.pop()
-            parent.problem = Problem(segment.op, inner.failure, inner.blocker)
+            parent.problem = inner.of(segment.op)
             self._failed(parent, segment.op, "the subtask failed")
         else:
             self._completed(parent, segment.op, segment.started_as)

@@ -43,6 +43,8 @@ class Outcome:
     failure: Failure | None = None
     #: what was in the way (an entity handle), when something was
     blocker: str | None = None
+    #: something was in the way (the agent may not know what)
+    obstructed: bool = False
 
 
 @dataclass

@@ -21,6 +21,12 @@ class Problem:
     op: Op
     failure: Failure | None = None
     blocker: str | None = None
+    #: something was in the way, whether or not the agent knows what
+    obstructed: bool = False
+
+    def of(self, op: Op) -> Problem:
+        """The same cause, for the task that had ``op`` fail."""
+        return Problem(op, self.failure, self.blocker, self.obstructed)
 
 
 @dataclass

@@ -304,22 +304,37 @@ class RobotController:
     def _put_on_floor(self, entity: Entity) -> CommandResult:
         """On the floor: in view in front of the robot if there is room, else it turns to the
         nearest free direction (left before right) first, so it still sees the object; spots
-        with room to stand beside them later come first."""
+        with room to stand beside them later come first, and spots it would not see (tucked
+        between furniture) last."""
         command = MotorCommand.PUT_DOWN
         robot = self._scene.robot
         others = obstacles(self._scene, {entity.id})
-        passes = ((FLOOR_ROOM_TO_STAND, FLOOR_IN_VIEW), (SPOT_CLEARANCE, FLOOR_IN_VIEW),
-                  (FLOOR_ROOM_TO_STAND, FLOOR_DIRECTIONS), (SPOT_CLEARANCE, FLOOR_DIRECTIONS))
-        for clearance, directions in passes:
+        passes = ((FLOOR_ROOM_TO_STAND, FLOOR_IN_VIEW, True),
+                  (SPOT_CLEARANCE, FLOOR_IN_VIEW, True),
+                  (FLOOR_ROOM_TO_STAND, FLOOR_DIRECTIONS, True),
+                  (SPOT_CLEARANCE, FLOOR_DIRECTIONS, True),
+                  (SPOT_CLEARANCE, FLOOR_DIRECTIONS, False))
+        for clearance, directions, seen in passes:
             for turn in directions:
                 heading = robot.yaw + math.radians(turn)
                 spot = floor_spot_in_front(entity.box, robot.x, robot.y, heading, robot.radius)
-                if self._floor_free(spot, clearance, others):
+                if self._floor_free(spot, clearance, others) and \
+                        (not seen or self._in_sight(spot, heading)):
                     turning = self._turn_to(heading)
                     self._scene.release(spot)
                     return succeeded(command, DURATIONS[command] + turning,
                                      f"put {entity.id} down on the floor")
         return failed(command, Failure.NO_ROOM, "no free floor around the robot")
+
+    def _in_sight(self, spot: Box, heading: float) -> bool:
+        """Whether the camera, turned to ``heading``, would see most of the spot."""
+        robot = self._scene.robot
+        saved = robot.yaw
+        robot.yaw = heading
+        try:
+            return self._perception.line_of_sight(spot) >= PLACE_IN_SIGHT
+        finally:
+            robot.yaw = saved
 
     def _floor_free(self, spot: Box, clearance: float, others: list[Box]) -> bool:
         column = Box(spot.x, spot.y, FLOOR_COLUMN / 2, spot.yaw, spot.length + 2 * clearance,
