@@ -61,9 +61,7 @@ class Agent:
                          Anchoring(self.memory, ontology, self.rooms))
         self.rules = RuleStore()
         self.tcns: dict[str, TaskConceptNetwork] = {}
-        for task in INNATE_TASKS:
-            self.tcns[task.handle] = build_tcn(task)
-            self.rules.extend(build_rules(task, config.variant))
+        self._know_innate_tasks()
         self.describer = templates.Describer(self.memory, lexicon.classes[WordClass.COLOR].values(),
                                              lexicon.classes[WordClass.MODIFIER].values())
         self.words = Words(self.describer, english_verbs(lexicon.classes[WordClass.VERB],
@@ -86,6 +84,11 @@ class Agent:
         self.body.perceived = self._record_moment
         self.body.describe = self.describer.sentence
         self.body.describe_short = self.describer.entity
+
+    def _know_innate_tasks(self) -> None:
+        for task in INNATE_TASKS:
+            self.tcns[task.handle] = build_tcn(task)
+            self.rules.extend(build_rules(task, self.config.variant))
 
     def wake(self) -> None:
         """Learn the building's map, then look around once, so what is in the open is

@@ -15,6 +15,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from rosie_cli.world.entities import ROBOT_RADIUS, hand_layout
+from rosie_cli.world.floor import FLOOR_COLUMN
 from rosie_cli.world.geometry import grown, overlaps, segment_box_distance
 from rosie_cli.world.placement import SPOT_CLEARANCE, Area, free_spot
 from rosie_cli.world.scene import Scene
@@ -29,7 +30,6 @@ ROUTE_MARGIN = 0.1
 #: round (so it is in the camera's view from there, not under it).
 WAYPOINT_CLEARANCE = 1.0
 #: Height (m) that must be free above a floor spot.
-FLOOR_COLUMN = 1.9
 #: How far (m) inside a room's rectangle a spot must stay.
 ROOM_MARGIN = 0.05
 

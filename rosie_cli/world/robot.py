@@ -25,27 +25,22 @@ from rosie_cli.world.catalogue import PhysicalKind
 from rosie_cli.world.clock import SimClock
 from rosie_cli.world.driving import DRIVE_SPEED, Driver, failed, succeeded
 from rosie_cli.world.entities import Entity
+from rosie_cli.world.floor import PUT_DOWN_S, Floor
 from rosie_cli.world.geometry import (
     angle_between,
     circle_hits_box,
     heading_to,
     is_reachable,
-    overlaps,
 )
 from rosie_cli.world.handling import (
     deep_in_reach,
     find_spot,
     front_of,
-    obstacles,
     set_open,
     slide_blocker,
 )
 from rosie_cli.world.navigation import Navigator
 from rosie_cli.world.perception import Perception, robot_state
-from rosie_cli.world.placement import (
-    SPOT_CLEARANCE,
-    floor_spot_in_front,
-)
 from rosie_cli.world.scene import Scene
 from rosie_cli.world.social import Social
 from rosie_cli.world.timers import switch
@@ -53,7 +48,7 @@ from rosie_cli.world.types import Box, CommandResult, Failure, MotorCommand, Rel
 
 DURATIONS = {
     MotorCommand.PICK_UP: 3.0,
-    MotorCommand.PUT_DOWN: 3.0,
+    MotorCommand.PUT_DOWN: PUT_DOWN_S,
     MotorCommand.OPEN: 2.0,
     MotorCommand.CLOSE: 2.0,
     MotorCommand.TURN_ON: 1.5,
@@ -64,14 +59,6 @@ DURATIONS = {
 _BASE_COMMANDS = frozenset({MotorCommand.TURN, MotorCommand.GO_TO_XY, MotorCommand.DRIVE,
                             MotorCommand.STOP})
 
-#: Directions (degrees from the robot's heading) tried for putting something on the floor.
-FLOOR_DIRECTIONS = (0, 25, -25, 45, -45, 90, -90, 135, -135, 180)
-#: Of those, the ones that need no turn to keep the object in the camera's view.
-FLOOR_IN_VIEW = FLOOR_DIRECTIONS[:5]
-#: Clearance around a floor spot that leaves room for the robot to stand beside it later.
-FLOOR_ROOM_TO_STAND = 0.7
-#: Height that must be free above a floor spot (nothing put under a counter's overhang).
-FLOOR_COLUMN = 1.9
 
 
 class RobotController:
@@ -84,6 +71,7 @@ class RobotController:
         self._driver = Driver(scene)
         self._approach = Approach(scene, perception, self._driver)
         self._social = Social(scene, perception)
+        self._floor = Floor(scene, perception, self._driver)
 
     @property
     def navigator(self) -> Navigator:
@@ -230,7 +218,7 @@ class RobotController:
             if destination is not None:
                 return failed(command, Failure.BAD_DESTINATION,
                              f"say whether to put {entity.id} on or in {destination}")
-            return self._put_on_floor(entity)
+            return self._floor.put_down(entity)
         if destination is None:
             raise ValueError("PUT_DOWN with a relation needs a destination id")
         dest = self._scene.entities.get(destination)
@@ -300,48 +288,6 @@ class RobotController:
         if not result.ok or not is_reachable(self.state(), spot):
             return None, result.duration_s
         return spot, result.duration_s
-
-    def _put_on_floor(self, entity: Entity) -> CommandResult:
-        """On the floor: in view in front of the robot if there is room, else it turns to the
-        nearest free direction (left before right) first, so it still sees the object; spots
-        with room to stand beside them later come first, and spots it would not see (tucked
-        between furniture) last."""
-        command = MotorCommand.PUT_DOWN
-        robot = self._scene.robot
-        others = obstacles(self._scene, {entity.id})
-        passes = ((FLOOR_ROOM_TO_STAND, FLOOR_IN_VIEW, True),
-                  (SPOT_CLEARANCE, FLOOR_IN_VIEW, True),
-                  (FLOOR_ROOM_TO_STAND, FLOOR_DIRECTIONS, True),
-                  (SPOT_CLEARANCE, FLOOR_DIRECTIONS, True),
-                  (SPOT_CLEARANCE, FLOOR_DIRECTIONS, False))
-        for clearance, directions, seen in passes:
-            for turn in directions:
-                heading = robot.yaw + math.radians(turn)
-                spot = floor_spot_in_front(entity.box, robot.x, robot.y, heading, robot.radius)
-                if self._floor_free(spot, clearance, others) and \
-                        (not seen or self._in_sight(spot, heading)):
-                    turning = self._turn_to(heading)
-                    self._scene.release(spot)
-                    return succeeded(command, DURATIONS[command] + turning,
-                                     f"put {entity.id} down on the floor")
-        return failed(command, Failure.NO_ROOM, "no free floor around the robot")
-
-    def _in_sight(self, spot: Box, heading: float) -> bool:
-        """Whether the camera, turned to ``heading``, would see most of the spot."""
-        robot = self._scene.robot
-        saved = robot.yaw
-        robot.yaw = heading
-        try:
-            return self._perception.line_of_sight(spot) >= PLACE_IN_SIGHT
-        finally:
-            robot.yaw = saved
-
-    def _floor_free(self, spot: Box, clearance: float, others: list[Box]) -> bool:
-        column = Box(spot.x, spot.y, FLOOR_COLUMN / 2, spot.yaw, spot.length + 2 * clearance,
-                     spot.width + 2 * clearance, FLOOR_COLUMN)
-        if any(overlaps(column, other) for other in others):
-            return False
-        return self._scene.spec.room_at(spot.x, spot.y) == self._scene.robot_room()
 
     def _open_close(self, command: MotorCommand, entity: Entity) -> CommandResult:
         if not entity.openable:
