@@ -201,27 +201,13 @@ class Approach:
         return duration + self._driver.turn_to(heading_to(x, y, facing.x, facing.y))
 
     def _place_in_sight_from(self, pose: Pose, place: Box) -> bool:
-        robot = self._scene.robot
-        saved = (robot.x, robot.y, robot.yaw)
-        robot.x, robot.y = pose.x, pose.y
-        robot.yaw = heading_to(pose.x, pose.y, place.x, place.y)
-        self._scene.update_held()
-        try:
+        with self._scene.looking_from(pose.x, pose.y,
+                                      heading_to(pose.x, pose.y, place.x, place.y)):
             return (self._perception.in_view(place)
                     and self._perception.line_of_sight(place) >= PLACE_IN_SIGHT)
-        finally:
-            robot.x, robot.y, robot.yaw = saved
-            self._scene.update_held()
 
     def _visible_from(self, pose: Pose, entity: Entity) -> bool:
         """Whether the entity would be visible from the pose, facing it."""
-        robot = self._scene.robot
-        saved = (robot.x, robot.y, robot.yaw)
-        robot.x, robot.y = pose.x, pose.y
-        robot.yaw = heading_to(pose.x, pose.y, entity.box.x, entity.box.y)
-        self._scene.update_held()
-        try:
+        box = entity.box
+        with self._scene.looking_from(pose.x, pose.y, heading_to(pose.x, pose.y, box.x, box.y)):
             return self._perception.is_visible(entity.id)
-        finally:
-            robot.x, robot.y, robot.yaw = saved
-            self._scene.update_held()

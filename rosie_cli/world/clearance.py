@@ -49,11 +49,6 @@ class Footprint:
     def of_box(cls, name: str, box: Box) -> Footprint:
         return cls(name, box.x, box.y, box.yaw, box.length / 2, box.width / 2)
 
-    def key(self) -> tuple[float, ...]:
-        """What the roadmap depends on (rounded, so that equal footprints compare equal)."""
-        return (round(self.x, 4), round(self.y, 4), round(self.yaw, 4), round(self.hl, 4),
-                round(self.hw, 4), float(self.disc))
-
     def corners(self, grow: float) -> list[tuple[float, float]]:
         """Points around the footprint at least ``grow`` from it: the corners of the grown
         rectangle, or a hexagon around the grown disc."""

@@ -67,12 +67,8 @@ class Floor:
     def _in_sight(self, spot: Box, heading: float) -> bool:
         """Whether the camera, turned to ``heading``, would see most of the spot."""
         robot = self._scene.robot
-        saved = robot.yaw
-        robot.yaw = heading
-        try:
+        with self._scene.looking_from(robot.x, robot.y, heading):
             return self._perception.line_of_sight(spot) >= PLACE_IN_SIGHT
-        finally:
-            robot.yaw = saved
 
     def _floor_free(self, spot: Box, clearance: float, others: list[Box]) -> bool:
         column = Box(spot.x, spot.y, FLOOR_COLUMN / 2, spot.yaw, spot.length + 2 * clearance,

@@ -176,6 +176,7 @@ class Roadmap:
                 return None
             path = nx.astar_path(self.graph, _START, _GOAL, heuristic=self._straight,
                                  weight="weight")
+            return [self.xy[n] for n in path]
         except nx.NetworkXNoPath:
             return None
         finally:
@@ -183,10 +184,6 @@ class Roadmap:
                 if self.graph.has_node(ident):
                     self.graph.remove_node(ident)
                 self.xy.pop(ident, None)
-        return [self.xy_of(n, start, goal) for n in path]
-
-    def xy_of(self, node: int, start: Point, goal: Point) -> Point:
-        return start if node == _START else goal if node == _GOAL else self.xy[node]
 
     def _straight(self, u: int, v: int) -> float:
         return math.dist(self.xy[u], self.xy[v])
@@ -283,18 +280,23 @@ class Navigator:
         region = spec.room_at(*goal)
         if self.free_at(*goal, obstacles):
             return [goal]
-        rings = [(goal[0] + r * math.cos(a), goal[1] + r * math.sin(a))
-                 for r in np.arange(1, int(FREE_SPOT_RADIUS / _RING_STEP) + 1) * _RING_STEP
-                 for a in np.arange(_RING_ANGLES) * (2 * math.pi / _RING_ANGLES)]
-        rings = [p for p in rings if spec.room_at(*p) == region]
-        if not rings:
+        room = spec.room(region) if region is not None else None
+        if room is None:
             return []
-        xs, ys = np.array([p[0] for p in rings]), np.array([p[1] for p in rings])
+        radii = np.repeat(np.arange(1, int(FREE_SPOT_RADIUS / _RING_STEP) + 1) * _RING_STEP,
+                          _RING_ANGLES)
+        angles = np.tile(np.arange(_RING_ANGLES) * (2 * math.pi / _RING_ANGLES),
+                         len(radii) // _RING_ANGLES)
+        xs, ys = goal[0] + radii * np.cos(angles), goal[1] + radii * np.sin(angles)
+        inside = (np.abs(xs - room.x) <= room.width / 2) & (np.abs(ys - room.y) <= room.height / 2)
+        xs, ys = xs[inside], ys[inside]
         free = obstacles.free(xs, ys, self.clearance + 1e-6)
         found: list[Point] = []
-        for point, ok in zip(rings, free, strict=True):
-            if ok and all(math.dist(point, f) > 2 * _RING_STEP for f in found):
-                found.append((float(point[0]), float(point[1])))
+        for x, y in zip(xs[free], ys[free], strict=True):
+            point = (float(x), float(y))
+            if spec.room_at(*point) == region and \
+                    all(math.dist(point, f) > 2 * _RING_STEP for f in found):
+                found.append(point)
                 if len(found) >= count:
                     break
         return found

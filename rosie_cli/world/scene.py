@@ -15,6 +15,8 @@ from __future__ import annotations
 import math
 import os
 import sys
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Any
 
@@ -305,6 +307,20 @@ class Scene:
             self._place_bodies(entity)
 
     # ------------------------------------------------------------------ queries
+
+    @contextmanager
+    def looking_from(self, x: float, y: float, yaw: float) -> Iterator[None]:
+        """The robot put at a pose for a question (what it would see from there), then put
+        back where it was."""
+        robot = self.robot
+        saved = (robot.x, robot.y, robot.yaw)
+        robot.x, robot.y, robot.yaw = x, y, yaw
+        self.update_held()
+        try:
+            yield
+        finally:
+            robot.x, robot.y, robot.yaw = saved
+            self.update_held()
 
     def room_of(self, entity_id: str) -> str | None:
         if entity_id == self.robot.held:
