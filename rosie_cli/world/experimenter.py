@@ -223,8 +223,21 @@ class Experimenter:
             blocker = slide_blocker(self._scene, entity)
             if blocker is not None:
                 raise self._error(f"{entity.id} cannot slide out: {blocker} is in the way")
+        if not want and entity.kind is PhysicalKind.DOOR:
+            blocker = self._in_doorway(entity)
+            if blocker is not None:
+                raise self._error(f"{entity.id} cannot close: {blocker} stands in the doorway")
         set_open(self._scene, entity, want)
         return f"{'opened' if want else 'closed'} {entity.id}"
+
+    def _in_doorway(self, door: Entity) -> str | None:
+        """What would be shut in the door's leaf: ``'the robot'``, an entity id, or None."""
+        robot = self._scene.robot
+        if circle_hits_box(robot.x, robot.y, robot.radius, door.box):
+            return "the robot"
+        leaf = grown(door.box, -SPOT_CLEARANCE / 2)
+        return next((e.id for e in self._scene.entities.values()
+                     if e.id != door.id and overlaps(leaf, e.box)), None)
 
     def _switch(self, verb: Verb, args: list[str]) -> str:
         self._arity(verb, args, (1,))
@@ -348,6 +361,8 @@ class Experimenter:
         """Refuse a box that would overlap anything but ``ignore``, a wall or the robot."""
         padded = grown(box, -SPOT_CLEARANCE / 2)
         for other_id, other in self._scene.entities.items():
+            if other.kind is PhysicalKind.DOOR and other.is_open:
+                continue  # an open door leaves its doorway free
             if other_id not in ignore and overlaps(padded, other.box):
                 raise self._error(f"impossible placement: {entity_id} would overlap {other_id}")
         if any(overlaps(padded, wall) for wall in self._scene.wall_boxes):

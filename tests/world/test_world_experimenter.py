@@ -388,3 +388,19 @@ def test_cmd_errors(kitchen: Simulation, line: str, fragments: list[str]) -> Non
     assert caught.value.command == line
     assert kitchen.facts() == before
     assert kitchen.experiment("CMD set-time 8 15 .") == "set the time to 08:15"  # goes on
+
+
+def test_a_door_does_not_close_on_what_stands_in_its_doorway() -> None:
+    annex = Path(__file__).resolve().parents[1] / "worlds" / "annex.world"
+    with Simulation.load(str(annex)) as sim:
+        sim.experiment("open door1")
+        sim.experiment("teleport robot 7.0 2.5 0")
+        with pytest.raises(ExperimenterError, match="the robot stands in the doorway"):
+            sim.experiment("close door1")
+        sim.experiment("teleport robot 6.0 2.5 0")
+        sim.experiment("teleport dana1 7.0 2.5 0")
+        with pytest.raises(ExperimenterError, match="dana1 stands in the doorway"):
+            sim.experiment("close door1")
+        assert "open(door1)" in sim.facts()
+        sim.experiment("teleport dana1 6.25 5.0 0")
+        assert sim.experiment("close door1") == "closed door1"
