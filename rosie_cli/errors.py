@@ -107,3 +107,11 @@ class ExperimenterError(RosieError):
 @dataclass
 class UsageError(RosieError):
     """A command-line or meta-command used wrongly."""
+
+
+@dataclass
+class InternalError(RosieError):
+    """A bug in rosie_cli met while doing an instruction: the Session caught it, stopped the
+    agent and put its knowledge back as it was before the instruction; the session goes on."""
+
+    kind: str = ""
