@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import random
 from collections.abc import Callable, Iterable
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 from rosie_cli.events import AgentSaid, EventLog
 from rosie_cli.grammar.lexicon import Lexicon, WordClass
@@ -42,6 +42,19 @@ from rosie_cli.world.types import KnownMap
 INNATE_HANDLES = frozenset(t.handle for t in INNATE_TASKS)
 
 
+@dataclass(frozen=True)
+class Checkpoint:
+    """What the agent knows (tasks, rules, long-term edges, verbs taught), taken before an
+    instruction so that a bug met while doing it leaves the knowledge as it was."""
+
+    tcns: dict[str, TaskConceptNetwork]
+    rules: RuleStore
+    edges: dict[tuple[str, str], str]
+    verbs: dict[str, str]
+    lexicon: Lexicon
+    parser: SentenceParser
+
+
 class Agent:
     def __init__(self, robot: Robot, sensors: Sensors, lexicon: Lexicon, ontology: Ontology,
                  config: AgentConfig, rng: random.Random, events: EventLog,
@@ -67,7 +80,8 @@ class Agent:
         self.words = Words(self.describer, english_verbs(lexicon.classes[WordClass.VERB],
                                                          lexicon.phrasal_verbs), self.tcns)
         runtime = Runtime(self.memory, self.rules, self.tcns, self.body, events,
-                          self.describer.op, config, rng, self.building, voice=self.words)
+                          self.describer.op, config, rng, self.building, voice=self.words,
+                          interrupted=interrupted)
         self.runtime = runtime
         self.executor = Executor(runtime, interrupted)
         self.discourse = DiscourseStack()
@@ -227,6 +241,24 @@ class Agent:
             if best is None or held > best[0]:
                 best = (held, rule)
         return best[1] if best else None
+
+    def checkpoint(self) -> Checkpoint:
+        return Checkpoint({h: t.copy() for h, t in self.tcns.items()}, self.rules.snapshot(),
+                          self.edges.snapshot(), dict(self.verbs), self.lexicon, self.parser)
+
+    def restore(self, checkpoint: Checkpoint) -> None:
+        """Know again exactly what was known at ``checkpoint`` (in place: the runtime and the
+        words share these stores), with no task running and no question open."""
+        self.executor.stack.clear()
+        self.executor.failed_task = None
+        self.discourse.clear()
+        self.mind.forget_task()
+        self.tcns.clear()
+        self.tcns.update({h: t.copy() for h, t in checkpoint.tcns.items()})
+        self.rules.restore(checkpoint.rules)
+        self.edges.restore(checkpoint.edges)
+        self.verbs = dict(checkpoint.verbs)
+        self.lexicon, self.parser = checkpoint.lexicon, checkpoint.parser
 
     def stop(self) -> None:
         """Stop every task (used when the person interrupts)."""

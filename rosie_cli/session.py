@@ -7,15 +7,19 @@ seeded generator, and simulated time never depends on the wall clock.
 
 from __future__ import annotations
 
+import functools
 import random
 import threading
 import time
+import traceback
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import ParamSpec, TypeVar
 
 from rosie_cli import views
 from rosie_cli.agent import Agent
-from rosie_cli.errors import UsageError
+from rosie_cli.errors import InternalError, RosieError, UsageError
 from rosie_cli.events import AgentSaid, Event, EventLog, ExperimenterDid, InstructorSaid
 from rosie_cli.grammar.lexicon import Lexicon
 from rosie_cli.memory.ontology import default_ontology
@@ -23,6 +27,37 @@ from rosie_cli.memory.persistence import Knowledge, load_knowledge, save_knowled
 from rosie_cli.tasks.runtime import AgentConfig
 from rosie_cli.tasks.tcn import TaskConceptNetwork
 from rosie_cli.world.simulation import Simulation
+
+P = ParamSpec("P")
+T = TypeVar("T")
+
+REPORT_HINT = ("This is a bug in rosie_cli: please report it with the script (or the lines "
+               "typed), the world and the seed. The session goes on.")
+
+
+def internal_error(error: Exception, doing: str, recovered: str = "") -> InternalError:
+    """The one report of a bug met at the Session boundary: what it was and where."""
+    frames = traceback.extract_tb(error.__traceback__)
+    where = f" at {Path(frames[-1].filename).name}:{frames[-1].lineno}" if frames else ""
+    text = str(error).splitlines()[0][:200] if str(error) else ""
+    detail = f"{type(error).__name__}: {text}" if text else type(error).__name__
+    return InternalError(f"Internal error while {doing} ({detail}{where}).{recovered}",
+                         hint=REPORT_HINT, kind=type(error).__name__)
+
+
+def guarded(doing: str) -> Callable[[Callable[P, T]], Callable[P, T]]:
+    """A Session method whose unexpected exceptions become one InternalError."""
+    def wrap(method: Callable[P, T]) -> Callable[P, T]:
+        @functools.wraps(method)
+        def run(*args: P.args, **kwargs: P.kwargs) -> T:
+            try:
+                return method(*args, **kwargs)
+            except (RosieError, KeyboardInterrupt):
+                raise
+            except Exception as error:  # the boundary: a bug, reported once
+                raise internal_error(error, doing) from error
+        return run
+    return wrap
 
 
 @dataclass(frozen=True)
@@ -58,9 +93,19 @@ class Session:
         take it in; the events up to then (the instructor's line) are in ``pending()``."""
         self._stop.clear()
         self.events.emit(InstructorSaid(text.strip()))
-        self.agent.hear(text)
+        checkpoint = self.agent.checkpoint()
+        try:
+            self.agent.hear(text)
+        except (RosieError, KeyboardInterrupt):
+            raise
+        except Exception as error:  # the boundary: a bug met doing the instruction
+            self.agent.restore(checkpoint)
+            raise internal_error(error, f"doing {text.strip()[:80]!r}",
+                                 " The agent stopped its tasks and knows exactly what it knew "
+                                 "before this sentence.") from error
         return self.events.since_last()
 
+    @guarded("doing the experimenter's action")
     def experiment(self, line: str) -> list[Event]:
         """An experimenter's action on the world (``place fork1 on table1``)."""
         result = self.sim.experiment(line)
@@ -80,6 +125,7 @@ class Session:
         return self.agent.discourse.waiting is not None
 
     # ---- knowledge ----------------------------------------------------------------------
+    @guarded('collecting the knowledge')
     def knowledge(self) -> Knowledge:
         return Knowledge.of(self.agent)
 
@@ -92,12 +138,15 @@ class Session:
         return target
 
     # ---- views for the faces ------------------------------------------------------------
+    @guarded('listing the beliefs')
     def beliefs(self) -> list[views.BeliefRow]:
         return views.beliefs(self.agent)
 
+    @guarded('listing the tasks')
     def tasks(self) -> list[views.TaskRow]:
         return views.tasks(self.agent)
 
+    @guarded('showing a task')
     def tcn(self, name: str) -> TaskConceptNetwork:
         found = views.find_tcn(self.agent, name)
         if found is None:
@@ -105,9 +154,11 @@ class Session:
             raise UsageError(f"I know no task called {name!r}.", hint=f"Tasks: {known}")
         return found
 
+    @guarded('showing the task stack')
     def stack(self) -> list[views.StackRow]:
         return views.stack(self.agent)
 
+    @guarded('listing what was remembered')
     def edges(self) -> list[views.EdgeRow]:
         return views.edges(self.agent)
 

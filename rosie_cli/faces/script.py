@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from enum import StrEnum
 from pathlib import Path
 
-from rosie_cli.errors import ExperimenterError, InputError, ScriptFileError
+from rosie_cli.errors import ExperimenterError, InputError, RosieError, ScriptFileError
 from rosie_cli.events import AgentSaid, Event, ExperimenterDid, ExperimenterFailed, Note, Rejected
 from rosie_cli.faces import trace
 from rosie_cli.session import Session
@@ -85,11 +85,8 @@ class ScriptRunner:
             events = self.session.say(line.text)
         except InputError as error:
             events = [*self.session.pending(), trace.rejected(error, line.text)]
-        except Exception as error:  # a bug: report it in the trace and go on with the script
-            self.session.agent.stop()
-            events = [*self.session.pending(), Rejected(
-                line.text, f"internal error ({type(error).__name__}: {error}); this is a bug "
-                           "in rosie_cli")]
+        except RosieError as error:  # a bug the session caught: in the trace, and go on
+            events = [*self.session.pending(), Rejected(line.text, error.message)]
         self._emit(events)
 
     def _experiment(self, line: ScriptLine) -> None:

@@ -45,6 +45,10 @@ class Words:
         return f"The open {self.describer.entity(blocker)} is in the way of " \
                f"{self._the(target)}."
 
+    def searched_too_long(self, seconds: float, states: int) -> str:
+        return f"I stopped looking for a plan after {seconds:.0f} seconds ({states} states " \
+               "tried): that is my time limit, and this machine is slower than I expected."
+
     def could_not(self, problem: Problem) -> str:
         """``I couldn't go to the kitchen: the door is closed.``"""
         reason = self.reason(problem)

@@ -120,6 +120,19 @@ class RuleStore:
     def __len__(self) -> int:
         return len(self._rules)
 
+    def snapshot(self) -> RuleStore:
+        """A copy to go back to (rules are frozen, so copying the indexes is enough)."""
+        return RuleStore(dict(self._rules), {k: list(v) for k, v in self._index.items()},
+                         dict(self._canonical), {k: list(v) for k, v in self._by_kind.items()},
+                         dict(self.fired))
+
+    def restore(self, snapshot: RuleStore) -> None:
+        """Go back to what ``snapshot`` held, in place (others keep this store)."""
+        self._rules, self._canonical = dict(snapshot._rules), dict(snapshot._canonical)
+        self._index = {k: list(v) for k, v in snapshot._index.items()}
+        self._by_kind = {k: list(v) for k, v in snapshot._by_kind.items()}
+        self.fired = dict(snapshot.fired)
+
     def learned(self) -> list[Rule]:
         return [r for r in self if not r.innate]
 

@@ -127,6 +127,13 @@ class SemanticEdges:
                 return tail
         return None
 
+    def snapshot(self) -> dict[tuple[str, str], str]:
+        """The learned edges, to go back to with :meth:`restore`."""
+        return dict(self._tails)
+
+    def restore(self, snapshot: dict[tuple[str, str], str]) -> None:
+        self._tails = dict(snapshot)
+
     def all(self) -> list[Edge]:
         return sorted(Edge(h, label, t) for (h, label), t in self._tails.items())
 

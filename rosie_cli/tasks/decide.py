@@ -12,7 +12,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from enum import StrEnum
 
-from rosie_cli.events import Searched
+from rosie_cli.events import AgentSaid, Searched
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.procedural import RuleKind
 from rosie_cli.memory.schema import Op
@@ -130,9 +130,13 @@ class Decider:
         holds = goal_test(segment.desired, start).holds
         if not could_reach(space, start, holds, self.rt.config.limits.max_depth):
             return (), Outcome.EXHAUSTED  # no plan can do it: no search needed to know
-        problem = Problem(start, segment.desired, successors, prefer, holds, _think_first)
+        problem = Problem(start, segment.desired, successors, prefer, holds, _think_first,
+                          self.rt.interrupted)
         result = SEARCHES[self.rt.config.search](problem, self.rt.config.limits)
         self.rt.search_stats.record(result.expanded, result.elapsed_s)
+        if result.outcome is Outcome.TIMEOUT and self.rt.voice is not None:
+            self.rt.events.emit(AgentSaid(self.rt.voice.searched_too_long(result.elapsed_s,
+                                                                          result.expanded)))
         plan = tuple(self.rt.label(o) for o in result.plan)
         self.rt.events.emit(Searched(segment.task, result.outcome.value, result.expanded,
                                      result.elapsed_s, plan))

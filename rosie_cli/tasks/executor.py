@@ -100,6 +100,9 @@ class Executor:
             budget -= 1
             top.decisions += 1
             pause = self._cycle(top)
+            if self.interrupted() and self.stack.top is not None:  # asked to stop meanwhile
+                self.abandon()
+                return Pause(PauseKind.STOPPED, top)
             if pause is not None:
                 return pause
 

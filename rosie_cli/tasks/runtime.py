@@ -56,6 +56,10 @@ class Voice(Protocol):
         """That something open is in the way of every place to stand beside the target."""
         ...
 
+    def searched_too_long(self, seconds: float, states: int) -> str:
+        """That a search reached the wall-clock safety limit (not its state budget)."""
+        ...
+
 
 @dataclass
 class Runtime:
@@ -73,6 +77,8 @@ class Runtime:
     #: the lexicon's modifier words (what makes a description specific)
     modifiers: frozenset[str] = frozenset()
     voice: Voice | None = None
+    #: whether the person asked to stop (Ctrl-C); long computations check it
+    interrupted: Callable[[], bool] = field(default=lambda: False)
 
     def state_with(self, context: Iterable[Fact]) -> State:
         """The belief state plus a task context."""

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from rosie_cli.memory.facts import Fact, State, fact
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.tasks.planner import SEARCHES, Limits, Outcome, Problem
@@ -43,9 +45,21 @@ def test_unreachable_goal_stops_early_when_nothing_was_cut_off() -> None:
     assert result.outcome is Outcome.EXHAUSTED and result.depth == 1
 
 
-def test_node_budget_times_out() -> None:
+def test_node_budget_ends_the_search() -> None:
     result = SEARCHES["iddfs"](counter_problem(63), Limits(max_depth=12, max_nodes=20))
+    assert result.outcome is Outcome.BUDGET and result.expanded == 21
+
+
+def test_the_wall_clock_net_is_its_own_outcome() -> None:
+    result = SEARCHES["iddfs"](counter_problem(63), Limits(max_depth=12, time_s=0.0))
     assert result.outcome is Outcome.TIMEOUT
+
+
+def test_a_search_stops_when_the_person_asks() -> None:
+    asked = iter([False] * 5 + [True] * 1000)
+    problem = replace(counter_problem(63), interrupted=lambda: next(asked))
+    result = SEARCHES["iddfs"](problem, Limits(max_depth=12, max_nodes=10_000))
+    assert result.outcome is Outcome.STOPPED and result.expanded == 6
 
 
 def test_preferred_ops_are_tried_first() -> None:

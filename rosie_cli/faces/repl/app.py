@@ -93,11 +93,9 @@ def handle_line(state: ReplState, line: str) -> meta.Outcome:
     except RosieError as error:
         render_events(state.console, session.pending(), state.verbose)
         render_error(state.console, error)
-    except Exception as error:  # a bug: say so, stop the agent, keep the session
-        session.agent.stop()
-        render_events(state.console, session.pending(), state.verbose)
-        render_note(state.console, f"Internal error ({type(error).__name__}: {error}); this is "
-                                   "a bug in rosie_cli. The agent stopped; the session goes on.")
+    except Exception as error:  # a bug of the REPL's own (the session reports its own)
+        render_note(state.console, f"Internal error in the REPL ({type(error).__name__}: "
+                                   f"{error}); this is a bug in rosie_cli. The session goes on.")
     return meta.Outcome.CONTINUE
 
 

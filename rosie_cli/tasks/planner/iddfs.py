@@ -16,7 +16,11 @@ from rosie_cli.tasks.planner.problem import Limits, Outcome, Problem, Result
 
 
 class _Stop(Exception):
-    """Raised inside the search when a limit is reached."""
+    """Raised inside the search when a limit is reached or the person asks to stop."""
+
+    def __init__(self, outcome: Outcome) -> None:
+        super().__init__(outcome.value)
+        self.outcome = outcome
 
 
 class _Search:
@@ -40,8 +44,8 @@ class _Search:
                     return self._result(Outcome.FOUND, tuple(plan), depth)
                 if not self.cut_off:
                     return self._result(Outcome.EXHAUSTED, (), depth)
-        except _Stop:
-            return self._result(Outcome.TIMEOUT, (), 0)
+        except _Stop as stop:
+            return self._result(stop.outcome, (), 0)
         return self._result(Outcome.EXHAUSTED, (), self.limits.max_depth)
 
     def _satisfied(self, state: State) -> bool:
@@ -86,9 +90,11 @@ class _Search:
     def _tick(self) -> None:
         self.expanded += 1
         if self.expanded > self.limits.max_nodes:
-            raise _Stop
+            raise _Stop(Outcome.BUDGET)
+        if self.problem.interrupted():
+            raise _Stop(Outcome.STOPPED)
         if time.perf_counter() - self.started > self.limits.time_s:
-            raise _Stop
+            raise _Stop(Outcome.TIMEOUT)
 
     def _result(self, outcome: Outcome, plan: tuple[Op, ...], depth: int) -> Result:
         return Result(outcome, plan, self.expanded, time.perf_counter() - self.started, depth)

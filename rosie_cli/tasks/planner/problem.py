@@ -15,13 +15,15 @@ from rosie_cli.memory.schema import Op
 class Limits:
     """Bounds on one search: plan depth, expanded states, and wall time.
 
-    The state budget is what normally ends a hopeless search, so the outcome does not depend
-    on the machine's speed (same script, same trace); the wall-clock limit is a safety net.
+    The state budget is the only bound that ends a hopeless search, so the outcome does not
+    depend on the machine's speed (same script, same trace). The wall-clock limit is a safety
+    net far above what the budget takes (about a second on a slow machine); when it fires, the
+    agent says so as a failure of its own (``Outcome.TIMEOUT``).
     """
 
     max_depth: int = 10
     max_nodes: int = 1000
-    time_s: float = 10.0
+    time_s: float = 120.0
 
 
 @dataclass(frozen=True)
@@ -41,6 +43,8 @@ class Problem:
     test: Callable[[State], bool] | None = None
     #: which ops to try first, all else equal (lower first)
     rank: Callable[[Op], int] = field(default=lambda op: 0)
+    #: whether the person asked to stop (Ctrl-C): checked at every expanded state
+    interrupted: Callable[[], bool] = field(default=lambda: False)
 
     def satisfied(self, state: State) -> bool:
         if self.test is not None:
@@ -51,7 +55,12 @@ class Problem:
 class Outcome(StrEnum):
     FOUND = "found"
     EXHAUSTED = "exhausted"
+    #: the state budget ran out (the bound that ends a hopeless search)
+    BUDGET = "over budget"
+    #: the wall-clock safety net fired (not expected: the budget comes first)
     TIMEOUT = "timeout"
+    #: the person asked the agent to stop
+    STOPPED = "stopped"
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,55 @@
+"""Ctrl-C while the agent works: the REPL's SIGINT handler asks the session to stop, the
+search checks it at every state, and the agent says "I stopped." within a second. What was
+learned before the stop is kept."""
+
+from __future__ import annotations
+
+import os
+import signal
+import threading
+import time
+from collections.abc import Iterator
+
+import pytest
+
+from rosie_cli.faces.repl.app import handle_line
+from rosie_cli.faces.repl.state import ReplState
+from rosie_cli.session import Session, SessionConfig
+from rosie_cli.tasks.planner import Limits
+from rosie_cli.tasks.runtime import AgentConfig
+from rosie_cli.tasks.tcn import NodeKind
+from tests.faces.conftest import Recorder
+
+#: a goal whose search, with no budget to end it, takes far longer than the test waits
+LONG_GOAL = ("The goal is that the soda is in the fridge and the ketchup is in the fridge and "
+             "the apple is in the fridge and the fridge is closed.")
+
+
+@pytest.fixture
+def unbounded() -> Iterator[Session]:
+    limits = Limits(max_depth=30, max_nodes=10**7)
+    made = Session(SessionConfig(seed=0, agent=AgentConfig(limits=limits)))
+    yield made
+    made.close()
+
+
+def test_ctrl_c_during_a_long_search_stops_within_a_second(unbounded: Session,
+                                                          recorder: Recorder) -> None:
+    state = ReplState(unbounded, recorder.console)
+    handle_line(state, "Tidy the kitchen.")
+    sent = {}
+
+    def press_ctrl_c() -> None:
+        sent["at"] = time.perf_counter()
+        os.kill(os.getpid(), signal.SIGINT)
+
+    timer = threading.Timer(0.4, press_ctrl_c)
+    timer.start()
+    handle_line(state, LONG_GOAL)
+    returned = time.perf_counter()
+    timer.join()
+    assert returned - sent["at"] < 1.0
+    assert "I stopped." in recorder.text
+    assert unbounded.stack() == [] and not unbounded.waiting
+    tidy = unbounded.tcn("tidy")  # the goal taught before the stop is kept
+    assert any(tidy.predicates(g) for g in tidy.nodes_of(NodeKind.GOAL))
