@@ -6,13 +6,13 @@ import difflib
 import re
 from importlib import resources
 
-from lark import Lark, Token, Tree, UnexpectedEOF, UnexpectedInput
+from lark import Lark, UnexpectedEOF, UnexpectedInput
 from lark.exceptions import VisitError
-from lark.visitors import CollapseAmbiguities
 
 from rosie_cli.errors import InputError, ParseError, Span, UnknownWordError
 from rosie_cli.grammar.lexicon import TERMINAL_CLASSES, Lexicon, Table, WordClass
 from rosie_cli.grammar.messages import Command, Message, NewVerb
+from rosie_cli.grammar.readings import ranked
 from rosie_cli.grammar.transformer import MessageBuilder
 
 WORD = re.compile(r"[a-z0-9][a-z0-9'-]*(?:\.\d+)?")
@@ -26,6 +26,9 @@ GOAL_EXAMPLES = (
     "The only goal is that the soda is in the fridge and the fridge is closed.",
 )
 ALL_EXAMPLES = (*COMMAND_EXAMPLES, *GOAL_EXAMPLES, "You are done.")
+#: the longest sentence taken (the dissertation's longest instruction has 146 characters);
+#: under it, no sentence takes more than a few tens of milliseconds to parse
+MAX_CHARACTERS = 200
 
 
 def _grammar_text() -> str:
@@ -88,6 +91,7 @@ class SentenceParser:
         command whose verb is a word no entry knows, and not a typo of one, is one
         :class:`NewVerb` reading."""
         sentence = text.strip().translate(_CURLY_QUOTES)
+        _check_length(sentence)
         quotes = _quote_spans(sentence)
         lowered = _masked(sentence.lower(), quotes)
         self._check_characters(sentence, lowered)
@@ -106,7 +110,7 @@ class SentenceParser:
             raise self._grammar_error(sentence, error) from None
         messages: list[Message] = []
         problems: list[InputError] = []
-        for reading in _ranked(tree):
+        for reading in ranked(tree):
             try:
                 message = MessageBuilder(self.lexicon, sentence).build(reading)
             except VisitError as error:
@@ -186,6 +190,15 @@ class SentenceParser:
         )
 
 
+def _check_length(sentence: str) -> None:
+    if len(sentence) > MAX_CHARACTERS:
+        raise ParseError(
+            f"That sentence is too long for me ({len(sentence)} characters; I take up to "
+            f"{MAX_CHARACTERS}). Please say it in shorter sentences, one step at a time.",
+            text=sentence[:MAX_CHARACTERS + 40], examples=ALL_EXAMPLES[:2],
+            span=Span(MAX_CHARACTERS, min(len(sentence), MAX_CHARACTERS + 40)))
+
+
 def unknown_word_error(sentence: str, span: Span, word: str, hint: str = "",
                        examples: tuple[str, ...] = ALL_EXAMPLES) -> UnknownWordError:
     """``I don't know the word "guide".``, the word marked."""
@@ -253,23 +266,3 @@ def _examples_for(lowered: str, lexicon: Lexicon) -> tuple[str, ...]:
 def _or_list(words: list[str]) -> str:
     quoted = [f'"{w}"' for w in words]
     return quoted[0] if len(quoted) == 1 else ", ".join(quoted[:-1]) + " or " + quoted[-1]
-
-
-def _ranked(tree: Tree) -> list[Tree]:
-    """Every reading of an ambiguous parse, preferred first (see :func:`_reading_cost`)."""
-    readings = CollapseAmbiguities().transform(tree)
-    return sorted(readings, key=_reading_cost)
-
-
-def _reading_cost(tree: Tree) -> tuple[int, int, int, int, int]:
-    """Prefer a relation phrase attached to the verb (a destination) over one inside a noun
-    phrase, a destination's own noun phrase unrestricted, and phrasal-verb readings; then the
-    reading of fewer, longer words: a proper name or a multi-word entry over the same words
-    read one by one ("the storage room" is the room of that name, not a room for storage);
-    then a proper name over a bare noun of the same word ("Pepper", someone's name)."""
-    nested = sum(1 for d in tree.find_data("destination") for _ in d.find_data("restriction"))
-    restrictions = sum(1 for _ in tree.find_data("restriction"))
-    tokens = list(tree.scan_values(lambda v: isinstance(v, Token)))
-    particles = sum(1 for t in tokens if t.type == "PARTICLE")
-    kinds = sum(1 for t in tokens if t.type == WordClass.KIND.terminal)
-    return (nested, restrictions, -particles, len(tokens), kinds)
