@@ -127,3 +127,34 @@ def test_bad_files_are_clear_errors(args: list[str], tmp_path: Path,
     assert main(args) == 2
     err = capsys.readouterr().err
     assert err.startswith("rosie: ") and "Traceback" not in err
+
+
+def test_ctrl_c_in_rosie_run_stops_the_script_and_keeps_what_was_learned(
+        tmp_path: Path) -> None:
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    rosie = Path(sys.executable).parent / "rosie"
+    if not rosie.exists():
+        pytest.skip(f"no rosie command next to {sys.executable} (install the project)")
+    script = tmp_path / "long.script"
+    script.write_text("Store the soda.\n"
+                      "The only goal is that the soda is in the fridge and the fridge is "
+                      "closed.\n" + "Scan.\n" * 2000, encoding="utf-8")
+    knowledge = tmp_path / "k.json"
+    child = subprocess.Popen([str(rosie), "run", str(script), "--knowledge", str(knowledge)],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert child.stdout is not None
+    for line in child.stdout:  # wait until the store task was learned and is done
+        if "ready for a new task" in line:
+            break
+    time.sleep(0.5)
+    child.send_signal(signal.SIGINT)
+    out, err = child.communicate(timeout=20)
+    assert child.returncode == 130
+    assert "interrupted: the script stopped before line" in out
+    assert "Traceback" not in err and "what was learned until then is kept" in err
+    saved = json.loads(knowledge.read_text(encoding="utf-8"))
+    assert any(task["word"] == "store" for task in saved["tasks"])

@@ -95,21 +95,27 @@ def _run(argv: list[str]) -> int:
     parser.add_argument("--verbose", action="store_true", help="also print ### lines "
                         "(rules learned, searches)")
     ns = parser.parse_args(argv)
+    from rosie_cli.faces.interrupt import interruptible
     from rosie_cli.faces.script import ScriptRunner, check, read_script
 
     scripts = [(path, read_script(path)) for path in ns.scripts]
     session = _session(ns)
     try:
         runner = ScriptRunner(session, ns.verbose, sink=_print_line)
-        for path, lines in scripts:
-            if len(scripts) > 1:
-                runner.trace.append(f"# script {path}")
-                sys.stdout.write(f"# script {path}\n")
-            runner.run(lines)
+        with interruptible(session) as pressed:
+            for path, lines in scripts:
+                if len(scripts) > 1:
+                    runner.trace.append(f"# script {path}")
+                    sys.stdout.write(f"# script {path}\n")
+                runner.run(lines, pressed.is_set)
         if ns.knowledge is not None:
             session.save(ns.knowledge)
         if ns.report is not None:
             _write_report(ns.report, {"trace": runner.trace, **session.outcome()})
+        if pressed.is_set():
+            sys.stderr.write("rosie: interrupted (Ctrl-C); what was learned until then is "
+                             "kept\n")
+            return 130
         if ns.check is not None:
             differences = check(runner.trace, ns.check)
             if differences:

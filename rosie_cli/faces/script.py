@@ -70,8 +70,14 @@ class ScriptRunner:
         self.trace: list[str] = []
         self._skip_next = False
 
-    def run(self, lines: list[ScriptLine]) -> list[str]:
+    def run(self, lines: list[ScriptLine],
+            halted: Callable[[], bool] | None = None) -> list[str]:
+        """Do the lines in order; when ``halted()`` (Ctrl-C was pressed), stop before the
+        next one."""
         for line in lines:
+            if halted is not None and halted():
+                self._emit([Note(f"interrupted: the script stopped before line {line.number}")])
+                return self.trace
             self.step(line)
         if self.session.waiting:
             self._emit([Note("the script ended while the agent was waiting for an answer")])

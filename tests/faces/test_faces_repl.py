@@ -14,8 +14,9 @@ from prompt_toolkit.input import create_pipe_input
 from prompt_toolkit.output import DummyOutput
 
 from rosie_cli.errors import InputError
+from rosie_cli.faces.interrupt import interruptible
 from rosie_cli.faces.repl import meta, run_repl
-from rosie_cli.faces.repl.app import default_history_path, interruptible
+from rosie_cli.faces.repl.app import default_history_path
 from rosie_cli.faces.repl.completer import make_completer
 from rosie_cli.session import Session, SessionConfig
 

@@ -4,12 +4,7 @@ experimenter), render what happened, go on. Errors are caught here, per line, an
 from __future__ import annotations
 
 import os
-import signal
-import threading
-from collections.abc import Iterator
-from contextlib import contextmanager
 from pathlib import Path
-from types import FrameType
 
 from prompt_toolkit import PromptSession
 from prompt_toolkit.formatted_text import StyleAndTextTuples
@@ -20,6 +15,7 @@ from rich.console import Console
 from rich.text import Text
 
 from rosie_cli.errors import RosieError
+from rosie_cli.faces.interrupt import interruptible
 from rosie_cli.faces.render import StyleName, render_error, render_events, render_note
 from rosie_cli.faces.repl import meta, style
 from rosie_cli.faces.repl.completer import EXPERIMENT_PREFIX, make_completer
@@ -51,23 +47,6 @@ def open_history(path: Path | None, state: ReplState) -> History:
                                    f"({exc.strerror or exc}); it is kept in memory only.")
         return InMemoryHistory()
     return FileHistory(str(target))
-
-
-@contextmanager
-def interruptible(session: Session) -> Iterator[None]:
-    """While inside, SIGINT (Ctrl-C) asks the agent to stop at its next decision."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-
-    def _on_sigint(signum: int, frame: FrameType | None) -> None:
-        session.interrupt()
-
-    previous = signal.signal(signal.SIGINT, _on_sigint)
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGINT, previous)
 
 
 def banner(session: Session) -> Text:
