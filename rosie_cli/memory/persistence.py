@@ -1,33 +1,48 @@
 """Knowledge files: what the agent learned (TCNs and rules), as versioned, sorted JSON.
 
-Written atomically (a temporary file in the same folder, then a rename), never with pickle.
-Reading a corrupt, truncated or newer file raises :class:`KnowledgeFileError` and changes
-nothing. The same knowledge always serializes to the same bytes, so dumps diff cleanly.
+Read whole and checked against the schema (memory/knowledge_schema.py) before anything is
+built or installed: a corrupt, truncated, damaged, too large, too deeply nested or newer file
+raises :class:`KnowledgeFileError` naming the file and the bad field, and changes nothing.
+Written atomically through memory/knowledge_files.py (which also keeps symlinks and modes),
+never with pickle. The same knowledge always serializes to the same bytes, so dumps diff
+cleanly.
 """
 
 from __future__ import annotations
 
 import json
-import os
-import tempfile
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from rosie_cli.errors import KnowledgeFileError
-from rosie_cli.memory.facts import Fact
-from rosie_cli.memory.matcher import Condition
-from rosie_cli.memory.procedural import Rule, RuleKind
-from rosie_cli.memory.schema import Arg, Effect, Op
+from rosie_cli.memory.knowledge_files import MAX_BYTES, read_bounded, save_target, write_atomically
+from rosie_cli.memory.knowledge_schema import (
+    Reader,
+    at,
+    read_edge,
+    read_rule,
+    read_task,
+    rule_to_data,
+    unique,
+)
+from rosie_cli.memory.procedural import Rule
 from rosie_cli.memory.semantic import Edge
+from rosie_cli.tasks.innate.base import AgentVariant
 
 if TYPE_CHECKING:
     from rosie_cli.agent import Agent
     from rosie_cli.tasks.tcn import TaskConceptNetwork
 
+__all__ = ["FORMAT", "MAX_DEPTH", "VERSION", "Knowledge", "check_writable", "load_knowledge",
+           "parse_knowledge", "rule_to_data", "save_knowledge"]
+
 FORMAT = "rosie-cli-knowledge"
-#: 3: words taught as verbs ("verbs"); version 2 files (without them) are read as well
+#: 3: words taught as verbs ("verbs"); versions 1 and 2 files (without them) are read as well
 VERSION = 3
+#: How deeply lists and tables may nest (real files: 9)
+MAX_DEPTH = 32
 
 
 @dataclass
@@ -87,111 +102,83 @@ class Knowledge:
         return json.dumps(self.to_data(), indent=1, sort_keys=True, ensure_ascii=False) + "\n"
 
 
-def save_knowledge(knowledge: Knowledge, path: Path) -> None:
-    """Write atomically: readers see the old file or the new one, never half of one."""
-    text = knowledge.to_json()
-    folder = path.resolve().parent
-    try:
-        folder.mkdir(parents=True, exist_ok=True)
-        handle, temp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
-        with os.fdopen(handle, "w", encoding="utf-8") as out:
-            out.write(text)
-            out.flush()
-            os.fsync(out.fileno())
-        os.replace(temp, path)
-    except OSError as error:
-        raise KnowledgeFileError(f"cannot write the knowledge file: {error.strerror}",
-                                 path=str(path)) from None
+def save_knowledge(knowledge: Knowledge, path: Path) -> Path:
+    """Write atomically (readers see the old file or the new one, never half of one), to a
+    symlink's target, keeping the file's mode; the file written."""
+    return write_atomically(path, knowledge.to_json())
+
+
+def check_writable(path: Path) -> None:
+    """KnowledgeFileError now if a save to ``path`` could not be done (the folder is missing
+    or not writable, the file is read-only or not a regular file, the links loop)."""
+    save_target(path)
 
 
 def load_knowledge(path: Path) -> Knowledge:
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise KnowledgeFileError("no such knowledge file", path=str(path)) from None
-    except (OSError, UnicodeDecodeError) as error:
-        raise KnowledgeFileError(f"cannot read the knowledge file: {error}",
-                                 path=str(path)) from None
-    return parse_knowledge(text, str(path))
+    return parse_knowledge(read_bounded(path), str(path))
 
 
 def parse_knowledge(text: str, source: str = "") -> Knowledge:
+    """The knowledge in ``text``, checked whole; KnowledgeFileError at the first bad field."""
+    if len(text) > MAX_BYTES:
+        raise KnowledgeFileError(f"too large for a knowledge file (over {MAX_BYTES} bytes)",
+                                 path=source)
+    _check_nesting(text, source)
     try:
         data = json.loads(text)
     except json.JSONDecodeError as error:
         problem = "the file ends too early (truncated?)" if error.pos >= len(text.rstrip()) \
             else f"not valid JSON ({error.msg})"
         raise KnowledgeFileError(problem, path=source, line=error.lineno) from None
+    except ValueError as error:  # e.g. an integer with more digits than Python converts
+        raise KnowledgeFileError(f"not valid JSON ({error})", path=source) from None
+    return read_document(data, source)
+
+
+#: A JSON string (its escapes included), so brackets inside strings are not counted
+_STRING = re.compile(r'"[^"\\]*(?:\\.[^"\\]*)*"', re.DOTALL)
+_NOT_BRACKET = re.compile(r"[^\[\]{}]+")
+
+
+def _check_nesting(text: str, source: str) -> None:
+    """Refuse lists and tables nested deeper than MAX_DEPTH before the JSON parser recurses."""
+    depth = 0
+    for bracket in _NOT_BRACKET.sub("", _STRING.sub("", text)):
+        depth += 1 if bracket in "[{" else -1
+        if depth > MAX_DEPTH:
+            raise KnowledgeFileError(f"lists and tables nest more than {MAX_DEPTH} deep; "
+                                     "not a knowledge file rosie_cli wrote", path=source)
+
+
+def read_document(data: object, source: str) -> Knowledge:
+    """Knowledge from the JSON value of a whole file, every field checked first."""
+    r = Reader(source)
     if not isinstance(data, dict) or data.get("format") != FORMAT:
-        raise KnowledgeFileError("not a rosie_cli knowledge file", path=source)
-    version = data.get("version")
-    if not isinstance(version, int) or version > VERSION:
-        raise KnowledgeFileError(
-            f"made by a newer rosie_cli (format version {version}); this one reads version "
-            f"{VERSION} and older", path=source)
-    try:
-        tasks = {t["handle"]: t for t in data["tasks"]}
-        rules = [rule_from_data(r) for r in data["rules"]]
-        agent = str(data.get("agent", "normal"))
-        edges = [Edge(str(h), str(label), str(t)) for h, label, t in data.get("edges", [])]
-        verbs = {str(w): str(t) for w, t in data.get("verbs", {}).items()}  # version 3
-    except (KeyError, TypeError, ValueError, IndexError, AttributeError) as error:
-        raise KnowledgeFileError(f"the file's contents are damaged ({error!r})",
-                                 path=source) from None
-    return Knowledge(tasks, rules, agent, edges, verbs)
+        raise r.fail("", "not a rosie_cli knowledge file")
+    _check_version(r, data)
+    r.table(data, "", ("format", "version", "tasks", "rules"), ("agent", "edges", "verbs"))
+    agent = r.choice(data.get("agent", AgentVariant.NORMAL.value), "agent", AgentVariant)
+    tasks = r.list_of(data["tasks"], "tasks", lambda v, w: read_task(r, v, w))
+    unique(r, [t["handle"] for t in tasks], "tasks", "handle")
+    rules = r.list_of(data["rules"], "rules", lambda v, w: read_rule(r, v, w))
+    unique(r, [rule.name for rule in rules], "rules", "name")
+    edges = r.list_of(data.get("edges", []), "edges", lambda v, w: read_edge(r, v, w))
+    verbs = r.table(data.get("verbs", {}), "verbs", (), None)
+    for word, task in verbs.items():
+        r.word(word, "verbs")
+        r.word(task, at("verbs", word))
+    return Knowledge({t["handle"]: t for t in tasks}, rules, agent.value, edges, dict(verbs))
 
 
-# ---- rules as JSON ----------------------------------------------------------------------
-def _fact(f: Fact) -> list[str]:
-    return [f.name, *f.args]
-
-
-def _unfact(data: list[str]) -> Fact:
-    return Fact(str(data[0]), tuple(str(a) for a in data[1:]))
-
-
-def _condition(c: Condition) -> dict[str, Any]:
-    return {"positive": [_fact(f) for f in c.positive],
-            "negated": [[_fact(f) for f in conj] for conj in c.negated],
-            "distinct": [list(p) for p in c.distinct]}
-
-
-def _uncondition(data: dict[str, Any]) -> Condition:
-    return Condition(tuple(_unfact(f) for f in data.get("positive", [])),
-                     tuple(tuple(_unfact(f) for f in conj) for conj in data.get("negated", [])),
-                     tuple((str(a), str(b)) for a, b in data.get("distinct", [])))
-
-
-def _op(op: Op | None) -> dict[str, Any] | None:
-    if op is None:
-        return None
-    return {"task": op.task, "args": [[a.role, a.relation, a.value] for a in op.args]}
-
-
-def _unop(data: dict[str, Any] | None) -> Op | None:
-    if data is None:
-        return None
-    return Op(str(data["task"]), tuple(Arg(str(r), str(v), str(rel))
-                                       for r, rel, v in data["args"]))
-
-
-def rule_to_data(rule: Rule) -> dict[str, Any]:
-    return {
-        "kind": rule.kind.value, "name": rule.name, "task": rule.task, "goal": rule.goal,
-        "condition": _condition(rule.condition), "op": _op(rule.op),
-        "desired": [_fact(f) for f in rule.desired], "next_goal": rule.next_goal,
-        "effects": [{"add": [_fact(f) for f in e.add], "delete": [_fact(f) for f in e.delete],
-                     "when": _condition(e.when) if e.when is not None else None}
-                    for e in rule.effects],
-    }
-
-
-def rule_from_data(data: dict[str, Any]) -> Rule:
-    effects = tuple(Effect(tuple(_unfact(f) for f in e["add"]),
-                           tuple(_unfact(f) for f in e["delete"]),
-                           _uncondition(e["when"]) if e.get("when") else None)
-                    for e in data.get("effects", []))
-    return Rule(RuleKind(data["kind"]), str(data["name"]), _uncondition(data["condition"]),
-                task=data.get("task"), goal=data.get("goal"), op=_unop(data.get("op")),
-                desired=tuple(_unfact(f) for f in data.get("desired", [])),
-                next_goal=data.get("next_goal"), effects=effects)
+def _check_version(r: Reader, data: dict[str, Any]) -> None:
+    if "version" not in data:
+        raise r.fail("", "has no format version: not a rosie_cli knowledge file, or a "
+                     "damaged one")
+    version = data["version"]
+    if isinstance(version, bool) or not isinstance(version, int):
+        raise r.expected("version", "a whole number", version)
+    if version < 1:
+        raise r.fail("version", f"format versions start at 1, not {version}")
+    if version > VERSION:
+        raise r.fail("", f"made by a newer rosie_cli (format version {version}); this one "
+                     f"reads versions 1 to {VERSION}")

@@ -49,7 +49,8 @@ def test_file_is_sorted_and_deterministic(taught: Knowledge) -> None:
     ("not json at all", "not valid JSON"),
     ('{"format": "something-else", "version": 1}', "not a rosie_cli knowledge file"),
     ('{"format": "rosie-cli-knowledge", "version": 99, "tasks": [], "rules": []}', "newer"),
-    ('{"format": "rosie-cli-knowledge", "version": 1, "tasks": [{}], "rules": []}', "damaged"),
+    ('{"format": "rosie-cli-knowledge", "version": 1, "tasks": [{}], "rules": []}',
+     r"tasks\[0\]: the field 'handle' is missing"),
 ])
 def test_bad_files_are_clear_errors(text: str, message: str) -> None:
     with pytest.raises(KnowledgeFileError, match=message):
