@@ -19,7 +19,7 @@ from rosie_cli.errors import UsageError
 from rosie_cli.events import AgentSaid, Event, EventLog, ExperimenterDid, InstructorSaid
 from rosie_cli.grammar.lexicon import Lexicon
 from rosie_cli.memory.ontology import default_ontology
-from rosie_cli.memory.persistence import Knowledge, load_knowledge, save_knowledge
+from rosie_cli.memory.persistence import Knowledge, check_writable, load_knowledge, save_knowledge
 from rosie_cli.tasks.runtime import AgentConfig
 from rosie_cli.tasks.tcn import TaskConceptNetwork
 from rosie_cli.world.simulation import Simulation
@@ -36,6 +36,8 @@ class SessionConfig:
 class Session:
     def __init__(self, config: SessionConfig | None = None) -> None:
         self.config = config or SessionConfig()
+        if self.config.knowledge is not None:  # saved at the end: found out now, not then
+            check_writable(self.config.knowledge)
         self.started = time.perf_counter()
         self.events = EventLog()
         self._stop = threading.Event()
