@@ -89,7 +89,7 @@ class SentenceParser:
         :class:`NewVerb` reading."""
         sentence = text.strip().translate(_CURLY_QUOTES)
         quotes = _quote_spans(sentence)
-        lowered = _masked(sentence.lower(), quotes)
+        lowered = _masked(_lowered(sentence), quotes)
         self._check_characters(sentence, lowered)
         unknown = self._unknown_word(sentence, lowered)
         if unknown is not None:
@@ -121,12 +121,16 @@ class SentenceParser:
         return messages
 
     def _check_characters(self, sentence: str, lowered: str) -> None:
+        """Every character outside a quotation is one the grammar reads. ``lowered`` is the
+        sentence in :func:`_lowered` case, masked: it has the sentence's length, so an index
+        into one is the same character in the other."""
         if not sentence:
             raise ParseError("There is nothing to understand in an empty line.", text=sentence)
         for i, ch in enumerate(lowered):
             if not ALLOWED.match(ch):
+                shown = sentence[i] if i < len(sentence) else ch
                 raise ParseError(
-                    f"I can't read the character {sentence[i]!r} here.",
+                    f"I can't read the character {shown!r} here.",
                     text=sentence, span=Span(i, i + 1), examples=ALL_EXAMPLES[:2],
                 )
 
@@ -215,6 +219,13 @@ def _quote_spans(sentence: str) -> list[Span]:
                          span=Span(start, start + 1),
                          examples=('Say "The meeting is at 1:00." to Alice.',))
     return spans
+
+
+def _lowered(sentence: str) -> str:
+    """The sentence in lower case, character by character, of the same length: a character
+    whose lower case is longer (``İ`` becomes ``i`` and a combining dot) stays as it is, for
+    the character check to refuse outside a quotation (inside one it is the sentence's own)."""
+    return "".join(low if len(low := ch.lower()) == 1 else ch for ch in sentence)
 
 
 def _masked(lowered: str, quotes: list[Span]) -> str:
