@@ -27,6 +27,7 @@ from rosie_cli.memory.vocabulary import COMPLEMENT, IMAGINED, MENTAL_MODIFIERS
 from rosie_cli.memory.working import EntityKind, Origin
 from rosie_cli.tasks import teach
 from rosie_cli.tasks.innate import BY_WORD
+from rosie_cli.tasks.innate.checks import unfit_amount
 from rosie_cli.tasks.innate.communication import (
     MESSAGE,
     QUESTION,
@@ -107,6 +108,10 @@ class Grounder:
             args = self._args(command, bound)
         op = Op(handle, tuple(args))
         self.check_signature(op, command)
+        amount = unfit_amount(op)
+        if amount is not None:  # a thing, or a number, where a direction or amount belongs
+            message, examples = templates.unfit_amount(amount)
+            raise DialogueError(message, text=command.text, examples=examples)
         return op
 
     def _args(self, command: Command, bound: Bound) -> list[Arg]:

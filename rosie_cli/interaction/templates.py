@@ -7,6 +7,7 @@ from collections.abc import Iterable
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.vocabulary import IMAGINED
 from rosie_cli.memory.working import EntityKind, WorkingMemory
+from rosie_cli.tasks.innate.checks import Amount
 from rosie_cli.world.types import Failure
 
 
@@ -76,7 +77,27 @@ FAILURE_REASONS: dict[Failure, str] = {
     Failure.NOT_HEARD: "nobody was there to hear it",
     Failure.NEVER_HAPPENED: "it did not happen in ten minutes",
     Failure.ONLY_DESCRIBED: "I don't know which one that is yet",
+    Failure.UNFIT_AMOUNT: "that is not a direction or an amount I can do",
 }
+
+#: What a steering or waiting command cannot take, what it takes, and examples.
+AMOUNT_WORDS: dict[Amount, tuple[str, str, tuple[str, ...]]] = {
+    Amount.DISTANCE: ("drive that", "I drive forward or backward by up to 100 meters, or "
+                      "through a door", ("Drive forward 2 meters.", "Drive through the door.")),
+    Amount.TURN: ("turn that", "I turn left, right or around, or by up to 360 degrees",
+                  ("Turn left.", "Turn right 45 degrees.")),
+    Amount.HEADING: ("orient that", "I orient north, south, east or west", ("Orient north.",)),
+    Amount.DURATION: ("wait for that", "I wait for up to 60 minutes (3600 seconds), or until "
+                      "something happens", ("Wait for ten seconds.",
+                                            "Wait until Alice is visible.")),
+}
+
+
+def unfit_amount(amount: Amount) -> tuple[str, tuple[str, ...]]:
+    """``I can't turn that: I turn left, right or around, or by up to 360 degrees.``, with
+    examples."""
+    doing, words, examples = AMOUNT_WORDS[amount]
+    return f"I can't {doing}: {words}.", examples
 
 
 class Describer:

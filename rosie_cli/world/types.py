@@ -84,7 +84,7 @@ class MotorCommand(StrEnum):
 
 
 class Failure(StrEnum):
-    """Why a motor command did not succeed (and, the last two, why a wait or an innate task
+    """Why a motor command did not succeed (and, the last three, why a wait or an innate task
     with arguments it cannot take did not: the agent says them the same way)."""
 
     UNKNOWN_TARGET = "unknown-target"
@@ -104,6 +104,7 @@ class Failure(StrEnum):
     NOT_HEARD = "not-heard"
     NEVER_HAPPENED = "never-happened"
     ONLY_DESCRIBED = "only-described"
+    UNFIT_AMOUNT = "unfit-amount"
 
 
 @dataclass(frozen=True)
