@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 from rosie_cli.memory.schema import Op
-from rosie_cli.memory.vocabulary import IMAGINED
+from rosie_cli.memory.vocabulary import IMAGINED, SAYS
 from rosie_cli.memory.working import EntityKind, WorkingMemory
 from rosie_cli.tasks.innate.checks import Amount
 from rosie_cli.world.types import Failure
@@ -123,7 +123,7 @@ class Describer:
 
     def _entity(self, handle: str) -> str:
         state = self.memory.state()
-        sentence = next((f.args[1] for f in state.named_first("sentence", handle)), None)
+        sentence = next((f.args[1] for f in state.named_first(SAYS, handle)), None)
         if sentence is not None:
             return sentence
         base = self.memory.describe(handle, self.colors)

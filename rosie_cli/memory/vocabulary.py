@@ -73,6 +73,11 @@ MENTAL_MODIFIERS = frozenset({"desired", "preferred", "starting", "storage", "re
 #: Failure knowledge (ch. 7.2.2): ``blocks(x, y)``, the open x is in the way of every place to
 #: stand beside y (an open drawer under the counter); closing x would make room.
 BLOCKS = "blocks"
+#: The value fact of a message: ``says(m3, "I will be late.")``, the quoted sentence it holds.
+#: Category words make facts of one argument named after the word (``sentence(e5)`` for "the
+#: sentence"), so this name is one no noun, adjective, ontology word or catalogue category is
+#: (tests/test_input_crashes.py checks it).
+SAYS = "says"
 #: The fact that an entity exists only as such a description so far: perception cannot anchor
 #: it and looking cannot find it; it becomes a thing when remembered as one.
 IMAGINED = "imagined"

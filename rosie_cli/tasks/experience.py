@@ -16,14 +16,14 @@ from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.ontology import Ontology
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Arg, Effect, Op
-from rosie_cli.memory.vocabulary import StateWord, is_context
+from rosie_cli.memory.vocabulary import SAYS, StateWord, is_context
 
 #: What perception changes on its own: not something the subtask did.
 _PERCEPTUAL = frozenset({StateWord.VISIBLE.value, StateWord.NOT_VISIBLE.value,
                          StateWord.REACHABLE.value, StateWord.NOT_REACHABLE.value,
                          StateWord.CONFIRMED.value, StateWord.NOT_CONFIRMED.value, "current"})
 #: The facts a description of an argument is made of, beyond its modifiers and category.
-_QUOTED = frozenset({"sentence"})
+_QUOTED = frozenset({SAYS})
 #: Tasks whose outcome depends on what was asked or recalled: their models are specific to it.
 _DEPENDS_ON_THE_QUESTION = frozenset({"ask1", "recall1"})
 #: What marks an entity as the result of the subtask (Table B.4 and B.5).

@@ -12,7 +12,7 @@ from collections.abc import Sequence
 
 from rosie_cli.events import Note
 from rosie_cli.memory.schema import Op
-from rosie_cli.memory.vocabulary import is_context
+from rosie_cli.memory.vocabulary import SAYS, is_context
 from rosie_cli.tasks.compile import model_rule
 from rosie_cli.tasks.decide import Decider
 from rosie_cli.tasks.experience import experienced_model
@@ -112,5 +112,5 @@ def _handles(segment: TaskSegment) -> frozenset[str]:
     and the sentences messages held (what a message says varies like what it is)."""
     out = {f.args[0] for e in segment.episodes for f in e.state
            if len(f.args) == 1 and not is_context(f.name)}
-    out |= {f.args[1] for e in segment.episodes for f in e.state.named("sentence")}
+    out |= {f.args[1] for e in segment.episodes for f in e.state.named(SAYS)}
     return frozenset(out)

@@ -7,6 +7,7 @@ from __future__ import annotations
 from rosie_cli.memory.facts import Fact, State, fact
 from rosie_cli.memory.ontology import default_ontology
 from rosie_cli.memory.schema import Arg, Op
+from rosie_cli.memory.vocabulary import SAYS
 from rosie_cli.session import Session, SessionConfig
 from rosie_cli.tasks.experience import experienced_model
 from rosie_cli.tasks.goaltest import goal_as_it_fits
@@ -17,7 +18,7 @@ ASK = Op("ask1", (Arg("arg1", "q"), Arg("arg2", "p")))
 
 
 def test_an_ask_model_keeps_the_answer_not_what_came_into_view_on_the_way() -> None:
-    before = State([fact("question", "q"), fact("sentence", "q", "What drink?"),
+    before = State([fact("question", "q"), fact(SAYS, "q", "What drink?"),
                     fact("person", "p")])
     after = State([*before, fact("answer", "a"), fact("answered", "a"), fact("water", "a"),
                    fact("not-confirmed", "a"), fact("heard", "q", "p"),
@@ -29,7 +30,7 @@ def test_an_ask_model_keeps_the_answer_not_what_came_into_view_on_the_way() -> N
     added = set(model.effects[0].add)
     assert added == {fact("answer", "a"), fact("answered", "a"), fact("water", "a"),
                      fact("not-confirmed", "a"), fact("heard", "?a1", "?a2")}
-    assert model.condition.positive == (fact("sentence", "?a1", "What drink?"),)
+    assert model.condition.positive == (fact(SAYS, "?a1", "What drink?"),)
 
 
 def test_a_model_is_specific_to_the_tasks_words_not_to_what_fitted_them() -> None:
@@ -69,7 +70,7 @@ def test_the_goal_follows_what_comes_to_fit_its_imagined_argument() -> None:
 def test_a_confirming_question_says_what_the_thing_is_not_what_the_agent_thinks() -> None:
     assert question_of(State(), "w", "preferred water") == "Water?"
     assert question_of(State(), "s", "blue soda") == "Blue soda?"
-    asked = State([fact("sentence", "q", "What drink would you like?")])
+    asked = State([fact(SAYS, "q", "What drink would you like?")])
     assert question_of(asked, "q", "question") == "What drink would you like?"
 
 

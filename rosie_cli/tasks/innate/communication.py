@@ -13,14 +13,14 @@ from __future__ import annotations
 
 from rosie_cli.memory.facts import Fact, State, fact
 from rosie_cli.memory.schema import Arg, Effect, Op
-from rosie_cli.memory.vocabulary import MENTAL_MODIFIERS, MIND_MARKS
+from rosie_cli.memory.vocabulary import MENTAL_MODIFIERS, MIND_MARKS, SAYS
 from rosie_cli.memory.vocabulary import StateWord as S
 from rosie_cli.tasks.innate.base import Family, GoalSpec, InnateTask, Variant
 from rosie_cli.tasks.innate.hooks import MotorCall, MotorContext
 from rosie_cli.world.types import MotorCommand
 
 MSG, PERSON = "?m", "?p"
-SENTENCE = "sentence"
+SENTENCE = SAYS
 MESSAGE = "message"
 QUESTION = "question"
 HEARD = "heard"
