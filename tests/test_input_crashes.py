@@ -1,0 +1,101 @@
+"""Inputs that once crashed the agent (issue 9): each is now understood or refused with a
+RosieError whose message says what to do, and the session goes on. Real sessions in the
+default kitchen unless named."""
+
+from __future__ import annotations
+
+import pytest
+
+from rosie_cli.errors import DialogueError
+from rosie_cli.events import AgentSaid, Event, TaskStarted
+from rosie_cli.grammar.lexicon import Lexicon, WordClass
+from rosie_cli.memory.facts import State
+from rosie_cli.memory.ontology import default_ontology
+from rosie_cli.memory.schema import Arg, Op
+from rosie_cli.memory.vocabulary import SAYS
+from rosie_cli.session import Session
+from rosie_cli.tasks.innate.checks import failed_check
+from rosie_cli.world.catalogue import default_catalogue
+from rosie_cli.world.types import Failure
+
+
+def said(events: list[Event]) -> list[str]:
+    return [e.text for e in events if isinstance(e, AgentSaid)]
+
+
+def still_works(session: Session) -> None:
+    assert any(isinstance(e, TaskStarted) and "scan1" in e.label for e in session.say("Scan."))
+
+
+# ---- a thing, or a number out of range, where a direction or an amount belongs ----------
+@pytest.mark.parametrize(("sentence", "says"), [
+    ("Turn the fork.", "I can't turn that: I turn left, right or around, or by up to 360 "
+                       "degrees."),
+    ("Orient the fork.", "I can't orient that: I orient north, south, east or west."),
+    ("Drive the fork.", "I can't drive that: I drive forward or backward by up to 100 meters"),
+    ("Orient left.", "I orient north, south, east or west."),
+    ("Turn north.", "I turn left, right or around"),
+    ("Drive north.", "I drive forward or backward"),
+    ("Turn 5 meters.", "by up to 360 degrees"),
+    ("Wait for 5 meters.", "I can't wait for that: I wait for up to 60 minutes (3600 seconds)"),
+    ("Drive forward " + "9" * 400 + " meters.", "up to 100 meters"),
+    ("Drive backward 101 meters.", "up to 100 meters"),
+    ("Wait for " + "9" * 400 + " seconds.", "up to 60 minutes"),
+    ("Wait for 61 minutes.", "up to 60 minutes"),
+    ("Turn left " + "9" * 400 + " degrees.", "up to 360 degrees"),
+])
+def test_an_unfit_direction_or_amount_is_refused_when_interpreted(
+        session: Session, sentence: str, says: str) -> None:
+    with pytest.raises(DialogueError) as raised:
+        session.say(sentence)
+    assert says in raised.value.message
+    assert raised.value.examples
+    still_works(session)
+
+
+@pytest.mark.parametrize("sentence", ["Drive forward 100 meters.", "Wait for 60 minutes.",
+                                      "Turn right 360 degrees.", "Drive backward 0 meters.",
+                                      "Wait for 1 minute.", "Turn around.", "Orient south."])
+def test_amounts_in_range_are_done(session: Session, sentence: str) -> None:
+    events = session.say(sentence)
+    assert any(isinstance(e, TaskStarted) for e in events)
+
+
+@pytest.mark.parametrize(("op", "fits"), [
+    (Op("turn1", (Arg("arg1", "e5"),)), False),
+    (Op("orient1", (Arg("arg1", "e5"),)), False),
+    (Op("drive1", (Arg("arg1", "inf meters"),)), False),
+    (Op("wait1", (Arg("arg1", "-3 seconds"),)), False),
+    (Op("wait1", (Arg("arg1", "nan seconds"),)), False),
+    (Op("turn1", (Arg("arg1", "right 45 degrees"),)), True),
+    (Op("drive1", (Arg("arg1", "-2 meters"),)), True),
+])
+def test_a_task_with_an_unfit_amount_does_not_start(op: Op, fits: bool) -> None:
+    """The same check before an innate task starts (a step of a learned task)."""
+    assert failed_check(op, State()) is (None if fits else Failure.UNFIT_AMOUNT)
+
+
+# ---- the noun "sentence" and the sentence a message holds ------------------------------
+def test_the_noun_sentence_is_a_category_like_any_other(session: Session) -> None:
+    events = session.say("Pick up the sentence.")
+    assert said(events) == ["What do I do next for pick-up?"]
+    assert session.say("Scan.")  # the describer and the stack still read the state
+    session.close()
+
+
+def test_a_taught_message_task_with_the_noun_sentence_is_learned(session: Session) -> None:
+    """Retrospection reads every message's sentence: a category "sentence" is not one."""
+    session.say("Pick up the sentence.")
+    session.say("You are done.")
+    session.say('Say "The sentence is here." to the sentence.')
+    assert session.knowledge().to_json()
+    still_works(session)
+
+
+def test_no_word_of_a_category_is_the_name_of_a_message_value() -> None:
+    lexicon = Lexicon.load()
+    words = {*lexicon.classes[WordClass.NOUN].values(), *lexicon.classes[WordClass.KIND].values(),
+             *lexicon.classes[WordClass.COLOR].values(),
+             *lexicon.classes[WordClass.MODIFIER].values(), *default_ontology().words(),
+             *default_catalogue().categories()}
+    assert SAYS not in words
