@@ -4,10 +4,13 @@ default kitchen unless named."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
-from rosie_cli.errors import DialogueError
+from rosie_cli.errors import DialogueError, ExperimenterError
 from rosie_cli.events import AgentSaid, Event, TaskStarted
+from rosie_cli.faces.cli import main
 from rosie_cli.grammar.lexicon import Lexicon, WordClass
 from rosie_cli.memory.facts import State
 from rosie_cli.memory.ontology import default_ontology
@@ -99,3 +102,47 @@ def test_no_word_of_a_category_is_the_name_of_a_message_value() -> None:
              *lexicon.classes[WordClass.MODIFIER].values(), *default_ontology().words(),
              *default_catalogue().categories()}
     assert SAYS not in words
+
+
+# ---- numbers the experimenter reads ----------------------------------------------------
+@pytest.mark.parametrize(("line", "says"), [
+    ("set-time ² 0", "expected a time of day H M (0-23, 0-59)"),
+    ("set-time ٣ 0", "expected a time of day H M (0-23, 0-59)"),
+    ("set-time 24 0", "expected a time of day H M (0-23, 0-59)"),
+    ("CMD set-time 8 60 .", "expected a time of day H M (0-23, 0-59)"),
+    ("teleport fork1 inf 0 0 wp01", "within 1000 m of the origin"),
+    ("teleport fork1 nan 0 0", "within 1000 m of the origin"),
+    ("teleport robot 1e400 0 0", "within 1000 m of the origin"),
+    ("teleport fork1 1_0 0 0", "within 1000 m of the origin"),
+    ("teleport fork1 999 0 0 wp01", "more than 1000 m from the origin"),
+    ("wait inf", "from 0 to 86400 (a day)"),
+    ("wait 1e9", "from 0 to 86400 (a day)"),
+    ("CMD wait ² .", "from 0 to 86400 (a day)"),
+    ("CMD move soda1_" + "9" * 5000 + " wp01 .", "no object"),
+])
+def test_experimenter_numbers_are_finite_and_in_range(session: Session, line: str,
+                                                      says: str) -> None:
+    with pytest.raises(ExperimenterError) as raised:
+        session.experiment(line)
+    assert says in raised.value.message
+    still_works(session)
+
+
+def test_experimenter_numbers_in_range_are_done(session: Session) -> None:
+    assert session.experiment("set-time 23 59")
+    assert session.experiment("wait 86400")
+    assert session.experiment("wait 0.5")
+
+
+def test_a_script_goes_on_after_a_bad_experimenter_line_and_says_which_line(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    script = tmp_path / "bad.script"
+    script.write_text("Scan.\n!set-time ² 0\n\n# a comment\n!teleport fork1 inf 0 0 wp01\n"
+                      "Scan.\n", encoding="utf-8")
+    assert main(["run", str(script)]) == 0
+    captured = capsys.readouterr()
+    assert "! set-time ² 0: error: expected a time of day H M (0-23, 0-59), got '² 0'" \
+        in captured.out.splitlines()
+    assert captured.out.count('R: "I\'m ready for a new task."') == 2
+    assert f"rosie: {script}:2: !set-time ² 0: expected a time of day" in captured.err
+    assert f"rosie: {script}:5: !teleport fork1 inf 0 0 wp01: expected numbers" in captured.err

@@ -100,12 +100,12 @@ def _run(argv: list[str]) -> int:
     scripts = [(path, read_script(path)) for path in ns.scripts]
     session = _session(ns)
     try:
-        runner = ScriptRunner(session, ns.verbose, sink=_print_line)
+        runner = ScriptRunner(session, ns.verbose, sink=_print_line, errors=_print_error)
         for path, lines in scripts:
             if len(scripts) > 1:
                 runner.trace.append(f"# script {path}")
                 sys.stdout.write(f"# script {path}\n")
-            runner.run(lines)
+            runner.run(lines, source=str(path))
         if ns.knowledge is not None:
             session.save(ns.knowledge)
         if ns.report is not None:
@@ -123,6 +123,10 @@ def _run(argv: list[str]) -> int:
 
 def _print_line(text: str) -> None:
     sys.stdout.write(text + "\n")
+
+
+def _print_error(text: str) -> None:
+    sys.stderr.write(f"rosie: {text}\n")
 
 
 def _write_report(path: Path, report: dict[str, object]) -> None:

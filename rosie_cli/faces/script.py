@@ -6,6 +6,10 @@ done while the agent waits for input: a native verb (``!place fork1 on table1``)
 original harness's form (``!CMD move soda1_12 wp03 .``, whose result, with what each handle was
 read as, follows as an informational line); ``!skip`` ignores the agent's next message (it
 becomes an informational line, so a golden check does not compare it).
+
+An experimenter line that fails is a trace line (``! CMD ...: error: ...``, as golden traces
+have it) and, for whoever runs the script, an error naming the script and the line
+(``errors``: ``rosie run`` writes them to stderr).
 """
 
 from __future__ import annotations
@@ -16,7 +20,7 @@ from dataclasses import dataclass
 from enum import StrEnum
 from pathlib import Path
 
-from rosie_cli.errors import ExperimenterError, InputError, ScriptFileError
+from rosie_cli.errors import InputError, RosieError, ScriptFileError
 from rosie_cli.events import AgentSaid, Event, ExperimenterDid, ExperimenterFailed, Note, Rejected
 from rosie_cli.faces import trace
 from rosie_cli.session import Session
@@ -63,14 +67,20 @@ class ScriptRunner:
     """Drives a session through script lines, producing trace lines as it goes."""
 
     def __init__(self, session: Session, verbose: bool = False,
-                 sink: Callable[[str], None] | None = None) -> None:
+                 sink: Callable[[str], None] | None = None,
+                 errors: Callable[[str], None] | None = None) -> None:
         self.session = session
         self.verbose = verbose
         self.sink = sink
+        #: told ``SCRIPT:LINE: ...`` of each experimenter line that failed
+        self.errors = errors
         self.trace: list[str] = []
         self._skip_next = False
+        self._source = "script"
 
-    def run(self, lines: list[ScriptLine]) -> list[str]:
+    def run(self, lines: list[ScriptLine], source: str = "script") -> list[str]:
+        """Run the lines of one script (``source`` names it in errors)."""
+        self._source = source
         for line in lines:
             self.step(line)
         if self.session.waiting:
@@ -98,8 +108,10 @@ class ScriptRunner:
             return
         try:
             events = self.session.experiment(line.text)
-        except ExperimenterError as error:
+        except RosieError as error:
             events = [ExperimenterFailed(line.text, error.message)]
+            if self.errors is not None:
+                self.errors(f"{self._source}:{line.number}: !{line.text}: {error.message}")
         if line.text.upper().split()[:1] == [CMD_WORD]:  # what the handles were read as
             events += [Note(e.result) for e in events if isinstance(e, ExperimenterDid)]
         self._emit(events)

@@ -37,6 +37,15 @@ from rosie_cli.world.handling import (
 )
 from rosie_cli.world.harness import CMD_WORD, Harness
 from rosie_cli.world.placement import SPOT_CLEARANCE
+from rosie_cli.world.quantities import (
+    HOURS,
+    MINUTES,
+    POSITION_LIMIT_M,
+    WAIT_LIMIT_S,
+    clock_part,
+    decimal,
+    position,
+)
 from rosie_cli.world.relocation import floor_spot, robot_spot
 from rosie_cli.world.scene import Scene
 from rosie_cli.world.spec import RoomSpec
@@ -87,13 +96,6 @@ def _near_front(spot: Box, dest: Box) -> bool:
     along = (spot.x - dest.x) * math.cos(dest.yaw) + (spot.y - dest.y) * math.sin(dest.yaw)
     half = max(spot.half_extents_xy())
     return dest.length / 2 - along - half <= FRONT_DEPTH
-
-
-def _number(word: str) -> float | None:
-    try:
-        return float(word)
-    except ValueError:
-        return None
 
 
 class Experimenter:
@@ -254,15 +256,18 @@ class Experimenter:
         if len(args) < 4:
             raise self._error(f"wrong arguments for teleport: expected '{USAGE[Verb.TELEPORT]}'",
                               hint=USAGE[Verb.TELEPORT])
-        values = [_number(a) for a in args[1:4]]
+        values = [position(a) for a in args[1:4]]
         if any(v is None for v in values):
-            raise self._error(f"expected numbers X Y Z, got {' '.join(args[1:4])!r}",
-                              hint=USAGE[Verb.TELEPORT])
+            raise self._error(f"expected numbers X Y Z within {POSITION_LIMIT_M:g} m of the "
+                              f"origin, got {' '.join(args[1:4])!r}", hint=USAGE[Verb.TELEPORT])
         x, y, z = (float(v) for v in values if v is not None)
         room_word = " ".join(args[4:])
         if room_word:
             room = self._room(room_word)
             x, y = room.x + x, room.y + y
+        if max(abs(x), abs(y)) > POSITION_LIMIT_M:
+            raise self._error(f"impossible placement: ({x:g}, {y:g}) is more than "
+                              f"{POSITION_LIMIT_M:g} m from the origin")
         if args[0].lower() == ROBOT_WORD:
             return self._teleport_robot(x, y)
         return self._teleport_entity(self._entity(args[0]), x, y, z)
@@ -375,19 +380,18 @@ class Experimenter:
         if len(args) == 1 and ":" in args[0]:
             args = args[0].split(":", 1)
         self._arity(Verb.SET_TIME, args, (2,))
-        if not all(a.isdigit() for a in args) or not (0 <= int(args[0]) < 24 and
-                                                      0 <= int(args[1]) < 60):
+        hour, minute = clock_part(args[0], HOURS), clock_part(args[1], MINUTES)
+        if hour is None or minute is None:
             raise self._error(f"expected a time of day H M (0-23, 0-59), got {' '.join(args)!r}",
                               hint=USAGE[Verb.SET_TIME])
-        hour, minute = int(args[0]), int(args[1])
         self._clock.set_time(hour, minute)
         return f"set the time to {hour:02d}:{minute:02d}"
 
     def _wait(self, args: list[str]) -> str:
         self._arity(Verb.WAIT, args, (1,))
-        seconds = _number(args[0])
-        if seconds is None or seconds < 0 or seconds != seconds:
-            raise self._error(f"expected a number of seconds >= 0, got {args[0]!r}",
-                              hint=USAGE[Verb.WAIT])
+        seconds = decimal(args[0], 0.0, WAIT_LIMIT_S)
+        if seconds is None:
+            raise self._error(f"expected a number of seconds from 0 to {WAIT_LIMIT_S:g} (a "
+                              f"day), got {args[0]!r}", hint=USAGE[Verb.WAIT])
         self._clock.advance(seconds)
         return f"waited {seconds:g} seconds"

@@ -35,7 +35,9 @@ from rosie_cli.world.spec import RoomSpec, concept_word
 CMD_WORD = "CMD"
 END = "."
 ROBOT = "robot"
-_SUFFIX = re.compile(r"(.+?)_(\d+)")
+#: a map name's running id: a few ASCII digits (``int`` reads other scripts' digits too, and
+#: refuses more than 4300 of them)
+_SUFFIX = re.compile(r"(.+?)_([0-9]{1,9})")
 
 
 class CmdVerb(StrEnum):
