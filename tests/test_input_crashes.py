@@ -115,9 +115,9 @@ def test_no_word_of_a_category_is_the_name_of_a_message_value() -> None:
     ("teleport robot 1e400 0 0", "within 1000 m of the origin"),
     ("teleport fork1 1_0 0 0", "within 1000 m of the origin"),
     ("teleport fork1 999 0 0 wp01", "more than 1000 m from the origin"),
-    ("wait inf", "from 0 to 86400 (a day)"),
-    ("wait 1e9", "from 0 to 86400 (a day)"),
-    ("CMD wait ² .", "from 0 to 86400 (a day)"),
+    ("wait inf", ">= 0 and <= 86400 (a day)"),
+    ("wait 1e9", ">= 0 and <= 86400 (a day)"),
+    ("CMD wait ² .", ">= 0 and <= 86400 (a day)"),
     ("CMD move soda1_" + "9" * 5000 + " wp01 .", "no object"),
 ])
 def test_experimenter_numbers_are_finite_and_in_range(session: Session, line: str,

@@ -391,7 +391,7 @@ class Experimenter:
         self._arity(Verb.WAIT, args, (1,))
         seconds = decimal(args[0], 0.0, WAIT_LIMIT_S)
         if seconds is None:
-            raise self._error(f"expected a number of seconds from 0 to {WAIT_LIMIT_S:g} (a "
+            raise self._error(f"expected a number of seconds >= 0 and <= {WAIT_LIMIT_S:g} (a "
                               f"day), got {args[0]!r}", hint=USAGE[Verb.WAIT])
         self._clock.advance(seconds)
         return f"waited {seconds:g} seconds"
