@@ -177,10 +177,13 @@ class Agent:
         if self.executor.last_root not in INNATE_HANDLES:
             self.mind.forget_task()
         failed, self.executor.failed_task = self.executor.failed_task, None
+        unmet, self.executor.unmet_until = self.executor.unmet_until, None
         if any(s.purpose is Purpose.EXECUTE_TASK for s in self.discourse):
             self.discourse.clear()
             if failed is not None:
                 self.events.emit(AgentSaid(self.words.could_not(failed)))
+            if unmet is not None:
+                self.events.emit(AgentSaid(self.words.not_seen(unmet)))
             self.events.emit(AgentSaid(templates.READY))
 
     def _renamed(self, old: str, new: str) -> None:

@@ -16,7 +16,7 @@ from rosie_cli.memory.facts import State
 from rosie_cli.memory.ontology import default_ontology
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.vocabulary import SAYS
-from rosie_cli.session import Session
+from rosie_cli.session import Session, SessionConfig
 from rosie_cli.tasks.innate.checks import failed_check
 from rosie_cli.world.catalogue import default_catalogue
 from rosie_cli.world.types import Failure
@@ -146,3 +146,32 @@ def test_a_script_goes_on_after_a_bad_experimenter_line_and_says_which_line(
     assert captured.out.count('R: "I\'m ready for a new task."') == 2
     assert f"rosie: {script}:2: !set-time ² 0: expected a time of day" in captured.err
     assert f"rosie: {script}:5: !teleport fork1 inf 0 0 wp01: expected numbers" in captured.err
+
+
+# ---- an end clause that never held -------------------------------------------------------
+@pytest.mark.parametrize(("world", "sentence", "says"), [
+    (None, "Scan until the stapler is visible.", "I did not see the stapler."),
+    (None, "Scan until you see the stapler.", "I did not see the stapler."),
+    (None, "Scan until the fridge is open.", "I did not see the fridge open."),
+    ("office", "Explore until the radio is visible.", "I did not see the radio."),
+])
+def test_a_scan_or_explore_whose_clause_never_held_says_what_it_did_not_see(
+        world: str | None, sentence: str, says: str) -> None:
+    session = Session(SessionConfig(world=world))
+    try:
+        assert said(session.say(sentence)) == [says, "I'm ready for a new task."]
+        assert said(session.say("Scan.")) == ["I'm ready for a new task."]  # said once
+    finally:
+        session.close()
+
+
+@pytest.mark.parametrize(("world", "sentence"), [
+    (None, "Scan until the fork is visible."),
+    ("office", "Explore until the stapler is visible."),
+])
+def test_a_clause_that_held_is_not_remarked_on(world: str | None, sentence: str) -> None:
+    session = Session(SessionConfig(world=world))
+    try:
+        assert said(session.say(sentence)) == ["I'm ready for a new task."]
+    finally:
+        session.close()

@@ -12,7 +12,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 from rosie_cli.interaction.templates import FAILURE_REASONS, Describer, task_word
-from rosie_cli.memory.schema import Op
+from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.vocabulary import StateWord
 from rosie_cli.memory.working import EntityKind
 from rosie_cli.tasks.stack import Problem
@@ -50,6 +50,13 @@ class Words:
         reason = self.reason(problem)
         doing = self.doing(problem.op)
         return f"I couldn't {doing}: {reason}." if reason else f"I couldn't {doing}."
+
+    def not_seen(self, clause: Arg) -> str:
+        """An end clause that never held: ``I did not see the stapler.``, ``I did not see the
+        fridge open.``"""
+        what = self._the(clause.value)
+        state = "" if clause.relation == StateWord.VISIBLE.value else f" {clause.relation}"
+        return f"I did not see {what}{state}."
 
     def stuck(self, problem: Problem, task: Op) -> str:
         """Why it cannot go on with ``task``, then the question and what else one can say.

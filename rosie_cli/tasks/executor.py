@@ -69,6 +69,9 @@ class Executor:
         self.interrupted = interrupted
         #: the instructed task that failed last, and why
         self.failed_task: Problem | None = None
+        #: the end clause of the instructed task that ended last without it holding ("Scan
+        #: until the stapler is visible." that never saw it)
+        self.unmet_until: Arg | None = None
         #: the task last instructed at the top of the stack
         self.last_root: str | None = None
         self._renamed: dict[str, str] = {}
@@ -176,8 +179,7 @@ class Executor:
             if clause is None:
                 continue
             state = state or self.rt.memory.state()
-            seen = Fact("visible", (clause.value,)) in state  # seen to hold, not remembered
-            if seen and Fact(clause.relation, (clause.value,)) in state:
+            if _holds(clause, state):
                 while self.stack.top is not segment:
                     self.finish(self.stack.top)  # type: ignore[arg-type]
                 self.finish(segment)
@@ -284,6 +286,9 @@ class Executor:
             inner = self._cause.of(inner.op)
         if parent is None:
             self.failed_task = inner.of(segment.op) if failed else None
+            clause = segment.op.arg("until")
+            self.unmet_until = clause if clause is not None and not failed and \
+                not _holds(clause, self.rt.memory.state()) else None
             return
         if failed:
             parent.episodes.pop()
@@ -331,3 +336,8 @@ class Executor:
         segment.instructed = op
         segment.plan.clear()
 
+
+def _holds(clause: Arg, state: State) -> bool:
+    """Whether an end clause (``until1(visible(e3))``) holds: seen to, not remembered."""
+    seen = Fact("visible", (clause.value,)) in state
+    return seen and Fact(clause.relation, (clause.value,)) in state
