@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from rosie_cli.errors import DialogueError, ExperimenterError
+from rosie_cli.errors import DialogueError, ExperimenterError, ParseError
 from rosie_cli.events import AgentSaid, Event, TaskStarted
 from rosie_cli.faces.cli import main
 from rosie_cli.grammar.lexicon import Lexicon, WordClass
@@ -175,3 +175,12 @@ def test_a_clause_that_held_is_not_remarked_on(world: str | None, sentence: str)
         assert said(session.say(sentence)) == ["I'm ready for a new task."]
     finally:
         session.close()
+
+
+# ---- found by the fuzz test ----------------------------------------------------------------
+@pytest.mark.parametrize("sentence", ['Tell "".', 'Say "  ".', '""'])
+def test_an_empty_quotation_is_refused(session: Session, sentence: str) -> None:
+    """``Tell "".`` reached the world's SAY with no text (a ValueError)."""
+    with pytest.raises(ParseError, match="nothing in the quotation"):
+        session.say(sentence)
+    still_works(session)

@@ -219,7 +219,12 @@ class MessageBuilder(Transformer[Token, Any]):
     def _quote(self, token: Token) -> str:
         """The quoted sentence as typed (the parser masked its words)."""
         start, end = token.start_pos or 0, token.end_pos or 0
-        return self.sentence[start + 1:end - 1].strip()
+        quoted = self.sentence[start + 1:end - 1].strip()
+        if not quoted:  # nothing to say, ask or answer
+            raise ParseError("There is nothing in the quotation: put the sentence between the "
+                             "quotes.", text=self.sentence, span=Span(start, end),
+                             examples=('Say "The meeting is at 1:00." to Alice.',))
+        return quoted
 
     def until(self, meta: Meta, children: list[Any]) -> GoalPredicate:
         return children[0]
