@@ -122,6 +122,46 @@ def world_name(world: str | None) -> str:
     return "kitchen" if world is None else Path(world).stem
 
 
+@dataclass
+class Tally:
+    crashes: dict[str, Crash] = field(default_factory=dict)
+    hangs: list[tuple[float, str, FuzzInput]] = field(default_factory=list)
+    kinds: Counter[str] = field(default_factory=Counter)
+    answered: int = 0
+    done: int = 0
+
+
+def run_session(ns: argparse.Namespace, chunk: int, tally: Tally) -> None:
+    """One fresh session's inputs, until it crashes or is stopped."""
+    world = WORLDS[chunk % len(WORLDS)]
+    rng = random.Random(f"{ns.seed}:{chunk}")
+    session = Session(SessionConfig(world=world, seed=ns.seed))
+    history: list[FuzzInput] = []
+    try:
+        for item in generator_for(session).inputs(rng, min(ns.per_session, ns.n - tally.done)):
+            history.append(item)
+            tally.done += 1
+            tally.kinds[item.kind.value] += 1
+            took, error = attempt(session, item, ns.stop)
+            if not ns.quiet:
+                print(f"{tally.done:6d} {world_name(world):13s} {took:6.3f}s {str(item)[:110]!r}")
+            if took > ns.hang or isinstance(error, Hang):
+                tally.hangs.append((took, world_name(world), item))
+                print(f"HANG {took:.1f} s in {world_name(world)}: {str(item)!r}")
+            if isinstance(error, Hang):
+                return  # stopped mid-way: a fresh session goes on
+            found = crash_of(error) if error is not None else None
+            if found is None:
+                tally.answered += error is not None
+                continue
+            crash = tally.crashes.setdefault(found[0], Crash(*found, item, world, history[:]))
+            crash.count += 1
+            print(f"CRASH {found[0]} in {world_name(world)} (chunk {chunk}): {str(item)!r}")
+            return  # the session may be poisoned
+    finally:
+        session.close()
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--n", type=int, default=10000, help="inputs in all (default 10000)")
@@ -133,53 +173,21 @@ def main() -> None:
     parser.add_argument("--quiet", action="store_true", help="do not print every input")
     ns = parser.parse_args()
     signal.signal(signal.SIGALRM, _alarm)
-    crashes: dict[str, Crash] = {}
-    hangs: list[tuple[float, str, FuzzInput]] = []
-    kinds: Counter[str] = Counter()
-    answered = done = 0
+    tally = Tally()
     started = time.perf_counter()
     chunk = 0
-    while done < ns.n:
-        world = WORLDS[chunk % len(WORLDS)]
-        rng = random.Random(f"{ns.seed}:{chunk}")
-        session = Session(SessionConfig(world=world, seed=ns.seed))
-        history: list[FuzzInput] = []
-        try:
-            for item in generator_for(session).inputs(rng, min(ns.per_session, ns.n - done)):
-                history.append(item)
-                done += 1
-                kinds[item.kind.value] += 1
-                took, error = attempt(session, item, ns.stop)
-                if not ns.quiet:
-                    print(f"{done:6d} {world_name(world):13s} {took:6.3f}s {str(item)[:110]!r}")
-                if took > ns.hang or isinstance(error, Hang):
-                    hangs.append((took, world_name(world), item))
-                    print(f"HANG {took:.1f} s in {world_name(world)}: {str(item)!r}")
-                    if isinstance(error, Hang):
-                        break  # the session was stopped mid-way: start a fresh one
-                if error is None or isinstance(error, Hang):
-                    continue
-                found = crash_of(error)
-                if found is None:
-                    answered += 1
-                    continue
-                site, summary = found
-                crash = crashes.setdefault(site, Crash(site, summary, item, world, list(history)))
-                crash.count += 1
-                print(f"CRASH {site} in {world_name(world)} (chunk {chunk}): {str(item)!r}")
-                break  # the session may be poisoned: start a fresh one
-        finally:
-            session.close()
+    while tally.done < ns.n:
+        run_session(ns, chunk, tally)
         chunk += 1
     elapsed = time.perf_counter() - started
-    for crash in crashes.values():
+    for crash in tally.crashes.values():
         crash.minimal = minimize(crash, ns.seed, ns.stop)
-    report(ns, done, answered, kinds, crashes, hangs, elapsed)
+    report(ns, tally, elapsed)
 
 
-def report(ns: argparse.Namespace, done: int, answered: int, kinds: Counter[str],
-           crashes: dict[str, Crash], hangs: list[tuple[float, str, FuzzInput]],
-           elapsed: float) -> None:
+def report(ns: argparse.Namespace, tally: Tally, elapsed: float) -> None:
+    done, answered, kinds = tally.done, tally.answered, tally.kinds
+    crashes, hangs = tally.crashes, tally.hangs
     by_kind = ", ".join(f"{k} {v}" for k, v in sorted(kinds.items()))
     print(f"\n{done} inputs (seed {ns.seed}; {by_kind}); {answered} answered with a RosieError")
     print(f"{len(crashes)} crash sites, {sum(c.count for c in crashes.values())} crashes")
