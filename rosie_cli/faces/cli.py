@@ -101,13 +101,13 @@ def _run(argv: list[str]) -> int:
     scripts = [(path, read_script(path)) for path in ns.scripts]
     session = _session(ns)
     try:
-        runner = ScriptRunner(session, ns.verbose, sink=_print_line)
+        runner = ScriptRunner(session, ns.verbose, sink=_print_line, errors=_print_error)
         with interruptible(session) as pressed:
             for path, lines in scripts:
                 if len(scripts) > 1:
                     runner.trace.append(f"# script {path}")
                     sys.stdout.write(f"# script {path}\n")
-                runner.run(lines, pressed.is_set)
+                runner.run(lines, source=str(path), halted=pressed.is_set)
         if ns.knowledge is not None:
             session.save(ns.knowledge)
         if ns.report is not None:
@@ -129,6 +129,10 @@ def _run(argv: list[str]) -> int:
 
 def _print_line(text: str) -> None:
     sys.stdout.write(text + "\n")
+
+
+def _print_error(text: str) -> None:
+    sys.stderr.write(f"rosie: {text}\n")
 
 
 def _write_report(path: Path, report: dict[str, object]) -> None:
