@@ -41,11 +41,11 @@ def still_works(session: Session) -> None:
     ("Drive north.", "I drive forward or backward"),
     ("Turn 5 meters.", "by up to 360 degrees"),
     ("Wait for 5 meters.", "I can't wait for that: I wait for up to 60 minutes (3600 seconds)"),
-    ("Drive forward " + "9" * 400 + " meters.", "up to 100 meters"),
+    ("Drive forward " + "9" * 150 + " meters.", "up to 100 meters"),
     ("Drive backward 101 meters.", "up to 100 meters"),
-    ("Wait for " + "9" * 400 + " seconds.", "up to 60 minutes"),
+    ("Wait for " + "9" * 150 + " seconds.", "up to 60 minutes"),
     ("Wait for 61 minutes.", "up to 60 minutes"),
-    ("Turn left " + "9" * 400 + " degrees.", "up to 360 degrees"),
+    ("Turn left " + "9" * 150 + " degrees.", "up to 360 degrees"),
 ])
 def test_an_unfit_direction_or_amount_is_refused_when_interpreted(
         session: Session, sentence: str, says: str) -> None:
@@ -184,3 +184,11 @@ def test_an_empty_quotation_is_refused(session: Session, sentence: str) -> None:
     with pytest.raises(ParseError, match="nothing in the quotation"):
         session.say(sentence)
     still_works(session)
+
+
+@pytest.mark.parametrize("number", ["9" * 400, "1" + "0" * 320])
+def test_a_number_too_long_to_be_a_float_is_refused_by_the_length_limit(
+        session: Session, number: str) -> None:
+    for sentence in (f"Drive forward {number} meters.", f"Wait for {number} seconds."):
+        with pytest.raises(ParseError, match="too long"):
+            session.say(sentence)

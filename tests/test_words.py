@@ -210,7 +210,7 @@ def test_a_new_verb_is_asked_about_and_taught(session: Session, tmp_path: Path) 
     path = tmp_path / "k.json"
     session.save(path)
     data = json.loads(path.read_text())
-    assert data["version"] == 3 and data["verbs"] == {"polish": "polish"}
+    assert data["version"] >= 3 and data["verbs"] == {"polish": "polish"}
     assert "verb polish (task polish)" in dump_text(load_knowledge(path))
     again = Session(SessionConfig(knowledge=path))
     try:

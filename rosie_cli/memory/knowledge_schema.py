@@ -21,6 +21,7 @@ from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Arg, Effect, Op
 from rosie_cli.memory.semantic import Edge
+from rosie_cli.memory.vocabulary import SAYS
 from rosie_cli.tasks.tcn import START, TASK, TERMINAL, NodeKind, SlotType
 
 T = TypeVar("T")
@@ -63,12 +64,20 @@ def at(where: str, key: str | int) -> str:
     return f"{where}.{key}" if where else key
 
 
+#: From format version 4 a message's sentence is ``says(m, "...")``; before, ``sentence(m,
+#: "...")``, which clashed with the category fact of the noun "sentence".
+SAYS_VERSION = 4
+LEGACY_SAYS = "sentence"
+
+
 class Reader:
     """Checks JSON values against what they must be; every failure names the file and the
     path of the field."""
 
     def __init__(self, source: str) -> None:
         self.source = source
+        #: the file's format version (older ones are read as what they meant)
+        self.version = 0
 
     def fail(self, where: str, problem: str) -> KnowledgeFileError:
         return KnowledgeFileError(f"{where}: {problem}" if where else problem,
@@ -134,6 +143,8 @@ class Reader:
 def read_fact(r: Reader, value: object, where: str) -> Fact:
     if not isinstance(value, list) or not value or not all(isinstance(v, str) for v in value):
         raise r.expected(where, "a fact (a list of strings, the name first)", value)
+    if r.version < SAYS_VERSION and value[0] == LEGACY_SAYS and len(value) == 3:
+        return Fact(SAYS, tuple(value[1:]))  # a message's sentence, before version 4
     return Fact(value[0], tuple(value[1:]))
 
 

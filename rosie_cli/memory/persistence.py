@@ -39,8 +39,9 @@ __all__ = ["FORMAT", "MAX_DEPTH", "VERSION", "Knowledge", "check_writable", "loa
            "parse_knowledge", "rule_to_data", "save_knowledge"]
 
 FORMAT = "rosie-cli-knowledge"
-#: 3: words taught as verbs ("verbs"); versions 1 and 2 files (without them) are read as well
-VERSION = 3
+#: 3: words taught as verbs ("verbs"); versions 1 and 2 files (without them) are read as well.
+#: 4: a message's sentence is the fact ``says`` (``sentence`` before; read as ``says``)
+VERSION = 4
 #: How deeply lists and tables may nest (real files: 9)
 MAX_DEPTH = 32
 
@@ -155,7 +156,7 @@ def read_document(data: object, source: str) -> Knowledge:
     r = Reader(source)
     if not isinstance(data, dict) or data.get("format") != FORMAT:
         raise r.fail("", "not a rosie_cli knowledge file")
-    _check_version(r, data)
+    r.version = _check_version(r, data)
     r.table(data, "", ("format", "version", "tasks", "rules"), ("agent", "edges", "verbs"))
     agent = r.choice(data.get("agent", AgentVariant.NORMAL.value), "agent", AgentVariant)
     tasks = r.list_of(data["tasks"], "tasks", lambda v, w: read_task(r, v, w))
@@ -170,7 +171,7 @@ def read_document(data: object, source: str) -> Knowledge:
     return Knowledge({t["handle"]: t for t in tasks}, rules, agent.value, edges, dict(verbs))
 
 
-def _check_version(r: Reader, data: dict[str, Any]) -> None:
+def _check_version(r: Reader, data: dict[str, Any]) -> int:
     if "version" not in data:
         raise r.fail("", "has no format version: not a rosie_cli knowledge file, or a "
                      "damaged one")
@@ -182,3 +183,4 @@ def _check_version(r: Reader, data: dict[str, Any]) -> None:
     if version > VERSION:
         raise r.fail("", f"made by a newer rosie_cli (format version {version}); this one "
                      f"reads versions 1 to {VERSION}")
+    return version

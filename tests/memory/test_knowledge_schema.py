@@ -24,6 +24,7 @@ from rosie_cli.faces.dump import diff, dump_text
 from rosie_cli.memory.persistence import VERSION, Knowledge, load_knowledge, parse_knowledge
 from rosie_cli.memory.semantic import Edge
 from rosie_cli.session import Session, SessionConfig
+from tests.conftest import TRANSCRIPTS
 
 _TAUGHT: list[Knowledge] = []
 
@@ -191,3 +192,23 @@ def test_mutated_files_load_or_fail_with_a_knowledge_file_error(data: st.DataObj
         assert parse_knowledge(knowledge.to_json()).to_json() == knowledge.to_json()
         session = Session(SessionConfig(knowledge=path))
         session.close()
+
+
+def test_a_version_3_file_keeps_its_messages_sentences() -> None:
+    """Before version 4 a message's sentence was ``sentence(m, "...")``; it is read as
+    ``says`` (the name the noun "sentence" no longer clashes with), and only then."""
+    from rosie_cli.faces.script import ScriptRunner, read_script
+
+    session = Session(SessionConfig(world="office"))
+    try:
+        ScriptRunner(session).run(read_script(TRANSCRIPTS / "office" / "serve.script"))
+        current = session.knowledge()
+    finally:
+        session.close()
+    text = current.to_json()
+    assert '"says"' in text
+    old = json.loads(text.replace('"says"', '"sentence"'))
+    old["version"] = 3
+    assert parse_knowledge(json.dumps(old), "k.json").to_json() == text
+    old["version"] = VERSION  # a version 4 file means what it says
+    assert '"sentence"' in parse_knowledge(json.dumps(old), "k.json").to_json()
