@@ -39,6 +39,19 @@ class NodeKind(StrEnum):
     SUBTASK = "subtask"
 
 
+class GoalMode(StrEnum):
+    """How a goal node's predicates are to hold (ch. 8.1). Stored on the node as ``mode``
+    unless it is the default, ACHIEVE."""
+
+    #: satisfied when every predicate holds; then the next goal
+    ACHIEVE = "achieve"
+    #: "always" (8.1.2): kept; while it holds the agent waits, and acts when it stops
+    #: holding; the task ends on "You are done.", an until clause or a duration
+    MAINTAIN = "maintain"
+    #: "no objects are on the table" (8.1.3): satisfied when none of its predicates hold
+    AVOID = "avoid"
+
+
 class SlotType(StrEnum):
     OBJECT = "object"
     RELATION = "relation"
@@ -142,14 +155,29 @@ class TaskConceptNetwork:
 
     # ---- goal graph ---------------------------------------------------------------------
     def add_goal(self, after: str, predicates: tuple[Fact, ...] = (),
-                 steps: tuple[str, ...] = (), condition: Any = None) -> str:
+                 steps: tuple[str, ...] = (), condition: Any = None,
+                 mode: GoalMode = GoalMode.ACHIEVE, composite: bool = False) -> str:
+        """A goal node after ``after``: predicates to hold (as ``mode`` says), or subtasks to
+        do (``steps``: a procedural node; ``composite``: a to-do list, done in any order,
+        8.2.1)."""
         number = 1 + sum(1 for _ in self.nodes_of(NodeKind.GOAL))
         node = f"goal{number}"
         self.graph.add_node(node, kind=NodeKind.GOAL.value,
                             predicates=[[p.name, list(p.args)] for p in predicates],
                             steps=list(steps))
+        if mode is not GoalMode.ACHIEVE:
+            self.graph.nodes[node]["mode"] = mode.value
+        if composite:
+            self.graph.nodes[node]["composite"] = True
         self.add_next(after, node, condition)
         return node
+
+    def mode(self, goal: str) -> GoalMode:
+        return GoalMode(self.graph.nodes[goal].get("mode", GoalMode.ACHIEVE.value))
+
+    def composite(self, goal: str) -> bool:
+        """A to-do list ("Complete the following tasks."): its steps in any order."""
+        return bool(self.graph.nodes[goal].get("composite", False))
 
     def add_next(self, after: str, node: str, condition: Any = None) -> None:
         if node == TERMINAL and TERMINAL not in self.graph:
