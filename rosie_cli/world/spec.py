@@ -1,7 +1,9 @@
 """The description of a world as a loader produces it: rooms, walls, robot pose and objects.
 
 A :class:`WorldSpec` is immutable; the scene is built from it and keeps the changing state.
-Units: metres; angles in radians (loaders convert the degrees of the files).
+Units: metres; angles in radians (loaders convert the degrees of the files). Each part keeps
+the line of the file it came from, where the loader knows it, for the messages of
+:mod:`rosie_cli.world.loaders.checks`; lines are not compared.
 """
 
 from __future__ import annotations
@@ -42,6 +44,8 @@ class RoomSpec:
     y: float
     width: float
     height: float
+    #: the line of the file that gives the region (None when not known); not compared
+    line: int | None = field(default=None, compare=False)
 
     def contains(self, px: float, py: float) -> bool:
         inside_x = abs(px - self.x) <= self.width / 2 + 1e-9
@@ -64,6 +68,7 @@ class EdgeSpec:
     yaw: float = 0.0
     width: float | None = None
     is_open: bool = True
+    line: int | None = field(default=None, compare=False)
 
 
 @dataclass(frozen=True)
@@ -76,6 +81,7 @@ class WallSpec:
     y2: float
     thickness: float = DEFAULT_WALL_THICKNESS
     height: float = DEFAULT_WALL_HEIGHT
+    line: int | None = field(default=None, compare=False)
 
     def box(self) -> Box:
         """The wall as a box standing on the floor (a segment of length 0 gives a post)."""
@@ -99,6 +105,7 @@ class RobotSpec:
     x: float
     y: float
     yaw: float
+    line: int | None = field(default=None, compare=False)
 
 
 @dataclass(frozen=True)
@@ -123,7 +130,7 @@ class ObjectSpec:
     person: bool = False
     rgb: tuple[int, int, int] | None = None
     properties: tuple[tuple[str, str], ...] = ()
-    line: int | None = None
+    line: int | None = field(default=None, compare=False)
 
 
 @dataclass(frozen=True)

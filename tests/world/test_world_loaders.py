@@ -158,7 +158,7 @@ def test_a_state_in_the_line_wins_over_the_category(tmp_path: Path) -> None:
 def test_info_inline_names_and_repeated_names(tmp_path: Path) -> None:
     path = tmp_path / "tiny.info"
     path.write_text(
-        "robot 1 1 0\nregion 1 2 2 0 4 4\nname wp01 living room\n"
+        "robot 3 1 0\nregion 1 2 2 0 4 4\nname wp01 living room\n"
         "SimObject plate1 1 1 1 0 .2 .2 .1 0 0 0 1 grabbable\n"
         "SimObject plate1 1.5 1 1 0 .2 .2 .1 0 0 0 0\n"
         "Table 2 2 0 0 1 1 1 0\nTable 3 3 0 0 1 1 1 1 color=brown1\n"

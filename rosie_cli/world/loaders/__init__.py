@@ -6,7 +6,9 @@ from importlib import resources
 from pathlib import Path
 
 from rosie_cli.errors import WorldFileError
-from rosie_cli.world.catalogue import Catalogue
+from rosie_cli.world.building import with_default_region
+from rosie_cli.world.catalogue import Catalogue, default_catalogue
+from rosie_cli.world.loaders.checks import check_world
 from rosie_cli.world.loaders.info import load_info
 from rosie_cli.world.loaders.native import load_native, parse_native
 from rosie_cli.world.spec import WorldSpec
@@ -48,12 +50,21 @@ def _builtin(name: str, catalogue: Catalogue | None) -> WorldSpec:
 def load_world_spec(
     source: str | Path | None = None, catalogue: Catalogue | None = None
 ) -> WorldSpec:
-    """Load a world description.
+    """Load a world description and check it whole (:mod:`rosie_cli.world.loaders.checks`).
 
     ``None`` -> the built-in default world ``kitchen``; a name without ``/`` and without a
     suffix -> the built-in world of that name; otherwise a path: ``.info`` -> the original
     Rosie format (with the optional ``.names`` sidecar beside it), anything else -> native.
+    Raises WorldFileError.
     """
+    spec = _load(source, catalogue)
+    check_world(with_default_region(spec), catalogue or default_catalogue())
+    return spec
+
+
+def _load(
+    source: str | Path | None = None, catalogue: Catalogue | None = None
+) -> WorldSpec:
     if source is None:
         return _builtin(DEFAULT_WORLD, catalogue)
     text = str(source)

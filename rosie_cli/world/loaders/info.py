@@ -14,9 +14,9 @@ import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from rosie_cli.errors import WorldFileError
 from rosie_cli.world.catalogue import Catalogue, CategoryInfo, default_catalogue
 from rosie_cli.world.loaders.doors import door_box
+from rosie_cli.world.loaders.files import read_world_text
 from rosie_cli.world.loaders.info_lines import (
     EdgeRecord,
     ObjectRecord,
@@ -63,19 +63,10 @@ class _IdAllocator:
         return ident
 
 
-def read_text(path: Path) -> str:
-    try:
-        return path.read_text(encoding="utf-8")
-    except FileNotFoundError as exc:
-        raise WorldFileError("world file not found", path=str(path)) from exc
-    except (OSError, UnicodeDecodeError) as exc:
-        raise WorldFileError(f"cannot read the world file: {exc}", path=str(path)) from exc
-
-
 def read_names(path: Path) -> dict[str, str]:
     """Room names from a ``.names`` sidecar (``name wpNN WORDS...`` lines)."""
     names: dict[str, str] = {}
-    for number, raw in enumerate(read_text(path).splitlines(), start=1):
+    for number, raw in enumerate(read_world_text(path).splitlines(), start=1):
         line = raw.strip()
         if not line or line.startswith("#"):
             continue
@@ -87,7 +78,7 @@ def read_names(path: Path) -> dict[str, str]:
 def load_info(path: Path, catalogue: Catalogue | None = None) -> WorldSpec:
     """Load a ``.info`` map (and the ``.names`` sidecar beside it, if any)."""
     catalogue = catalogue or default_catalogue()
-    parsed = parse_lines(read_text(path), path=str(path))
+    parsed = parse_lines(read_world_text(path), path=str(path))
     names = dict(parsed.names)
     sidecar = path.with_suffix(".names")
     if sidecar.is_file():
@@ -97,10 +88,11 @@ def load_info(path: Path, catalogue: Catalogue | None = None) -> WorldSpec:
     robot = RobotSpec(0.0, 0.0, 0.0)
     if parsed.robot is not None:
         rx, ry, ryaw = parsed.robot
-        robot = RobotSpec(rx * s, ry * s, ryaw)
+        robot = RobotSpec(rx * s, ry * s, ryaw, parsed.robot_line)
     ids = _IdAllocator()
     objects = tuple(_object(rec, s, ids, catalogue) for rec in parsed.objects)
-    walls = tuple(WallSpec(x1 * s, y1 * s, x2 * s, y2 * s) for x1, y1, x2, y2 in parsed.walls)
+    walls = tuple(WallSpec(w.x1 * s, w.y1 * s, w.x2 * s, w.y2 * s, line=w.line)
+                  for w in parsed.walls)
     edges = tuple(_edge(e, s) for e in parsed.edges)
     doors = tuple(_door(edge, ids, walls) for edge, record in zip(edges, parsed.edges,
                                                                 strict=True) if record.leaf)
@@ -121,19 +113,19 @@ def _door(edge: EdgeSpec, ids: _IdAllocator, walls: tuple[WallSpec, ...]) -> Obj
     assert edge.x is not None and edge.y is not None
     box = door_box(edge.x, edge.y, edge.yaw, edge.width, walls)
     state = ObjectState.OPEN if edge.is_open else ObjectState.CLOSED
-    return ObjectSpec(ids.numbered(DOOR), DOOR, box, state=state)
+    return ObjectSpec(ids.numbered(DOOR), DOOR, box, state=state, line=edge.line)
 
 
 def _room(record: RegionRecord, s: float, names: dict[str, str]) -> RoomSpec:
     waypoint = waypoint_id(record.number)
-    return RoomSpec(
-        waypoint, names.get(waypoint), record.cx * s, record.cy * s, record.w * s, record.h * s
-    )
+    return RoomSpec(waypoint, names.get(waypoint), record.cx * s, record.cy * s,
+                    record.w * s, record.h * s, line=record.line)
 
 
 def _edge(record: EdgeRecord, s: float) -> EdgeSpec:
     if record.door is None:
-        return EdgeSpec(waypoint_id(record.a), waypoint_id(record.b), EdgeKind.OPEN)
+        return EdgeSpec(waypoint_id(record.a), waypoint_id(record.b), EdgeKind.OPEN,
+                        line=record.line)
     x, y, yaw = record.door
     return EdgeSpec(
         waypoint_id(record.a),
@@ -144,6 +136,7 @@ def _edge(record: EdgeRecord, s: float) -> EdgeSpec:
         yaw,
         record.width * s if record.width is not None else None,
         record.is_open,
+        line=record.line,
     )
 
 

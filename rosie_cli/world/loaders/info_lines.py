@@ -22,6 +22,7 @@ class RegionRecord:
     cy: float
     w: float
     h: float
+    line: int = 0
 
 
 @dataclass(frozen=True)
@@ -33,6 +34,7 @@ class EdgeRecord:
     is_open: bool = True
     #: a ``door`` line: the doorway has a door (open only if the line says so)
     leaf: bool = False
+    line: int = 0
 
 
 @dataclass(frozen=True)
@@ -55,13 +57,25 @@ class ObjectRecord:
     properties: tuple[tuple[str, str], ...] = ()
 
 
+@dataclass(frozen=True)
+class WallRecord:
+    """One wall segment (a ``wall`` line, or one segment of a ``wallchain``)."""
+
+    x1: float
+    y1: float
+    x2: float
+    y2: float
+    line: int
+
+
 @dataclass
 class ParsedInfo:
     scale: float = 1.0
     robot: tuple[float, float, float] | None = None
+    robot_line: int | None = None
     regions: list[RegionRecord] = field(default_factory=list)
     edges: list[EdgeRecord] = field(default_factory=list)
-    walls: list[tuple[float, float, float, float]] = field(default_factory=list)
+    walls: list[WallRecord] = field(default_factory=list)
     objects: list[ObjectRecord] = field(default_factory=list)
     names: dict[str, str] = field(default_factory=dict)
 
@@ -112,9 +126,12 @@ def _is_int(token: str) -> bool:
 
 
 def parse_lines(text: str, *, path: str) -> ParsedInfo:
-    """Parse the whole file into records."""
+    """Parse the whole file into records (a file with nothing to build is an error)."""
     parsed = ParsedInfo()
     lines = _meaningful_lines(text, path)
+    if not lines:
+        raise WorldFileError("an empty map: no region, wall, robot or object lines (each line "
+                             "of a .info map is described in docs/world-format.md)", path=path)
     index = 0
     while index < len(lines):
         line = lines[index]
@@ -128,6 +145,9 @@ def parse_lines(text: str, *, path: str) -> ParsedInfo:
             handler(line, parsed)
         else:
             parsed.objects.append(_object_line(line))
+    if not (parsed.regions or parsed.walls or parsed.objects):
+        raise WorldFileError("an empty map: no region, wall or object lines, nothing to build",
+                             path=path, line=lines[0].number)
     return parsed
 
 
@@ -151,6 +171,7 @@ def _scale(line: _Line, parsed: ParsedInfo) -> None:
 def _robot(line: _Line, parsed: ParsedInfo) -> None:
     line.exactly(3, "robot X Y YAW")
     parsed.robot = (line.num(1, "X"), line.num(2, "Y"), line.num(3, "YAW (radians)"))
+    parsed.robot_line = line.number
 
 
 def _region(line: _Line, parsed: ParsedInfo) -> None:
@@ -158,29 +179,30 @@ def _region(line: _Line, parsed: ParsedInfo) -> None:
     number = line.integer(1, "the region ID")
     values = [line.num(i, what) for i, what in ((2, "CX"), (3, "CY"), (5, "W"), (6, "H"))]
     line.num(4, "the unused Y")
-    parsed.regions.append(RegionRecord(number, *values))
+    cx, cy, w, h = values
+    parsed.regions.append(RegionRecord(number, cx, cy, w, h, line.number))
 
 
 def _wall(line: _Line, parsed: ParsedInfo) -> None:
     line.exactly(4, "wall X1 Y1 X2 Y2")
     x1, y1, x2, y2 = (line.num(i, name) for i, name in enumerate(("X1", "Y1", "X2", "Y2"), 1))
-    parsed.walls.append((x1, y1, x2, y2))
+    parsed.walls.append(WallRecord(x1, y1, x2, y2, line.number))
 
 
 def _wallchain(line: _Line, lines: list[_Line], index: int, parsed: ParsedInfo) -> int:
     line.exactly(1, "wallchain N")
     count = line.integer(1, "the number of segments N")
-    points: list[tuple[float, float]] = []
+    points: list[tuple[float, float, int]] = []
     for _ in range(count + 1):
         if index >= len(lines):
             raise line.error(f"expected {count + 1} lines 'X Y' after 'wallchain {count}'")
         point = lines[index]
         if len(point.tokens) != 2:
             raise point.error(f"expected a wallchain point 'X Y', got {' '.join(point.tokens)!r}")
-        points.append((point.num(0, "X"), point.num(1, "Y")))
+        points.append((point.num(0, "X"), point.num(1, "Y"), point.number))
         index += 1
-    for (x1, y1), (x2, y2) in zip(points, points[1:], strict=False):
-        parsed.walls.append((x1, y1, x2, y2))
+    for (x1, y1, number), (x2, y2, _) in zip(points, points[1:], strict=False):
+        parsed.walls.append(WallRecord(x1, y1, x2, y2, number))
     return index
 
 
@@ -207,10 +229,10 @@ def _edge(line: _Line, parsed: ParsedInfo) -> None:
     a, b = line.integer(1, "region A"), line.integer(2, "region B")
     kind = line.tokens[3].lower()
     if kind == "open" and len(line.tokens) == 4:
-        parsed.edges.append(EdgeRecord(a, b))
+        parsed.edges.append(EdgeRecord(a, b, line=line.number))
     elif kind == "door":
         door, width, is_open = _door_tail(line, 4)
-        parsed.edges.append(EdgeRecord(a, b, door, width, is_open))
+        parsed.edges.append(EdgeRecord(a, b, door, width, is_open, line=line.number))
     else:
         raise line.error(f"expected {usage}, got {' '.join(line.tokens)!r}")
 
@@ -220,7 +242,7 @@ def _door(line: _Line, parsed: ParsedInfo) -> None:
         raise line.error("expected 'door A B door X Y YAW [WIDTH] [open]'")
     a, b = line.integer(1, "region A"), line.integer(2, "region B")
     door, width, is_open = _door_tail(line, 4, is_open=False)
-    parsed.edges.append(EdgeRecord(a, b, door, width, is_open, leaf=True))
+    parsed.edges.append(EdgeRecord(a, b, door, width, is_open, leaf=True, line=line.number))
 
 
 def _name(line: _Line, parsed: ParsedInfo) -> None:

@@ -1,19 +1,24 @@
 """Reader of rosie_cli's native world format (TOML, described in ``docs/world-format.md``).
 
 Every problem is reported as :class:`WorldFileError` naming the key path
-(``objects[3].size``) and, for TOML syntax errors, the line.
+(``objects[3].size``) and the line: of the TOML syntax error, or of the ``[[objects]]`` (or
+``[robot]``, ``[[rooms]]``...) header of the table at fault. What the file says as a whole
+(sizes, the robot's place...) is checked afterwards by :mod:`rosie_cli.world.loaders.checks`.
 """
 
 from __future__ import annotations
 
 import math
 import re
+import reprlib
 import tomllib
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 from rosie_cli.errors import WorldFileError
 from rosie_cli.world.catalogue import Catalogue, PhysicalKind, default_catalogue
+from rosie_cli.world.loaders.files import read_world_text
 from rosie_cli.world.spec import (
     DEFAULT_WALL_HEIGHT,
     DEFAULT_WALL_THICKNESS,
@@ -48,6 +53,14 @@ _STATES = {
 }
 _ID = re.compile(r"^[a-z][a-z0-9_-]*$")
 _LINE = re.compile(r"line (\d+)")
+_HEADER = re.compile(r"^[ \t]*\[(\[?)[ \t]*([A-Za-z_-]+)[ \t]*\]\]?[ \t]*(#.*)?$", re.MULTILINE)
+_SHOWN = reprlib.Repr()
+_SHOWN.maxlevel, _SHOWN.maxlist, _SHOWN.maxstring, _SHOWN.maxother = 3, 6, 60, 60
+
+
+def shown(value: Any) -> str:
+    """A value as an error message quotes it: cut short, however long or deep it is."""
+    return _SHOWN.repr(value)
 
 
 class _Reader:
@@ -61,7 +74,7 @@ class _Reader:
 
     def table(self, value: Any, where: str, allowed: set[str]) -> dict[str, Any]:
         if not isinstance(value, dict):
-            raise self.error(where, f"expected a table, got {value!r}")
+            raise self.error(where, f"expected a table, got {shown(value)}")
         unknown = sorted(set(value) - allowed)
         if unknown:
             expected = ", ".join(sorted(allowed))
@@ -72,47 +85,43 @@ class _Reader:
         if value is None:
             return []
         if not isinstance(value, list):
-            raise self.error(where, f"expected an array of tables ([[{where}]]), got {value!r}")
+            raise self.error(where, f"expected an array of tables ([[{where}]]), "
+                                    f"got {shown(value)}")
         return value
 
     def number(self, value: Any, where: str) -> float:
         if isinstance(value, bool) or not isinstance(value, int | float):
-            raise self.error(where, f"expected a number, got {value!r}")
+            raise self.error(where, f"expected a number, got {shown(value)}")
         if not math.isfinite(value):
-            raise self.error(where, f"expected a number, got {value!r}")
+            raise self.error(where, f"expected a number, got {shown(value)}")
         return float(value)
 
     def vector(self, value: Any, where: str, sizes: tuple[int, ...], what: str) -> list[float]:
         if not isinstance(value, list) or len(value) not in sizes:
             count = " or ".join(str(n) for n in sizes)
-            raise self.error(where, f"expected {count} numbers {what}, got {value!r}")
+            raise self.error(where, f"expected {count} numbers {what}, got {shown(value)}")
         return [self.number(v, f"{where}[{i}]") for i, v in enumerate(value)]
 
     def text(self, value: Any, where: str) -> str:
         if not isinstance(value, str) or not value.strip():
-            raise self.error(where, f"expected a non-empty string, got {value!r}")
+            raise self.error(where, f"expected a non-empty string, got {shown(value)}")
         return value.strip()
 
     def flag(self, value: Any, where: str) -> bool:
         if not isinstance(value, bool):
-            raise self.error(where, f"expected true or false, got {value!r}")
+            raise self.error(where, f"expected true or false, got {shown(value)}")
         return value
 
     def positive(self, value: Any, where: str) -> float:
         number = self.number(value, where)
         if number <= 0:
-            raise self.error(where, f"expected a positive number, got {value!r}")
+            raise self.error(where, f"expected a positive number, got {shown(value)}")
         return number
 
 
 def load_native(path: Path, catalogue: Catalogue | None = None) -> WorldSpec:
-    """Load a native world file."""
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError as exc:
-        raise WorldFileError("world file not found", path=str(path)) from exc
-    except (OSError, UnicodeDecodeError) as exc:
-        raise WorldFileError(f"cannot read the world file: {exc}", path=str(path)) from exc
+    """Load a native world file (a regular file of at most ``MAX_WORLD_BYTES``)."""
+    text = read_world_text(path)
     return parse_native(text, path=str(path), name=path.stem, catalogue=catalogue)
 
 
@@ -120,17 +129,12 @@ def parse_native(
     text: str, *, path: str, name: str, catalogue: Catalogue | None = None
 ) -> WorldSpec:
     """Parse the text of a native world file."""
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        found = _LINE.search(str(exc))
-        line = int(found.group(1)) if found else len(text.rstrip().splitlines()) or None
-        raise WorldFileError(f"not valid TOML: {exc}", path=path, line=line) from exc
+    data = _toml(text, path)
     reader = _Reader(path)
     reader.table(data, "world", _TOP_KEYS)
     version = data.get("format", FORMAT_VERSION)
     if version != FORMAT_VERSION:
-        raise reader.error("format", f"unknown format version {version!r} (expected 1)")
+        raise reader.error("format", f"unknown format version {shown(version)} (expected 1)")
     rooms = tuple(_room(reader, t, f"rooms[{i}]") for i, t in enumerate(reader.tables(
         data.get("rooms"), "rooms")))
     _unique(reader, [r.id for r in rooms], "rooms")
@@ -143,15 +147,66 @@ def parse_native(
     objects = _objects(reader, reader.tables(data.get("objects"), "objects"),
                        catalogue or default_catalogue())
     world_name = reader.text(data["name"], "name") if "name" in data else name
-    return WorldSpec(world_name, path, _robot(reader, data.get("robot")), rooms, edges,
+    spec = WorldSpec(world_name, path, _robot(reader, data.get("robot")), rooms, edges,
                      tuple(walls), objects)
+    return _with_lines(spec, text, data)
+
+
+def _toml(text: str, path: str) -> dict[str, Any]:
+    """The TOML document; a syntax error, or nesting too deep to parse, is a WorldFileError."""
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        found = _LINE.search(str(exc))
+        line = int(found.group(1)) if found else len(text.rstrip().splitlines()) or None
+        raise WorldFileError(f"not valid TOML: {exc}", path=path, line=line) from exc
+    except (RecursionError, MemoryError) as exc:
+        raise WorldFileError("not a world file: its arrays or tables are nested too deeply "
+                             "(or it is too big) to read", path=path) from exc
+
+
+def header_lines(text: str) -> dict[str, list[int]]:
+    """The line of every ``[name]`` and ``[[name]]`` header, by name, in file order."""
+    lines: dict[str, list[int]] = {}
+    for found in _HEADER.finditer(text):
+        number = text.count("\n", 0, found.start()) + 1
+        lines.setdefault(found.group(2), []).append(number)
+    return lines
+
+
+def _with_lines(spec: WorldSpec, text: str, data: dict[str, Any]) -> WorldSpec:
+    """The spec with the line of each part's table header, where the headers tell it (an
+    array written inline, ``objects = [...]``, has no headers: its lines stay unknown)."""
+    headers = header_lines(text)
+
+    def lines_of(key: str) -> list[int | None]:
+        found = headers.get(key, [])
+        count = len(data.get(key) or [])
+        return list(found) if len(found) == count else [None] * count
+
+    walls_at: list[int | None] = []
+    for line, table in zip(lines_of("walls"), data.get("walls") or [], strict=True):
+        segments = len(table["chain"]) - 1 if "chain" in table else 1
+        walls_at += [line] * segments
+    robot = headers.get("robot", [None])
+    return replace(
+        spec,
+        robot=replace(spec.robot, line=robot[0] if len(robot) == 1 else None),
+        rooms=tuple(replace(r, line=n) for r, n in zip(spec.rooms, lines_of("rooms"),
+                                                       strict=True)),
+        edges=tuple(replace(e, line=n) for e, n in zip(spec.edges, lines_of("edges"),
+                                                       strict=True)),
+        walls=tuple(replace(w, line=n) for w, n in zip(spec.walls, walls_at, strict=True)),
+        objects=tuple(replace(o, line=n) for o, n in zip(spec.objects, lines_of("objects"),
+                                                         strict=True)),
+    )
 
 
 def _unique(reader: _Reader, ids: list[str], where: str) -> None:
     seen: set[str] = set()
     for index, ident in enumerate(ids):
         if ident in seen:
-            raise reader.error(f"{where}[{index}].id", f"duplicate id {ident!r}")
+            raise reader.error(f"{where}[{index}].id", f"duplicate id {shown(ident)}")
         seen.add(ident)
 
 
@@ -184,16 +239,16 @@ def _edge(reader: _Reader, value: Any, where: str, room_ids: set[str]) -> EdgeSp
     table = reader.table(value, where, _EDGE_KEYS)
     rooms = table.get("rooms")
     if not isinstance(rooms, list) or len(rooms) != 2:
-        raise reader.error(f"{where}.rooms", f"expected two room ids, got {rooms!r}")
+        raise reader.error(f"{where}.rooms", f"expected two room ids, got {shown(rooms)}")
     a, b = (reader.text(r, f"{where}.rooms[{i}]") for i, r in enumerate(rooms))
     for i, ident in enumerate((a, b)):
         if ident not in room_ids:
-            raise reader.error(f"{where}.rooms[{i}]", f"no room with id {ident!r}")
+            raise reader.error(f"{where}.rooms[{i}]", f"no room with id {shown(ident)}")
     kind_word = table.get("kind", "door" if "at" in table else "open")
     try:
         kind = EdgeKind(kind_word)
     except ValueError as exc:
-        message = f"expected 'open' or 'door', got {kind_word!r}"
+        message = f"expected 'open' or 'door', got {shown(kind_word)}"
         raise reader.error(f"{where}.kind", message) from exc
     if kind is EdgeKind.OPEN:
         return EdgeSpec(a, b, kind)
@@ -236,9 +291,10 @@ def _objects(reader: _Reader, tables: list[Any], catalogue: Catalogue) -> tuple[
         if "id" in table:
             ident = reader.text(table["id"], f"objects[{i}].id")
             if not _ID.match(ident):
-                raise reader.error(f"objects[{i}].id", f"expected a lower-case word, got {ident!r}")
+                raise reader.error(f"objects[{i}].id",
+                                   f"expected a lower-case word, got {shown(ident)}")
             if ident in explicit:
-                raise reader.error(f"objects[{i}].id", f"duplicate id {ident!r}")
+                raise reader.error(f"objects[{i}].id", f"duplicate id {shown(ident)}")
             explicit.append(ident)
     used = set(explicit)
     result = []
@@ -313,7 +369,8 @@ def _rgb(reader: _Reader, value: Any, where: str) -> tuple[int, int, int] | None
     numbers = value if isinstance(value, list) else None
     if numbers is None or len(numbers) != 3 or not all(
             isinstance(v, int) and not isinstance(v, bool) and 0 <= v <= 255 for v in numbers):
-        raise reader.error(where, f"expected three whole numbers 0-255 [r, g, b], got {value!r}")
+        raise reader.error(where, "expected three whole numbers 0-255 [r, g, b], "
+                                  f"got {shown(value)}")
     return (numbers[0], numbers[1], numbers[2])
 
 
@@ -325,7 +382,7 @@ def _optional_word(reader: _Reader, table: dict[str, Any], key: str, where: str)
 
 def _modifiers(reader: _Reader, value: Any, where: str) -> tuple[str, ...]:
     if not isinstance(value, list):
-        raise reader.error(where, f"expected a list of words, got {value!r}")
+        raise reader.error(where, f"expected a list of words, got {shown(value)}")
     return tuple(reader.text(v, f"{where}[{i}]").lower() for i, v in enumerate(value))
 
 
@@ -334,16 +391,17 @@ def _state(reader: _Reader, table: dict[str, Any], where: str) -> ObjectState | 
         return None
     word = reader.text(table["state"], f"{where}.state").lower()
     if word not in _STATES:
-        raise reader.error(f"{where}.state", f"expected one of {', '.join(_STATES)}, got {word!r}")
+        raise reader.error(f"{where}.state",
+                           f"expected one of {', '.join(_STATES)}, got {shown(word)}")
     return _STATES[word]
 
 
 def _properties(reader: _Reader, value: Any, where: str) -> tuple[tuple[str, str], ...]:
     if not isinstance(value, dict):
-        raise reader.error(where, f"expected a table of words, got {value!r}")
+        raise reader.error(where, f"expected a table of words, got {shown(value)}")
     pairs = []
     for key, item in sorted(value.items()):
         if isinstance(item, dict | list):
-            raise reader.error(f"{where}.{key}", f"expected a word or a number, got {item!r}")
+            raise reader.error(f"{where}.{key}", f"expected a word or a number, got {shown(item)}")
         pairs.append((key, str(item).lower() if isinstance(item, bool) else str(item)))
     return tuple(pairs)
