@@ -3,14 +3,18 @@
 An entity is perceived when it is in the robot's region (or is the held object), its centre
 or at least a quarter of its nine sample points lie in the view volume, and at least a quarter
 of the rays from the camera to its sample points in view reach it before anything else (or
-reach the point unobstructed: the inside of a hollow thing). All rays of one frame go in one
-batch. The robot has no body in the ray world and the held object's body is parked, so
-neither blocks a ray.
+reach the point unobstructed: the inside of a hollow thing). Before any sample point or ray,
+a broad phase over every entity at once (numpy, :func:`may_be_in_view`) leaves out what lies
+wholly outside the view volume, so a frame costs what is in view, not what is in the world.
+The rays of one frame are cast together (in batches of at most what pybullet takes). The robot
+has no body in the ray world and the held object's body is parked, so neither blocks a ray.
 """
 
 from __future__ import annotations
 
 import math
+
+import numpy as np
 
 from rosie_cli.world.clock import SimClock
 from rosie_cli.world.entities import Entity
@@ -27,6 +31,34 @@ VISIBLE_FRACTION = 0.25
 SAMPLE_COUNT = 9
 PLACE_MARGIN = 0.01
 _ENOUGH_IN_VIEW = math.ceil(VISIBLE_FRACTION * SAMPLE_COUNT)
+#: Slack of the broad phase (m and radians), so that rounding never leaves out a candidate.
+_SLACK = 1e-6
+
+
+def may_be_in_view(boxes: list[Box], view: ViewVolume) -> np.ndarray:
+    """For each box, whether any point of it may lie in the view volume (a mask).
+
+    Each box is taken as its bounding sphere; a box is left out only when that sphere is
+    wholly beyond the range, or wholly outside the horizontal or the vertical field of view,
+    so every box with a point in view is kept (a few more may be).
+    """
+    if not boxes:
+        return np.zeros(0, dtype=bool)
+    shape = np.array([(b.x, b.y, b.z, b.length, b.width, b.height) for b in boxes])
+    dx, dy, dz = shape[:, 0] - view.x, shape[:, 1] - view.y, shape[:, 2] - view.z
+    radius = 0.5 * np.sqrt((shape[:, 3:] ** 2).sum(axis=1)) + _SLACK
+    flat = np.hypot(dx, dy)
+    far = np.hypot(flat, dz)
+    bearing = np.mod(np.arctan2(dy, dx) - view.yaw + math.pi, 2 * math.pi) - math.pi
+    across = np.arcsin(np.minimum(radius / np.maximum(flat, _SLACK), 1.0))
+    across = np.where(flat > radius, across, math.pi)
+    upward = np.arcsin(np.minimum(radius / np.maximum(far, _SLACK), 1.0))
+    upward = np.where(far > radius, upward, math.pi)
+    elevation = np.arctan2(dz, flat)
+    in_range = flat - radius <= view.max_range
+    in_width = np.abs(bearing) - across <= view.hfov / 2 + _SLACK
+    in_height = np.abs(elevation - view.pitch) - upward <= view.vfov / 2 + _SLACK
+    return np.asarray(in_range & in_width & in_height)
 
 
 def robot_state(scene: Scene) -> RobotState:
@@ -60,7 +92,7 @@ class Perception:
     def frame(self) -> PerceptFrame:
         """One perceptual update: the robot, the view volume and everything visible now."""
         view = self.view()
-        visible = self._visible(self._candidates(), view)
+        visible = self._visible(self._candidates(view), view)
         held = self._scene.robot.held
         if held is not None:
             visible.add(held)
@@ -69,7 +101,8 @@ class Perception:
 
     def visible_ids(self) -> set[str]:
         """Ids of the entities perception would report now."""
-        visible = self._visible(self._candidates(), self.view())
+        view = self.view()
+        visible = self._visible(self._candidates(view), view)
         if self._scene.robot.held is not None:
             visible.add(self._scene.robot.held)
         return visible
@@ -103,11 +136,14 @@ class Perception:
 
     # ------------------------------------------------------------------ internals
 
-    def _candidates(self) -> list[Entity]:
+    def _candidates(self, view: ViewVolume) -> list[Entity]:
+        """What may be seen: in the robot's region, not held, and not wholly out of view."""
         scene = self._scene
         room = scene.robot_room()
-        return [e for i, e in scene.entities.items()
-                if i != scene.robot.held and room in scene.rooms_of(i)]
+        others = [e for i, e in scene.entities.items() if i != scene.robot.held]
+        near = may_be_in_view([e.visual_box() for e in others], view)
+        return [e for e, kept in zip(others, near, strict=True)
+                if kept and room in scene.rooms_of(e.id)]
 
     def _visible(self, candidates: list[Entity], view: ViewVolume) -> set[str]:
         camera = (view.x, view.y, view.z)

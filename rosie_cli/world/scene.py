@@ -32,6 +32,10 @@ COLLISION_SLOP = 0.005
 #: How far beyond its leaf the regions on either side of a door are looked for (m).
 DOOR_SIDE = 0.2
 MIN_HALF = 0.001
+#: The most rays cast in one ``rayTestBatch``: pybullet refuses more than
+#: ``MAX_RAY_INTERSECTION_BATCH_SIZE`` (16,384), and for exactly that many it returns one hit
+#: fewer (measured with pybullet 3.2.7), so a batch stays well below it.
+RAY_BATCH = 8192
 _Vec = tuple[float, float, float]
 _Panel = tuple[_Vec, _Vec]  # (half extents, local centre)
 
@@ -373,14 +377,14 @@ class Scene:
             self._reset(self._probe, (0.0, 0.0, PARK_Z), 0.0)
 
     def cast(self, starts: list[_Vec], ends: list[_Vec]) -> list[RayHit]:
-        """Cast rays in one batch; report the first thing each one hits."""
-        if not starts:
-            return []
-        results = self._call("rayTestBatch", starts, ends, numThreads=1)
+        """Cast rays (in batches pybullet takes); report the first thing each one hits."""
         hits = []
-        for body, _link, fraction, position, _normal in results:
-            owner = self._owner.get(body) if body >= 0 else None
-            hits.append(RayHit(owner, float(fraction), tuple(position)))
+        for begin in range(0, len(starts), RAY_BATCH):
+            results = self._call("rayTestBatch", starts[begin:begin + RAY_BATCH],
+                                 ends[begin:begin + RAY_BATCH], numThreads=1)
+            for body, _link, fraction, position, _normal in results:
+                owner = self._owner.get(body) if body >= 0 else None
+                hits.append(RayHit(owner, float(fraction), tuple(position)))
         return hits
 
     def close(self) -> None:
