@@ -60,10 +60,14 @@ class Anchoring:
             self.rooms.enter(frame.robot.waypoint, frame.time_s)
         seen: set[str] = set()
         moved: dict[str, tuple[Box, Box]] = {}
+        # who holds what, read once: each percept changes only the facts about its own thing
+        holding: dict[str, list[Fact]] = {}
+        for f in self.memory.state().named("holding"):
+            holding.setdefault(f.args[1], []).append(f)
         for percept in sorted(frame.percepts, key=lambda p: p.id):
             entity = self._anchor(percept, report)
             before = entity.box
-            self._refresh(entity, percept, frame.time_s)
+            self._refresh(entity, percept, frame.time_s, holding.get(entity.handle, []))
             seen.add(entity.handle)
             if before is not None and entity.box is not None and before != entity.box:
                 moved[entity.handle] = (before, entity.box)
@@ -116,7 +120,8 @@ class Anchoring:
         return bool(wanted) and wanted <= set(words) | set(percept.states)
 
     # ---- per-entity updates -------------------------------------------------------------
-    def _refresh(self, entity: BeliefEntity, percept: Percept, time_s: float) -> None:
+    def _refresh(self, entity: BeliefEntity, percept: Percept, time_s: float,
+                 held: list[Fact]) -> None:
         if entity.box is not None and entity.box != percept.box:
             self._moved(entity.handle)
         entity.box = percept.box
@@ -127,7 +132,7 @@ class Anchoring:
             self.memory.set_state(word, entity.handle)
         self.memory.set_state(StateWord.VISIBLE.value, entity.handle)
         self.memory.set_state(StateWord.CONFIRMED.value, entity.handle)
-        self._held_by(entity, percept)
+        self._held_by(entity, percept, held)
 
     def _carry_contents(self, moved: dict[str, tuple[Box, Box]], seen: set[str]) -> None:
         """What is believed in a container that moved moved with it (a drawer slid shut with
@@ -151,10 +156,11 @@ class Anchoring:
             if handle in f.args:
                 self.memory.remove_fact(f)
 
-    def _held_by(self, entity: BeliefEntity, percept: Percept) -> None:
-        """Someone seen holding it holds it; seen otherwise, nobody does."""
+    def _held_by(self, entity: BeliefEntity, percept: Percept, held: list[Fact]) -> None:
+        """Someone seen holding it holds it; seen otherwise, nobody does (``held``: the
+        ``holding`` facts about it)."""
         holder = self.memory.by_anchor(percept.held_by) if percept.held_by else None
-        for f in self.memory.state().named("holding"):
+        for f in held:
             if f.args[1] == entity.handle and (holder is None or f.args[0] != holder.handle):
                 self.memory.remove_fact(f)
         if holder is not None:
@@ -195,10 +201,11 @@ class Anchoring:
         placed = [e for e in self.memory.physical() if e.box is not None]
         held = {e.handle for e in placed if self.memory.has(StateWord.GRABBED.value, e.handle)}
         relations: list[Fact] = []
-        for a in placed:
+        under = geometry.centres_over([e.box for e in placed if e.box is not None])
+        for a, indices in zip(placed, under, strict=True):
             if a.handle in held or a.kind is EntityKind.PERSON:
                 continue
-            relation = self._support(a, placed)
+            relation = self._support(a, [placed[i] for i in indices])
             if relation is not None:
                 relations.append(relation)
         relations += [e.told for e in self.memory.physical() if e.box is None and e.told]
@@ -232,6 +239,8 @@ class Anchoring:
         return out
 
     def _support(self, a: BeliefEntity, placed: list[BeliefEntity]) -> Fact | None:
+        """``in`` or ``on`` the first of ``placed`` (those its centre may be over, in order)
+        that holds it, if any."""
         assert a.box is not None
         for b in placed:
             if b is a or b.box is None or b.kind is EntityKind.PERSON:
