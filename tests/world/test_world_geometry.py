@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import math
+import random
 
 import pytest
 
 from rosie_cli.world.geometry import (
     ON_TOLERANCE,
     angle_between,
+    centres_over,
     footprint_distance,
     is_in,
     is_on,
@@ -95,3 +97,27 @@ def test_angles_and_samples() -> None:
     points = sample_points(TABLE)
     assert len(points) == 9 and points[0] == (0.0, 0.0, 0.5)
     assert all(abs(x) <= 0.8 + 1e-9 and abs(y) <= 0.4 + 1e-9 for x, y, _ in points)
+
+
+def test_centres_over_keeps_every_support_in_order() -> None:
+    # the broad phase of the support relation: every box a box is on or in is among its
+    # candidates, in the same order, on a table of stacked and scattered boxes
+    rng = random.Random(4)
+    boxes = []
+    for _ in range(300):
+        base = rng.choice([0.0, 0.5, 0.75, 1.0])
+        height = rng.uniform(0.05, 0.5)
+        boxes.append(Box(rng.uniform(0, 4), rng.uniform(0, 4), base + height / 2,
+                         rng.uniform(-math.pi, math.pi), rng.uniform(0.05, 1.5),
+                         rng.uniform(0.05, 1.5), height))
+    boxes.append(Box(2.0, 2.0, 0.25, 0.3, 1.0, 1.0, 0.5))
+    boxes.append(Box(2.1, 1.9, 0.55, 0.0, 0.1, 0.1, 0.1))  # on the one before
+    under = centres_over(boxes)
+    pairs = 0
+    for a, candidates in zip(boxes, under, strict=True):
+        for j, b in enumerate(boxes):
+            if b is not a and (is_on(a, b) or is_in(a, b)):
+                assert j in candidates
+                pairs += 1
+        assert candidates == sorted(candidates)
+    assert pairs > 10 and 300 in under[301]

@@ -255,13 +255,17 @@ def test_the_broad_phase_keeps_everything_that_may_be_seen() -> None:
 
 
 def test_the_kitchen_sees_what_it_saw(kitchen: Simulation) -> None:
-    # the broad phase changes nothing perception reports in the default world
-    frame = kitchen.perception.frame()
-    assert sorted(p.id for p in frame.percepts) == sorted(kitchen.perception.visible_ids())
+    # the broad phase changes nothing perception reports in the default world: at every
+    # heading, what it sees is what every entity of the room, each tested, would give
+    scene, perception = kitchen.scene, kitchen.perception
+    room = [e for e in scene.entities.values() if scene.robot_room() in scene.rooms_of(e.id)]
+    seen: set[str] = set()
     for angle in range(0, 360, 30):
-        kitchen.scene.robot.yaw = math.radians(angle)
-        view = kitchen.perception.view()
-        everything = [e for e in kitchen.scene.entities.values()]
-        kept = may_be_in_view([e.visual_box() for e in everything], view)
-        for entity, keep in zip(everything, kept, strict=True):
+        scene.robot.yaw = math.radians(angle)
+        view = perception.view()
+        assert perception.visible_ids() == perception._visible(room, view)
+        kept = may_be_in_view([e.visual_box() for e in room], view)
+        for entity, keep in zip(room, kept, strict=True):
             assert keep or not _brute_force(entity.visual_box(), view), (angle, entity.id)
+        seen |= perception.visible_ids()
+    assert {"fridge1", "table1", "fork1", "mary1"} <= seen
