@@ -269,3 +269,13 @@ def test_the_kitchen_sees_what_it_saw(kitchen: Simulation) -> None:
             assert keep or not _brute_force(entity.visual_box(), view), (angle, entity.id)
         seen |= perception.visible_ids()
     assert {"fridge1", "table1", "fork1", "mary1"} <= seen
+
+
+def test_native_key_errors_carry_the_line_of_their_table(world_file: Callable[..., Path]) -> None:
+    error = _refused(world_file(ROOM + _object("fridge", "[4.0, 4.0, 0.0]", "[1.0, 1.0]")))
+    assert error.line == 13 and error.message.startswith("objects[0].size: expected 3 numbers")
+    robot = _refused(world_file(ROOM.replace("at = [1.0, 1.0]", 'at = "here"')))
+    assert robot.line == 2 and robot.message.startswith("robot.at")
+    inline = _refused(world_file('objects = [{category = "fridge", at = [4, 4], size = [1]}]\n'
+                                 + ROOM))
+    assert inline.line is None and "objects[0]" in inline.message  # no header to point at

@@ -1,8 +1,8 @@
 """Reader of rosie_cli's native world format (TOML, described in ``docs/world-format.md``).
 
 Every problem is reported as :class:`WorldFileError` naming the key path
-(``objects[3].size``) and the line: of the TOML syntax error, or of the ``[[objects]]`` (or
-``[robot]``, ``[[rooms]]``...) header of the table at fault. What the file says as a whole
+(``objects[3].size``) and the line: of the TOML syntax error, or of the header (``[[objects]]``,
+``[robot]``...) of the table at fault, when the file has one. What the file says as a whole
 (sizes, the robot's place...) is checked afterwards by :mod:`rosie_cli.world.loaders.checks`.
 """
 
@@ -10,15 +10,13 @@ from __future__ import annotations
 
 import math
 import re
-import reprlib
-import tomllib
-from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 from rosie_cli.errors import WorldFileError
 from rosie_cli.world.catalogue import Catalogue, PhysicalKind, default_catalogue
 from rosie_cli.world.loaders.files import read_world_text
+from rosie_cli.world.loaders.toml_text import TableLines, read_toml, shown, with_lines
 from rosie_cli.world.spec import (
     DEFAULT_WALL_HEIGHT,
     DEFAULT_WALL_THICKNESS,
@@ -52,25 +50,18 @@ _STATES = {
     "off": ObjectState.NOT_ACTIVATED,
 }
 _ID = re.compile(r"^[a-z][a-z0-9_-]*$")
-_LINE = re.compile(r"line (\d+)")
-_HEADER = re.compile(r"^[ \t]*\[(\[?)[ \t]*([A-Za-z_-]+)[ \t]*\]\]?[ \t]*(#.*)?$", re.MULTILINE)
-_SHOWN = reprlib.Repr()
-_SHOWN.maxlevel, _SHOWN.maxlist, _SHOWN.maxstring, _SHOWN.maxother = 3, 6, 60, 60
-
-
-def shown(value: Any) -> str:
-    """A value as an error message quotes it: cut short, however long or deep it is."""
-    return _SHOWN.repr(value)
 
 
 class _Reader:
     """Typed access to TOML values, with errors that name the key path."""
 
-    def __init__(self, path: str) -> None:
+    def __init__(self, path: str, lines: TableLines) -> None:
         self.path = path
+        self.lines = lines
 
     def error(self, where: str, message: str) -> WorldFileError:
-        return WorldFileError(f"{where}: {message}", path=self.path)
+        return WorldFileError(f"{where}: {message}", path=self.path,
+                              line=self.lines.line(where))
 
     def table(self, value: Any, where: str, allowed: set[str]) -> dict[str, Any]:
         if not isinstance(value, dict):
@@ -129,8 +120,8 @@ def parse_native(
     text: str, *, path: str, name: str, catalogue: Catalogue | None = None
 ) -> WorldSpec:
     """Parse the text of a native world file."""
-    data = _toml(text, path)
-    reader = _Reader(path)
+    data = read_toml(text, path)
+    reader = _Reader(path, TableLines(text, data))
     reader.table(data, "world", _TOP_KEYS)
     version = data.get("format", FORMAT_VERSION)
     if version != FORMAT_VERSION:
@@ -149,57 +140,7 @@ def parse_native(
     world_name = reader.text(data["name"], "name") if "name" in data else name
     spec = WorldSpec(world_name, path, _robot(reader, data.get("robot")), rooms, edges,
                      tuple(walls), objects)
-    return _with_lines(spec, text, data)
-
-
-def _toml(text: str, path: str) -> dict[str, Any]:
-    """The TOML document; a syntax error, or nesting too deep to parse, is a WorldFileError."""
-    try:
-        return tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        found = _LINE.search(str(exc))
-        line = int(found.group(1)) if found else len(text.rstrip().splitlines()) or None
-        raise WorldFileError(f"not valid TOML: {exc}", path=path, line=line) from exc
-    except (RecursionError, MemoryError) as exc:
-        raise WorldFileError("not a world file: its arrays or tables are nested too deeply "
-                             "(or it is too big) to read", path=path) from exc
-
-
-def header_lines(text: str) -> dict[str, list[int]]:
-    """The line of every ``[name]`` and ``[[name]]`` header, by name, in file order."""
-    lines: dict[str, list[int]] = {}
-    for found in _HEADER.finditer(text):
-        number = text.count("\n", 0, found.start()) + 1
-        lines.setdefault(found.group(2), []).append(number)
-    return lines
-
-
-def _with_lines(spec: WorldSpec, text: str, data: dict[str, Any]) -> WorldSpec:
-    """The spec with the line of each part's table header, where the headers tell it (an
-    array written inline, ``objects = [...]``, has no headers: its lines stay unknown)."""
-    headers = header_lines(text)
-
-    def lines_of(key: str) -> list[int | None]:
-        found = headers.get(key, [])
-        count = len(data.get(key) or [])
-        return list(found) if len(found) == count else [None] * count
-
-    walls_at: list[int | None] = []
-    for line, table in zip(lines_of("walls"), data.get("walls") or [], strict=True):
-        segments = len(table["chain"]) - 1 if "chain" in table else 1
-        walls_at += [line] * segments
-    robot = headers.get("robot", [None])
-    return replace(
-        spec,
-        robot=replace(spec.robot, line=robot[0] if len(robot) == 1 else None),
-        rooms=tuple(replace(r, line=n) for r, n in zip(spec.rooms, lines_of("rooms"),
-                                                       strict=True)),
-        edges=tuple(replace(e, line=n) for e, n in zip(spec.edges, lines_of("edges"),
-                                                       strict=True)),
-        walls=tuple(replace(w, line=n) for w, n in zip(spec.walls, walls_at, strict=True)),
-        objects=tuple(replace(o, line=n) for o, n in zip(spec.objects, lines_of("objects"),
-                                                         strict=True)),
-    )
+    return with_lines(spec, reader.lines, data)
 
 
 def _unique(reader: _Reader, ids: list[str], where: str) -> None:
