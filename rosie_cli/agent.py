@@ -159,6 +159,9 @@ class Agent:
             return
         segment = pause.segment
         assert segment is not None
+        if pause.kind is PauseKind.KEEPING:
+            self._keep(segment)
+            return
         if pause.kind is PauseKind.AWAIT_ANSWER:
             self.discourse.push(Segment(Purpose.GET_ANSWER, Satisfaction.LEARNING_EVENT,
                                         segment.op, segment.depth, pause.about))
@@ -179,6 +182,27 @@ class Agent:
         question = Segment(purpose, Satisfaction.LEARNING_EVENT, segment.op, segment.depth)
         self.discourse.push(question)
         self.events.emit(AgentSaid(text, question.question))
+
+    def _keep(self, segment: TaskSegment) -> None:
+        """The goal to keep holds: wait for the instructor or the world (saying so once, and
+        again after acting to restore it)."""
+        self.discourse.push(Segment(Purpose.KEEP_GOAL, Satisfaction.LEARNING_EVENT, segment.op,
+                                    segment.depth))
+        if not segment.keeping:
+            segment.keeping = True
+            self.events.emit(AgentSaid(self.words.keeping(segment.op)))
+
+    def world_changed(self) -> None:
+        """The experimenter changed the world: a task keeping its goal looks (one perceptual
+        update) and acts again if the goal no longer holds; otherwise nothing happens."""
+        waiting = self.discourse.waiting
+        if waiting is None or not len(self.executor.stack):
+            return
+        if waiting.purpose is not Purpose.KEEP_GOAL and not self.executor.ending():
+            return  # a question stays asked, unless the task it is for is over (its time)
+        self.discourse.pop()
+        self.body.perceive()
+        self.resume()
 
     def _next_subtask_question(self, segment: TaskSegment) -> str:
         """What to do next; after a failure, why it cannot go on and that it can stop."""

@@ -95,23 +95,33 @@ class Session:
         take it in; the events up to then (the instructor's line) are in ``pending()``."""
         self._stop.clear()
         self.events.emit(InstructorSaid(text.strip()))
+        self._turn(lambda: self.agent.hear(text), f"doing {text.strip()[:80]!r}")
+        return self.events.since_last()
+
+    def _turn(self, act: Callable[[], None], doing: str) -> None:
+        """The agent's turn, at the boundary: a bug met in it is one InternalError, and the
+        knowledge is put back as it was before the turn."""
         checkpoint = self.agent.checkpoint()
         try:
-            self.agent.hear(text)
+            act()
         except (RosieError, KeyboardInterrupt):
             raise
         except Exception as error:  # the boundary: a bug met doing the instruction
             self.agent.restore(checkpoint)
-            raise internal_error(error, f"doing {text.strip()[:80]!r}",
-                                 " The agent stopped its tasks and knows exactly what it knew "
-                                 "before this sentence.") from error
-        return self.events.since_last()
+            raise internal_error(error, doing, " The agent stopped its tasks and knows exactly "
+                                 "what it knew before.") from error
 
     @guarded("doing the experimenter's action")
-    def experiment(self, line: str) -> list[Event]:
-        """An experimenter's action on the world (``place fork1 on table1``)."""
+    def _change_world(self, line: str) -> None:
         result = self.sim.experiment(line)
         self.events.emit(ExperimenterDid(line.strip(), result))
+
+    def experiment(self, line: str) -> list[Event]:
+        """An experimenter's action on the world (``place fork1 on table1``); an agent that
+        keeps a goal looks and acts on what changed."""
+        self._stop.clear()
+        self._change_world(line)
+        self._turn(self.agent.world_changed, "looking at what the experimenter did")
         return self.events.since_last()
 
     def pending(self) -> list[Event]:

@@ -87,6 +87,10 @@ class Command:
     alias: NounPhrase | None = None
     permanently: bool = False
     when: GoalPredicate | None = None
+    #: "Observe Bob for three minutes.": how long the task goes on (simulated time)
+    duration: Measure | None = None
+    #: "Keep the door closed.": the state the object is to be in (its relation in the task)
+    state: str | None = None
 
 
 #: The predicate of "there is a NP": something fitting the description is in mind.
@@ -101,6 +105,8 @@ class GoalPredicate:
     subject: NounPhrase
     object: NounPhrase | None = None
     negated: bool = False
+    #: "the door is always closed": to be kept, not only achieved (ch. 8.1.2)
+    always: bool = False
 
 
 @dataclass(frozen=True)
@@ -110,6 +116,11 @@ class GoalDescription:
     predicates: tuple[GoalPredicate, ...]
     only: bool = False
     text: str = ""
+
+    @property
+    def maintain(self) -> bool:
+        """A maintenance goal: one of its clauses says "always"."""
+        return any(p.always for p in self.predicates)
 
 
 @dataclass(frozen=True)

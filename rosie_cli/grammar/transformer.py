@@ -165,6 +165,16 @@ class MessageBuilder(Transformer[Token, Any]):
         verb, measure = children
         return Command(self._verb(verb), measure=measure)
 
+    def complement_action(self, meta: Meta, children: list[Any]) -> Command:
+        """``Keep the door closed.``: a task about an object and the state it is to be in."""
+        verb, np, state = children
+        return Command(self._verb(verb), object=np, state=self._word(WordClass.STATE, state))
+
+    def object_duration_action(self, meta: Meta, children: list[Any]) -> Command:
+        """``Observe Bob for three minutes.``: a task with how long it goes on."""
+        verb, np, measure = children
+        return Command(self._verb(verb), object=np, duration=measure)
+
     def _quote_verb(self, token: Token) -> str:
         """``tell`` with a quoted sentence is saying it."""
         return self.lexicon.table(Table.QUOTE_VERBS, str(token)) or self._verb(token)
@@ -249,22 +259,26 @@ class MessageBuilder(Transformer[Token, Any]):
     def relation_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
         negated = _has(children, "NOT")
         subject, relation, target = _content(children)
-        return GoalPredicate(self._word(WordClass.RELATION, relation), subject, target, negated)
+        return GoalPredicate(self._word(WordClass.RELATION, relation), subject, target, negated,
+                             _has(children, "ALWAYS"))
 
     def state_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
         negated = _has(children, "NOT")
         subject, state = _content(children)
-        return GoalPredicate(self._word(WordClass.STATE, state), subject, None, negated)
+        return GoalPredicate(self._word(WordClass.STATE, state), subject, None, negated,
+                             _has(children, "ALWAYS"))
 
     def switch_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
         negated = _has(children, "NOT")
         subject, state = _content(children)
-        return GoalPredicate(self._word(WordClass.SWITCH_STATE, state), subject, None, negated)
+        return GoalPredicate(self._word(WordClass.SWITCH_STATE, state), subject, None, negated,
+                             _has(children, "ALWAYS"))
 
     def modifier_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
         negated = _has(children, "NOT")
         subject, word = _content(children)
-        return GoalPredicate(self._word(WordClass.MODIFIER, word), subject, None, negated)
+        return GoalPredicate(self._word(WordClass.MODIFIER, word), subject, None, negated,
+                             _has(children, "ALWAYS"))
 
     def answer_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
         subject, word = _content(children)
@@ -273,7 +287,8 @@ class MessageBuilder(Transformer[Token, Any]):
     def holding_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
         negated = _has(children, "NOT")
         person, obj = _content(children)
-        return GoalPredicate("holding", person, obj, negated)
+        return GoalPredicate("holding", person, obj, negated,
+                             _has(children, "ALWAYS"))
 
     def seen_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
         """``you see the stapler``: the stapler is visible."""
@@ -364,7 +379,7 @@ def _is(child: Any, token_type: str) -> bool:
 
 def _content(children: list[Any]) -> list[Any]:
     """A clause's parts without its copula and negation."""
-    return [c for c in children if not (_is(c, "NOT") or _is(c, "BE"))]
+    return [c for c in children if not (_is(c, "NOT") or _is(c, "BE") or _is(c, "ALWAYS"))]
 
 
 def _has(children: list[Any], token_type: str) -> bool:

@@ -29,6 +29,9 @@ class Purpose(StrEnum):
     GET_ANSWER = "get-answer"
     #: the agent asked what the instructor's last sentence means ("on or in?", "a new task?")
     CLARIFY = "clarify"
+    #: the agent keeps a goal that holds (ch. 8.1.2): it waits for the world to change, for
+    #: what it was told to wait for, or for "You are done." (not a question)
+    KEEP_GOAL = "keep-goal"
 
 
 class Satisfaction(StrEnum):

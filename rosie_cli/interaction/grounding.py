@@ -23,7 +23,7 @@ from rosie_cli.interaction.destination import IN, ON, TO, meant_relation
 from rosie_cli.interaction.reference import Referent
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Arg, Op
-from rosie_cli.memory.vocabulary import COMPLEMENT, IMAGINED, MENTAL_MODIFIERS
+from rosie_cli.memory.vocabulary import COMPLEMENT, FOR, IMAGINED, MENTAL_MODIFIERS
 from rosie_cli.memory.working import EntityKind, Origin
 from rosie_cli.tasks import teach
 from rosie_cli.tasks.innate import BY_WORD
@@ -119,8 +119,9 @@ class Grounder:
         if command.quote is not None:
             kind = QUESTION if command.verb == "ask" else MESSAGE
             args.append(Arg("arg1", self._ref(bound, _message(command.quote, kind))))
-        elif command.object is not None:
-            args.append(Arg("arg1", self._ref(bound, self.resolve(_object_np(command)))))
+        elif command.object is not None:  # with the state it is to be in, if one is said
+            args.append(Arg("arg1", self._ref(bound, self.resolve(_object_np(command))),
+                            command.state or ""))
         constant = _constant(command)
         if constant is not None:
             args.append(Arg("arg1", constant))
@@ -137,8 +138,14 @@ class Grounder:
                                     text=command.text,
                                     examples=("Scan until you see the mug.",
                                               "Explore until the stapler is visible."))
+            if command.until.always:
+                raise DialogueError('"Always" says what to keep, not when to stop.',
+                                    text=command.text,
+                                    examples=("Monitor the door until the meeting is over.",))
             subject = self._ref(bound, self.resolve(command.until.subject))
             args.append(Arg("until", subject, command.until.name))
+        if command.duration is not None:  # how long the task goes on (simulated time)
+            args.append(Arg(FOR, str(command.duration)))
         return args
 
     def _destination(self, command: Command, target: Referent) -> str:
@@ -247,6 +254,9 @@ class Grounder:
         """The facts of a condition. ``there is a NP``: something in mind fits the description
         and is more than a description; what fits nothing in mind stays hypothetical (creating
         it would make the condition true by itself)."""
+        if p.always:
+            raise InputError('"Always" belongs in a goal to keep, not in a condition.',
+                             text=p.subject.text)
         if p.name != EXISTS:
             return [self.predicate(p, bound)]
         referent = self.agent.resolver.in_mind(p.subject)

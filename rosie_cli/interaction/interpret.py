@@ -33,11 +33,12 @@ from rosie_cli.interaction.grounding import Bound, Grounder
 from rosie_cli.interaction.reference import Referent
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.schema import Op
+from rosie_cli.memory.vocabulary import EVENT
 from rosie_cli.memory.working import EntityKind, Origin
 from rosie_cli.tasks import teach
 from rosie_cli.tasks.innate import BY_HANDLE
 from rosie_cli.tasks.innate.communication import MESSAGE
-from rosie_cli.tasks.tcn import NEGATED, START
+from rosie_cli.tasks.tcn import NEGATED, START, GoalMode
 
 if TYPE_CHECKING:
     from rosie_cli.agent import Agent
@@ -88,6 +89,8 @@ class Interpreter:
             return self._find_help(message)
         if waiting.purpose is Purpose.GET_ANSWER:
             return self._answer(message)
+        if waiting.purpose is Purpose.KEEP_GOAL:
+            return self._while_keeping(message)
         return self._next_subtask(message)
 
     def _new_verb(self, message: NewVerb, waiting: Segment | None) -> Commit:
@@ -132,7 +135,9 @@ class Interpreter:
     # ---- telling the agent where things are ---------------------------------------------
     def _statement(self, message: Statement, acknowledge: bool = False) -> Commit:
         p = message.predicate
-        if p.object is None or p.name not in ("in", "on") or p.negated:
+        if p.object is None and not p.negated and not p.always:
+            return self._event_statement(message, acknowledge)
+        if p.object is None or p.name not in ("in", "on") or p.negated or p.always:
             raise DialogueError("I can only be told where something is, e.g. \"The stapler "
                                 "is in the copy room.\"", text=message.text)
         bound = Bound()
@@ -146,6 +151,26 @@ class Interpreter:
             told = self.g.materialize_fact(Fact(p.name, ("#0", "#1")), bound)
             self._believe(told)
             self.agent.dialogue.mention(told.args[0])
+            if acknowledge:
+                self.agent.events.emit(AgentSaid(templates.NOTED))
+        return tell
+
+    def _event_statement(self, message: Statement, acknowledge: bool) -> Commit:
+        """``The meeting is over.``: what is so of an event, which only the instructor can
+        tell (what an until clause waits for)."""
+        p = message.predicate
+        referent = self.g.resolve(p.subject)
+        memory = self.agent.memory
+        if referent.handle is None or referent.handle not in memory or \
+                not memory.has(EVENT, referent.handle):
+            raise DialogueError("I can only be told where something is, or how an event I "
+                                "know of is (\"The meeting is over.\").", text=message.text,
+                                examples=("The stapler is in the copy room.",))
+        handle = referent.handle
+
+        def tell() -> None:
+            memory.add_fact(Fact(p.name, (handle,)))
+            self.agent.dialogue.mention(handle)
             if acknowledge:
                 self.agent.events.emit(AgentSaid(templates.NOTED))
         return tell
@@ -199,6 +224,7 @@ class Interpreter:
             if ground.task not in self.agent.tcns:
                 self.agent.tcns[ground.task] = teach.new_tcn(command.verb, ground)
             self._from(ground)
+            self._not_yet(ground)
             self.agent.dialogue.clear()
             self.g.mention(bound)
             self.agent.discourse.push(Segment(Purpose.EXECUTE_TASK, Satisfaction.ACTION_EVENT,
@@ -217,6 +243,13 @@ class Interpreter:
             return
         if memory.entity(source.value).kind is EntityKind.LOCATION:
             self._believe(Fact("in", (thing.value, source.value)))
+
+    def _not_yet(self, op: Op) -> None:
+        """"... until the meeting is over": a task waiting for an event means it has not
+        happened yet (what was told of an earlier one no longer holds)."""
+        until = op.arg("until")
+        if until is not None and self.agent.memory.has(EVENT, until.value):
+            self.agent.memory.remove_fact(Fact(until.relation, (until.value,)))
 
     def _subtask_op(self, command: Command, bound: Bound) -> Op:
         """A subtask the instructor gives; it may not be a task already being done."""
@@ -241,7 +274,9 @@ class Interpreter:
                 facts = [self.g.materialize_fact(f, bound) for f in predicates]
                 node = teach.learn_goal(tcn, segment.goal, segment.op, facts,
                                         self.g.words(bound), message.only,
-                                        self._kinds(segment.op, segment.goal, facts))
+                                        self._kinds(segment.op, segment.goal, facts),
+                                        GoalMode.MAINTAIN if message.maintain
+                                        else GoalMode.ACHIEVE)
                 self.g.mention(bound)
                 self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
                 self.agent.executor.select_goal(segment, node)
@@ -269,6 +304,30 @@ class Interpreter:
         raise DialogueError("I asked for the next goal or subtask.", text=_text(message),
                             examples=("The goal is that the fork is on the table.",
                                       "Pick up the fork.", "You are done."))
+
+    def _while_keeping(self, message: Message) -> Commit:
+        """While the agent keeps a goal: "You are done." lets it go (the goal leads to the
+        end from now on); a statement may be what it waits for ("The meeting is over.")."""
+        segment = self.agent.executor.stack.top
+        assert segment is not None
+        tcn = self.agent.tcns[segment.task]
+        if isinstance(message, Done):
+            def let_go() -> None:
+                if not tcn.successors(segment.goal):
+                    teach.learn_terminal(tcn, segment.goal)
+                self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
+                self.agent.executor.release(segment)
+            return let_go
+        if isinstance(message, Statement):
+            tell = self._statement(message)
+
+            def told() -> None:
+                tell()
+                self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
+            return told
+        raise DialogueError(f"I'm keeping the goal of {tcn.word}; say \"You are done.\" when "
+                            "I can stop, or \"Stop.\"", text=_text(message),
+                            examples=("You are done.", "Stop."))
 
     def _kinds(self, op: Op, after: str, goal: list[Fact]) -> tuple[Fact, ...]:
         """What the first goal of a task is for: a person or a place among the arguments it

@@ -13,7 +13,7 @@ from collections.abc import Mapping
 
 from rosie_cli.interaction.templates import FAILURE_REASONS, Describer, task_word
 from rosie_cli.memory.schema import Arg, Op
-from rosie_cli.memory.vocabulary import StateWord
+from rosie_cli.memory.vocabulary import FOR, StateWord
 from rosie_cli.memory.working import EntityKind
 from rosie_cli.tasks.stack import Problem
 from rosie_cli.tasks.tcn import TaskConceptNetwork
@@ -93,13 +93,22 @@ class Words:
         for arg in ordered:
             if arg.role in _CONTEXT_ROLES:
                 continue
-            if arg.value not in memory:
-                parts.append(arg.value)  # a constant: "2 meters", "left"
+            if arg.value not in memory:  # a constant: "2 meters", "left", "for 3 minutes"
+                parts.append(f"for {arg.value}" if arg.role == FOR else arg.value)
                 continue
             if arg.relation:
                 parts.append(_RELATION_WORDS.get(arg.relation, arg.relation))
             parts.append(self._the(arg.value))
         return " ".join(parts)
+
+    def keeping(self, op: Op) -> str:
+        """That the goal being kept holds, and until when the agent keeps it (ch. 8.1.2)."""
+        until, duration = op.arg("until"), op.arg(FOR)
+        if until is not None and until.value in self.describer.memory:
+            return f"I'll keep it so until {self._the(until.value)} is {until.relation}."
+        if duration is not None:
+            return f"I'll keep it so for {duration.value}."
+        return 'I\'ll keep it so until you say "You are done."'
 
     def _the(self, handle: str) -> str:
         memory = self.describer.memory

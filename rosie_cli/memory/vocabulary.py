@@ -81,3 +81,10 @@ SAYS = "says"
 #: The fact that an entity exists only as such a description so far: perception cannot anchor
 #: it and looking cannot find it; it becomes a thing when remembered as one.
 IMAGINED = "imagined"
+
+#: The argument role of how long a task goes on ("Observe Bob for three minutes."): its value
+#: is a duration (``3 minutes``), simulated time from when the task started.
+FOR = "for"
+#: The category of what happens rather than is (a meeting): perception cannot see it; what
+#: the instructor tells of it ("The meeting is over.") is what the agent believes.
+EVENT = "event"

@@ -45,6 +45,8 @@ class Robot(Protocol):
 class Sensors(Protocol):
     def frame(self) -> PerceptFrame: ...
 
+    def now_s(self) -> float: ...
+
     def line_of_sight(self, box: Box) -> float: ...
 
     def in_view(self, box: Box) -> bool: ...
@@ -71,6 +73,11 @@ class Body:
         if self.perceived is not None:
             self.perceived(frame.time_s)
         return report
+
+    @property
+    def now_s(self) -> float:
+        """Simulated time now (the robot's clock)."""
+        return self.sensors.now_s()
 
     def look_around(self) -> None:
         """Turn once around, perceiving at each quarter, so what is in the open is confirmed."""

@@ -34,7 +34,9 @@ class SlotVariables:
         self.var: dict[str, str] = {}
         implicit = 0
         for slot in tcn.slots():
-            if slot.role == "arg1":
+            if slot.role == "arg1" and slot.slot_type is SlotType.RELATION:
+                self.var[slot.id] = "?a"  # the state of "Keep the door closed."
+            elif slot.role == "arg1":
                 self.var[slot.id] = "?o"
             elif slot.role is not None:
                 self.var[slot.id] = "?r" if slot.slot_type is SlotType.RELATION else "?d"

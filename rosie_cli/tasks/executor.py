@@ -16,7 +16,7 @@ from enum import StrEnum
 from rosie_cli.events import AgentSaid, Note, TaskEnded, TaskStarted
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.schema import Arg, Op
-from rosie_cli.memory.vocabulary import BLOCKS
+from rosie_cli.memory.vocabulary import BLOCKS, EVENT, FOR
 from rosie_cli.tasks.decide import Choice, Decider, How
 from rosie_cli.tasks.goals import GoalGraph
 from rosie_cli.tasks.goaltest import goal_test
@@ -26,6 +26,7 @@ from rosie_cli.tasks.innate.checks import failed_check
 from rosie_cli.tasks.innate.communication import ASK_PRIMITIVE
 from rosie_cli.tasks.innate.finding import ASK_HELP, RETRY_ELSEWHERE
 from rosie_cli.tasks.innate.hooks import Step, finished_fact
+from rosie_cli.tasks.innate.mental import seconds
 from rosie_cli.tasks.learning import Episode
 from rosie_cli.tasks.mind import Outcome
 from rosie_cli.tasks.procedures import Procedures
@@ -46,6 +47,8 @@ class PauseKind(StrEnum):
     ASK_FIND_HELP = "ask-find-help"
     #: the ask task asked someone a question and waits for the answer
     AWAIT_ANSWER = "await-answer"
+    #: the goal is one to keep and holds: the agent waits for the world or the instructor
+    KEEPING = "keeping"
     STOPPED = "stopped"
     GAVE_UP = "gave-up"
 
@@ -84,6 +87,7 @@ class Executor:
             self.last_root = op.task
         segment = self.stack.push(op)
         segment.label = self.rt.label(op)
+        segment.started_s = self.rt.body.now_s
         self.rt.events.emit(TaskStarted(segment.depth, segment.label))
         return segment
 
@@ -132,6 +136,8 @@ class Executor:
                 return None
         if self._satisfied(segment):
             check = self._unseen_evidence(segment)
+            if check is None and self.goals.kept(segment):
+                return Pause(PauseKind.KEEPING, segment)
             if check is None:
                 return self._advance(segment)
             self.perform(segment, Choice(check, How.INNATE))
@@ -175,19 +181,35 @@ class Executor:
         return any(p.op == op for p in self.decider.space(segment).proposals(state))
 
     def _end_clause_reached(self) -> bool:
-        """Finish (successfully) the outermost task whose end clause holds, and all inside it."""
-        state: State | None = None
+        """Finish (successfully) the outermost task whose end clause holds (until, or for how
+        long), and all inside it."""
         for segment in self.stack:
-            clause = segment.op.arg("until")
-            if clause is None:
-                continue
-            state = state or self.rt.memory.state()
-            if _holds(clause, state):
+            if self._ended(segment):
                 while self.stack.top is not segment:
                     self.finish(self.stack.top)  # type: ignore[arg-type]
                 self.finish(segment)
                 return True
         return False
+
+    def ending(self) -> bool:
+        """Whether a task on the stack has reached its end clause (its time is up)."""
+        return any(self._ended(segment) for segment in self.stack)
+
+    def _ended(self, segment: TaskSegment) -> bool:
+        clause = segment.op.arg("until")
+        if clause is not None and _holds(clause, self.rt.memory.state(), self._unseeable):
+            return True
+        duration = segment.op.arg(FOR)
+        return duration is not None and \
+            self.rt.body.now_s - segment.started_s >= seconds(duration.value)
+
+    def _unseeable(self, handle: str) -> bool:
+        """An event (the meeting): what it is is what the instructor tells."""
+        return self.rt.memory.has(EVENT, handle)
+
+    def release(self, segment: TaskSegment) -> None:
+        """The instructor let the goal being kept go ("You are done.")."""
+        segment.released = True
 
     def _satisfied(self, segment: TaskSegment) -> bool:
         if segment.goal == START:
@@ -216,6 +238,7 @@ class Executor:
     def perform(self, segment: TaskSegment, choice: Choice) -> Pause | None:
         """Do a subtask: remember the decision, then act or push it."""
         state = self.rt.state_with(segment.context())
+        segment.keeping = False  # it acts: when its goal holds again, it says it keeps it
         chosen_by_rule = choice.how in (How.INNATE, How.POLICY, How.PROCEDURE)
         segment.episodes.append(Episode(state, choice.op, chosen_by_rule))
         segment.deciding = (self.rt.memory.state(), choice.op)
@@ -291,7 +314,7 @@ class Executor:
             self.failed_task = inner.of(segment.op) if failed else None
             clause = segment.op.arg("until")
             self.unmet_until = clause if clause is not None and not failed and \
-                not _holds(clause, self.rt.memory.state()) else None
+                not _holds(clause, self.rt.memory.state(), self._unseeable) else None
             return
         if failed:
             parent.episodes.pop()
@@ -340,7 +363,9 @@ class Executor:
         segment.plan.clear()
 
 
-def _holds(clause: Arg, state: State) -> bool:
-    """Whether an end clause (``until1(visible(e3))``) holds: seen to, not remembered."""
-    seen = Fact("visible", (clause.value,)) in state
+def _holds(clause: Arg, state: State,
+           told: Callable[[str], bool] = lambda handle: False) -> bool:
+    """Whether an end clause (``until1(visible(e3))``) holds: seen to, not remembered; of
+    what cannot be seen (``told``: an event), as the instructor said."""
+    seen = Fact("visible", (clause.value,)) in state or told(clause.value)
     return seen and Fact(clause.relation, (clause.value,)) in state

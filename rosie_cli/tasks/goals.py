@@ -16,7 +16,7 @@ from rosie_cli.tasks.compile import goal_rule, next_goal_rules
 from rosie_cli.tasks.innate.communication import description_fact, is_quoted
 from rosie_cli.tasks.runtime import Runtime
 from rosie_cli.tasks.stack import TaskSegment
-from rosie_cli.tasks.tcn import START, TaskConceptNetwork
+from rosie_cli.tasks.tcn import START, GoalMode, TaskConceptNetwork
 
 
 class GoalGraph:
@@ -25,6 +25,12 @@ class GoalGraph:
 
     def tcn(self, task: str) -> TaskConceptNetwork:
         return self.rt.tcns[task]
+
+    def kept(self, segment: TaskSegment) -> bool:
+        """Whether the task's current goal is one to keep (ch. 8.1.2) and was not let go:
+        while it holds, the agent waits instead of going on to the next goal."""
+        return segment.goal != START and not segment.released and \
+            self.tcn(segment.task).mode(segment.goal) is GoalMode.MAINTAIN
 
     def next_goal(self, segment: TaskSegment) -> str | None:
         """The local id of the next goal node, or None when the graph does not say."""

@@ -71,6 +71,12 @@ class TaskSegment:
     #: subtasks done from a world state, by that state: back in it, doing one of them again
     #: would go round in a circle (put the spoon down to open the fridge, pick it up again...)
     done_from: dict[State, set[Op]] = field(default_factory=dict)
+    #: simulated time when the task started (a duration, "for three minutes", counts from it)
+    started_s: float = 0.0
+    #: the instructor let a goal that is kept go ("You are done."): it may be left now
+    released: bool = False
+    #: the agent said it keeps its goal (again after it acted to restore it)
+    keeping: bool = False
 
     @property
     def task(self) -> str:
@@ -108,6 +114,8 @@ class TaskSegment:
         self.done.clear()
         self.instructed = None
         self.verify = True
+        self.released = False
+        self.keeping = False
 
 
 class TaskStack:

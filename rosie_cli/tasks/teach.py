@@ -12,7 +12,7 @@ from collections.abc import Mapping
 
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Arg, Op
-from rosie_cli.tasks.tcn import TERMINAL, SlotType, TaskConceptNetwork
+from rosie_cli.tasks.tcn import TERMINAL, GoalMode, SlotType, TaskConceptNetwork
 
 
 def new_tcn(word: str, op: Op) -> TaskConceptNetwork:
@@ -55,6 +55,10 @@ class SlotMapper:
     def relation(self, name: str) -> str:
         return self.relation_slot.get(name, name)
 
+    def is_relation(self, name: str) -> bool:
+        """A state the command named ("Keep the door closed."): the task's argument."""
+        return name in self.relation_slot
+
     def fact(self, f: Fact, relation: bool) -> Fact:
         name = self.relation(f.name) if relation else f.name
         return Fact(name, tuple(self.entity(a) for a in f.args))
@@ -67,13 +71,15 @@ class SlotMapper:
 
 def learn_goal(tcn: TaskConceptNetwork, after: str, op: Op, predicates: list[Fact],
                words: Mapping[str, tuple[str, ...]], only: bool,
-               condition: tuple[Fact, ...] = ()) -> str:
+               condition: tuple[Fact, ...] = (), mode: GoalMode = GoalMode.ACHIEVE) -> str:
     """Add a goal node after ``after``; with ``only`` it leads to the terminal node.
-    ``condition``: when this goal is the one to choose (deliver to a person, or to a place)."""
+    ``condition``: when this goal is the one to choose (deliver to a person, or to a place);
+    ``mode``: achieved, or kept (a maintenance goal, ch. 8.1.2)."""
     mapper = SlotMapper(tcn, op, words)
-    templates = tuple(mapper.fact(p, relation=len(p.args) == 2) for p in predicates)
+    templates = tuple(mapper.fact(p, relation=len(p.args) == 2 or mapper.is_relation(p.name))
+                      for p in predicates)
     when = [str(mapper.fact(c, relation=False)) for c in condition] or None
-    node = tcn.add_goal(after, templates, condition=when)
+    node = tcn.add_goal(after, templates, condition=when, mode=mode)
     if only:
         tcn.add_next(node, TERMINAL)
     return node

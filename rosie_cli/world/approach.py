@@ -55,7 +55,8 @@ class Approach:
             entity = replace(entity, box=believed)
         here = scene.robot_room()
         there = scene.spec.room_at(entity.box.x, entity.box.y) or scene.room_of(entity.id)
-        if there != here:
+        sides = scene.rooms_of(entity.id) if entity.kind is PhysicalKind.DOOR else (there,)
+        if here not in sides:  # a door is approached from either of its rooms
             return failed(command, Failure.NO_PATH,
                           f"{entity.id} is in {there}, the robot in {here}: drive to "
                           f"{there} first")

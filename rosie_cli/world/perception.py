@@ -89,6 +89,10 @@ class Perception:
             CAMERA_HFOV, CAMERA_VFOV, CAMERA_RANGE, CAMERA_PITCH,
         )
 
+    def now_s(self) -> float:
+        """The simulated time (the robot's own clock, not a percept)."""
+        return self._clock.now_s
+
     def frame(self) -> PerceptFrame:
         """One perceptual update: the robot, the view volume and everything visible now."""
         view = self.view()

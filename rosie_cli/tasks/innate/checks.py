@@ -15,7 +15,7 @@ from enum import Enum
 
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.schema import Op
-from rosie_cli.memory.vocabulary import IMAGINED
+from rosie_cli.memory.vocabulary import FOR, IMAGINED
 from rosie_cli.tasks.innate.mental import seconds
 from rosie_cli.tasks.innate.steering import CARDINAL_YAW, TURN_DEGREES
 from rosie_cli.world.types import Failure
@@ -72,6 +72,9 @@ _UNITS = {Amount.DISTANCE: ("meter", "meters"), Amount.TURN: ("degree", "degrees
 def unfit_amount(op: Op) -> Amount | None:
     """The amount ``op``'s first argument should be and is not (a thing, a word of another
     amount, a unit of another, a number out of range or not finite), or None if it fits."""
+    duration = op.arg(FOR)
+    if duration is not None and not _fits(Amount.DURATION, duration.value.split()):
+        return Amount.DURATION
     amount = AMOUNTS.get(op.task)
     arg = op.arg("arg1")
     if amount is None or arg is None:
