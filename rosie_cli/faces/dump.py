@@ -7,7 +7,7 @@ from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.persistence import Knowledge, rule_to_data
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.semantic import Edge
-from rosie_cli.tasks.tcn import NodeKind, TaskConceptNetwork
+from rosie_cli.tasks.tcn import GoalMode, NodeKind, TaskConceptNetwork
 
 
 def condition_text(condition: Condition) -> str:
@@ -52,7 +52,8 @@ def tcn_text(tcn: TaskConceptNetwork) -> list[str]:
     for node in tcn.nodes_of(NodeKind.GOAL):
         preds = " ".join(str(p) for p in tcn.predicates(node))
         steps = " ".join(str(tcn.subtask(s)) for s in tcn.steps(node))
-        lines.append(f"  {node}: " + (preds or f"execute {steps}"))
+        lines.append(f"  {node}: " + ("no " if tcn.mode(node) is GoalMode.AVOID else "")
+                     + (preds or f"execute {steps}"))
     for node, op in tcn.subtasks():
         lines.append(f"  {node}: {op}")
     return lines

@@ -18,6 +18,7 @@ class Determiner(StrEnum):
     IT = "it"  # in focus
     THIS = "this"  # activated
     NAME = "name"  # a proper name ("Mary")
+    NO = "no"  # a negative quantifier: nothing that fits the description (8.1.3)
 
 
 @dataclass(frozen=True)
@@ -89,13 +90,19 @@ class Command:
     when: GoalPredicate | None = None
 
 
+#: "nothing is on the table": the word, and the category the quantifier ranges over.
+NOTHING = "nothing"
+ANY_OBJECT = "object"
+
 #: The predicate of "there is a NP": something fitting the description is in mind.
 EXISTS = "exists"
 
 
 @dataclass(frozen=True)
 class GoalPredicate:
-    """One conjunct of a goal: ``name(subject[, object])``; ``object`` None for a property."""
+    """One conjunct of a goal: ``name(subject[, object])``; ``object`` None for a property.
+    A subject with the determiner ``no`` ("no forks are in the sink") quantifies: nothing
+    that fits its description stands in the relation (a negative goal, 8.1.3)."""
 
     name: str
     subject: NounPhrase

@@ -11,7 +11,9 @@ from lark.tree import Meta
 from rosie_cli.errors import ParseError, Span
 from rosie_cli.grammar.lexicon import Lexicon, Table, WordClass
 from rosie_cli.grammar.messages import (
+    ANY_OBJECT,
     EXISTS,
+    NOTHING,
     Answer,
     Command,
     Conditional,
@@ -249,7 +251,26 @@ class MessageBuilder(Transformer[Token, Any]):
     def relation_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
         negated = _has(children, "NOT")
         subject, relation, target = _content(children)
+        if subject.head == NOTHING and subject.determiner is Determiner.THE and not negated:
+            subject = NounPhrase(Determiner.NO, head=ANY_OBJECT, text=subject.text)  # nothing is
         return GoalPredicate(self._word(WordClass.RELATION, relation), subject, target, negated)
+
+    def none_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
+        """``no forks are in the sink``, ``there is nothing in the box``, ``no doors are
+        open``: the subject is a negative quantifier."""
+        subject, word, *rest = [c for c in children if not _is(c, "BE")]
+        if _is(subject, "NOTHING"):
+            subject = NounPhrase(Determiner.NO, head=ANY_OBJECT, text=str(subject))
+        if rest:
+            return GoalPredicate(self._word(WordClass.RELATION, word), subject, rest[0])
+        word_class = WordClass.STATE if word.type == "STATE" else WordClass.SWITCH_STATE
+        return GoalPredicate(self._word(word_class, word), subject)
+
+    def none(self, meta: Meta, children: list[Any]) -> NounPhrase:
+        *adjectives, noun = children
+        word_class = WordClass.KIND if noun.type == "KIND" else WordClass.NOUN
+        return NounPhrase(Determiner.NO, head=self._word(word_class, noun),
+                          adjectives=tuple(adjectives), text=self._text(meta))
 
     def state_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
         negated = _has(children, "NOT")

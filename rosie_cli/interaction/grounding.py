@@ -13,6 +13,7 @@ from rosie_cli.events import Note
 from rosie_cli.grammar.messages import (
     EXISTS,
     Command,
+    Determiner,
     GoalPredicate,
     NounPhrase,
     RelationPhrase,
@@ -234,6 +235,10 @@ class Grounder:
         return self.agent.resolver.resolve(np)
 
     def predicate(self, p: GoalPredicate, bound: Bound) -> Fact:
+        if p.subject.determiner is Determiner.NO:  # only a goal quantifies (avoid.py)
+            raise DialogueError(f'"{p.subject.text.capitalize()}" says what must not be: I can '
+                                'learn it as the goal of a task.', text=p.subject.text,
+                                examples=("The goal is that no objects are on the table.",))
         subject = f"#{bound.add(self.resolve(p.subject))}"
         if p.object is not None:
             if p.negated:

@@ -27,6 +27,7 @@ from rosie_cli.grammar.messages import (
 )
 from rosie_cli.grammar.parser import unknown_word_error
 from rosie_cli.interaction import templates
+from rosie_cli.interaction.avoid import avoid_pattern, is_negative
 from rosie_cli.interaction.clarify import Clarifier, Unclear
 from rosie_cli.interaction.discourse import Purpose, Satisfaction, Segment
 from rosie_cli.interaction.grounding import Bound, Grounder
@@ -37,7 +38,7 @@ from rosie_cli.memory.working import EntityKind, Origin
 from rosie_cli.tasks import teach
 from rosie_cli.tasks.innate import BY_HANDLE
 from rosie_cli.tasks.innate.communication import MESSAGE
-from rosie_cli.tasks.tcn import NEGATED, START
+from rosie_cli.tasks.tcn import NEGATED, START, GoalMode
 
 if TYPE_CHECKING:
     from rosie_cli.agent import Agent
@@ -235,13 +236,15 @@ class Interpreter:
         tcn = self.agent.tcns[segment.task]
         if isinstance(message, GoalDescription):
             bound = Bound()
-            predicates = [self.g.predicate(p, bound) for p in message.predicates]
+            mode = GoalMode.AVOID if is_negative(message) else GoalMode.ACHIEVE
+            predicates = avoid_pattern(self.g, message, bound) if mode is GoalMode.AVOID \
+                else [self.g.predicate(p, bound) for p in message.predicates]
 
             def learn_goal() -> None:
                 facts = [self.g.materialize_fact(f, bound) for f in predicates]
                 node = teach.learn_goal(tcn, segment.goal, segment.op, facts,
                                         self.g.words(bound), message.only,
-                                        self._kinds(segment.op, segment.goal, facts))
+                                        self._kinds(segment.op, segment.goal, facts), mode)
                 self.g.mention(bound)
                 self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
                 self.agent.executor.select_goal(segment, node)

@@ -16,9 +16,11 @@ from rosie_cli.memory.vocabulary import OUTCOMES
 from rosie_cli.tasks.innate.base import executed_fact
 from rosie_cli.tasks.innate.communication import description_fact
 from rosie_cli.tasks.tcn import (
+    ANY,
     NEGATED,
     START,
     TERMINAL,
+    GoalMode,
     NodeKind,
     SlotType,
     TaskConceptNetwork,
@@ -151,9 +153,19 @@ def model_rule(tcn: TaskConceptNetwork) -> Rule | None:
     # the implicit arguments it needs (not what it brings about itself: its answer)
     implicit = tuple(description_fact(w, sv.var[s.id]) for s in tcn.slots()
                      if s.implicit and not set(s.default) & OUTCOMES for w in s.default)
-    effects = (Effect(add=tuple(sv.fact(p) for p in tcn.predicates(goal))),)
+    effects = (_goal_effect(tcn, goal, sv),)
     return Rule(RuleKind.ACTION_MODEL, f"model*{tcn.handle}*1", Condition(implicit),
                 op=template, effects=effects)
+
+
+def _goal_effect(tcn: TaskConceptNetwork, goal: str, sv: SlotVariables) -> Effect:
+    """What doing the task brings about: its goal facts; for a negative goal (8.1.3), that
+    whatever matched its pattern no longer stands in the relation (its description stays)."""
+    facts = tuple(sv.fact(p) for p in tcn.predicates(goal))
+    if tcn.mode(goal) is not GoalMode.AVOID:
+        return Effect(add=facts)
+    relation = tuple(f for f in facts if f.args != (ANY,))
+    return Effect(delete=relation, when=Condition(facts))
 
 
 def _roles(tcn: TaskConceptNetwork) -> dict[str, dict[str, str]]:

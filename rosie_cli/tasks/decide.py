@@ -17,7 +17,7 @@ from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.procedural import RuleKind
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.vocabulary import IMAGINED, OUTCOMES
-from rosie_cli.tasks.goaltest import description_words, goal_test
+from rosie_cli.tasks.goaltest import description_words, goal_entities, goal_test
 from rosie_cli.tasks.innate import BY_HANDLE
 from rosie_cli.tasks.innate.base import Family
 from rosie_cli.tasks.operators import OperatorSpace, Proposed, project, relevant_entities
@@ -25,6 +25,7 @@ from rosie_cli.tasks.planner import SEARCHES, Outcome, Problem
 from rosie_cli.tasks.reachable import could_reach
 from rosie_cli.tasks.runtime import Runtime
 from rosie_cli.tasks.stack import TaskSegment
+from rosie_cli.tasks.tcn import GoalMode
 
 
 class How(StrEnum):
@@ -99,7 +100,7 @@ class Decider:
         elsewhere that could be an imagined argument (the drinks in the kitchen, for the
         desired drink), which is brought back to mind for it (and put out of mind if there
         is still none)."""
-        seeds = {a for d in segment.desired for a in d.args} | set(segment.op.entities())
+        seeds = goal_entities(segment.desired, state, segment.mode) | set(segment.op.entities())
         if not self._imaginable(state, seeds):
             return ()
         plan, outcome = self._search(segment, space, state, seeds)
@@ -127,8 +128,9 @@ class Decider:
         failed = {op for op, n in segment.failures.items() if n >= self.rt.config.max_failures}
         circle = segment.done_from.get(self.rt.memory.state(), set())
         successors, prefer = _expansion(space, start, failed, circle)
-        holds = goal_test(segment.desired, start).holds
-        if not could_reach(space, start, holds, self.rt.config.limits.max_depth):
+        holds = goal_test(segment.desired, start, segment.mode).progress(start)
+        if not could_reach(space, start, holds, self.rt.config.limits.max_depth,
+                           deleting=segment.mode is GoalMode.AVOID):
             return (), Outcome.EXHAUSTED  # no plan can do it: no search needed to know
         problem = Problem(start, segment.desired, successors, prefer, holds, _think_first,
                           self.rt.interrupted)

@@ -19,7 +19,7 @@ from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.vocabulary import BLOCKS
 from rosie_cli.tasks.decide import Choice, Decider, How
 from rosie_cli.tasks.goals import GoalGraph
-from rosie_cli.tasks.goaltest import goal_test
+from rosie_cli.tasks.goaltest import goal_holds, goal_test
 from rosie_cli.tasks.innate import BY_HANDLE, BY_PRIMITIVE, is_primitive
 from rosie_cli.tasks.innate.base import executed_fact
 from rosie_cli.tasks.innate.checks import failed_check
@@ -193,7 +193,7 @@ class Executor:
         if segment.goal == START:
             return True
         state = self.rt.state_with(segment.context())
-        return all(d in state for d in segment.desired)
+        return goal_holds(segment.desired, state, segment.mode)
 
     def _advance(self, segment: TaskSegment) -> Pause | None:
         self.retro.after_goal(segment)
@@ -209,7 +209,8 @@ class Executor:
     def select_goal(self, segment: TaskSegment, node: str) -> None:
         desired = self.goals.elaborate(segment, node)
         segment.new_goal(node, desired)
-        segment.goal_test = goal_test(desired, self.rt.memory.state())
+        segment.goal_test = goal_test(desired, self.rt.memory.state(),
+                                      self.goals.mode(segment, node))
         if segment.start_state is None:
             segment.start_state = self.rt.state_with(segment.context())
 

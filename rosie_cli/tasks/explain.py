@@ -74,12 +74,14 @@ def _proposal_of(space: OperatorSpace, state: State, op: Op) -> Proposed | None:
 
 
 def backtrace(start: State, steps: list[Step], goal: Sequence[Fact],
-              goal_context: dict[Fact, Fact]) -> Explanation:
+              goal_context: dict[Fact, Fact], deleted: Sequence[Fact] = ()) -> Explanation:
     """The support in ``start`` of the goal facts reached by ``steps``.
 
     A fact a step needed comes from the last earlier step that added it, or else from the
     start state. ``goal_context`` maps each goal fact to the context fact that stated it
     (``^goal(...)``), which joins the support: the learned rule must test that this is the goal.
+    ``deleted``: facts of the start state the goal needed gone (a negative goal, 8.1.3); each is
+    support, and so is what the step that deleted it depended on.
     """
     explanation = Explanation(steps)
     adders: dict[Fact, list[int]] = {}
@@ -93,6 +95,18 @@ def backtrace(start: State, steps: list[Step], goal: Sequence[Fact],
         if g in goal_context:
             pending.append((goal_context[g], end))
     done_steps: set[int] = set()
+    for f in deleted:
+        origin = next((i for i, s in enumerate(steps) if f in s.modelled.application.deleted),
+                      None)
+        pending.append((f, 0))
+        if origin is not None:
+            why = steps[origin].modelled.application.deleted[f]
+            pending.extend((p, origin) for p in why.present)
+            explanation.absent.extend(why.absent)
+            if origin not in done_steps:
+                done_steps.add(origin)
+                pending.extend((p, origin) for p in _step_dependencies(steps[origin],
+                                                                         explanation))
     seen: set[tuple[Fact, int]] = set()
     while pending:
         item = pending.pop()

@@ -16,7 +16,7 @@ from rosie_cli.tasks.compile import goal_rule, next_goal_rules
 from rosie_cli.tasks.innate.communication import description_fact, is_quoted
 from rosie_cli.tasks.runtime import Runtime
 from rosie_cli.tasks.stack import TaskSegment
-from rosie_cli.tasks.tcn import START, TaskConceptNetwork
+from rosie_cli.tasks.tcn import START, GoalMode, TaskConceptNetwork
 
 
 class GoalGraph:
@@ -39,6 +39,10 @@ class GoalGraph:
                 self.rt.rules.note_fired(rule)
                 return rule.next_goal[len(segment.task):]
         return None
+
+    def mode(self, segment: TaskSegment, node: str) -> GoalMode:
+        """How goal ``node`` is to hold (the start node: achieved)."""
+        return GoalMode.ACHIEVE if node == START else self.tcn(segment.task).mode(node)
 
     def elaborate(self, segment: TaskSegment, node: str) -> tuple[Fact, ...]:
         """The desired facts of goal ``node`` for this task instance."""

@@ -1,13 +1,14 @@
 """When a goal holds: its facts, or, where an argument is only imagined ("the desired drink"),
 any entity that fits the description (ch. 7.6: the agent plans to give Alice whatever it will
-remember as the desired drink)."""
+remember as the desired drink); for a negative goal (AVOID, 8.1.3), when its pattern matches
+nothing believed."""
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
-from rosie_cli.memory.facts import Fact, State
+from rosie_cli.memory.facts import Fact, State, is_var
 from rosie_cli.memory.matcher import Condition, match
 from rosie_cli.memory.vocabulary import (
     COMPLEMENT,
@@ -16,17 +17,63 @@ from rosie_cli.memory.vocabulary import (
     MIND_MARKS,
     ContextPredicate,
 )
+from rosie_cli.tasks.tcn import GoalMode
+
+
+def goal_holds(desired: Sequence[Fact], state: State,
+               mode: GoalMode = GoalMode.ACHIEVE) -> bool:
+    """Whether a goal's elaborated facts hold as its mode says: each of them, or (AVOID) no
+    believed entity at all in the quantified pattern."""
+    if mode is GoalMode.AVOID:
+        return next(match(Condition(tuple(desired)), state), None) is None
+    return all(g in state for g in desired)
+
+
+def avoided(desired: Sequence[Fact], start: State, end: State) -> list[tuple[Fact, ...]]:
+    """The instances of an AVOID pattern that held in ``start`` and no longer hold in
+    ``end``: what the steps between cleared away."""
+    pattern = Condition(tuple(desired))
+    out = []
+    for bindings in match(pattern, start):
+        instance = tuple(f.substitute(bindings) for f in desired)
+        if not all(f in end for f in instance):
+            out.append(instance)
+    return out
+
+
+def goal_entities(desired: Sequence[Fact], state: State,
+                  mode: GoalMode = GoalMode.ACHIEVE) -> set[str]:
+    """The entities a goal is about: its arguments, and (AVOID) everything its pattern matches
+    now, the things a plan must move away."""
+    out = {a for f in desired for a in f.args if not is_var(a)}
+    if mode is GoalMode.AVOID:
+        out |= {v for b in match(Condition(tuple(desired)), state) for v in b.values()}
+    return out
 
 
 @dataclass(frozen=True)
 class GoalTest:
     facts: tuple[Fact, ...]
     pattern: Condition | None = None
+    mode: GoalMode = GoalMode.ACHIEVE
 
     def holds(self, state: State) -> bool:
         if self.pattern is None:
-            return all(g in state for g in self.facts)
+            return goal_holds(self.facts, state, self.mode)
         return next(match(self.pattern, state), None) is not None
+
+    def progress(self, start: State) -> Callable[[State], bool]:
+        """What a search from ``start`` is to reach: the goal; for AVOID, one match of the
+        pattern fewer than in ``start``: things are cleared away one at a time, so that each
+        search is short (the whole table at once is a search over every order)."""
+        if self.mode is not GoalMode.AVOID or self.pattern is not None:
+            return self.holds
+        pattern = Condition(self.facts)
+        before = sum(1 for _ in match(pattern, start))
+
+        def fewer(state: State) -> bool:
+            return sum(1 for _ in match(pattern, state)) < before
+        return fewer
 
     def witness(self, state: State) -> tuple[Fact, ...]:
         """The facts that make the goal hold in ``state`` (with the entity that turned out to
@@ -39,11 +86,12 @@ class GoalTest:
         return tuple(f.substitute(found) for f in self.pattern.positive)
 
 
-def goal_test(desired: Sequence[Fact], state: State) -> GoalTest:
+def goal_test(desired: Sequence[Fact], state: State,
+              mode: GoalMode = GoalMode.ACHIEVE) -> GoalTest:
     """The test of ``desired`` in states like ``state``."""
     imagined = sorted({a for f in desired for a in f.args if Fact(IMAGINED, (a,)) in state})
-    if not imagined:
-        return GoalTest(tuple(desired))
+    if not imagined or mode is not GoalMode.ACHIEVE:
+        return GoalTest(tuple(desired), mode=mode)
     names = {h: f"?g{i}" for i, h in enumerate(imagined, start=1)}
     positive = [Fact(f.name, tuple(names.get(a, a) for a in f.args)) for f in desired]
     for handle, var in names.items():

@@ -20,9 +20,10 @@ from rosie_cli.memory.matcher import Condition, match_all
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.vocabulary import ContextPredicate, is_context
-from rosie_cli.tasks.explain import Explanation, backtrace, simulate
-from rosie_cli.tasks.goaltest import GoalTest, goal_as_it_fits
+from rosie_cli.tasks.explain import Explanation, Step, backtrace, simulate
+from rosie_cli.tasks.goaltest import GoalTest, avoided, goal_as_it_fits
 from rosie_cli.tasks.operators import OperatorSpace, Proposed
+from rosie_cli.tasks.tcn import GoalMode
 
 
 @dataclass(frozen=True)
@@ -100,9 +101,31 @@ def explain_subtask(space: OperatorSpace, episode: Episode, goal: Sequence[Fact]
                      max_steps, holds=test.holds if test is not None else None)
     if steps is None:
         return None
-    if test is not None:
-        goal = test.witness(steps[-1].modelled.application.state)
-    return backtrace(episode.state, steps, goal, _goal_context(episode.state))
+    return _trace(episode.state, steps, goal, test)
+
+
+def _trace(start: State, steps: list[Step], goal: Sequence[Fact],
+           test: GoalTest | None) -> Explanation:
+    """Backtrace from the goal as ``test`` says it was reached: the facts that hold at the end,
+    or (a negative goal, 8.1.3) the things the steps cleared away, through the deletions."""
+    end = steps[-1].modelled.application.state
+    if test is None:
+        return backtrace(start, steps, goal, _goal_context(start))
+    if test.mode is GoalMode.AVOID:
+        cleared = _first_cleared(steps, avoided(test.facts, start, end))
+        deleted = [f for f in cleared if f not in end]
+        return backtrace(start, steps, [*test.facts, *cleared], _goal_context(start), deleted)
+    return backtrace(start, steps, test.witness(end), _goal_context(start))
+
+
+def _first_cleared(steps: list[Step], cleared: list[tuple[Fact, ...]]) -> tuple[Fact, ...]:
+    """Of the things the steps cleared away, the one cleared first: what this subtask helped
+    to clear next (one at a time, as the search plans it), so the rule is about one thing and
+    not about how many there were."""
+    def when(instance: tuple[Fact, ...]) -> int:
+        return min((i for i, s in enumerate(steps) for f in instance
+                    if f in s.modelled.application.deleted), default=len(steps))
+    return min(cleared, key=when, default=())
 
 
 def policy_rule(task: str, goal_handle: str, episode: Episode, explanation: Explanation,
@@ -119,15 +142,18 @@ def policy_rule(task: str, goal_handle: str, episode: Episode, explanation: Expl
 
 
 def explain_task(space: OperatorSpace, start: State, goal: Sequence[Fact],
-                 executed: Sequence[Op], max_steps: int) -> Explanation | None:
-    """Explain a whole task from its start state, its first subtask's proposal included."""
+                 executed: Sequence[Op], max_steps: int,
+                 test: GoalTest | None = None) -> Explanation | None:
+    """Explain a whole task from its start state, its first subtask's proposal included
+    (``test``: a negative goal's, explained through what it cleared away)."""
     if not executed:
         return None
     steps = simulate(space, start, executed[0], goal, _chooser(space, executed[1:]),
-                     max_steps, include_first_proposal=True)
+                     max_steps, include_first_proposal=True,
+                     holds=test.holds if test is not None else None)
     if steps is None:
         return None
-    return backtrace(start, steps, goal, _goal_context(start))
+    return _trace(start, steps, goal, test)
 
 
 def precondition_rule(task_op: Op, explanation: Explanation, entities: frozenset[str]) -> Rule:

@@ -21,18 +21,25 @@ from rosie_cli.tasks.operators import OperatorSpace
 
 
 def could_reach(space: OperatorSpace, start: State, holds: Callable[[State], bool],
-                rounds: int) -> bool:
-    """False only when no plan of at most ``rounds`` steps can make ``holds`` true."""
+                rounds: int, deleting: bool = False) -> bool:
+    """False only when no plan of at most ``rounds`` steps can make ``holds`` true. With
+    ``deleting`` (a goal reached by taking facts away: "no objects are on the table"), the
+    goal is also tested with every fact some reachable step could delete taken away."""
     state = start
+    deleted: set[Fact] = set()
     for _ in range(rounds):
-        if holds(state):
+        if holds(state) or (deleting and holds(State(state.facts - deleted))):
             return True
         added: set[Fact] = set()
+        removed: set[Fact] = set()
         for op in _proposed(space, state, start):
-            added |= _adds(space, state, op)
-        new = added - state.facts
-        if not new:
+            adds, deletes = _effects(space, state, op)
+            added |= adds
+            removed |= deletes
+        new, gone = added - state.facts, (removed - deleted) if deleting else set()
+        if not new and not gone:
             return False
+        deleted |= gone
         state = State(state.facts | new)
     return True  # not decided within the bound: the search will tell
 
@@ -50,35 +57,40 @@ def _proposed(space: OperatorSpace, state: State, start: State) -> Iterator[Op]:
             yield op
 
 
-def _adds(space: OperatorSpace, state: State, op: Op) -> set[Fact]:
-    """What ``op`` adds by any of its models that applies, and that it was done."""
-    out: set[Fact] = set()
+def _effects(space: OperatorSpace, state: State, op: Op) -> tuple[set[Fact], set[Fact]]:
+    """What ``op`` adds (and that it was done) and deletes, by any of its models that
+    applies."""
+    added: set[Fact] = set()
+    deleted: set[Fact] = set()
     modelled = False
     for model in space.models(op.task):
-        adds = _model_adds(model, state, op)
-        if adds is not None:
+        effects = _model_effects(model, state, op)
+        if effects is not None:
             modelled = True
-            out |= adds
+            added |= effects[0]
+            deleted |= effects[1]
     if modelled:
-        out.add(executed_fact(op))
-    return out
+        added.add(executed_fact(op))
+    return added, deleted
 
 
-def _model_adds(model: Rule, state: State, op: Op) -> set[Fact] | None:
+def _model_effects(model: Rule, state: State, op: Op) -> tuple[set[Fact], set[Fact]] | None:
     """None if the model does not apply."""
     assert model.op is not None
     start = unify_op(model.op, op)
     if start is None:
         return None
-    out: set[Fact] | None = None
+    out: tuple[set[Fact], set[Fact]] | None = None
     for bindings in match(_positive(model.condition), state, start):
-        out = out if out is not None else set()
+        out = out if out is not None else (set(), set())
         for effect in model.effects:
             instances = [bindings] if effect.when is None else \
                 list(match(_positive(effect.when), state, bindings))
             for found in instances:
-                out.update(g for g in (f.substitute(found) for f in effect.add)
-                           if g.is_ground())
+                out[0].update(g for g in (f.substitute(found) for f in effect.add)
+                              if g.is_ground())
+                out[1].update(g for g in (f.substitute(found) for f in effect.delete)
+                              if g.is_ground())
     return out
 
 

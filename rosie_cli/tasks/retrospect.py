@@ -29,7 +29,7 @@ from rosie_cli.tasks.learning import (
 from rosie_cli.tasks.operators import OperatorSpace
 from rosie_cli.tasks.runtime import Runtime
 from rosie_cli.tasks.stack import TaskSegment
-from rosie_cli.tasks.tcn import START
+from rosie_cli.tasks.tcn import START, GoalMode
 
 
 class Retrospection:
@@ -64,7 +64,8 @@ class Retrospection:
         """By the goal as it is now, else by the goal as it was chosen (its imagined
         arguments fitting whatever fits them on the simulated path)."""
         limit = self.rt.config.max_explanation_steps
-        found = explain_subtask(space, episode, segment.desired, later, limit)
+        avoid = segment.goal_test if segment.mode is GoalMode.AVOID else None
+        found = explain_subtask(space, episode, segment.desired, later, limit, avoid)
         if found is None and segment.goal_test is not None and segment.goal_test.pattern:
             found = explain_subtask(space, episode, segment.desired, later, limit,
                                     segment.goal_test)
@@ -101,8 +102,10 @@ class Retrospection:
             return
         self.rt.learn(model)
         space = self.decider.space(segment)
+        avoid = segment.goal_test if segment.mode is GoalMode.AVOID else None
         explanation = explain_task(space, segment.start_state, segment.desired,
-                                   segment.all_executed, self.rt.config.max_explanation_steps)
+                                   segment.all_executed, self.rt.config.max_explanation_steps,
+                                   avoid)
         if explanation is not None:
             self.rt.learn(precondition_rule(segment.op, explanation, self.rt.entity_handles()))
 

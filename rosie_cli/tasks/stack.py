@@ -9,7 +9,7 @@ from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.schema import Op, goal_facts
 from rosie_cli.tasks.goaltest import GoalTest
 from rosie_cli.tasks.learning import Episode
-from rosie_cli.tasks.tcn import START
+from rosie_cli.tasks.tcn import START, GoalMode
 from rosie_cli.world.types import Failure
 
 
@@ -75,6 +75,11 @@ class TaskSegment:
     @property
     def task(self) -> str:
         return self.op.task
+
+    @property
+    def mode(self) -> GoalMode:
+        """How the current goal is to hold (as chosen: ``goal_test``)."""
+        return self.goal_test.mode if self.goal_test is not None else GoalMode.ACHIEVE
 
     @property
     def goal_handle(self) -> str:

@@ -25,6 +25,11 @@ import networkx as nx
 from rosie_cli.memory.facts import Fact, parse_fact
 from rosie_cli.memory.schema import Arg, Op
 
+#: The quantified term of an AVOID goal ("no objects are on the table": ``on(?any, $1)``
+#: and ``object(?any)``): any entity. A variable to the matcher, and one that no variablizer
+#: ever names, so a learned rule that tests the goal keeps it apart from the things it binds.
+ANY = "?any"
+
 #: A subtask condition fact named ``not <name>`` must not hold ("if there is a preferred drink":
 #: one that is more than a description, ``not imagined``).
 NEGATED = "not "

@@ -12,7 +12,7 @@ from collections.abc import Mapping
 
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Arg, Op
-from rosie_cli.tasks.tcn import TERMINAL, SlotType, TaskConceptNetwork
+from rosie_cli.tasks.tcn import TERMINAL, GoalMode, SlotType, TaskConceptNetwork
 
 
 def new_tcn(word: str, op: Op) -> TaskConceptNetwork:
@@ -67,13 +67,14 @@ class SlotMapper:
 
 def learn_goal(tcn: TaskConceptNetwork, after: str, op: Op, predicates: list[Fact],
                words: Mapping[str, tuple[str, ...]], only: bool,
-               condition: tuple[Fact, ...] = ()) -> str:
+               condition: tuple[Fact, ...] = (), mode: GoalMode = GoalMode.ACHIEVE) -> str:
     """Add a goal node after ``after``; with ``only`` it leads to the terminal node.
-    ``condition``: when this goal is the one to choose (deliver to a person, or to a place)."""
+    ``condition``: when this goal is the one to choose (deliver to a person, or to a place);
+    ``mode``: how its predicates are to hold (AVOID: over the quantified term ``ANY``)."""
     mapper = SlotMapper(tcn, op, words)
     templates = tuple(mapper.fact(p, relation=len(p.args) == 2) for p in predicates)
     when = [str(mapper.fact(c, relation=False)) for c in condition] or None
-    node = tcn.add_goal(after, templates, condition=when)
+    node = tcn.add_goal(after, templates, condition=when, mode=mode)
     if only:
         tcn.add_next(node, TERMINAL)
     return node
