@@ -45,8 +45,8 @@ def avoid_pattern(g: Grounder, message: GoalDescription, bound: Bound) -> list[F
     (p,) = message.predicates
     subject = p.subject
     if p.name in PERCEIVED:
-        raise DialogueError(f"Whether things are {p.name} is up to what I can see, not "
-                            f"something I can undo: tell me where {subject.text} must not be.",
+        raise DialogueError(f"Whether things are {p.name} is up to what I see, not "
+                            "something I can undo: tell me where things must not be.",
                             text=message.text, examples=EXAMPLES)
     assert subject.head is not None
     description = [Fact(w, (ANY,)) for w in (subject.head, *subject.adjectives)]

@@ -232,13 +232,13 @@ class Grounder:
                             text=command.text)
 
     def resolve(self, np: NounPhrase) -> Referent:
+        if np.determiner is Determiner.NO:  # only a goal quantifies (avoid.py)
+            raise DialogueError(f'"{np.text.capitalize()}" refers to nothing: I can only learn '
+                                'it in the goal of a task.', text=np.text,
+                                examples=("The goal is that no objects are on the table.",))
         return self.agent.resolver.resolve(np)
 
     def predicate(self, p: GoalPredicate, bound: Bound) -> Fact:
-        if p.subject.determiner is Determiner.NO:  # only a goal quantifies (avoid.py)
-            raise DialogueError(f'"{p.subject.text.capitalize()}" says what must not be: I can '
-                                'learn it as the goal of a task.', text=p.subject.text,
-                                examples=("The goal is that no objects are on the table.",))
         subject = f"#{bound.add(self.resolve(p.subject))}"
         if p.object is not None:
             if p.negated:
