@@ -13,6 +13,7 @@ from rosie_cli.events import Note
 from rosie_cli.grammar.messages import (
     EXISTS,
     Command,
+    Determiner,
     GoalPredicate,
     NounPhrase,
     RelationPhrase,
@@ -238,6 +239,10 @@ class Grounder:
                             text=command.text)
 
     def resolve(self, np: NounPhrase) -> Referent:
+        if np.determiner is Determiner.NO:  # only a goal quantifies (avoid.py)
+            raise DialogueError(f'"{np.text.capitalize()}" refers to nothing: I can only learn '
+                                'it in the goal of a task.', text=np.text,
+                                examples=("The goal is that no objects are on the table.",))
         return self.agent.resolver.resolve(np)
 
     def predicate(self, p: GoalPredicate, bound: Bound) -> Fact:

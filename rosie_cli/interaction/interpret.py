@@ -27,6 +27,7 @@ from rosie_cli.grammar.messages import (
 )
 from rosie_cli.grammar.parser import unknown_word_error
 from rosie_cli.interaction import templates
+from rosie_cli.interaction.avoid import avoid_pattern, is_negative
 from rosie_cli.interaction.clarify import Clarifier, Unclear
 from rosie_cli.interaction.discourse import Purpose, Satisfaction, Segment
 from rosie_cli.interaction.grounding import Bound, Grounder
@@ -268,15 +269,16 @@ class Interpreter:
         tcn = self.agent.tcns[segment.task]
         if isinstance(message, GoalDescription):
             bound = Bound()
-            predicates = [self.g.predicate(p, bound) for p in message.predicates]
+            mode = GoalMode.AVOID if is_negative(message) else \
+                GoalMode.MAINTAIN if message.maintain else GoalMode.ACHIEVE
+            predicates = avoid_pattern(self.g, message, bound) if mode is GoalMode.AVOID \
+                else [self.g.predicate(p, bound) for p in message.predicates]
 
             def learn_goal() -> None:
                 facts = [self.g.materialize_fact(f, bound) for f in predicates]
                 node = teach.learn_goal(tcn, segment.goal, segment.op, facts,
                                         self.g.words(bound), message.only,
-                                        self._kinds(segment.op, segment.goal, facts),
-                                        GoalMode.MAINTAIN if message.maintain
-                                        else GoalMode.ACHIEVE)
+                                        self._kinds(segment.op, segment.goal, facts), mode)
                 self.g.mention(bound)
                 self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
                 self.agent.executor.select_goal(segment, node)

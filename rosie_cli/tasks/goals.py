@@ -46,6 +46,10 @@ class GoalGraph:
                 return rule.next_goal[len(segment.task):]
         return None
 
+    def mode(self, segment: TaskSegment, node: str) -> GoalMode:
+        """How goal ``node`` is to hold (the start node: achieved)."""
+        return GoalMode.ACHIEVE if node == START else self.tcn(segment.task).mode(node)
+
     def elaborate(self, segment: TaskSegment, node: str) -> tuple[Fact, ...]:
         """The desired facts of goal ``node`` for this task instance."""
         if node == START:

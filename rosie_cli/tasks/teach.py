@@ -74,7 +74,8 @@ def learn_goal(tcn: TaskConceptNetwork, after: str, op: Op, predicates: list[Fac
                condition: tuple[Fact, ...] = (), mode: GoalMode = GoalMode.ACHIEVE) -> str:
     """Add a goal node after ``after``; with ``only`` it leads to the terminal node.
     ``condition``: when this goal is the one to choose (deliver to a person, or to a place);
-    ``mode``: achieved, or kept (a maintenance goal, ch. 8.1.2)."""
+    ``mode``: achieved, kept (a maintenance goal, ch. 8.1.2), or none of its predicates to
+    hold (AVOID, 8.1.3: over the quantified term ``ANY``)."""
     mapper = SlotMapper(tcn, op, words)
     templates = tuple(mapper.fact(p, relation=len(p.args) == 2 or mapper.is_relation(p.name))
                       for p in predicates)
