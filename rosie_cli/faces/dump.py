@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from typing import Any
+
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.persistence import Knowledge, rule_to_data
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.semantic import Edge
-from rosie_cli.tasks.tcn import NodeKind, TaskConceptNetwork
+from rosie_cli.tasks.tcn import START, GoalMode, NodeKind, TaskConceptNetwork
 
 
 def condition_text(condition: Condition) -> str:
@@ -40,22 +43,116 @@ def rule_text(rule: Rule) -> list[str]:
 
 
 def tcn_text(tcn: TaskConceptNetwork) -> list[str]:
+    """A task as lines: the task, its slots, the goal graph (each node in the order of its
+    number, then its ``next`` edges) and the subtasks; every line stands on its own."""
     lines = [f"task {tcn.handle} ({tcn.word}){' innate' if tcn.innate else ''}"]
     for slot in tcn.slots():
         kind = f"implicit, default {' '.join(slot.default) or '-'}" if slot.implicit \
             else f"{slot.role}"
         lines.append(f"  slot {slot.id}: {slot.slot_type.value} ({kind})")
-    for node in ["start", *tcn.nodes_of(NodeKind.GOAL)]:
-        for target, condition in tcn.successors(node):
-            when = f" if {' and '.join(condition)}" if condition else ""
-            lines.append(f"  next {node} -> {target}{when}")
-    for node in tcn.nodes_of(NodeKind.GOAL):
-        preds = " ".join(str(p) for p in tcn.predicates(node))
-        steps = " ".join(str(tcn.subtask(s)) for s in tcn.steps(node))
-        lines.append(f"  {node}: " + (preds or f"execute {steps}"))
-    for node, op in tcn.subtasks():
-        lines.append(f"  {node}: {op}")
+    for node in goal_graph_nodes(tcn):
+        lines.append(f"  {node_text(tcn, node)}")
+        lines += [f"  {next_text(node, target, condition)}"
+                  for target, condition in tcn.successors(node)]
+    if not has_goals(tcn):
+        lines.append(f"  {NO_GOALS}")
+    lines += [f"  {subtask_text(tcn, node)}" for node, _ in tcn.subtasks()]
     return lines
+
+
+# ---- the words of a goal graph (shared by :tcn, :graph and rosie diff) ----------------------
+#: What an empty goal graph says (a task left before its first goal or step was taught).
+NO_GOALS = "no goals yet"
+
+
+@dataclass(frozen=True)
+class Clause:
+    """One part of what a goal node asks: ``achieve`` and its predicates joined by ``and``,
+    ``avoid`` joined by ``or`` (none may hold), ``all of, any order`` and its steps..."""
+
+    head: str
+    parts: tuple[str, ...]
+    joiner: str = ", "
+
+    def text(self) -> str:
+        return f"{self.head}: {self.joiner.join(self.parts)}" if self.parts else self.head
+
+
+def has_goals(tcn: TaskConceptNetwork) -> bool:
+    return bool(tcn.successors(START)) or any(True for _ in tcn.nodes_of(NodeKind.GOAL))
+
+
+def goal_graph_nodes(tcn: TaskConceptNetwork) -> list[str]:
+    """start, the goals by number, terminal: a stable order for lines that diff well."""
+    return [START, *tcn.nodes_of(NodeKind.GOAL), *tcn.nodes_of(NodeKind.TERMINAL)]
+
+
+def fact_text(fact: Fact) -> str:
+    """``in($1, $2)``; a term the face does not know (a quantifier...) is shown as it is."""
+    return f"{fact.name}({', '.join(fact.args)})"
+
+
+def goal_clauses(tcn: TaskConceptNetwork, node: str) -> list[Clause]:
+    """What the goal ``node`` asks, in words (ch. 8.1-8.2): predicates to achieve, maintain
+    or avoid; a subtask to execute, several in order, or a to-do list in any order."""
+    clauses = []
+    predicates = tuple(fact_text(p) for p in tcn.predicates(node))
+    if predicates:
+        mode = tcn.mode(node)
+        clauses.append(Clause(mode.value, predicates,
+                              " or " if mode is GoalMode.AVOID else " and "))
+    steps = tcn.steps(node)
+    ops = tuple(str(tcn.subtask(s)) for s in steps)
+    if tcn.composite(node):
+        clauses.append(Clause("all of, any order", ops or ("nothing yet",)))
+    elif len(steps) == 1:
+        clauses.append(Clause(f"execute {steps[0]}", ops))
+    elif steps:
+        clauses.append(Clause("execute in order", ops, ", then "))
+    if not clauses:
+        inner = ("its built-in procedure",) if tcn.innate else ("nothing yet",)
+        clauses.append(Clause("execute", inner))
+    return clauses
+
+
+def goal_words(tcn: TaskConceptNetwork, node: str) -> str:
+    """``achieve: in($1, $2) and closed($2)``, ``maintain: closed($1)``, ``execute subtask2:
+    pick-up1($1)``, ``all of, any order: open1($1), press1($2)``."""
+    return "; ".join(c.text() for c in goal_clauses(tcn, node))
+
+
+def node_text(tcn: TaskConceptNetwork, node: str) -> str:
+    if tcn.kind(node) is NodeKind.GOAL:
+        return f"{node}  {goal_words(tcn, node)}"
+    return node
+
+
+def condition_words(condition: Any) -> str:
+    """`` if answered($3) and not imagined($2)`` (an edge's or a subtask's condition), or ''."""
+    if not condition:
+        return ""
+    if isinstance(condition, list | tuple):
+        parts = [fact_text(c) if isinstance(c, Fact) else str(c) for c in condition]
+        return " if " + " and ".join(parts)
+    return f" if {condition}"
+
+
+def next_text(source: str, target: str, condition: Any) -> str:
+    """``goal1 -> goal2 if answered($3)``."""
+    return f"{source} -> {target}{condition_words(condition)}"
+
+
+def subtask_owners(tcn: TaskConceptNetwork, node: str) -> list[str]:
+    """The task and the goals a subtask is for: ``task`` first, then goal2 before goal10."""
+    owners = [u for u, _, d in tcn.graph.in_edges(node, data=True) if d.get("kind") == "subtask"]
+    return sorted(owners, key=lambda u: (u != "task", len(u), u))
+
+
+def subtask_text(tcn: TaskConceptNetwork, node: str) -> str:
+    """``subtask5: ask1($5, $1) if answer($4, no)  (of goal1)``."""
+    owners = subtask_owners(tcn, node)
+    of = f"  (of {', '.join(owners)})" if owners else ""
+    return f"{node}: {tcn.subtask(node)}{condition_words(tcn.subtask_condition(node))}{of}"
 
 
 def dump_text(knowledge: Knowledge) -> str:
@@ -136,24 +233,21 @@ def _task_changes(handle: str, a: TaskConceptNetwork, b: TaskConceptNetwork) -> 
     edges_a, edges_b = _edges(a), _edges(b)
     out += [f"+ task {handle}: next {e}" for e in sorted(edges_b - edges_a)]
     out += [f"- task {handle}: next {e}" for e in sorted(edges_a - edges_b)]
-    subs_a = {str(op) for _, op in a.subtasks()}
-    subs_b = {str(op) for _, op in b.subtasks()}
+    subs_a = {_subtask(a, node) for node, _ in a.subtasks()}
+    subs_b = {_subtask(b, node) for node, _ in b.subtasks()}
     out += [f"+ task {handle}: subtask {s}" for s in sorted(subs_b - subs_a)]
     out += [f"- task {handle}: subtask {s}" for s in sorted(subs_a - subs_b)]
     return out
 
 
 def _goal(tcn: TaskConceptNetwork, goal: str) -> str | None:
-    if goal not in tcn.graph:
-        return None
-    preds: tuple[Fact, ...] = tcn.predicates(goal)
-    steps = [str(tcn.subtask(s)) for s in tcn.steps(goal)]
-    return " ".join(str(p) for p in preds) or "execute " + " ".join(steps)
+    return goal_words(tcn, goal) if goal in tcn.graph else None
+
+
+def _subtask(tcn: TaskConceptNetwork, node: str) -> str:
+    return f"{tcn.subtask(node)}{condition_words(tcn.subtask_condition(node))}"
 
 
 def _edges(tcn: TaskConceptNetwork) -> set[str]:
-    out = set()
-    for node in tcn.graph.nodes:
-        for target, _ in tcn.successors(node):
-            out.add(f"{node} -> {target}")
-    return out
+    return {next_text(node, target, condition) for node in tcn.graph.nodes
+            for target, condition in tcn.successors(node)}

@@ -8,9 +8,10 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 from enum import StrEnum
-from typing import IO, Any
+from typing import IO
 
 from rich.console import Console, Group, RenderableType
+from rich.padding import Padding
 from rich.table import Table
 from rich.text import Text
 from rich.theme import Theme
@@ -29,7 +30,7 @@ from rosie_cli.events import (
     TaskEnded,
     TaskStarted,
 )
-from rosie_cli.faces import trace
+from rosie_cli.faces import dump, trace
 from rosie_cli.tasks.tcn import START, NodeKind, Slot, SlotType, TaskConceptNetwork
 from rosie_cli.views import BeliefRow, EdgeRow, StackRow, TaskRow
 
@@ -223,12 +224,14 @@ def tcn_view(tcn: TaskConceptNetwork) -> RenderableType:
                  _section("subtasks", _subtask_lines(tcn)))
 
 
-def _section(name: str, lines: list[Text]) -> Text:
-    out = Text(name, style=StyleName.META_KEY)
-    for line in lines or [Text("(none)", style=StyleName.VERBOSE)]:
-        out.append("\n  ")
-        out.append_text(line)
-    return out
+def _section(name: str, lines: Sequence[RenderableType]) -> Group:
+    """A titled list; a line too long for the terminal wraps under its own indentation."""
+    body = lines or [Text("(none)", style=StyleName.VERBOSE)]
+    return Group(Text(name, style=StyleName.META_KEY), *(_indented(line) for line in body))
+
+
+def _indented(line: RenderableType) -> Padding:
+    return Padding(line, (0, 0, 0, 2), expand=False)
 
 
 def _slot_lines(tcn: TaskConceptNetwork) -> list[Text]:
@@ -257,44 +260,29 @@ def _goal_order(tcn: TaskConceptNetwork) -> list[str]:
     return order
 
 
-def _goal_lines(tcn: TaskConceptNetwork) -> list[Text]:
-    lines = []
+def _goal_lines(tcn: TaskConceptNetwork) -> list[RenderableType]:
+    """Each node of the goal graph in words, and under it its ``next`` edges."""
+    lines: list[RenderableType] = []
     for node in _goal_order(tcn):
         line = Text(node, style=StyleName.META_KEY)
         if tcn.kind(node) is NodeKind.GOAL:
             line.append(f" ({tcn.goal_handle(node)})", style=StyleName.VERBOSE)
-            line.append(": " + _goal_content(tcn, node))
-        for succ, condition in tcn.successors(node):
-            line.append(f"\n    next -> {succ}{_condition_words(condition)}", style=StyleName.TASK)
+            line.append(": " + dump.goal_words(tcn, node))
         lines.append(line)
+        lines += [_indented(Text(f"next -> {succ}{dump.condition_words(condition)}",
+                                 style=StyleName.TASK))
+                  for succ, condition in tcn.successors(node)]
+    if not dump.has_goals(tcn):
+        lines.append(Text(dump.NO_GOALS, style=StyleName.VERBOSE))
     return lines
-
-
-def _goal_content(tcn: TaskConceptNetwork, node: str) -> str:
-    predicates = [str(p) for p in tcn.predicates(node)]
-    steps = list(tcn.steps(node))
-    parts = []
-    if predicates:
-        parts.append(" and ".join(predicates))
-    if steps:
-        parts.append("do " + ", then ".join(steps))
-    return "; ".join(parts) or "(nothing)"
-
-
-def _condition_words(condition: Any) -> str:
-    if not condition:
-        return ""
-    if isinstance(condition, list | tuple):
-        return " if " + " and ".join(str(c) for c in condition)
-    return f" if {condition}"
 
 
 def _subtask_lines(tcn: TaskConceptNetwork) -> list[Text]:
     lines = []
     for node, op in tcn.subtasks():
-        owners = sorted(u for u, _, d in tcn.graph.in_edges(node, data=True)
-                        if d.get("kind") == "subtask")
-        line = Text.assemble((node, StyleName.META_KEY), f": {op}")
+        condition = dump.condition_words(tcn.subtask_condition(node))
+        line = Text.assemble((node, StyleName.META_KEY), f": {op}{condition}")
+        owners = dump.subtask_owners(tcn, node)
         if owners:
             line.append(f"  (of {', '.join(owners)})", style=StyleName.VERBOSE)
         lines.append(line)

@@ -151,7 +151,7 @@ def test_tcn_view_of_a_learned_task(session: Session) -> None:
     assert lines[0] == "move1  (learned task 'move')"
     assert "  $1  an object, explicit (arg1)" in lines
     assert "  $2  a relation, explicit (arg2)" in lines
-    assert "  goal1 (move1goal1): $2($1,$3)" in lines
+    assert "  goal1 (move1goal1): achieve: $2($1, $3)" in lines
     graph = lines[lines.index("goal graph"):lines.index("subtasks")]
     assert graph.index("  start") < graph.index("    next -> goal1") < graph.index(
         "    next -> terminal") < graph.index("  terminal")
@@ -161,7 +161,7 @@ def test_tcn_view_shows_implicit_slot_default(session: Session) -> None:
     teach_discard(session)
     out = _plain(tcn_view(session.tcn("discard1")))
     assert "$2  an object, implicit, default 'garbage'" in out
-    assert "in($1,$2)" in out
+    assert "achieve: in($1, $2)" in out
 
 
 def test_tcn_view_shows_conditions_and_subtasks(session: Session) -> None:
@@ -169,7 +169,7 @@ def test_tcn_view_shows_conditions_and_subtasks(session: Session) -> None:
     assert "next -> goal1 if ^arg2(?r,?d)" in put_down
     assert "next -> goal2 if not ^arg2(?r,?d)" in put_down
     face = _plain(tcn_view(session.tcn("face")))
-    assert "do subtask1" in face and "subtask1: !face($1)  (of goal1)" in face
+    assert "execute subtask1: !face($1)" in face and "subtask1: !face($1)  (of goal1)" in face
 
 
 def test_event_text_is_rich_text(session: Session) -> None:

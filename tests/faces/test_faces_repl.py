@@ -115,7 +115,7 @@ def test_world_tasks_stack_and_tcn(drive: Drive, recorder: Recorder) -> None:
     assert "The task stack is empty." in text and "move1start" in text
     assert "Beliefs" in text and "gray fork" in text
     assert "Tasks" in text and "learned" in text
-    assert "move1  (learned task 'move')" in text and "goal1 (move1goal1): $2($1,$3)" in text
+    assert "move1  (learned task 'move')" in text and "goal1 (move1goal1): achieve: $2($1, $3)" in text
 
 
 def test_memory_shows_what_is_remembered_for_good(drive: Drive, recorder: Recorder) -> None:
