@@ -2,7 +2,7 @@
 
     rosie [--world W] [--knowledge FILE] [--seed N] [--agent normal|strict]
     rosie run SCRIPT... [--world W] [--knowledge FILE] [--report FILE.json] [--check GOLDEN]
-    rosie dump [FILE | --knowledge FILE] [--format text|json]
+    rosie dump [FILE | --knowledge FILE] [--format text|json | --graph TASK]
     rosie diff A B
     rosie bench moves [--n 100] [--seed S] [--agent normal|strict|both] [--report FILE.json]
 
@@ -151,6 +151,8 @@ def _dump(argv: list[str]) -> int:
                         help="the knowledge file (the same as --knowledge)")
     parser.add_argument("--knowledge", type=Path)
     parser.add_argument("--format", choices=("text", "json"), default="text")
+    parser.add_argument("--graph", metavar="TASK", help="draw TASK's goal graph (boxes and "
+                        "arrows, as :graph in the REPL) instead")
     parser.add_argument("--agent", choices=("normal", "strict"), default="normal",
                         help="which innate preconditions to show without --knowledge")
     ns = parser.parse_args(argv)
@@ -162,7 +164,26 @@ def _dump(argv: list[str]) -> int:
         raise UsageError("give the knowledge file once: rosie dump FILE")
     path = ns.file or ns.knowledge
     knowledge = load_knowledge(path) if path else _innate(ns.agent)
+    if ns.graph is not None:
+        return _draw_graph(knowledge, ns.graph)
     sys.stdout.write(knowledge.to_json() if ns.format == "json" else dump_text(knowledge))
+    return 0
+
+
+def _draw_graph(knowledge: Knowledge, name: str) -> int:
+    """``rosie dump --graph TASK``: the goal graph of a task (by handle or word) drawn."""
+    from rosie_cli.errors import UsageError
+    from rosie_cli.faces.graph import goal_graph
+    from rosie_cli.faces.render import make_console
+
+    tcns = [knowledge.tcn(handle) for handle in sorted(knowledge.tasks)]
+    key = name.strip().lower()
+    found = next((t for t in tcns if t.handle == key), None) or \
+        next((t for t in tcns if t.word == key), None)
+    if found is None:
+        known = ", ".join(sorted(t.word for t in tcns))
+        raise UsageError(f"I know no task called {name!r}.", hint=f"Tasks: {known}")
+    make_console().print(goal_graph(found))
     return 0
 
 

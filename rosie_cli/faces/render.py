@@ -55,6 +55,10 @@ class StyleName(StrEnum):
     META_TITLE = "meta.title"
     META_KEY = "meta.key"
     BANNER = "banner"
+    GRAPH_BOX = "graph.box"
+    GRAPH_EDGE = "graph.edge"
+    GRAPH_CONDITION = "graph.condition"
+    GRAPH_MODE = "graph.mode"
 
 
 THEME = Theme({
@@ -73,6 +77,10 @@ THEME = Theme({
     StyleName.META_TITLE: "bold",
     StyleName.META_KEY: "bold cyan",
     StyleName.BANNER: "bold",
+    StyleName.GRAPH_BOX: "blue",
+    StyleName.GRAPH_EDGE: "blue",
+    StyleName.GRAPH_CONDITION: "yellow",
+    StyleName.GRAPH_MODE: "bold green",
 })
 
 

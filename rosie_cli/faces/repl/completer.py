@@ -1,6 +1,6 @@
-"""Completion: meta-commands after ``:``, task names after ``:tcn``, file names after ``:save``,
-the experimenter's verbs (native, or after ``!CMD`` the original harness's) and object ids
-after ``!``, and otherwise the agent's known words."""
+"""Completion: meta-commands after ``:``, task names after ``:tcn`` and ``:graph``, file names
+after ``:save``, the experimenter's verbs (native, or after ``!CMD`` the original harness's)
+and object ids after ``!``, and otherwise the agent's known words."""
 
 from __future__ import annotations
 
@@ -16,6 +16,8 @@ from rosie_cli.world.experimenter import ROBOT_WORD, Verb
 from rosie_cli.world.harness import CMD_WORD, CmdVerb
 
 EXPERIMENT_PREFIX = "!"
+#: The meta-commands whose argument is a task.
+TASK_COMMANDS = ("tcn", "graph")
 _WORD = re.compile(r"[A-Za-z][A-Za-z-]*$")
 
 
@@ -52,7 +54,7 @@ class RosieCompleter(Completer):
                 if command.startswith(name.lower()):
                     yield Completion(meta.PREFIX + command, start_position=-len(text),
                                      display_meta=meta.COMMANDS[command].summary)
-        elif name == "tcn" and " " not in rest:
+        elif name in TASK_COMMANDS and " " not in rest:
             tasks = self.session.agent.tcns.values()
             yield from _matching(rest, [t.word for t in tasks] + [t.handle for t in tasks])
         elif name == "save":

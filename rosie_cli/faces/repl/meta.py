@@ -17,6 +17,7 @@ from rich.text import Text
 
 from rosie_cli.errors import UsageError
 from rosie_cli.faces import render
+from rosie_cli.faces.graph import goal_graph
 from rosie_cli.faces.render import StyleName, render_note
 from rosie_cli.faces.repl.state import ReplState
 
@@ -81,6 +82,11 @@ def _tcn(state: ReplState, args: list[str]) -> Outcome:
     return Outcome.CONTINUE
 
 
+def _graph(state: ReplState, args: list[str]) -> Outcome:
+    state.console.print(goal_graph(state.session.tcn(args[0])))
+    return Outcome.CONTINUE
+
+
 def _memory(state: ReplState, args: list[str]) -> Outcome:
     rows = state.session.edges()
     if not rows:
@@ -122,6 +128,8 @@ COMMANDS: dict[str, MetaCommand] = {c.name: c for c in (
     MetaCommand("world", ":world", "what the agent believes about the world", _world),
     MetaCommand("tasks", ":tasks", "the tasks the agent knows", _tasks),
     MetaCommand("tcn", ":tcn TASK", "a task's concept network and goal graph", _tcn, 1, 1),
+    MetaCommand("graph", ":graph TASK", "a task's goal graph drawn as boxes and arrows",
+                _graph, 1, 1),
     MetaCommand("memory", ":memory", "what the agent remembers for good (semantic memory)",
                 _memory),
     MetaCommand("stack", ":stack", "the task stack now", _stack),
