@@ -82,8 +82,7 @@ def _heading(tcn: TaskConceptNetwork, console: Console, width: int) -> list[Text
                           f"  goal graph of the {kind} task {tcn.word!r}")
     slots = [_slot_words(s) for s in tcn.slots()]
     legend = Text("slots: " + "; ".join(slots), style=StyleName.VERBOSE) if slots else None
-    lines = [title, *(legend.wrap(console, width) if legend else [])]
-    return lines
+    return [title, *(legend.wrap(console, width) if legend else [])]
 
 
 def _slot_words(slot: Slot) -> str:
@@ -106,15 +105,20 @@ class _Drawing:
         self.depth = 0
 
     def draw(self, width: int) -> list[Text]:
-        lines = self.chain(START, None, width).lines
+        """From start; then what was put off, and the nodes start does not reach."""
+        lines = self.chain(START, None, width).lines + self.put_off_nodes(width)
+        for node in dump.goal_graph_nodes(self.tcn):
+            if node not in self.drawn:
+                lines += [Text(""), Text("not reached from start:", style=StyleName.VERBOSE)]
+                lines += self.chain(node, None, width).lines + self.put_off_nodes(width)
+        return lines
+
+    def put_off_nodes(self, width: int) -> list[Text]:
+        lines: list[Text] = []
         while self.later:
             node = self.later.pop(0)
             if node not in self.drawn:
                 lines += [Text(""), Text(f"{node}, continued:", style=StyleName.VERBOSE)]
-                lines += self.chain(node, None, width).lines
-        for node in dump.goal_graph_nodes(self.tcn):
-            if node not in self.drawn:
-                lines += [Text(""), Text("not reached from start:", style=StyleName.VERBOSE)]
                 lines += self.chain(node, None, width).lines
         return lines
 
@@ -136,7 +140,7 @@ class _Drawing:
                 node = target
                 continue
             join = self.joins.get(node)
-            if join in self.drawn:  # the branches meet where a loop goes back to
+            if join in self.drawn:  # they meet at a node drawn above: each branch says so
                 join = None
             fork = self.fork(node, successors, join, width)
             lines += fork.lines

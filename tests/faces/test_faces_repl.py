@@ -105,6 +105,7 @@ def test_completion_of_experimenter_verbs(session: Session) -> None:
 
 def test_help_lists_every_command(drive: Drive, recorder: Recorder) -> None:
     drive(":help")
+    assert ":graph TASK" in recorder.text
     for command in meta.COMMANDS.values():
         assert command.usage in recorder.text and command.summary in recorder.text
 
@@ -115,7 +116,29 @@ def test_world_tasks_stack_and_tcn(drive: Drive, recorder: Recorder) -> None:
     assert "The task stack is empty." in text and "move1start" in text
     assert "Beliefs" in text and "gray fork" in text
     assert "Tasks" in text and "learned" in text
-    assert "move1  (learned task 'move')" in text and "goal1 (move1goal1): achieve: $2($1, $3)" in text
+    assert "move1  (learned task 'move')" in text
+    assert "goal1 (move1goal1): achieve: $2($1, $3)" in text
+
+
+def test_graph_draws_the_goal_graph(drive: Drive, recorder: Recorder) -> None:
+    drive(MOVE, MOVE_GOAL, ":graph move")
+    lines = recorder.lines()
+    title = lines.index("move1  goal graph of the learned task 'move'")
+    assert lines[title + 2:title + 5] == ["╔═══════╗", "║ start ║", "╚═══════╝"]
+    goal = next(i for i in range(title, len(lines)) if lines[i].startswith("╭─ goal1 · achieve"))
+    assert lines[goal + 1].startswith("│ $2($1, $3)")
+    assert lines[goal + 3:goal + 6] == ["  │", "  ▼", "╔══════════╗"]
+    assert lines[goal + 6] == "║ terminal ║"
+
+
+def test_graph_misuse_and_a_task_with_no_goals(drive: Drive, recorder: Recorder) -> None:
+    drive(":graph", ":graph nosuch", ":graph move extra", MOVE, "Stop.", ":graph move",
+          ":graph put-down")
+    text = recorder.text
+    assert text.count("usage: :graph TASK") == 2
+    assert "I know no task called 'nosuch'." in text and "Tasks: " in text
+    assert "move1 has no goals yet" in text
+    assert "put-down1  goal graph of the innate task 'put-down'" in text  # it went on
 
 
 def test_memory_shows_what_is_remembered_for_good(drive: Drive, recorder: Recorder) -> None:
@@ -147,7 +170,8 @@ def test_meta_misuse_is_shown(drive: Drive, recorder: Recorder) -> None:
     assert "I know no task called 'nosuch'." in text
     assert "usage: :tcn TASK" in text
     assert "no knowledge file" in text
-    assert "There is no meta-command :frobnicate." in text and f"Known: {meta.known()}" in text
+    assert "There is no meta-command :frobnicate." in text
+    assert f"Known: {meta.known()}" in " ".join(text.split())  # the hint wraps at 80 columns
     assert "A meta-command needs a name." in text
     assert "pick-up1" in text  # and the session went on
 

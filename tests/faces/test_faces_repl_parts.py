@@ -31,11 +31,14 @@ def test_completes_meta_commands(session: Session) -> None:
     assert completions(session, ":") == [":" + name for name in meta.COMMANDS]
 
 
-def test_completes_task_names_after_tcn(session: Session) -> None:
+def test_completes_task_names_after_tcn_and_graph(session: Session) -> None:
     session.say("Move the fork onto the table.")
     session.say("The only goal is that the fork is on the table.")
     assert completions(session, ":tcn mo") == ["move", "move1"]
     assert "put-down" in completions(session, ":tcn p")
+    assert completions(session, ":graph mo") == ["move", "move1"]
+    assert completions(session, ":gr") == [":graph"]
+    assert completions(session, ":graph move ") == []
 
 
 def test_completes_known_words_keeping_a_capital(session: Session) -> None:
