@@ -62,7 +62,7 @@ def test_the_goal_node_is_an_avoid_goal_over_any_object(kitchen: Session) -> Non
     assert tcn.predicates(goal) == (Fact("object", (ANY,)), Fact("on", (ANY, "$1")))
     assert [t for t, _ in tcn.successors(goal)] == ["terminal"]
     assert on(kitchen, "table1") == set()
-    assert "  goal1: no object(?any) on(?any,$1)" in tcn_text(tcn)
+    assert "  goal1  avoid: no ?any with object(?any) and on(?any, $1)" in tcn_text(tcn)
 
 
 def test_taught_once_it_clears_other_things_and_surfaces_without_search(
