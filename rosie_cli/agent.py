@@ -162,6 +162,12 @@ class Agent:
         if pause.kind is PauseKind.KEEPING:
             self._keep(segment)
             return
+        if pause.kind is PauseKind.ASK_LIST_ITEM:
+            item = Segment(Purpose.LEARN_LIST_ITEM, Satisfaction.LEARNING_EVENT, segment.op,
+                           segment.depth)
+            self.discourse.push(item)
+            self.events.emit(AgentSaid(templates.LIST_ITEM_QUESTION, item.question))
+            return
         if pause.kind is PauseKind.AWAIT_ANSWER:
             self.discourse.push(Segment(Purpose.GET_ANSWER, Satisfaction.LEARNING_EVENT,
                                         segment.op, segment.depth, pause.about))
@@ -237,18 +243,20 @@ class Agent:
         self.episodic.record(Moment(time_s, self.rooms.waypoint_of(here) if here else None,
                                     visible, held))
 
-    def compile_subtask(self, tcn: TaskConceptNetwork, node: str, ground: Op) -> None:
+    def compile_subtask(self, tcn: TaskConceptNetwork, node: str, ground: Op,
+                        once: bool = False) -> None:
         """Learn the proposal rule of a subtask the instructor gave (ch. 6.4.2). A mental or
-        communicative task is always possible, so it is proposed once per task (ch. 7.4.1)."""
+        communicative task is always possible, so it is proposed once per task (ch. 7.4.1);
+        so is a task of a to-do list (``once``: done, it is not proposed again)."""
         rule = subtask_rule(tcn, node, self._matching_proposal(ground))
         innate = BY_HANDLE.get(ground.task)
-        if innate is not None and innate.family in (Family.MENTAL, Family.COMMUNICATION) \
-                and rule.op is not None:
-            once = ((executed_fact(rule.op),),)
+        talks = innate is not None and innate.family in (Family.MENTAL, Family.COMMUNICATION)
+        if (once or talks) and rule.op is not None:
+            done = ((executed_fact(rule.op),),)
             variables = sorted({a.value for a in rule.op.args if a.value.startswith("?")})
             apart = tuple((a, b) for i, a in enumerate(variables) for b in variables[i + 1:])
             rule = replace(rule, condition=Condition(rule.condition.positive,
-                                                     rule.condition.negated + once,
+                                                     rule.condition.negated + done,
                                                      rule.condition.distinct + apart))
         self.runtime.learn(rule)
 

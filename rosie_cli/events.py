@@ -27,6 +27,8 @@ class QuestionKind(StrEnum):
     NEXT_SUBTASK = "next-subtask"
     FIND_HELP = "find-help"
     CLARIFICATION = "clarification"
+    #: the next task of a to-do list, or its end
+    LIST_ITEM = "list-item"
 
 
 @dataclass(frozen=True)

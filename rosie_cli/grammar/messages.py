@@ -200,5 +200,20 @@ class YesNo:
     text: str = ""
 
 
+@dataclass(frozen=True)
+class ListStart:
+    """``Complete the following tasks.``: the tasks that follow, until the end of the list, are
+    one goal, done in any order (ch. 8.2.1)."""
+
+    text: str = ""
+
+
+@dataclass(frozen=True)
+class ListEnd:
+    """``End of list.``"""
+
+    text: str = ""
+
+
 Message = (Command | Conditional | GoalDescription | Statement | Done | YesNo | Unknown
-           | Answer | Placement | NewVerb)
+           | Answer | Placement | NewVerb | ListStart | ListEnd)

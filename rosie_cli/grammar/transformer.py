@@ -21,6 +21,8 @@ from rosie_cli.grammar.messages import (
     Done,
     GoalDescription,
     GoalPredicate,
+    ListEnd,
+    ListStart,
     Measure,
     Message,
     NounPhrase,
@@ -58,7 +60,7 @@ class MessageBuilder(Transformer[Token, Any]):
     def build(self, tree: Tree) -> Message:
         message = self.transform(tree)
         if not isinstance(message, Command | Conditional | GoalDescription | Statement | Done
-                          | YesNo | Unknown | Answer | Placement):
+                          | YesNo | Unknown | Answer | Placement | ListStart | ListEnd):
             raise ParseError("I could not make sense of that sentence.", text=self.sentence)
         return message
 
@@ -327,6 +329,12 @@ class MessageBuilder(Transformer[Token, Any]):
 
     def done(self, meta: Meta, children: list[Any]) -> Done:
         return Done(text=self.sentence)
+
+    def list_start(self, meta: Meta, children: list[Any]) -> ListStart:
+        return ListStart(text=self.sentence)
+
+    def list_end(self, meta: Meta, children: list[Any]) -> ListEnd:
+        return ListEnd(text=self.sentence)
 
     def yes_no(self, meta: Meta, children: list[Any]) -> YesNo:
         return YesNo(children[0].type == "YES", text=self.sentence)

@@ -29,6 +29,8 @@ class Purpose(StrEnum):
     GET_ANSWER = "get-answer"
     #: the agent asked what the instructor's last sentence means ("on or in?", "a new task?")
     CLARIFY = "clarify"
+    #: the next task of a to-do list being taught ("Complete the following tasks."), or its end
+    LEARN_LIST_ITEM = "learn-list-item"
     #: the agent keeps a goal that holds (ch. 8.1.2): it waits for the world to change, for
     #: what it was told to wait for, or for "You are done." (not a question)
     KEEP_GOAL = "keep-goal"
@@ -44,6 +46,7 @@ _QUESTIONS = {
     Purpose.LEARN_NEXT_SUBTASK: QuestionKind.NEXT_SUBTASK,
     Purpose.GET_FIND_HELP: QuestionKind.FIND_HELP,
     Purpose.CLARIFY: QuestionKind.CLARIFICATION,
+    Purpose.LEARN_LIST_ITEM: QuestionKind.LIST_ITEM,
 }
 
 

@@ -19,6 +19,8 @@ from rosie_cli.grammar.messages import (
     Conditional,
     Done,
     GoalDescription,
+    ListEnd,
+    ListStart,
     Message,
     NewVerb,
     Statement,
@@ -92,6 +94,8 @@ class Interpreter:
             return self._answer(message)
         if waiting.purpose is Purpose.KEEP_GOAL:
             return self._while_keeping(message)
+        if waiting.purpose is Purpose.LEARN_LIST_ITEM:
+            return self._list_item(message)
         return self._next_subtask(message)
 
     def _new_verb(self, message: NewVerb, waiting: Segment | None) -> Commit:
@@ -288,6 +292,12 @@ class Interpreter:
                 teach.learn_terminal(tcn, segment.goal)
                 self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
             return learn_end
+        if isinstance(message, ListStart):
+            def open_list() -> None:
+                node = teach.learn_list(tcn, segment.goal)
+                self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
+                self.agent.executor.open_list(segment, node)
+            return open_list
         if isinstance(message, Command):
             bound = Bound()
             sub = self._subtask_op(message, bound)
@@ -330,6 +340,37 @@ class Interpreter:
         raise DialogueError(f"I'm keeping the goal of {tcn.word}; say \"You are done.\" when "
                             "I can stop, or \"Stop.\"", text=_text(message),
                             examples=("You are done.", "Stop."))
+
+    def _list_item(self, message: Message) -> Commit:
+        """The next task of a to-do list being taught, or its end."""
+        segment = self.agent.executor.stack.top
+        assert segment is not None
+        tcn = self.agent.tcns[segment.task]
+        if isinstance(message, Done | ListEnd):
+            if not tcn.steps(segment.goal):
+                raise DialogueError("The list has no task yet: give me one, or say \"Stop.\"",
+                                    text=_text(message), examples=("Open the door.", "Stop."))
+
+            def close() -> None:
+                self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
+                self.agent.executor.close_list(segment)
+            return close
+        if isinstance(message, Command):
+            bound = Bound()
+            sub = self._subtask_op(message, bound)
+
+            def learn_item() -> None:
+                ground = self.g.materialize(sub, bound)
+                self.g.ensure_tcn(message.verb, ground)
+                step = teach.learn_list_item(tcn, segment.goal, segment.op, ground,
+                                             self.g.words(bound))
+                self.g.mention(bound)
+                self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
+                self.agent.compile_subtask(tcn, step, ground, once=True)
+                self.agent.executor.list_item(segment, ground)
+            return learn_item
+        raise DialogueError("I asked for the next task of the list.", text=_text(message),
+                            examples=("Open the door.", "End of list.", "You are done."))
 
     def _kinds(self, op: Op, after: str, goal: list[Fact]) -> tuple[Fact, ...]:
         """What the first goal of a task is for: a person or a place among the arguments it
@@ -395,6 +436,8 @@ def _idle_complaint(message: Message) -> str:
         return "I'm not learning a task right now; give me a task first."
     if isinstance(message, Done):
         return "I'm not doing anything right now."
+    if isinstance(message, ListStart | ListEnd):
+        return "I'm not learning a task right now; give me a task first."
     if isinstance(message, YesNo | Unknown | Answer):
         return "I didn't ask anything."
     return "I can't take that in right now."

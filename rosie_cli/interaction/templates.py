@@ -30,6 +30,9 @@ def next_goal_question(task: str) -> str:
     return f"What is the next goal or subtask of {task_word(task)}?"
 
 
+LIST_ITEM_QUESTION = 'Give me another task or say "You are done."'
+
+
 def next_subtask_question(task: str) -> str:
     return f"What do I do next for {task_word(task)}?"
 

@@ -19,7 +19,7 @@ from rosie_cli.memory.schema import Op
 from rosie_cli.memory.vocabulary import IMAGINED, OUTCOMES
 from rosie_cli.tasks.goaltest import description_words, goal_entities, goal_test
 from rosie_cli.tasks.innate import BY_HANDLE
-from rosie_cli.tasks.innate.base import Family
+from rosie_cli.tasks.innate.base import Family, executed_fact
 from rosie_cli.tasks.operators import OperatorSpace, Proposed, project, relevant_entities
 from rosie_cli.tasks.planner import SEARCHES, Outcome, Problem
 from rosie_cli.tasks.reachable import could_reach
@@ -35,6 +35,8 @@ class How(StrEnum):
     SEARCH = "search"
     INSTRUCTED = "instructed"
     PROCEDURE = "procedure"
+    #: a step of a procedural goal or to-do list (the goal is to have done it), possible now
+    STEP = "step"
 
 
 @dataclass(frozen=True)
@@ -59,6 +61,9 @@ class Decider:
         candidates = [c for c in space.proposals(state)
                       if segment.failures.get(c.op, 0) < limit and c.op not in circle]
         instructed = segment.instructed
+        step = _step(segment, state, candidates)
+        if step is not None and instructed is None:
+            return Choice(step, How.STEP)
         if instructed is not None and any(c.op == instructed for c in candidates):
             return Choice(instructed, How.INSTRUCTED)
         preferred = space.preferred(state, candidates)
@@ -202,3 +207,14 @@ def _think_first(op: Op) -> int:
     innate = BY_HANDLE.get(op.task)
     return 0 if innate is not None and innate.family in (Family.MENTAL, Family.COMMUNICATION) \
         else 1
+
+
+def _step(segment: TaskSegment, state: State, candidates: list[Proposed]) -> Op | None:
+    """The first step of the goal (a procedural goal, a to-do list: its desired facts are
+    that subtasks were done) that is proposed now and not done yet; when none is possible,
+    the usual decision makes one possible (planning within a procedure, ch. 8.4.1)."""
+    for candidate in candidates:
+        done = executed_fact(candidate.op)
+        if done in segment.desired and done not in state:
+            return candidate.op
+    return None

@@ -49,6 +49,8 @@ class PauseKind(StrEnum):
     AWAIT_ANSWER = "await-answer"
     #: the goal is one to keep and holds: the agent waits for the world or the instructor
     KEEPING = "keeping"
+    #: a to-do list being taught has all its tasks done so far: the next one, or its end
+    ASK_LIST_ITEM = "ask-list-item"
     STOPPED = "stopped"
     GAVE_UP = "gave-up"
 
@@ -138,6 +140,8 @@ class Executor:
             check = self._unseen_evidence(segment)
             if check is None and self.goals.kept(segment):
                 return Pause(PauseKind.KEEPING, segment)
+            if check is None and segment.listing:
+                return Pause(PauseKind.ASK_LIST_ITEM, segment)
             if check is None:
                 return self._advance(segment)
             self.perform(segment, Choice(check, How.INNATE))
@@ -207,6 +211,21 @@ class Executor:
         """An event (the meeting): what it is is what the instructor tells."""
         return self.rt.memory.has(EVENT, handle)
 
+    def open_list(self, segment: TaskSegment, node: str) -> None:
+        """A to-do list begins: its tasks come one by one until its end."""
+        segment.listing = True
+        self.select_goal(segment, node)
+
+    def list_item(self, segment: TaskSegment, op: Op) -> None:
+        """A task of the list being taught: it is part of the goal now, and done next."""
+        segment.desired = self.goals.elaborate(segment, segment.goal)
+        segment.goal_test = goal_test(segment.desired, self.rt.memory.state(),
+                                      self.goals.mode(segment, segment.goal))
+        self.instructed_subtask(segment, op)
+
+    def close_list(self, segment: TaskSegment) -> None:
+        segment.listing = False
+
     def release(self, segment: TaskSegment) -> None:
         """The instructor let the goal being kept go ("You are done.")."""
         segment.released = True
@@ -240,7 +259,7 @@ class Executor:
         """Do a subtask: remember the decision, then act or push it."""
         state = self.rt.state_with(segment.context())
         segment.keeping = False  # it acts: when its goal holds again, it says it keeps it
-        chosen_by_rule = choice.how in (How.INNATE, How.POLICY, How.PROCEDURE)
+        chosen_by_rule = choice.how in (How.INNATE, How.POLICY, How.PROCEDURE, How.STEP)
         segment.episodes.append(Episode(state, choice.op, chosen_by_rule))
         segment.deciding = (self.rt.memory.state(), choice.op)
         if is_primitive(choice.op.task):

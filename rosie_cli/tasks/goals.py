@@ -56,6 +56,11 @@ class GoalGraph:
             return ()
         handle = f"{segment.task}{node}"
         tcn = self.tcn(segment.task)
+        if segment.listing:  # a to-do list still being taught: its rule is learned once whole
+            rule = goal_rule(tcn, node)
+            state = self.rt.state_with(segment.op.context_facts())
+            return next((tuple(d.substitute(b) for d in rule.desired)
+                         for b in rule.matches(state)), ())
         if not self.rt.rules.get(RuleKind.GOAL_ELABORATION, segment.task, handle):
             self.rt.learn(goal_rule(tcn, node))
         if not tcn.innate:

@@ -77,6 +77,8 @@ class TaskSegment:
     released: bool = False
     #: the agent said it keeps its goal (again after it acted to restore it)
     keeping: bool = False
+    #: the current goal is a to-do list being taught: more tasks may come until its end
+    listing: bool = False
 
     @property
     def task(self) -> str:

@@ -108,3 +108,17 @@ def learn_subtask(tcn: TaskConceptNetwork, owner: str, op: Op, sub: Op,
 
 def learn_terminal(tcn: TaskConceptNetwork, after: str) -> None:
     tcn.add_next(after, TERMINAL)
+
+
+def learn_list(tcn: TaskConceptNetwork, after: str) -> str:
+    """A to-do list after ``after`` ("Complete the following tasks.", ch. 8.2.1): a goal node
+    done when all its steps are, in any order; its steps come with :func:`learn_list_item`."""
+    return tcn.add_goal(after, composite=True)
+
+
+def learn_list_item(tcn: TaskConceptNetwork, goal: str, op: Op, sub: Op,
+                    words: Mapping[str, tuple[str, ...]]) -> str:
+    """Add ``sub`` to the to-do list ``goal``; returns its subtask node."""
+    subtask = tcn.add_subtask(goal, SlotMapper(tcn, op, words).op(sub))
+    tcn.add_steps(goal, (subtask,))
+    return subtask
