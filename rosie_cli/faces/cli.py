@@ -51,9 +51,11 @@ def _session_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--knowledge", type=Path, help="knowledge file: loaded if it exists, "
                         "saved at the end")
     parser.add_argument("--seed", type=int, default=0, help="seed of every random choice")
-    parser.add_argument("--agent", choices=("normal", "strict"), default="normal",
-                        help="innate preconditions: normal (confirmed) or strict (also "
-                             "visible and reachable), as in ch. 7.5")
+    parser.add_argument("--agent", choices=("normal", "strict", "no-subgoals"),
+                        default="normal",
+                        help="normal; strict: innate preconditions also ask for visible and "
+                             "reachable (ch. 7.5); no-subgoals: a subtask it cannot explain "
+                             "is not learned as a procedural subgoal (ch. 8.4.2, agent 3)")
 
 
 def _session(ns: argparse.Namespace) -> Session:

@@ -98,6 +98,15 @@ class RuleStore:
         self._by_kind.setdefault(rule.kind, []).append(rule)
         return rule
 
+    def remove(self, name: str) -> None:
+        """Forget a rule (its goal graph changed: a goal was inserted before another)."""
+        rule = self._rules.pop(name, None)
+        if rule is None:
+            return
+        self._canonical = {k: v for k, v in self._canonical.items() if v != name}
+        self._index[rule.index_key] = [r for r in self._index[rule.index_key] if r is not rule]
+        self._by_kind[rule.kind] = [r for r in self._by_kind[rule.kind] if r is not rule]
+
     def fresh_name(self, stem: str) -> str:
         number = 1
         while f"{stem}*{number}" in self._rules:

@@ -9,16 +9,19 @@ explaining the whole task from its start state, and its goal becomes its action 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 from rosie_cli.events import Note
+from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.vocabulary import SAYS, is_context
+from rosie_cli.tasks import subgoals
 from rosie_cli.tasks.compile import model_rule
 from rosie_cli.tasks.decide import Decider
 from rosie_cli.tasks.experience import experienced_model
 from rosie_cli.tasks.explain import Explanation
 from rosie_cli.tasks.innate import BY_HANDLE, is_primitive
-from rosie_cli.tasks.innate.base import Family
+from rosie_cli.tasks.innate.base import Family, executed_fact
 from rosie_cli.tasks.learning import (
     Episode,
     explain_subtask,
@@ -29,7 +32,19 @@ from rosie_cli.tasks.learning import (
 from rosie_cli.tasks.operators import OperatorSpace
 from rosie_cli.tasks.runtime import Runtime
 from rosie_cli.tasks.stack import TaskSegment
+from rosie_cli.tasks.subgoals import subtask_node
 from rosie_cli.tasks.tcn import START, GoalMode
+
+
+@dataclass(frozen=True)
+class _Target:
+    """The goal subtasks are explained by: the goal reached, or a procedural subgoal inserted
+    for a later subtask (``done``: that it was done; ``until``: the subtasks up to it)."""
+
+    node: str
+    handle: str
+    until: int
+    done: Fact | None = None
 
 
 class Retrospection:
@@ -38,26 +53,60 @@ class Retrospection:
         self.decider = decider
 
     def after_goal(self, segment: TaskSegment) -> None:
-        """Learn a policy rule for each subtask done under the goal just achieved."""
+        """Learn a policy rule for each subtask done under the goal just achieved; a subtask
+        the instructor gave that cannot be explained becomes a procedural subgoal before the
+        goal, and explains the subtasks before it (ch. 8.4.2)."""
         if segment.goal == START or not segment.desired or segment.learned_goal == segment.goal:
             return
         segment.learned_goal = segment.goal  # once per goal reached, however often it is asked
-        space = self.decider.space(segment)
         entities = self.rt.entity_handles() | _handles(segment) | self._waypoints()
+        target = _Target(segment.goal, segment.goal_handle, len(segment.executed))
         for index in range(len(segment.episodes) - 1, -1, -1):
             episode = segment.episodes[index]
             if episode.op is None or episode.policy_chosen or is_primitive(episode.op.task):
                 continue
-            later = segment.executed[index + 1:]
-            explanation = self._explain(space, segment, episode, later)
+            later = segment.executed[index + 1:target.until]
+            space = self._space(segment, target.handle)
+            explanation = self._explain_for(target, space, segment, episode, later)
             if explanation is None and self._learn_model(segment, index, space):
-                explanation = self._explain(space, segment, episode, later)
-            if explanation is None:
-                self.rt.events.emit(Note(
-                    f"could not explain {self.rt.label(episode.op)} for {segment.task}"))
+                explanation = self._explain_for(target, space, segment, episode, later)
+            if explanation is not None:
+                self.rt.learn(policy_rule(segment.task, target.handle, episode, explanation,
+                                          entities))
                 continue
-            self.rt.learn(policy_rule(segment.task, segment.goal_handle, episode, explanation,
-                                      entities))
+            self.rt.events.emit(Note(
+                f"could not explain {self.rt.label(episode.op)} for {segment.task}"))
+            target = self._subgoal(segment, target, index) or target
+
+    def _space(self, segment: TaskSegment, handle: str) -> OperatorSpace:
+        return OperatorSpace(self.rt.rules, segment.task, handle, (*segment.outer, segment.op))
+
+    def _explain_for(self, target: _Target, space: OperatorSpace, segment: TaskSegment,
+                     episode: Episode, later: Sequence[Op]) -> Explanation | None:
+        if target.done is None:  # the goal reached itself
+            return self._explain(space, segment, episode, later)
+        return explain_subtask(space, episode, (target.done,), later,
+                               self.rt.config.max_explanation_steps)
+
+    def _subgoal(self, segment: TaskSegment, target: _Target, index: int) -> _Target | None:
+        """Insert a procedural subgoal for the subtask of episode ``index`` before the target
+        goal, if the task is learned and the subtask is one of its own (not a step the target
+        already is about); the new target for the subtasks before it."""
+        op = segment.episodes[index].op
+        tcn = self.rt.tcns.get(segment.task)
+        if op is None or tcn is None or tcn.innate or not self.rt.config.procedural_subgoals:
+            return None
+        done = executed_fact(op)
+        if done in segment.desired or done == target.done:
+            return None
+        step = subtask_node(tcn, op, segment.started_as or segment.op,
+                            segment.episodes[index].state)
+        if step is None:
+            return None
+        node = subgoals.insert(tcn, self.rt.rules, target.node, step)
+        self.rt.events.emit(Note(f"learned the procedural subgoal {tcn.goal_handle(node)}: "
+                                 f"{self.rt.label(op)}"))
+        return _Target(node, tcn.goal_handle(node), index + 1, done)
 
     def _explain(self, space: OperatorSpace, segment: TaskSegment, episode: Episode,
                  later: Sequence[Op]) -> Explanation | None:

@@ -34,6 +34,11 @@ class AgentConfig:
     #: Steps an explanation may simulate.
     max_explanation_steps: int = 12
 
+    @property
+    def procedural_subgoals(self) -> bool:
+        """Whether a subtask that cannot be explained becomes a procedural subgoal (8.4.2)."""
+        return self.variant is not AgentVariant.NO_SUBGOALS
+
 
 @dataclass
 class SearchStats:

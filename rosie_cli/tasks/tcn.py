@@ -177,6 +177,21 @@ class TaskConceptNetwork:
         self.add_next(after, node, condition)
         return node
 
+    def insert_before(self, goal: str, steps: tuple[str, ...]) -> tuple[str, list[str]]:
+        """A procedural goal doing ``steps`` just before ``goal`` (ch. 8.4.2): every way into
+        ``goal`` leads to it now, and it leads to ``goal``. Returns it and the nodes whose way
+        into ``goal`` changed."""
+        before = [(u, d) for u, _, d in self.graph.in_edges(goal, data=True)
+                  if d.get("kind") == "next"]
+        number = 1 + sum(1 for _ in self.nodes_of(NodeKind.GOAL))
+        node = f"goal{number}"
+        self.graph.add_node(node, kind=NodeKind.GOAL.value, predicates=[], steps=list(steps))
+        for source, data in before:
+            self.graph.remove_edge(source, goal)
+            self.graph.add_edge(source, node, **data)
+        self.graph.add_edge(node, goal, kind="next", condition=None)
+        return node, [source for source, _ in before]
+
     def mode(self, goal: str) -> GoalMode:
         return GoalMode(self.graph.nodes[goal].get("mode", GoalMode.ACHIEVE.value))
 

@@ -34,10 +34,12 @@ class Family(StrEnum):
 
 
 class AgentVariant(StrEnum):
-    """Innate preconditions of the 'normal' and the 'strict' agent (ch. 7.5)."""
+    """Innate preconditions of the 'normal' and the 'strict' agent (ch. 7.5); the agent
+    that learns no procedural subgoals where explanation fails (ch. 8.4.2, agent 3)."""
 
     NORMAL = "normal"
     STRICT = "strict"
+    NO_SUBGOALS = "no-subgoals"
 
 
 @dataclass(frozen=True)
