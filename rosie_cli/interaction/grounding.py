@@ -24,6 +24,7 @@ from rosie_cli.interaction.destination import IN, ON, TO, meant_relation
 from rosie_cli.interaction.reference import Referent
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Arg, Op
+from rosie_cli.memory.semantic import NAME_KEY
 from rosie_cli.memory.vocabulary import COMPLEMENT, FOR, IMAGINED, MENTAL_MODIFIERS
 from rosie_cli.memory.working import EntityKind, Origin
 from rosie_cli.tasks import teach
@@ -356,7 +357,12 @@ class Grounder:
         out: dict[str, tuple[str, ...]] = {}
         for index, referent in enumerate(bound.referents):
             handle = bound.handles[index]
-            out.setdefault(handle, referent.words)
+            words = referent.words
+            name = referent.name or (self.agent.memory.name_of(handle)
+                                     if handle in self.agent.memory else None)
+            if not words and name:  # "the lab": the place of that name, every time
+                words = (NAME_KEY + name,)
+            out.setdefault(handle, words)
         return out
 
     def ensure_tcn(self, verb: str, op: Op) -> None:

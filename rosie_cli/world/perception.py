@@ -164,7 +164,9 @@ class Perception:
         hits = self._scene.cast([camera] * len(ends), ends)
         reached: dict[str, int] = {}
         for owner, hit in zip(owners, hits, strict=True):
-            if hit.entity is None or hit.entity == owner:
+            # what someone holds is part of how they look: it does not hide them
+            if hit.entity is None or hit.entity == owner or \
+                    self._scene.holder_of(hit.entity) == owner:
                 reached[owner] = reached.get(owner, 0) + 1
         return {owner for owner, count in reached.items()
                 if count >= max(1, math.ceil(VISIBLE_FRACTION * cast[owner] - 1e-9))}

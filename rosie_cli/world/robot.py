@@ -111,6 +111,7 @@ class RobotController:
         command = MotorCommand(command)
         if command in _BASE_COMMANDS:
             result = self._drive(command, degrees, x, y, distance)
+            self._social.come_along()
         elif command is MotorCommand.WAIT:
             result = self._social.wait(seconds)
         elif command is MotorCommand.SAY:

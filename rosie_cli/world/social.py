@@ -19,6 +19,7 @@ from rosie_cli.world.entities import Entity, hand_layout
 from rosie_cli.world.geometry import grown, is_reachable, overlaps
 from rosie_cli.world.perception import Perception, robot_state
 from rosie_cli.world.placement import SPOT_CLEARANCE
+from rosie_cli.world.relocation import floor_spot
 from rosie_cli.world.scene import Scene
 from rosie_cli.world.types import CommandResult, Failure, MotorCommand
 
@@ -38,10 +39,16 @@ def quoted(text: str) -> str:
     return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
+#: What makes someone follow the robot ("Follow me to the lab.")
+FOLLOW_ME = "follow me"
+
+
 class Social:
     """Giving things to people, speaking to them, waiting."""
 
     def __init__(self, scene: Scene, perception: Perception) -> None:
+        #: people told "Follow me ...": they come along when the robot changes rooms
+        self.following: set[str] = set()
         self._scene = scene
         self._perception = perception
 
@@ -95,7 +102,25 @@ class Social:
             return CommandResult(command, False, say_duration(text), Failure.NOT_HEARD,
                                  f"{person.id} is not here to hear it")
         self._scene.heard.setdefault(person.id, []).append(text)
+        if text.strip().lower().startswith(FOLLOW_ME):  # they come along until told else
+            self.following.add(person.id)
+        else:
+            self.following.discard(person.id)
         return succeeded(command, say_duration(text), f"said {quoted(text)} to {person.id}")
+
+    def come_along(self) -> None:
+        """Who was told "Follow me" follows the robot into the room it drove into: they stand
+        where someone put in that room would (the people of the simulation walk no other
+        way)."""
+        here = self._scene.robot_room()
+        room = next((r for r in self._scene.spec.rooms if r.id == here), None)
+        for person_id in sorted(self.following):
+            if room is None or self._scene.room_of(person_id) == here:
+                continue
+            spot = floor_spot(self._scene, person_id, room)
+            if spot is not None:
+                self._scene.let_go(person_id)
+                self._scene.move(person_id, spot)
 
     def wait(self, seconds: float | None) -> CommandResult:
         """Do nothing for ``seconds`` (the clock advances by that)."""

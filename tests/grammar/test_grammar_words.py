@@ -170,7 +170,7 @@ def test_a_placement_answers_on_or_in(parser: SentenceParser, text: str, relatio
 
 
 @pytest.mark.parametrize(("text", "word", "start"), [
-    ("Polish the table.", "polish", 0), ("Guide Alice.", "guide", 0),
+    ("Polish the table.", "polish", 0), ("Escort Alice.", "escort", 0),
     ("Please polish the table.", "polish", 7), ("Polish.", "polish", 0),
 ])
 def test_an_unknown_word_in_a_verb_place_may_be_a_new_verb(parser: SentenceParser, text: str,

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from rosie_cli.memory.facts import Fact, State, fact
 from rosie_cli.memory.schema import Arg, Effect, Op
+from rosie_cli.memory.semantic import NAME_KEY
 from rosie_cli.memory.vocabulary import MENTAL_MODIFIERS, MIND_MARKS, SAYS
 from rosie_cli.memory.vocabulary import StateWord as S
 from rosie_cli.tasks.innate.base import Family, GoalSpec, InnateTask, Variant
@@ -42,8 +43,13 @@ def is_quoted(word: str) -> bool:
 
 
 def description_fact(word: str, entity: str) -> Fact:
-    """The fact a description word states of an entity: a quoted sentence is what it says."""
-    return Fact(SENTENCE, (entity, word[1:-1])) if is_quoted(word) else Fact(word, (entity,))
+    """The fact a description word states of an entity: a quoted sentence is what it says;
+    ``name:lab`` that it is named so."""
+    if is_quoted(word):
+        return Fact(SENTENCE, (entity, word[1:-1]))
+    if word.startswith(NAME_KEY):
+        return Fact("name", (entity, word[len(NAME_KEY):]))
+    return Fact(word, (entity,))
 
 
 def sentence_of(state: State, handle: str) -> str | None:
