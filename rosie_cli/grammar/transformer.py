@@ -288,6 +288,8 @@ class MessageBuilder(Transformer[Token, Any]):
     def state_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
         negated = _has(children, "NOT")
         subject, state = _content(children)
+        if subject.head == NOTHING and subject.determiner is Determiner.THE and not negated:
+            subject = NounPhrase(Determiner.NO, head=ANY_OBJECT, text=subject.text)  # nothing is
         return GoalPredicate(self._word(WordClass.STATE, state), subject, None, negated,
                              _has(children, "ALWAYS"))
 
