@@ -51,6 +51,12 @@ class CategoryInfo:
     size: tuple[float, float, float] | None = None
     shape: str | None = None
     timer: float | None = None
+    #: it can hold a liquid (water, milk): a mug, a cup, a carton; poured into a drain
+    #: (``drain``: the sink) a liquid is gone
+    fillable: bool = False
+    drain: bool = False
+    #: it can be pressed (a button)
+    pressable: bool = False
     #: the state it starts in when a Rosie map (``.info``) says nothing (see ``info_state``
     #: in ``data/catalogue.toml``); None: the loaders' default (closed, off)
     info_state: str | None = None
@@ -82,6 +88,9 @@ _PROPERTY_TYPES: dict[str, type] = {
     "size": list,
     "shape": str,
     "timer": float,
+    "fillable": bool,
+    "drain": bool,
+    "pressable": bool,
     "info_state": str,
 }
 

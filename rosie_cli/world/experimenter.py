@@ -14,6 +14,7 @@ has no room for an object, on a surface there (:mod:`rosie_cli.world.relocation`
 ROOM`` puts the robot at the room's waypoint. ``give OBJ PERSON`` puts the object in the
 person's hands, beside what they hold. Placing, teleporting or moving an object the robot or a
 person holds takes it out of their hands; a teleported or moved person carries what they hold.
+``fill OBJ SUBSTANCE`` and ``empty OBJ`` set what a container holds (``world.liquids``).
 The original harness's ``CMD ...`` lines are read by :mod:`rosie_cli.world.harness`.
 """
 
@@ -24,6 +25,7 @@ import math
 from enum import StrEnum
 
 from rosie_cli.errors import ExperimenterError
+from rosie_cli.world import liquids
 from rosie_cli.world.catalogue import PhysicalKind
 from rosie_cli.world.clock import SimClock
 from rosie_cli.world.entities import Entity, hand_layout
@@ -68,6 +70,8 @@ class Verb(StrEnum):
     GIVE = "give"
     SET_TIME = "set-time"
     WAIT = "wait"
+    FILL = "fill"
+    EMPTY = "empty"
 
 
 USAGE = {
@@ -81,6 +85,8 @@ USAGE = {
     Verb.GIVE: "give OBJ PERSON",
     Verb.SET_TIME: "set-time H M",
     Verb.WAIT: "wait SECONDS",
+    Verb.FILL: "fill OBJ SUBSTANCE",
+    Verb.EMPTY: "empty OBJ",
 }
 _PLACEABLE = frozenset({PhysicalKind.OBJECT, PhysicalKind.OBSTACLE, PhysicalKind.ACTIVATABLE})
 _TELEPORTABLE = _PLACEABLE | {PhysicalKind.PERSON}
@@ -121,21 +127,15 @@ class Experimenter:
     def _run(self, words: list[str]) -> str:
         verb = self._verb(words[0])
         args = words[1:]
-        if verb is Verb.PLACE:
-            return self._place(args)
         if verb in (Verb.OPEN, Verb.CLOSE):
             return self._open_close(verb, args)
         if verb in (Verb.ON, Verb.OFF):
             return self._switch(verb, args)
-        if verb is Verb.TELEPORT:
-            return self._teleport(args)
-        if verb is Verb.MOVE:
-            return self._move(args)
-        if verb is Verb.GIVE:
-            return self._give(args)
-        if verb is Verb.SET_TIME:
-            return self._set_time(args)
-        return self._wait(args)
+        if verb in (Verb.FILL, Verb.EMPTY):
+            return self._liquid(verb, args)
+        plain = {Verb.PLACE: self._place, Verb.TELEPORT: self._teleport, Verb.MOVE: self._move,
+                 Verb.GIVE: self._give, Verb.SET_TIME: self._set_time, Verb.WAIT: self._wait}
+        return plain[verb](args)
 
     # ------------------------------------------------------------------ parsing
 
@@ -194,6 +194,7 @@ class Experimenter:
         if spot is None:
             raise self._error(f"impossible placement: no free spot for {obj.id} {word} {dest.id}")
         self._put(obj, spot)
+        liquids.put_in(self._scene, obj, dest)
         return f"placed {obj.id} {word} {dest.id}"
 
     def _spot(self, obj: Entity, dest: Entity, relation: Relation) -> Box | None:
@@ -375,6 +376,11 @@ class Experimenter:
         robot = self._scene.robot
         if circle_hits_box(robot.x, robot.y, robot.radius, box) and box.bottom < robot.height:
             raise self._error(f"impossible placement: {entity_id} would overlap the robot")
+
+    def _liquid(self, verb: Verb, args: list[str]) -> str:
+        self._arity(verb, args, (2,) if verb is Verb.FILL else (1,))
+        substance = args[1].lower() if verb is Verb.FILL else None
+        return liquids.set_contents(self._entity(args[0]), substance, self._line)
 
     def _set_time(self, args: list[str]) -> str:
         if len(args) == 1 and ":" in args[0]:

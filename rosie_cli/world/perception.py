@@ -19,6 +19,7 @@ import numpy as np
 from rosie_cli.world.clock import SimClock
 from rosie_cli.world.entities import Entity
 from rosie_cli.world.geometry import contains_point, sample_points
+from rosie_cli.world.liquids import contents
 from rosie_cli.world.scene import Scene
 from rosie_cli.world.types import Box, Percept, PerceptFrame, RobotState, ViewVolume
 
@@ -186,4 +187,5 @@ class Perception:
             modifiers=entity.modifiers,
             room=self._room(entity.id),
             held_by=self._scene.holder_of(entity.id),
+            contents=contents(entity),
         )

@@ -20,6 +20,7 @@ from __future__ import annotations
 import math
 from dataclasses import replace
 
+from rosie_cli.world import liquids
 from rosie_cli.world.approach import PLACE_IN_SIGHT, Approach
 from rosie_cli.world.catalogue import PhysicalKind
 from rosie_cli.world.clock import SimClock
@@ -53,6 +54,8 @@ DURATIONS = {
     MotorCommand.CLOSE: 2.0,
     MotorCommand.TURN_ON: 1.5,
     MotorCommand.TURN_OFF: 1.5,
+    MotorCommand.PRESS: 1.0,
+    MotorCommand.POUR: 3.0,
 }
 
 
@@ -159,6 +162,10 @@ class RobotController:
             return self._social.give(entity, destination)
         if command in (MotorCommand.OPEN, MotorCommand.CLOSE):
             return self._open_close(command, entity)
+        if command is MotorCommand.PRESS:
+            return self._press(entity)
+        if command is MotorCommand.POUR:
+            return self._pour(entity, destination)
         return self._switch(command, entity)
 
     # ------------------------------------------------------------------ driving
@@ -268,6 +275,7 @@ class RobotController:
             detail = f"no free spot {relation} {dest.id} within reach"
             return failed(command, Failure.NO_ROOM, detail)
         self._scene.release(spot)
+        liquids.put_in(self._scene, entity, dest)
         return succeeded(command, DURATIONS[command] + moved,
                          f"put {entity.id} {relation} {dest.id}")
 
@@ -348,3 +356,39 @@ class RobotController:
         switch(self._clock, entity, want, after=DURATIONS[command])
         return succeeded(command, DURATIONS[command], f"turned {word} {entity.id}")
 
+
+    # ------------------------------------------------------------------ liquids
+
+    def _press(self, entity: Entity) -> CommandResult:
+        command = MotorCommand.PRESS
+        if not entity.info.pressable:
+            return failed(command, Failure.NOT_PRESSABLE, f"{entity.id} cannot be pressed")
+        problem = self._access(command, entity)
+        if problem is not None:
+            return problem
+        filled = liquids.press(self._scene, entity)
+        what = f": filled {', '.join(filled)}" if filled else ""
+        return succeeded(command, DURATIONS[command], f"pressed {entity.id}{what}")
+
+    def _pour(self, source: Entity, destination: str | None) -> CommandResult:
+        """Pour the held ``source`` into ``destination`` (a fillable thing or a drain)."""
+        command = MotorCommand.POUR
+        if destination is None:
+            raise ValueError("POUR needs a destination id")
+        if self._scene.robot.held != source.id:
+            return failed(command, Failure.NOT_HOLDING, f"the robot is not holding {source.id}")
+        target = self._scene.entities.get(destination)
+        if target is None:
+            return failed(command, Failure.UNKNOWN_TARGET, f"there is no {destination!r} here")
+        if target.id == source.id:
+            return failed(command, Failure.BAD_DESTINATION, f"cannot pour {source.id} into itself")
+        if not (target.info.fillable or target.info.drain):
+            return failed(command, Failure.NOT_FILLABLE, f"{target.id} cannot hold a liquid")
+        if liquids.contents(source) is None:
+            return failed(command, Failure.EMPTY, f"{source.id} is empty")
+        problem = self._access(command, target)
+        if problem is not None:
+            return problem
+        substance = liquids.pour(source, target)
+        return succeeded(command, DURATIONS[command],
+                         f"poured the {substance} of {source.id} into {target.id}")

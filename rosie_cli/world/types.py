@@ -75,6 +75,8 @@ class MotorCommand(StrEnum):
     CLOSE = "close"
     TURN_ON = "turn-on"
     TURN_OFF = "turn-off"
+    PRESS = "press"
+    POUR = "pour"
     GO_TO_XY = "go-to-xy"
     DRIVE = "drive"
     STOP = "stop"
@@ -95,6 +97,9 @@ class Failure(StrEnum):
     NOT_GRABBABLE = "not-grabbable"
     NOT_OPENABLE = "not-openable"
     NOT_ACTIVATABLE = "not-activatable"
+    NOT_PRESSABLE = "not-pressable"
+    NOT_FILLABLE = "not-fillable"
+    EMPTY = "empty"
     ALREADY = "already"
     CLOSED = "closed"
     NO_ROOM = "no-room"
@@ -141,6 +146,8 @@ class Percept:
     room: str | None = None
     #: the person holding it, when one is (seen in their hand)
     held_by: str | None = None
+    #: what a container holds (``water``, ``milk``), when it holds something
+    contents: str | None = None
 
 
 @dataclass(frozen=True)
