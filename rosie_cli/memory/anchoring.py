@@ -21,6 +21,7 @@ from rosie_cli.memory.ontology import Affordance, Ontology
 from rosie_cli.memory.rooms import RoomContext
 from rosie_cli.memory.vocabulary import (
     BLOCKS,
+    CONTAINS,
     IMAGINED,
     MENTAL_MODIFIERS,
     MIND_MARKS,
@@ -133,6 +134,7 @@ class Anchoring:
         self.memory.set_state(StateWord.VISIBLE.value, entity.handle)
         self.memory.set_state(StateWord.CONFIRMED.value, entity.handle)
         self._held_by(entity, percept, held)
+        self._contents(entity, percept)
 
     def _carry_contents(self, moved: dict[str, tuple[Box, Box]], seen: set[str]) -> None:
         """What is believed in a container that moved moved with it (a drawer slid shut with
@@ -149,6 +151,15 @@ class Anchoring:
             b = entity.box
             entity.box = b.moved_to(b.x + after.x - before.x, b.y + after.y - before.y,
                                     b.z + after.z - before.z)
+
+    def _contents(self, entity: BeliefEntity, percept: Percept) -> None:
+        """What a container is seen to hold: ``contains(e, water)``, the substance a constant;
+        seen empty, it contains nothing."""
+        for f in self.memory.state().named(CONTAINS):
+            if f.args[0] == entity.handle and f.args[1] != percept.contents:
+                self.memory.remove_fact(f)
+        if percept.contents is not None:
+            self.memory.add_fact(Fact(CONTAINS, (entity.handle, percept.contents)))
 
     def _moved(self, handle: str) -> None:
         """It is not where it was: what was known to be in the way there is not any more."""

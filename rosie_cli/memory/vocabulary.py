@@ -73,6 +73,10 @@ MENTAL_MODIFIERS = frozenset({"desired", "preferred", "starting", "storage", "re
 #: Failure knowledge (ch. 7.2.2): ``blocks(x, y)``, the open x is in the way of every place to
 #: stand beside y (an open drawer under the counter); closing x would make room.
 BLOCKS = "blocks"
+#: What a container holds: ``contains(e3, water)``; the substance is a constant (a concept
+#: word, like a colour), not an entity. Perception reports it; pour and the cooler's button
+#: bring it about (ch. 8.4.2).
+CONTAINS = "contains"
 #: The value fact of a message: ``says(m3, "I will be late.")``, the quoted sentence it holds.
 #: Category words make facts of one argument named after the word (``sentence(e5)`` for "the
 #: sentence"), so this name is one no noun, adjective, ontology word or catalogue category is

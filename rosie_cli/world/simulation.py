@@ -13,6 +13,7 @@ from rosie_cli.world.catalogue import PhysicalKind, default_catalogue
 from rosie_cli.world.clock import SimClock
 from rosie_cli.world.experimenter import Experimenter
 from rosie_cli.world.geometry import is_in, is_on
+from rosie_cli.world.liquids import contents
 from rosie_cli.world.loaders import load_world_spec
 from rosie_cli.world.perception import Perception
 from rosie_cli.world.robot import RobotController
@@ -77,7 +78,8 @@ class Simulation:
 
     def facts(self) -> list[str]:
         """Ground truth now, as sorted strings (``on(fork1,table1)``, ``open(fridge1)``,
-        ``holding(mary1,soda1)``, ``heard(alice1,"The meeting is at 1:00.")``...)."""
+        ``holding(mary1,soda1)``, ``contains(mug1,water)``,
+        ``heard(alice1,"The meeting is at 1:00.")``...)."""
         scene = self.scene
         held = scene.robot.held
         facts: set[str] = set()
@@ -95,6 +97,8 @@ class Simulation:
                 facts.add(f"{'open' if entity.is_open else 'closed'}({entity.id})")
             if entity.is_on:
                 facts.add(f"activated({entity.id})")
+            if (substance := contents(entity)) is not None:
+                facts.add(f"contains({entity.id},{substance})")
             where = scene.room_of(entity.id)
             if where is not None:
                 facts.add(f"at({entity.id},{where})")
