@@ -63,6 +63,9 @@ class Table(StrEnum):
     #: number words beyond those read ("hundred"): not words of the lexicon, but the parser
     #: says to write the number in digits
     LARGE_NUMBERS = "large_numbers"
+    #: the nouns of substances and other kinds named without a determiner ("with water",
+    #: "contains milk"): a constant in a goal or an argument, not an entity
+    MASS_NOUNS = "mass_nouns"
 
 
 # Word classes that become grammar terminals (pronouns are literal words in the grammar).

@@ -19,6 +19,8 @@ class Determiner(StrEnum):
     THIS = "this"  # activated
     NAME = "name"  # a proper name ("Mary")
     NO = "no"  # a negative quantifier: nothing that fits the description (8.1.3)
+    #: a substance named by a bare mass noun ("contains water"): a constant, not an entity
+    SUBSTANCE = "substance"
 
 
 @dataclass(frozen=True)
@@ -92,11 +94,16 @@ class Command:
     duration: Measure | None = None
     #: "Keep the door closed.": the state the object is to be in (its relation in the task)
     state: str | None = None
+    #: "Fill the mug with water.": the substance (a mass noun, a constant: not an entity)
+    substance: str | None = None
 
 
 #: "nothing is on the table": the word, and the category the quantifier ranges over.
 NOTHING = "nothing"
 ANY_OBJECT = "object"
+
+#: The predicate of "the mug contains water" (the belief fact of perception, memory.vocabulary).
+CONTAINS = "contains"
 
 #: The predicate of "there is a NP": something fitting the description is in mind.
 EXISTS = "exists"

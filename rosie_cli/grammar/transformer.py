@@ -12,6 +12,7 @@ from rosie_cli.errors import ParseError, Span
 from rosie_cli.grammar.lexicon import Lexicon, Table, WordClass
 from rosie_cli.grammar.messages import (
     ANY_OBJECT,
+    CONTAINS,
     EXISTS,
     NOTHING,
     Answer,
@@ -206,6 +207,23 @@ class MessageBuilder(Transformer[Token, Any]):
         verb, obj, cue = children
         return Command(self._verb(verb), obj, when=cue)
 
+    def with_action(self, meta: Meta, children: list[Any]) -> Command:
+        """``Fill the mug with water.``: a task with a substance (a constant)."""
+        verb, obj, kind = children
+        return Command(self._verb(verb), obj, substance=self._substance(kind))
+
+    def _substance(self, token: Token) -> str:
+        """A bare mass noun ("water", "milk"); a plural ("forks") is no substance."""
+        meaning = self.lexicon.table(Table.MASS_NOUNS, str(token))
+        if meaning is None:
+            start = token.start_pos or 0
+            raise ParseError(f'"{token}" is not a substance: say what it is to be filled with '
+                             'or to contain, such as water or milk.', text=self.sentence,
+                             span=Span(start, start + len(token)),
+                             examples=("Fill the mug with water.",
+                                       "The goal is that the cup contains milk."))
+        return meaning
+
     def conditional(self, meta: Meta, children: list[Any]) -> Conditional:
         condition, command = children
         return Conditional(condition, command, text=self.sentence)
@@ -310,6 +328,12 @@ class MessageBuilder(Transformer[Token, Any]):
         person, obj = _content(children)
         return GoalPredicate("holding", person, obj, negated,
                              _has(children, "ALWAYS"))
+
+    def contains_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
+        """``the mug contains water``: the substance is a constant, not a thing."""
+        container, kind = _content(children)
+        substance = NounPhrase(Determiner.SUBSTANCE, head=self._substance(kind), text=str(kind))
+        return GoalPredicate(CONTAINS, container, substance)
 
     def seen_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
         """``you see the stapler``: the stapler is visible."""

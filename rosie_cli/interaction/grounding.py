@@ -44,6 +44,8 @@ if TYPE_CHECKING:
 
 _NOT_TASKS = {"pick": "pick up", "switch": "switch on", "set": "set down"}
 NOTHING = "nothing"
+#: The relation of a command's substance: "Fill the mug with water." is fill(mug, with water).
+WITH = "with"
 #: Commands whose new entities are thoughts about this task, not things in the world.
 _MENTAL_WORDS = frozenset({"remember", "recall", "ask", "say", "describe"})
 
@@ -147,6 +149,8 @@ class Grounder:
             args.append(Arg("until", subject, command.until.name))
         if command.duration is not None:  # how long the task goes on (simulated time)
             args.append(Arg(FOR, str(command.duration)))
+        if command.substance is not None:  # "with water": a constant, as a colour is
+            args.append(Arg("arg2", command.substance, WITH))
         return args
 
     def _destination(self, command: Command, target: Referent) -> str:
@@ -251,6 +255,8 @@ class Grounder:
             if p.negated:
                 raise InputError("I can't learn a goal that a relation does not hold yet.",
                                  text=p.subject.text)
+            if p.object.determiner is Determiner.SUBSTANCE:  # "contains water": a constant
+                return Fact(p.name, (subject, p.object.head or ""))
             return Fact(p.name, (subject, f"#{bound.add(self.resolve(p.object))}"))
         name = COMPLEMENT.get(p.name, p.name) if p.negated else p.name
         return Fact(name, (subject,))

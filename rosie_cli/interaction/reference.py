@@ -19,7 +19,7 @@ from rosie_cli.errors import ReferenceError_
 from rosie_cli.grammar.messages import Determiner, NounPhrase
 from rosie_cli.memory.episodic import EpisodicMemory, RememberedEntity, RoomSnapshot
 from rosie_cli.memory.facts import Fact, State
-from rosie_cli.memory.vocabulary import IMAGINED, StateWord
+from rosie_cli.memory.vocabulary import CONTAINS, IMAGINED, StateWord
 from rosie_cli.memory.working import WorkingMemory
 
 
@@ -136,6 +136,8 @@ class Resolver:
     def _matching(self, np: NounPhrase, state: State) -> list[str]:
         words = self._words(np)
         pools = [{f.args[0] for f in state.named(w) if len(f.args) == 1} for w in words]
+        if np.head and words and not pools[-1]:  # "the milk": the thing that holds it
+            pools[-1] = {f.args[0] for f in state.named(CONTAINS) if f.args[1] == np.head}
         if np.name:
             pools.append({f.args[0] for f in state.named("name") if f.args[1:] == (np.name,)})
         if not pools:

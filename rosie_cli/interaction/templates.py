@@ -69,7 +69,7 @@ FAILURE_REASONS: dict[Failure, str] = {
     Failure.NOT_OPENABLE: "it can't be opened or closed",
     Failure.NOT_ACTIVATABLE: "it can't be turned on or off",
     Failure.NOT_PRESSABLE: "it can't be pressed",
-    Failure.NOT_FILLABLE: "it can't hold anything poured into it",
+    Failure.NOT_FILLABLE: "it can't hold a liquid",
     Failure.EMPTY: "there is nothing in it to pour",
     Failure.ALREADY: "it already is",
     Failure.CLOSED: "it is closed",

@@ -25,6 +25,7 @@ from rosie_cli.memory.vocabulary import (
     IMAGINED,
     MENTAL_MODIFIERS,
     MIND_MARKS,
+    PART_OF,
     SpatialRelation,
     StateWord,
 )
@@ -73,6 +74,7 @@ class Anchoring:
             if before is not None and entity.box is not None and before != entity.box:
                 moved[entity.handle] = (before, entity.box)
         self._carry_contents(moved, seen)
+        self._parts(frame.percepts)
         for entity in self.memory.physical():
             if entity.handle not in seen:
                 self._unseen(entity, line_of_sight, in_view, report)
@@ -161,6 +163,14 @@ class Anchoring:
         if percept.contents is not None:
             self.memory.add_fact(Fact(CONTAINS, (entity.handle, percept.contents)))
 
+    def _parts(self, percepts: tuple[Percept, ...]) -> None:
+        """A percept that is part of another one seen (a cooler's button): ``part-of``."""
+        for percept in percepts:
+            part = self.memory.by_anchor(percept.id)
+            whole = self.memory.by_anchor(percept.part_of) if percept.part_of else None
+            if part is not None and whole is not None:
+                self.memory.add_fact(Fact(PART_OF, (part.handle, whole.handle)))
+
     def _moved(self, handle: str) -> None:
         """It is not where it was: what was known to be in the way there is not any more."""
         for f in self.memory.state().named(BLOCKS):
@@ -220,6 +230,8 @@ class Anchoring:
             if relation is not None:
                 relations.append(relation)
         relations += [e.told for e in self.memory.physical() if e.box is None and e.told]
+        relations += [Fact(SpatialRelation.ON.value, f.args)  # a part is on its whole
+                      for f in self.memory.state().named(PART_OF)]
         relations += self._room_relations()
         self.memory.set_relations(relations)
 

@@ -77,6 +77,9 @@ BLOCKS = "blocks"
 #: word, like a colour), not an entity. Perception reports it; pour and the cooler's button
 #: bring it about (ch. 8.4.2).
 CONTAINS = "contains"
+#: A part of another thing: ``part-of(e4, e2)``, the button of the water cooler (perceived);
+#: a part is on what it is part of ("the blue button on the watercooler").
+PART_OF = "part-of"
 #: The value fact of a message: ``says(m3, "I will be late.")``, the quoted sentence it holds.
 #: Category words make facts of one argument named after the word (``sentence(e5)`` for "the
 #: sentence"), so this name is one no noun, adjective, ontology word or catalogue category is

@@ -59,6 +59,14 @@ def cooler_of(scene: Scene, button: Entity) -> Entity | None:
     return None
 
 
+def part_of(scene: Scene, entity: Entity) -> str | None:
+    """The id of the thing it is a part of: a cooler's button, its cooler."""
+    if not entity.info.pressable:
+        return None
+    cooler = cooler_of(scene, entity)
+    return cooler.id if cooler is not None else None
+
+
 def standing_in(scene: Scene, cooler: Entity) -> list[Entity]:
     """The fillable things standing in the cooler (not one held, not one beside it)."""
     return [e for e in scene.entities.values()

@@ -19,7 +19,7 @@ import numpy as np
 from rosie_cli.world.clock import SimClock
 from rosie_cli.world.entities import Entity
 from rosie_cli.world.geometry import contains_point, sample_points
-from rosie_cli.world.liquids import contents
+from rosie_cli.world.liquids import contents, part_of
 from rosie_cli.world.scene import Scene
 from rosie_cli.world.types import Box, Percept, PerceptFrame, RobotState, ViewVolume
 
@@ -188,4 +188,5 @@ class Perception:
             room=self._room(entity.id),
             held_by=self._scene.holder_of(entity.id),
             contents=contents(entity),
+            part_of=part_of(self._scene, entity),
         )

@@ -148,6 +148,8 @@ class Percept:
     held_by: str | None = None
     #: what a container holds (``water``, ``milk``), when it holds something
     contents: str | None = None
+    #: the tracker id of the thing it is a part of (a water cooler's button: the cooler)
+    part_of: str | None = None
 
 
 @dataclass(frozen=True)

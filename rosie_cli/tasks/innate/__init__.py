@@ -5,6 +5,7 @@ from __future__ import annotations
 from rosie_cli.tasks.innate import (
     communication,
     finding,
+    liquids,
     manipulation,
     mental,
     movement,
@@ -15,7 +16,7 @@ from rosie_cli.tasks.innate.base import MOTOR_PREFIX, AgentVariant, InnateTask
 
 INNATE_TASKS: tuple[InnateTask, ...] = (
     *manipulation.TASKS, *movement.TASKS, *steering.TASKS, *perception.TASKS, *finding.TASKS,
-    *communication.TASKS, *mental.TASKS,
+    *communication.TASKS, *mental.TASKS, *liquids.TASKS,
 )
 
 BY_HANDLE: dict[str, InnateTask] = {t.handle: t for t in INNATE_TASKS}

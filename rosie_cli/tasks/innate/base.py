@@ -34,10 +34,25 @@ class Family(StrEnum):
 
 
 class AgentVariant(StrEnum):
-    """Innate preconditions of the 'normal' and the 'strict' agent (ch. 7.5)."""
+    """Innate knowledge of the agents compared in the experiments: the 'normal' and the
+    'strict' agent's preconditions (ch. 7.5); the fill experiment's agents (ch. 8.4.2): agent 2
+    is the normal agent, agent 1 (``button-model``) also has an action model of the water
+    cooler's button. (Agent 3, without procedural subgoals, is the lead's to add here.)"""
 
     NORMAL = "normal"
     STRICT = "strict"
+    BUTTON_MODEL = "button-model"
+
+
+#: What ``rosie --help`` says of each agent variant.
+VARIANT_HELP: dict[AgentVariant, str] = {
+    AgentVariant.NORMAL: "the agent of the dissertation (ch. 7.5's normal agent; agent 2 of "
+                         "ch. 8.4.2)",
+    AgentVariant.STRICT: "innate tasks proposed only when their objects are visible and "
+                         "reachable (ch. 7.5)",
+    AgentVariant.BUTTON_MODEL: "also knows what the water cooler's button does (ch. 8.4.2, "
+                               "agent 1)",
+}
 
 
 @dataclass(frozen=True)
@@ -92,6 +107,13 @@ class InnateTask:
     strategies: tuple[Strategy, ...] = ()
     #: its primitive is an operation on the agent's own memories (remember, recall)
     mental: bool = False
+    #: effects only some agents' action model has (the cooler's button: agent 1 of 8.4.2)
+    variant_effects: tuple[tuple[AgentVariant, tuple[Effect, ...]], ...] = ()
+
+    def effects_for(self, variant: AgentVariant) -> tuple[Effect, ...]:
+        """The effects of its action model for that agent."""
+        extra = tuple(e for v, effects in self.variant_effects if v is variant for e in effects)
+        return self.effects + extra
 
     @property
     def handle(self) -> str:
@@ -164,13 +186,14 @@ def build_rules(task: InnateTask, variant: AgentVariant) -> list[Rule]:
                 op=primitive_op(task, v.op), innate=True))
     for template in _model_ops(task):
         arity = _pattern_name(task, template)
+        effects = task.effects_for(variant)
         if task.modelled:
             rules.append(Rule(RuleKind.ACTION_MODEL, f"innate*model*{stem}*{arity}",
-                              op=template, effects=task.effects, innate=True))
+                              op=template, effects=effects, innate=True))
         if task.motor is not None and (task.modelled or _runs_motor(task)):
             # inside the task, planning can lead up to its command (find, then ask)
             rules.append(Rule(RuleKind.ACTION_MODEL, f"innate*model*{task.primitive}*{arity}",
-                              op=primitive_op(task, template), effects=task.effects,
+                              op=primitive_op(task, template), effects=effects,
                               innate=True))
     rules += _goal_rules(task)
     if (task.motor is not None or task.mental) and task.procedure is None:

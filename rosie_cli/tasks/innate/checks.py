@@ -2,7 +2,9 @@
 planned around): one gives to, asks, or talks to a person; one asks about, waits for or looks
 for a thing known as more than a description ("the relieving officer" before anyone is
 remembered as one); one drives, turns, orients or waits by a direction or an amount it can
-do, never by a thing ("Turn the fork."), and by a number in a sane range.
+do, never by a thing ("Turn the fork."), and by a number in a sane range; one presses a
+button, and pours from a container into a container or the sink ("Pour the table into the
+cup." is answered).
 
 The amounts are checked twice: when the command is interpreted (the instructor is told the
 range, nothing changed) and before the task starts (a step of a learned task)."""
@@ -29,6 +31,8 @@ class ArgCheck:
     failure: Failure
     #: a word the argument must have
     needs: str | None = None
+    #: a word it may have instead (poured into a container, or into the sink: a drain)
+    instead: str | None = None
     #: whether it must be more than a description (not imagined)
     known: bool = False
 
@@ -43,6 +47,9 @@ CHECKS: dict[str, tuple[ArgCheck, ...]] = {
     "describe1": (_TO_A_PERSON,),
     "wait1": (ArgCheck("until", Failure.ONLY_DESCRIBED, known=True),),
     "find1": (_KNOWN,),
+    "press1": (ArgCheck("arg1", Failure.NOT_PRESSABLE, needs="pressable"),),
+    "pour1": (ArgCheck("arg1", Failure.NOT_FILLABLE, needs="fillable"),
+              ArgCheck("arg2", Failure.NOT_FILLABLE, needs="fillable", instead="drain")),
 }
 
 
@@ -107,7 +114,8 @@ def failed_check(op: Op, state: State) -> Failure | None:
         arg = op.arg(check.role)
         if arg is None:
             continue
-        if check.needs is not None and Fact(check.needs, (arg.value,)) not in state:
+        if check.needs is not None and Fact(check.needs, (arg.value,)) not in state and \
+                (check.instead is None or Fact(check.instead, (arg.value,)) not in state):
             return check.failure
         if check.known and Fact(IMAGINED, (arg.value,)) in state:
             return check.failure
