@@ -1,4 +1,5 @@
-"""``rosie bench moves``: the experiment of ch. 7.5 (:mod:`rosie_cli.faces.moves`) as a face.
+"""``rosie bench moves``: the experiment of ch. 7.5 (:mod:`rosie_cli.faces.moves`) as a face;
+``rosie bench fill``: the experiment of ch. 8.4.2 (:mod:`rosie_cli.faces.fill`), Fig. 8.6 and 8.7.
 
 It runs the experiment for each agent (the same seed gives each the same commands and changes),
 shows a progress bar per agent on stderr, then prints on stdout a table like Table 7.4 (with the
@@ -28,6 +29,8 @@ from rich.table import Table
 from rich.text import Text
 
 from rosie_cli.errors import FileProblem
+from rosie_cli.faces.fill import WORLD as FILL_WORLD
+from rosie_cli.faces.fill import AgentRecord, run_agent
 from rosie_cli.faces.moves import WORLD, MovesExperiment
 from rosie_cli.faces.render import StyleName
 from rosie_cli.tasks.innate.base import AgentVariant
@@ -179,6 +182,64 @@ def _axis(indent: int, columns: int, tasks: int) -> str:
     if start >= 2 and start + len(middle) <= len(body) - len(last) - 1:
         body[start:start + len(middle)] = middle
     return " " * indent + "".join(body)
+
+
+# ---- fill (ch. 8.4.2) -----------------------------------------------------------------------
+#: Fig. 8.6 as the dissertation describes it: instructions after training (training, tests 1-4).
+FILL_EXPECTED = {"1": "none after training", "2": "none on tests 1-3; the detour on test 4",
+                 "3": "the water steps every time"}
+
+
+def bench_fill(agents: Sequence[str], seed: int, report: Path | None, out: Console) -> None:
+    """Run the fill experiment for each agent; print Fig. 8.6 and 8.7; write the report."""
+    if report is not None:
+        check_writable(report)
+    records = [run_agent(agent, seed) for agent in agents]
+    out.print(fill_table(records, seed))
+    out.print()
+    for line in fill_decompositions(records):
+        out.print(Text(line), soft_wrap=True)
+    if report is not None:
+        write_report(report, {"world": FILL_WORLD, "seed": seed,
+                              "agents": {r.agent: r.figures() for r in records}})
+
+
+def fill_table(records: Sequence[AgentRecord], seed: int) -> Table:
+    """Fig. 8.6: the instructions each agent needed, for training and each test."""
+    title = Text(f"Fill (ch. 8.4.2, Fig. 8.6): instructions needed, seed {seed}",
+                 style=StyleName.META_TITLE)
+    notes = [f"agent {r.agent} ({r.variant}): {r.note}" for r in records if r.note]
+    table = Table(title=title, title_justify="left",
+                  caption="; ".join(["a test the agent did not finish is marked with !",
+                                     *notes]), caption_justify="left")
+    for heading in ("agent", "training", "test 1", "test 2", "test 3", "test 4",
+                    "the dissertation"):
+        table.add_column(heading, justify="left" if heading in ("agent", "the dissertation")
+                         else "right")
+    for record in records:
+        label = f"{record.agent} ({record.variant})"
+        if record.note:
+            table.add_row(label, *[UNKNOWN] * 5, FILL_EXPECTED[record.agent])
+            continue
+        cells = [f"{t.instructions}{'' if t.success else ' !'}" for t in record.tests]
+        table.add_row(label, *cells, FILL_EXPECTED[record.agent])
+    return table
+
+
+def fill_decompositions(records: Sequence[AgentRecord]) -> list[str]:
+    """Fig. 8.7: the subtasks of fill each agent did in each test, with what chose each."""
+    lines = ["Subtasks of fill (Fig. 8.7): [i] instructed, [p] learned policy, "
+             "[s] procedural subgoal, [P] plan"]
+    marks = {"instructed": "i", "policy": "p", "procedural subgoal": "s", "plan": "P"}
+    for record in records:
+        lines.append(f"agent {record.agent} ({record.variant})")
+        if record.note:
+            lines.append(f"  {record.note}")
+        for test in record.tests:
+            steps = ", ".join(f"{label} [{marks[how.value]}]"
+                              for label, how in test.decomposition)
+            lines.append(f"  {test.name}: {steps or '(nothing)'}")
+    return lines
 
 
 # ---- the report -----------------------------------------------------------------------------

@@ -1,10 +1,11 @@
 """The ``rosie`` command: the REPL, ``run``, ``dump``, ``diff`` and ``bench``.
 
-    rosie [--world W] [--knowledge FILE] [--seed N] [--agent normal|strict]
+    rosie [--world W] [--knowledge FILE] [--seed N] [--agent normal|strict|button-model]
     rosie run SCRIPT... [--world W] [--knowledge FILE] [--report FILE.json] [--check GOLDEN]
     rosie dump [FILE | --knowledge FILE] [--format text|json | --graph TASK]
     rosie diff A B
     rosie bench moves [--n 100] [--seed S] [--agent normal|strict|both] [--report FILE.json]
+    rosie bench fill [--seed S] [--agent 1|2|3|all] [--report FILE.json]
 
 Only this module (and the REPL) catch rosie_cli's errors; they print the message and exit 2.
 """
@@ -26,6 +27,14 @@ if TYPE_CHECKING:
     from rosie_cli.session import Session
 
 SUBCOMMANDS = ("run", "dump", "diff", "bench")
+
+
+#: The agent variants (``AgentVariant`` of tasks/innate/base.py; tests/faces check they
+#: agree), named here so that ``--help`` needs no import of the agent.
+AGENTS = ("normal", "strict", "button-model")
+AGENT_HELP = ("normal: innate preconditions need things confirmed (ch. 7.5; agent 2 of "
+              "ch. 8.4.2); strict: also visible and reachable (ch. 7.5); button-model: also "
+              "knows what the water cooler's button does (ch. 8.4.2, agent 1)")
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -51,9 +60,7 @@ def _session_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--knowledge", type=Path, help="knowledge file: loaded if it exists, "
                         "saved at the end")
     parser.add_argument("--seed", type=int, default=0, help="seed of every random choice")
-    parser.add_argument("--agent", choices=("normal", "strict"), default="normal",
-                        help="innate preconditions: normal (confirmed) or strict (also "
-                             "visible and reachable), as in ch. 7.5")
+    parser.add_argument("--agent", choices=AGENTS, default="normal", help=AGENT_HELP)
 
 
 def _session(ns: argparse.Namespace) -> Session:
@@ -153,8 +160,8 @@ def _dump(argv: list[str]) -> int:
     parser.add_argument("--format", choices=("text", "json"), default="text")
     parser.add_argument("--graph", metavar="TASK", help="draw TASK's goal graph (boxes and "
                         "arrows, as :graph in the REPL) instead")
-    parser.add_argument("--agent", choices=("normal", "strict"), default="normal",
-                        help="which innate preconditions to show without --knowledge")
+    parser.add_argument("--agent", choices=AGENTS, default="normal",
+                        help="whose innate knowledge to show without --knowledge")
     ns = parser.parse_args(argv)
     from rosie_cli.errors import UsageError
     from rosie_cli.faces.dump import dump_text
@@ -231,11 +238,25 @@ def _bench(argv: list[str]) -> int:
     moves.add_argument("--agent", choices=("normal", "strict", "both"), default="both",
                        help="which agent to run (default both: normal, then strict)")
     moves.add_argument("--report", type=Path, help="write the figures as JSON to this file")
+    fill = experiments.add_parser("fill", help="ch. 8.4.2: fill taught once, then four "
+                                  "variations for agents 1-3 (Fig. 8.6, Fig. 8.7)",
+                                  description="Teach fill once in the fill kitchen, then run "
+                                  "the four test variations of Fig. 8.5 for each agent; print "
+                                  "the instructions each needed (Fig. 8.6) and the subtasks "
+                                  "each did, with what chose them (Fig. 8.7).")
+    fill.add_argument("--seed", type=int, default=0, help="seed of every random choice")
+    fill.add_argument("--agent", choices=("1", "2", "3", "all"), default="all",
+                      help="1: button-model, 2: normal, 3: no-subgoals (default all)")
+    fill.add_argument("--report", type=Path, help="write the figures as JSON to this file")
     ns = parser.parse_args(argv)
-    from rosie_cli.faces.bench import bench_moves
+    from rosie_cli.faces.bench import bench_fill, bench_moves
     from rosie_cli.faces.render import make_console
     from rosie_cli.tasks.innate.base import AgentVariant
 
+    if ns.experiment == "fill":
+        agents = ("1", "2", "3") if ns.agent == "all" else (ns.agent,)
+        bench_fill(agents, ns.seed, ns.report, out=make_console(sys.stdout))
+        return 0
     names = ("normal", "strict") if ns.agent == "both" else (ns.agent,)
     bench_moves([AgentVariant(name) for name in names], ns.n, ns.seed, ns.report,
                 out=make_console(sys.stdout), err=make_console(sys.stderr))

@@ -42,17 +42,7 @@ class AgentVariant(StrEnum):
     NORMAL = "normal"
     STRICT = "strict"
     BUTTON_MODEL = "button-model"
-
-
-#: What ``rosie --help`` says of each agent variant.
-VARIANT_HELP: dict[AgentVariant, str] = {
-    AgentVariant.NORMAL: "the agent of the dissertation (ch. 7.5's normal agent; agent 2 of "
-                         "ch. 8.4.2)",
-    AgentVariant.STRICT: "innate tasks proposed only when their objects are visible and "
-                         "reachable (ch. 7.5)",
-    AgentVariant.BUTTON_MODEL: "also knows what the water cooler's button does (ch. 8.4.2, "
-                               "agent 1)",
-}
+    # agent 3 of 8.4.2 (no procedural subgoals where explanation fails) goes here
 
 
 @dataclass(frozen=True)
