@@ -10,7 +10,7 @@ from dataclasses import dataclass
 from rosie_cli.memory.facts import SELF, Fact, State
 from rosie_cli.memory.procedural import Rule, RuleKind, RuleStore
 from rosie_cli.memory.schema import Application, Op, Why, apply_effects, why_of
-from rosie_cli.memory.vocabulary import BLOCKS, SpatialRelation, is_context
+from rosie_cli.memory.vocabulary import BLOCKS, PART_OF, SpatialRelation, is_context
 from rosie_cli.tasks.innate.base import executed_fact
 
 
@@ -102,8 +102,8 @@ def _models_for(rules: RuleStore, task: str) -> list[Rule]:
 
 def relevant_entities(state: State, seeds: Iterable[str]) -> frozenset[str]:
     """The seeds, what holds them (transitively: the surface or receptacle they are on or in;
-    a person holding one), what is in the way of them, and the object in the robot's hand: the
-    entities worth planning about."""
+    a person holding one), what is in the way of them, their parts (the cooler's button), and
+    the object in the robot's hand: the entities worth planning about."""
     spatial = {r.value for r in SpatialRelation}
     out = set(seeds) | {SELF}
     out.update(f.args[0] for f in state.named("grabbed"))
@@ -122,6 +122,9 @@ def relevant_entities(state: State, seeds: Iterable[str]) -> frozenset[str]:
             if f.args[1] == entity and f.args[0] not in out:
                 out.add(f.args[0])
                 frontier.append(f.args[0])
+        for f in state.named(PART_OF):  # a part of it (the water cooler's button)
+            if f.args[1] == entity and f.args[0] not in out:
+                out.add(f.args[0])
     return frozenset(out)
 
 

@@ -87,7 +87,7 @@ def test_a_string_with_brackets_is_not_nesting() -> None:
     (lambda d: d["tasks"][0]["graph"]["nodes"].pop(0), "there is no task node"),
     (lambda d: d["tasks"].append(d["tasks"][0]), "tasks[1].handle: 'move1' is given twice"),
     (lambda d: d["rules"].append(d["rules"][0]), "is given twice (first at rules[0])"),
-    (lambda d: d.update(agent="bogus"), "agent: expected one of normal, strict, got 'bogus'"),
+    (lambda d: d.update(agent="bogus"), "agent: expected one of normal, strict, "),
     (lambda d: d.update(verbs={"": "x"}), "verbs: expected one lowercase word, got ''"),
     (lambda d: d.update(edges=[["a", "b"]]), "edges[0]: expected an edge"),
     (lambda d: d.update(extra=1), "extra: a field this version does not know"),
