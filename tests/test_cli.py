@@ -158,3 +158,10 @@ def test_ctrl_c_in_rosie_run_stops_the_script_and_keeps_what_was_learned(
     assert "Traceback" not in err and "what was learned until then is kept" in err
     saved = json.loads(knowledge.read_text(encoding="utf-8"))
     assert any(task["word"] == "store" for task in saved["tasks"])
+
+
+def test_the_agent_choices_are_the_agent_variants() -> None:
+    from rosie_cli.faces.cli import AGENTS
+    from rosie_cli.tasks.innate.base import AgentVariant
+
+    assert AGENTS == tuple(v.value for v in AgentVariant)

@@ -21,9 +21,11 @@ from rosie_cli.memory.ontology import Affordance, Ontology
 from rosie_cli.memory.rooms import RoomContext
 from rosie_cli.memory.vocabulary import (
     BLOCKS,
+    CONTAINS,
     IMAGINED,
     MENTAL_MODIFIERS,
     MIND_MARKS,
+    PART_OF,
     SpatialRelation,
     StateWord,
 )
@@ -72,6 +74,7 @@ class Anchoring:
             if before is not None and entity.box is not None and before != entity.box:
                 moved[entity.handle] = (before, entity.box)
         self._carry_contents(moved, seen)
+        self._parts(frame.percepts)
         for entity in self.memory.physical():
             if entity.handle not in seen:
                 self._unseen(entity, line_of_sight, in_view, report)
@@ -133,6 +136,7 @@ class Anchoring:
         self.memory.set_state(StateWord.VISIBLE.value, entity.handle)
         self.memory.set_state(StateWord.CONFIRMED.value, entity.handle)
         self._held_by(entity, percept, held)
+        self._contents(entity, percept)
 
     def _carry_contents(self, moved: dict[str, tuple[Box, Box]], seen: set[str]) -> None:
         """What is believed in a container that moved moved with it (a drawer slid shut with
@@ -149,6 +153,23 @@ class Anchoring:
             b = entity.box
             entity.box = b.moved_to(b.x + after.x - before.x, b.y + after.y - before.y,
                                     b.z + after.z - before.z)
+
+    def _contents(self, entity: BeliefEntity, percept: Percept) -> None:
+        """What a container is seen to hold: ``contains(e, water)``, the substance a constant;
+        seen empty, it contains nothing."""
+        for f in self.memory.state().named(CONTAINS):
+            if f.args[0] == entity.handle and f.args[1] != percept.contents:
+                self.memory.remove_fact(f)
+        if percept.contents is not None:
+            self.memory.add_fact(Fact(CONTAINS, (entity.handle, percept.contents)))
+
+    def _parts(self, percepts: tuple[Percept, ...]) -> None:
+        """A percept that is part of another one seen (a cooler's button): ``part-of``."""
+        for percept in percepts:
+            part = self.memory.by_anchor(percept.id)
+            whole = self.memory.by_anchor(percept.part_of) if percept.part_of else None
+            if part is not None and whole is not None:
+                self.memory.add_fact(Fact(PART_OF, (part.handle, whole.handle)))
 
     def _moved(self, handle: str) -> None:
         """It is not where it was: what was known to be in the way there is not any more."""
@@ -209,6 +230,8 @@ class Anchoring:
             if relation is not None:
                 relations.append(relation)
         relations += [e.told for e in self.memory.physical() if e.box is None and e.told]
+        relations += [Fact(SpatialRelation.ON.value, f.args)  # a part is on its whole
+                      for f in self.memory.state().named(PART_OF)]
         relations += self._room_relations()
         self.memory.set_relations(relations)
 
