@@ -261,10 +261,27 @@ def test_the_info_map_fills_too(tmp_path: Path) -> None:
 def test_bench_fill_counts_for_one_agent() -> None:
     records = FillExperiment(AgentVariant.BUTTON_MODEL, 0).run(TESTS[:1])
     training, test1 = records
-    # the goal, pick up, put in the cooler: with the button's model it plans to press
-    assert (training.instructions, training.success) == (3, True)
+    # told to pick up and put in the cooler (the goal is no subtask): with the button's model
+    # it plans to press
+    assert (training.instructions, training.success) == (2, True)
     assert [how for _, how in training.decomposition] == [Chooser.INSTRUCTED] * 2 + \
         [Chooser.PLAN]
     assert (test1.instructions, test1.success) == (0, True)
     assert {how for _, how in test1.decomposition} == {Chooser.POLICY}
     assert test1.decomposition[-1][0] == "press1(blue button)"
+
+
+def test_bench_fill_agent_2_learns_the_water_steps_as_procedural_subgoals() -> None:
+    """Fig. 8.7, agent 2: press and put-down cannot be explained without the button's model,
+    so they become procedural subgoals; pick-up is explained by the put-down subgoal."""
+    training, test1, test2 = FillExperiment(AgentVariant.NORMAL, 0).run(TESTS[:2])
+    assert training.instructions == 3
+    assert test1.instructions == test2.instructions == 0 and test1.success and test2.success
+    assert [(task.split("(")[0], how) for task, how in test1.decomposition] == [
+        ("pick-up1", Chooser.POLICY), ("put-down1", Chooser.PROCEDURAL),
+        ("press1", Chooser.PROCEDURAL)]
+
+
+def test_bench_fill_agent_3_is_told_the_water_steps_again() -> None:
+    training, test1 = FillExperiment(AgentVariant.NO_SUBGOALS, 0).run(TESTS[:1])
+    assert training.instructions == test1.instructions == 3

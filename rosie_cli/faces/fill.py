@@ -167,7 +167,8 @@ class FillExperiment:
         fill = session.agent.tcns.get(FILL)
         decomposition = _decomposition(steps, _procedural(fill) if fill else frozenset())
         success = test.goal in session.sim.facts()
-        return TestRecord(test.name, answers, success, decomposition)
+        instructions = sum(1 for is_step, _ in steps if is_step)  # subtasks told (Fig. 8.6)
+        return TestRecord(test.name, instructions, success, decomposition)
 
     @staticmethod
     def _answer(session: Session, test: FillTest, events: list[Event],

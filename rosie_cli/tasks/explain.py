@@ -34,6 +34,14 @@ class Explanation:
     support: list[Fact] = field(default_factory=list)
     absent: list[tuple[Fact, ...]] = field(default_factory=list)
     literal: set[str] = field(default_factory=set)
+    #: the steps whose effects the goal was reached through (0: the subtask explained)
+    used: set[int] = field(default_factory=set)
+
+    @property
+    def through_first(self) -> bool:
+        """Whether the goal was reached through what the first step did: if not, the
+        simulation reached it whatever that step was, and that explains nothing about it."""
+        return 0 in self.used
 
 
 def simulate(space: OperatorSpace, start: State, first: Op, goal: Sequence[Fact],
@@ -100,6 +108,7 @@ def backtrace(start: State, steps: list[Step], goal: Sequence[Fact],
                       None)
         pending.append((f, 0))
         if origin is not None:
+            explanation.used.add(origin)
             why = steps[origin].modelled.application.deleted[f]
             pending.extend((p, origin) for p in why.present)
             explanation.absent.extend(why.absent)
@@ -120,6 +129,8 @@ def backtrace(start: State, steps: list[Step], goal: Sequence[Fact],
                 explanation.support.append(f)
             continue
         why = steps[origin].modelled.application.added[f]
+        explanation.used.add(origin)
+        explanation.literal.update(_effect_constants(steps[origin], f))
         pending.extend((p, origin) for p in why.present)
         explanation.absent.extend(why.absent)
         if origin not in done_steps:
@@ -127,6 +138,18 @@ def backtrace(start: State, steps: list[Step], goal: Sequence[Fact],
             pending.extend((p, origin) for p in _step_dependencies(steps[origin], explanation))
     explanation.support.sort()
     return explanation
+
+
+def _effect_constants(step: Step, added: Fact) -> set[str]:
+    """Constants the step's model put into a fact it added (the press of the cooler's button
+    makes a mug contain *water*): the learned rule must keep them, not make them variables."""
+    out: set[str] = set()
+    for effect in step.modelled.rule.effects:
+        for template in effect.add:
+            if template.name == added.name and len(template.args) == len(added.args):
+                out.update(t for t, a in zip(template.args, added.args, strict=True)
+                           if not is_var(t) and t == a)
+    return out
 
 
 def _step_dependencies(step: Step, explanation: Explanation) -> list[Fact]:

@@ -48,6 +48,8 @@ class Variablizer:
         self.names: dict[str, str] = {}
         self.relations = free_relations - literal
         for a in seeds:
+            if a.value in literal:  # a constant the explanation fixed ("with water")
+                continue
             self._name(a.value, "?o" if a.role == "arg1" else "?d")
             if a.relation in self.relations:
                 self._name(a.relation, "?r")

@@ -85,8 +85,9 @@ class Retrospection:
                      episode: Episode, later: Sequence[Op]) -> Explanation | None:
         if target.done is None:  # the goal reached itself
             return self._explain(space, segment, episode, later)
-        return explain_subtask(space, episode, (target.done,), later,
-                               self.rt.config.max_explanation_steps)
+        found = explain_subtask(space, episode, (target.done,), later,
+                                self.rt.config.max_explanation_steps)
+        return found if found is not None and found.through_first else None
 
     def _subgoal(self, segment: TaskSegment, target: _Target, index: int) -> _Target | None:
         """Insert a procedural subgoal for the subtask of episode ``index`` before the target
