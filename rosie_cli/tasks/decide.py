@@ -17,7 +17,7 @@ from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.procedural import RuleKind
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.vocabulary import IMAGINED, OUTCOMES
-from rosie_cli.tasks.goaltest import description_words, goal_entities, goal_test
+from rosie_cli.tasks.goaltest import description_words, goal_entities, goal_holds, goal_test
 from rosie_cli.tasks.innate import BY_HANDLE
 from rosie_cli.tasks.innate.base import Family, executed_fact
 from rosie_cli.tasks.operators import OperatorSpace, Proposed, project, relevant_entities
@@ -68,7 +68,9 @@ class Decider:
             return Choice(instructed, How.INSTRUCTED)
         preferred = space.preferred(state, candidates)
         if preferred:
-            chosen, rule = max(preferred, key=lambda pr: (pr[1].innate, pr[1].priority))
+            chosen, rule = max(preferred, key=lambda pr: (
+                pr[1].innate, pr[1].priority, self._finishes(segment, space, state, pr[0].op),
+                -segment.executed.count(pr[0].op)))
             self.rt.rules.note_fired(rule)
             return Choice(chosen.op, How.INNATE if rule.innate else How.POLICY)
         ops = {c.op for c in candidates}
@@ -82,6 +84,16 @@ class Decider:
         if instructed is not None and segment.failures.get(instructed, 0) < limit:
             return Choice(instructed, How.INSTRUCTED)
         return None
+
+    def _finishes(self, segment: TaskSegment, space: OperatorSpace, state: State,
+                  op: Op) -> bool:
+        """Whether doing ``op`` reaches the goal, as its action model predicts: of learned
+        steps that apply at once, the one that finishes comes first (then one not done yet
+        under this goal: a policy that still holds after its step was done would do it
+        again)."""
+        modelled = space.model(state, op)
+        return modelled is not None and goal_holds(segment.desired, modelled.application.state,
+                                                   segment.mode)
 
     def _imaginable(self, state: State, seeds: set[str]) -> bool:
         """Whether something could come to fit each imagined argument of the goal: each word
