@@ -5,16 +5,14 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import Any
 
-from lark import Token, Transformer, Tree, v_args
+from lark import Token, Tree, v_args
 from lark.tree import Meta
 
 from rosie_cli.errors import ParseError, Span
+from rosie_cli.grammar.clauses import ClauseBuilder, has_token, is_token
 from rosie_cli.grammar.lexicon import Lexicon, Table, WordClass
 from rosie_cli.grammar.messages import (
-    ANY_OBJECT,
-    CONTAINS,
     EXISTS,
-    NOTHING,
     Answer,
     Command,
     Conditional,
@@ -50,7 +48,7 @@ class _Of:
 
 
 @v_args(meta=True)
-class MessageBuilder(Transformer[Token, Any]):
+class MessageBuilder(ClauseBuilder):
     """Builds the message of one sentence; ``sentence`` is the original text (for spans)."""
 
     def __init__(self, lexicon: Lexicon, sentence: str) -> None:
@@ -161,7 +159,7 @@ class MessageBuilder(Transformer[Token, Any]):
 
     def measure_action(self, meta: Meta, children: list[Any]) -> Command:
         verb, *rest = children
-        motion = next((c for c in rest if _is(c, "MOTION")), None)
+        motion = next((c for c in rest if is_token(c, "MOTION")), None)
         measure = next(c for c in rest if isinstance(c, Measure))
         concept = self._word(WordClass.MOTION, motion) if motion is not None else None
         return Command(self._verb(verb, after=concept), concept=concept, measure=measure)
@@ -186,7 +184,7 @@ class MessageBuilder(Transformer[Token, Any]):
 
     def quote_action(self, meta: Meta, children: list[Any]) -> Command:
         verb, *rest = children
-        quote = next(c for c in rest if _is(c, "QUOTE"))
+        quote = next(c for c in rest if is_token(c, "QUOTE"))
         destination = next((c for c in rest if isinstance(c, RelationPhrase)), None)
         return Command(self._quote_verb(verb), destination=destination,
                        quote=self._quote(quote))
@@ -201,8 +199,9 @@ class MessageBuilder(Transformer[Token, Any]):
 
     def remember_action(self, meta: Meta, children: list[Any]) -> Command:
         """``Remember A as B``, ``Remember that A is B``."""
-        permanently = _has(children, "PERMANENTLY")
-        verb, obj, alias = [c for c in children if not (_is(c, "PERMANENTLY") or _is(c, "BE"))]
+        permanently = has_token(children, "PERMANENTLY")
+        verb, obj, alias = [c for c in children
+                            if not (is_token(c, "PERMANENTLY") or is_token(c, "BE"))]
         return Command(self._verb(verb), obj, alias=alias, permanently=permanently)
 
     def when_action(self, meta: Meta, children: list[Any]) -> Command:
@@ -272,80 +271,6 @@ class MessageBuilder(Transformer[Token, Any]):
     def destination(self, meta: Meta, children: list[Any]) -> RelationPhrase:
         relation, target = children
         return RelationPhrase(self._relation(relation), target)
-
-    def goal_description(self, meta: Meta, children: list[Any]) -> GoalDescription:
-        only = any(_is(c, "ONLY") or _is(c, "ENDING") for c in children)
-        clauses = tuple(c for c in children if isinstance(c, GoalPredicate))
-        return GoalDescription(clauses, only=only, text=self.sentence)
-
-    def relation_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
-        negated = _has(children, "NOT")
-        subject, relation, target = _content(children)
-        if subject.head == NOTHING and subject.determiner is Determiner.THE and not negated:
-            subject = NounPhrase(Determiner.NO, head=ANY_OBJECT, text=subject.text)  # nothing is
-        return GoalPredicate(self._word(WordClass.RELATION, relation), subject, target, negated,
-                             _has(children, "ALWAYS"))
-
-    def none_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
-        """``no forks are in the sink``, ``there is nothing in the box``, ``no doors are
-        open``: the subject is a negative quantifier."""
-        subject, word, *rest = [c for c in children if not _is(c, "BE")]
-        if _is(subject, "NOTHING"):
-            subject = NounPhrase(Determiner.NO, head=ANY_OBJECT, text=str(subject))
-        if rest:
-            return GoalPredicate(self._word(WordClass.RELATION, word), subject, rest[0])
-        word_class = WordClass.STATE if word.type == "STATE" else WordClass.SWITCH_STATE
-        return GoalPredicate(self._word(word_class, word), subject)
-
-    def none(self, meta: Meta, children: list[Any]) -> NounPhrase:
-        *adjectives, noun = children
-        word_class = WordClass.KIND if noun.type == "KIND" else WordClass.NOUN
-        return NounPhrase(Determiner.NO, head=self._word(word_class, noun),
-                          adjectives=tuple(adjectives), text=self._text(meta))
-
-    def state_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
-        negated = _has(children, "NOT")
-        subject, state = _content(children)
-        if subject.head == NOTHING and subject.determiner is Determiner.THE and not negated:
-            subject = NounPhrase(Determiner.NO, head=ANY_OBJECT, text=subject.text)  # nothing is
-        return GoalPredicate(self._word(WordClass.STATE, state), subject, None, negated,
-                             _has(children, "ALWAYS"))
-
-    def switch_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
-        negated = _has(children, "NOT")
-        subject, state = _content(children)
-        return GoalPredicate(self._word(WordClass.SWITCH_STATE, state), subject, None, negated,
-                             _has(children, "ALWAYS"))
-
-    def modifier_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
-        negated = _has(children, "NOT")
-        subject, word = _content(children)
-        return GoalPredicate(self._word(WordClass.MODIFIER, word), subject, None, negated,
-                             _has(children, "ALWAYS"))
-
-    def answer_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
-        subject, word = _content(children)
-        return GoalPredicate("yes" if word.type == "YES" else "no", subject)
-
-    def holding_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
-        negated = _has(children, "NOT")
-        person, obj = _content(children)
-        return GoalPredicate("holding", person, obj, negated,
-                             _has(children, "ALWAYS"))
-
-    def contains_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
-        """``the mug contains water``: the substance is a constant, not a thing."""
-        container, kind = _content(children)
-        substance = NounPhrase(Determiner.SUBSTANCE, head=self._substance(kind), text=str(kind))
-        return GoalPredicate(CONTAINS, container, substance)
-
-    def seen_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
-        """``you see the stapler``: the stapler is visible."""
-        return GoalPredicate("visible", children[0])
-
-    def heard_clause(self, meta: Meta, children: list[Any]) -> GoalPredicate:
-        person, message = children
-        return GoalPredicate("heard", message, person)  # heard(message, person), as in 7.3.4.1
 
     def statement(self, meta: Meta, children: list[Any]) -> Statement:
         return Statement(children[0], text=self.sentence)
@@ -426,16 +351,3 @@ class MessageBuilder(Transformer[Token, Any]):
     def restriction(self, meta: Meta, children: list[Any]) -> RelationPhrase:
         relation, target = children
         return RelationPhrase(self._word(WordClass.RELATION, relation), target)
-
-
-def _is(child: Any, token_type: str) -> bool:
-    return isinstance(child, Token) and child.type == token_type
-
-
-def _content(children: list[Any]) -> list[Any]:
-    """A clause's parts without its copula and negation."""
-    return [c for c in children if not (_is(c, "NOT") or _is(c, "BE") or _is(c, "ALWAYS"))]
-
-
-def _has(children: list[Any], token_type: str) -> bool:
-    return any(_is(c, token_type) for c in children)

@@ -32,6 +32,7 @@ from rosie_cli.interaction import templates
 from rosie_cli.interaction.avoid import avoid_pattern, is_negative
 from rosie_cli.interaction.clarify import Clarifier, Unclear
 from rosie_cli.interaction.discourse import Purpose, Satisfaction, Segment
+from rosie_cli.interaction.formulations import Formulations
 from rosie_cli.interaction.grounding import Bound, Grounder
 from rosie_cli.interaction.reference import Referent
 from rosie_cli.memory.facts import Fact, State
@@ -55,6 +56,7 @@ class Interpreter:
         self.agent = agent
         self.g = Grounder(agent)
         self.clarifier = Clarifier(agent, self._interpret, self.interpret)
+        self.formulations = Formulations(agent, self.g, self._statement, self._subtask_op)
 
     # ---- entry --------------------------------------------------------------------------
     def interpret(self, readings: list[Message]) -> Commit:
@@ -93,9 +95,9 @@ class Interpreter:
         if waiting.purpose is Purpose.GET_ANSWER:
             return self._answer(message)
         if waiting.purpose is Purpose.KEEP_GOAL:
-            return self._while_keeping(message)
+            return self.formulations.while_keeping(message)
         if waiting.purpose is Purpose.LEARN_LIST_ITEM:
-            return self._list_item(message)
+            return self.formulations.list_item(message)
         return self._next_subtask(message)
 
     def _new_verb(self, message: NewVerb, waiting: Segment | None) -> Commit:
@@ -316,61 +318,6 @@ class Interpreter:
         raise DialogueError("I asked for the next goal or subtask.", text=_text(message),
                             examples=("The goal is that the fork is on the table.",
                                       "Pick up the fork.", "You are done."))
-
-    def _while_keeping(self, message: Message) -> Commit:
-        """While the agent keeps a goal: "You are done." lets it go (the goal leads to the
-        end from now on); a statement may be what it waits for ("The meeting is over.")."""
-        segment = self.agent.executor.stack.top
-        assert segment is not None
-        tcn = self.agent.tcns[segment.task]
-        if isinstance(message, Done):
-            def let_go() -> None:
-                if not tcn.successors(segment.goal):
-                    teach.learn_terminal(tcn, segment.goal)
-                self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
-                self.agent.executor.release(segment)
-            return let_go
-        if isinstance(message, Statement):
-            tell = self._statement(message)
-
-            def told() -> None:
-                tell()
-                self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
-            return told
-        raise DialogueError(f"I'm keeping the goal of {tcn.word}; say \"You are done.\" when "
-                            "I can stop, or \"Stop.\"", text=_text(message),
-                            examples=("You are done.", "Stop."))
-
-    def _list_item(self, message: Message) -> Commit:
-        """The next task of a to-do list being taught, or its end."""
-        segment = self.agent.executor.stack.top
-        assert segment is not None
-        tcn = self.agent.tcns[segment.task]
-        if isinstance(message, Done | ListEnd):
-            if not tcn.steps(segment.goal):
-                raise DialogueError("The list has no task yet: give me one, or say \"Stop.\"",
-                                    text=_text(message), examples=("Open the door.", "Stop."))
-
-            def close() -> None:
-                self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
-                self.agent.executor.close_list(segment)
-            return close
-        if isinstance(message, Command):
-            bound = Bound()
-            sub = self._subtask_op(message, bound)
-
-            def learn_item() -> None:
-                ground = self.g.materialize(sub, bound)
-                self.g.ensure_tcn(message.verb, ground)
-                step = teach.learn_list_item(tcn, segment.goal, segment.op, ground,
-                                             self.g.words(bound))
-                self.g.mention(bound)
-                self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
-                self.agent.compile_subtask(tcn, step, ground, once=True)
-                self.agent.executor.list_item(segment, ground)
-            return learn_item
-        raise DialogueError("I asked for the next task of the list.", text=_text(message),
-                            examples=("Open the door.", "End of list.", "You are done."))
 
     def _kinds(self, op: Op, after: str, goal: list[Fact]) -> tuple[Fact, ...]:
         """What the first goal of a task is for: a person or a place among the arguments it
