@@ -261,13 +261,14 @@ def test_the_info_map_fills_too(tmp_path: Path) -> None:
 def test_bench_fill_counts_for_one_agent() -> None:
     records = FillExperiment(AgentVariant.BUTTON_MODEL, 0).run(TESTS[:1])
     training, test1 = records
-    # told to pick up and put in the cooler (the goal is no subtask): with the button's model
-    # it plans to press
-    assert (training.instructions, training.success) == (2, True)
-    assert [how for _, how in training.decomposition] == [Chooser.INSTRUCTED] * 2 + \
-        [Chooser.PLAN]
+    # with the button's model it plans the whole task once it knows the goal (the cooler is
+    # brought into the search by the model that adds the goal fact)
+    assert (training.instructions, training.success) == (0, True)
+    assert [how for _, how in training.decomposition][0] is Chooser.PLAN
     assert (test1.instructions, test1.success) == (0, True)
     assert {how for _, how in test1.decomposition} == {Chooser.POLICY}
+    assert [task.split("(")[0] for task, _ in test1.decomposition] == ["pick-up1", "put-down1",
+                                                                       "press1"]
     assert test1.decomposition[-1][0] == "press1(blue button)"
 
 
@@ -285,3 +286,12 @@ def test_bench_fill_agent_2_learns_the_water_steps_as_procedural_subgoals() -> N
 def test_bench_fill_agent_3_is_told_the_water_steps_again() -> None:
     training, test1 = FillExperiment(AgentVariant.NO_SUBGOALS, 0).run(TESTS[:1])
     assert training.instructions == test1.instructions == 3
+
+
+def test_bench_fill_agent_1_needs_no_help_after_training() -> None:
+    """Fig. 8.6, agent 1: with the button's model every test is planned or done by policy;
+    test 4 pours the carton into the cup, with no water detour."""
+    records = FillExperiment(AgentVariant.BUTTON_MODEL, 0).run()
+    assert [r.instructions for r in records[1:]] == [0, 0, 0, 0]
+    assert all(r.success for r in records)
+    assert [task.split("(")[0] for task, _ in records[4].decomposition] == ["pick-up1", "pour1"]

@@ -13,10 +13,10 @@ from dataclasses import dataclass
 from enum import StrEnum
 
 from rosie_cli.events import AgentSaid, Searched
-from rosie_cli.memory.facts import Fact, State
-from rosie_cli.memory.procedural import RuleKind
+from rosie_cli.memory.facts import Fact, State, is_var
+from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Op
-from rosie_cli.memory.vocabulary import IMAGINED, OUTCOMES
+from rosie_cli.memory.vocabulary import IMAGINED, OUTCOMES, is_context
 from rosie_cli.tasks.goaltest import description_words, goal_entities, goal_holds, goal_test
 from rosie_cli.tasks.innate import BY_HANDLE
 from rosie_cli.tasks.innate.base import Family, executed_fact
@@ -138,7 +138,8 @@ class Decider:
 
     def _search(self, segment: TaskSegment, space: OperatorSpace, state: State,
                 seeds: set[str]) -> tuple[tuple[Op, ...], Outcome]:
-        seeds = seeds | _fitting_imagined(state, seeds) | _thoughts(state)
+        seeds = seeds | _fitting_imagined(state, seeds) | _thoughts(state) | \
+            _regressed(self.rt.rules.of_kind(RuleKind.ACTION_MODEL), segment.desired, state)
         handles = self.rt.entity_handles()
         focus = relevant_entities(state, (s for s in seeds if s in handles))
         start = project(state, focus, handles)
@@ -230,3 +231,47 @@ def _step(segment: TaskSegment, state: State, candidates: list[Proposed]) -> Op 
         if done in segment.desired and done not in state:
             return candidate.op
     return None
+
+
+def _regressed(models: list[Rule], goal: tuple[Fact, ...], state: State) -> set[str]:
+    """Entities a model that adds a goal fact relates to the things it needs (one step of
+    regression): the cooler whose button makes a mug contain water, when the goal is that the
+    mug contains water and nothing in the goal names the cooler. Only relations are followed
+    (``part-of(?b, ?c)``): a property (``grabbable(?x)``) would bring in everything."""
+    out: set[str] = set()
+    for rule in models:
+        for effect in rule.effects:
+            for template in effect.add:
+                for g in goal:
+                    bindings = _unify(template, g)
+                    if bindings is None:
+                        continue
+                    needs = rule.condition.positive + (effect.when.positive if effect.when
+                                                       else ())
+                    for pattern in needs:
+                        if len(pattern.args) == 2 and not is_context(pattern.name):
+                            out |= _matched(pattern, bindings, state)
+    return out
+
+
+def _unify(template: Fact, fact: Fact) -> dict[str, str] | None:
+    if template.name != fact.name or len(template.args) != len(fact.args):
+        return None
+    out: dict[str, str] = {}
+    for t, a in zip(template.args, fact.args, strict=True):
+        if is_var(t):
+            if out.setdefault(t, a) != a:
+                return None
+        elif t != a:
+            return None
+    return out
+
+
+def _matched(pattern: Fact, bindings: dict[str, str], state: State) -> set[str]:
+    """The entities of the facts matching ``pattern`` (some of its variables bound)."""
+    ground = pattern.substitute(bindings)
+    out: set[str] = set()
+    for f in state.named(ground.name):
+        if all(is_var(p) or p == a for p, a in zip(ground.args, f.args, strict=True)):
+            out.update(a for p, a in zip(ground.args, f.args, strict=True) if is_var(p))
+    return out
