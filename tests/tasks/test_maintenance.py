@@ -121,3 +121,16 @@ def test_a_told_event_is_only_of_an_event(annex: Session) -> None:
 def test_a_duration_out_of_range_is_refused(annex: Session) -> None:
     with pytest.raises(DialogueError, match="60 minutes"):
         annex.say("Observe the mug for 90 minutes.")
+
+
+def test_follow_is_innate_and_goes_after_someone_who_moves(annex: Session) -> None:
+    follow = annex.tcn("follow")
+    (goal,) = follow.nodes_of(NodeKind.GOAL)
+    assert follow.innate and follow.mode(goal) is GoalMode.MAINTAIN
+    events = annex.say("Follow Dana.")
+    assert annex.waiting and said(events)[-1].startswith("I'll keep it so")
+    events = annex.experiment("move dana1 wp02")  # elsewhere in the hallway
+    assert "approach1(dana)" in started(events)
+    assert said(events)[-1].startswith("I'll keep it so")
+    events = annex.say("You are done.")
+    assert said(events)[-1] == "I'm ready for a new task."

@@ -18,7 +18,7 @@ from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Arg, Effect, Op
 from rosie_cli.tasks.innate.hooks import MotorMapping, Procedure, finished_fact
-from rosie_cli.tasks.tcn import START, TERMINAL, SlotType, TaskConceptNetwork
+from rosie_cli.tasks.tcn import START, TERMINAL, GoalMode, SlotType, TaskConceptNetwork
 from rosie_cli.world.types import MotorCommand
 
 MOTOR_PREFIX = "!"
@@ -82,6 +82,8 @@ class GoalSpec:
     procedural: bool = False
     #: further conditions binding variables the predicates use (``waypoint(?l, ?w)``)
     binding: tuple[Fact, ...] = ()
+    #: how the predicates are to hold: kept, for follow (ch. 8.1.2)
+    mode: GoalMode = GoalMode.ACHIEVE
 
 
 @dataclass(frozen=True)
@@ -144,7 +146,7 @@ def build_tcn(task: InnateTask) -> TaskConceptNetwork:
     for spec in task.goals:
         preds = tuple(Fact(slot_of.get(p.name, p.name),
                            tuple(slot_of.get(a, a) for a in p.args)) for p in spec.predicates)
-        goal = tcn.add_goal(START, preds, condition=_condition_data(spec.when))
+        goal = tcn.add_goal(START, preds, condition=_condition_data(spec.when), mode=spec.mode)
         if spec.executes_motor:
             template = Op(task.primitive, tuple(
                 Arg(a.role, slot_of[a.value], slot_of.get(a.relation, a.relation))

@@ -23,6 +23,7 @@ from rosie_cli.memory.vocabulary import BLOCKS
 from rosie_cli.memory.vocabulary import StateWord as S
 from rosie_cli.tasks.innate.base import Family, GoalSpec, InnateTask, Strategy, Variant
 from rosie_cli.tasks.innate.doorways import closed_door_at, opening_step
+from rosie_cli.tasks.tcn import GoalMode
 from rosie_cli.tasks.innate.hooks import (
     MotorCall,
     MotorContext,
@@ -164,4 +165,15 @@ GO_TO_XY = InnateTask(
     motor=MotorCommand.GO_TO_XY, modelled=False, motor_mapping=_xy_motor,
 )
 
-TASKS = (APPROACH, GO_TO_LOCATION, GO_TO_WAYPOINT, GO_TO_NEXT_WAYPOINT, GO_TO_XY)
+#: Follow someone (ch. 8.1.2, 8.4.3): keep them in sight and within reach while they move,
+#: until told "You are done." (or the task's until clause or time); finding and approaching
+#: them again is planned whenever they are not.
+FOLLOW = InnateTask(
+    "follow", Family.MOVEMENT,
+    (Variant(Op("follow1", (Arg("arg1", OBJ),)), (fact("person", OBJ),)),),
+    (GoalSpec((fact(S.VISIBLE.value, OBJ), fact(S.REACHABLE.value, OBJ)),
+              mode=GoalMode.MAINTAIN),),
+    modelled=False,
+)
+
+TASKS = (APPROACH, GO_TO_LOCATION, GO_TO_WAYPOINT, GO_TO_NEXT_WAYPOINT, GO_TO_XY, FOLLOW)
