@@ -107,6 +107,8 @@ CONTAINS = "contains"
 
 #: The predicate of "there is a NP": something fitting the description is in mind.
 EXISTS = "exists"
+#: The predicate of "you are in the kitchen": the room the robot is in (the belief's own fact).
+CURRENT = "current"
 
 
 @dataclass(frozen=True)
@@ -144,6 +146,12 @@ class Conditional:
     condition: GoalPredicate
     command: Command
     text: str = ""
+    #: more conditions, all to hold ("If the fridge is closed and the cup is on the table")
+    also: tuple[GoalPredicate, ...] = ()
+
+    @property
+    def conditions(self) -> tuple[GoalPredicate, ...]:
+        return (self.condition, *self.also)
 
 
 @dataclass(frozen=True)

@@ -12,6 +12,7 @@ from rosie_cli.errors import ParseError, Span
 from rosie_cli.grammar.clauses import ClauseBuilder, has_token, is_token
 from rosie_cli.grammar.lexicon import Lexicon, Table, WordClass
 from rosie_cli.grammar.messages import (
+    CURRENT,
     EXISTS,
     Answer,
     Command,
@@ -226,8 +227,22 @@ class MessageBuilder(ClauseBuilder):
         return meaning
 
     def conditional(self, meta: Meta, children: list[Any]) -> Conditional:
-        condition, command = children
-        return Conditional(condition, command, text=self.sentence)
+        *conditions, command = children
+        return Conditional(conditions[0], command, text=self.sentence,
+                           also=tuple(conditions[1:]))
+
+    def category(self, meta: Meta, children: list[Any]) -> GoalPredicate:
+        """``the cup is a utensil``, ``the drink is water``: what kind of thing it is."""
+        negated = has_token(children, "NOT")
+        subject, word = [c for c in children
+                         if not (is_token(c, "NOT") or is_token(c, "BE") or
+                                 is_token(c, "ALWAYS"))]
+        word_class = WordClass.KIND if word.type == WordClass.KIND.terminal else WordClass.NOUN
+        return GoalPredicate(self._word(word_class, word), subject, None, negated)
+
+    def location(self, meta: Meta, children: list[Any]) -> GoalPredicate:
+        """``you are in the kitchen``: the room the robot is in is that one."""
+        return GoalPredicate(CURRENT, children[0])
 
     def existence(self, meta: Meta, children: list[Any]) -> GoalPredicate:
         return GoalPredicate(EXISTS, children[0])

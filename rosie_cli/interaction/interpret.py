@@ -342,7 +342,7 @@ class Interpreter:
             command = message.command if isinstance(message, Conditional) else message
             bound = Bound()
             sub = self._subtask_op(command, bound)
-            condition = self.g.condition(message.condition, bound) \
+            condition = [f for c in message.conditions for f in self.g.condition(c, bound)] \
                 if isinstance(message, Conditional) else []
 
             def learn_step() -> None:

@@ -23,7 +23,6 @@ from rosie_cli.memory.vocabulary import BLOCKS
 from rosie_cli.memory.vocabulary import StateWord as S
 from rosie_cli.tasks.innate.base import Family, GoalSpec, InnateTask, Strategy, Variant
 from rosie_cli.tasks.innate.doorways import closed_door_at, opening_step
-from rosie_cli.tasks.tcn import GoalMode
 from rosie_cli.tasks.innate.hooks import (
     MotorCall,
     MotorContext,
@@ -33,6 +32,7 @@ from rosie_cli.tasks.innate.hooks import (
     coordinate,
     point,
 )
+from rosie_cli.tasks.tcn import GoalMode
 from rosie_cli.world.types import MotorCommand
 
 #: Within this distance (m) of a waypoint, the robot counts as being at it.
