@@ -162,6 +162,9 @@ class Agent:
         if pause.kind is PauseKind.KEEPING:
             self._keep(segment)
             return
+        if pause.kind is PauseKind.WAIT_TO_BEGIN:
+            self._keep(segment, self.words.waiting_to_begin(segment.begin))
+            return
         if pause.kind is PauseKind.ASK_LIST_ITEM:
             item = Segment(Purpose.LEARN_LIST_ITEM, Satisfaction.LEARNING_EVENT, segment.op,
                            segment.depth)
@@ -189,11 +192,16 @@ class Agent:
         self.discourse.push(question)
         self.events.emit(AgentSaid(text, question.question))
 
-    def _keep(self, segment: TaskSegment) -> None:
-        """The goal to keep holds: wait for the instructor or the world (saying so once, and
-        again after acting to restore it)."""
+    def _keep(self, segment: TaskSegment, words: str | None = None) -> None:
+        """The goal to keep holds (or the task waits to begin): wait for the instructor or
+        the world (saying so once, and again after acting to restore it)."""
         self.discourse.push(Segment(Purpose.KEEP_GOAL, Satisfaction.LEARNING_EVENT, segment.op,
                                     segment.depth))
+        if words is not None:
+            if not segment.said_waiting:
+                segment.said_waiting = True
+                self.events.emit(AgentSaid(words))
+            return
         if not segment.keeping:
             segment.keeping = True
             self.events.emit(AgentSaid(self.words.keeping(segment.op)))

@@ -66,6 +66,23 @@ class Measure:
         return f"{self.value:g} {unit}"
 
 
+class StartKind(StrEnum):
+    AFTER = "after"
+    AT = "at"
+    WHEN = "when"
+
+
+@dataclass(frozen=True)
+class Start:
+    """When a task begins (ch. 9.3): after a delay, at a time of day (``"8:15"``, 24-hour), or
+    when a condition is perceived."""
+
+    kind: StartKind
+    delay: Measure | None = None
+    clock: str | None = None
+    condition: GoalPredicate | None = None
+
+
 @dataclass(frozen=True)
 class Command:
     """An imperative: ``verb`` is the canonical task word (``move``, ``pick-up``, ``turn-on``).
@@ -94,6 +111,8 @@ class Command:
     duration: Measure | None = None
     #: "Keep the door closed.": the state the object is to be in (its relation in the task)
     state: str | None = None
+    #: "After thirty seconds, ...": when the task begins
+    start: Start | None = None
     #: "Fill the mug with water.": the substance (a mass noun, a constant: not an entity)
     substance: str | None = None
 

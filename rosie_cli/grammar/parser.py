@@ -17,7 +17,7 @@ from rosie_cli.grammar.transformer import MessageBuilder
 
 WORD = re.compile(r"[a-z0-9][a-z0-9'-]*(?:\.\d+)?")
 NUMBER = re.compile(r"\d+(?:\.\d+)?")
-ALLOWED = re.compile(r"""[a-z0-9'\s.,!?"_-]""")
+ALLOWED = re.compile(r"""[a-z0-9'\s.,!?"_:-]""")
 _CURLY_QUOTES = str.maketrans({"\u201c": '"', "\u201d": '"'})
 
 COMMAND_EXAMPLES = ("Move the fork onto the table.", "Pick up the green mug.", "Open the fridge.")

@@ -28,6 +28,8 @@ from rosie_cli.grammar.messages import (
     NounPhrase,
     Placement,
     RelationPhrase,
+    Start,
+    StartKind,
     Statement,
     Unknown,
     YesNo,
@@ -116,9 +118,30 @@ class MessageBuilder(ClauseBuilder):
 
     def command(self, meta: Meta, children: list[Any]) -> Command:
         parts = self._strip(children)
-        action: Command = parts[0]
-        until = parts[1] if len(parts) > 1 else None
-        return replace(action, until=until, text=self.sentence)
+        start = next((p for p in parts if isinstance(p, Start)), None)
+        action: Command = next(p for p in parts if isinstance(p, Command))
+        until = next((p for p in parts if isinstance(p, GoalPredicate)), None)
+        return replace(action, until=until, start=start, text=self.sentence)
+
+    def after_start(self, meta: Meta, children: list[Any]) -> Start:
+        return Start(StartKind.AFTER, delay=children[0])
+
+    def at_start(self, meta: Meta, children: list[Any]) -> Start:
+        """``At 8:15``, ``at 8:15 pm``: a time of day, read as 24-hour ``HH:MM``."""
+        text = str(children[0])
+        clock, _, half = text.partition(" ")
+        hours, minutes = (int(p) for p in clock.split(":"))
+        if hours > 23 or minutes > 59 or (half and not 1 <= hours <= 12):
+            raise ParseError(f"{text} is not a time of day.", text=self.sentence,
+                             examples=("At 8:15, scan.", "At 15:45, scan."))
+        if half == "pm" and hours < 12:
+            hours += 12
+        elif half == "am" and hours == 12:
+            hours = 0
+        return Start(StartKind.AT, clock=f"{hours:02d}:{minutes:02d}")
+
+    def when_start(self, meta: Meta, children: list[Any]) -> Start:
+        return Start(StartKind.WHEN, condition=children[0])
 
     def bare_action(self, meta: Meta, children: list[Any]) -> Command:
         (verb,) = children

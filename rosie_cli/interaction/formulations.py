@@ -35,6 +35,10 @@ class Formulations:
         segment = self.agent.executor.stack.top
         assert segment is not None
         tcn = self.agent.tcns[segment.task]
+        if isinstance(message, Done) and segment.begin is not None:
+            raise DialogueError("I haven't begun yet: I wait for what you said to start on. "
+                                "Say \"Stop.\" to give the task up.", text=_text(message),
+                                examples=("Stop.",))
         if isinstance(message, Done):
             def let_go() -> None:
                 if not tcn.successors(segment.goal):

@@ -35,6 +35,7 @@ from rosie_cli.interaction.discourse import Purpose, Satisfaction, Segment
 from rosie_cli.interaction.formulations import Formulations
 from rosie_cli.interaction.grounding import Bound, Grounder
 from rosie_cli.interaction.reference import Referent
+from rosie_cli.interaction.starts import begin_op
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.vocabulary import EVENT
@@ -222,6 +223,7 @@ class Interpreter:
     def _new_task(self, command: Command) -> Commit:
         bound = Bound()
         op = self.g.task_op(command, bound)
+        begin = begin_op(self.g, command, bound, self.agent.body.sensors.seconds_of_day())
 
         def commit() -> None:
             if op.task not in BY_HANDLE:  # what earlier commands thought is done with
@@ -236,7 +238,7 @@ class Interpreter:
             self.g.mention(bound)
             self.agent.discourse.push(Segment(Purpose.EXECUTE_TASK, Satisfaction.ACTION_EVENT,
                                               ground))
-            self.agent.executor.start(ground)
+            self.agent.executor.start(ground).begin = begin(bound) if begin else None
         return commit
 
     def _from(self, op: Op) -> None:

@@ -101,6 +101,13 @@ class Words:
             parts.append(self._the(arg.value))
         return " ".join(parts)
 
+    def waiting_to_begin(self, begin: Op | None) -> str:
+        """That the task begins when what it waits for is seen (a start clause, ch. 9.3)."""
+        clause = begin.args[0] if begin is not None and begin.args else None
+        if clause is None or clause.value not in self.describer.memory:
+            return "I'll begin when it happens."
+        return f"I'll begin when {self._the(clause.value)} is {clause.relation}."
+
     def keeping(self, op: Op) -> str:
         """That the goal being kept holds, and until when the agent keeps it (ch. 8.1.2)."""
         until, duration = op.arg("until"), op.arg(FOR)

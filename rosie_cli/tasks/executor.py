@@ -32,7 +32,7 @@ from rosie_cli.tasks.mind import Outcome
 from rosie_cli.tasks.procedures import Procedures
 from rosie_cli.tasks.retrospect import Retrospection
 from rosie_cli.tasks.runtime import Runtime
-from rosie_cli.tasks.stack import Problem, TaskSegment, TaskStack
+from rosie_cli.tasks.stack import BEGIN_WHEN_TASK, Problem, TaskSegment, TaskStack
 from rosie_cli.tasks.tcn import START, TERMINAL
 from rosie_cli.world.types import Failure
 
@@ -51,6 +51,8 @@ class PauseKind(StrEnum):
     KEEPING = "keeping"
     #: a to-do list being taught has all its tasks done so far: the next one, or its end
     ASK_LIST_ITEM = "ask-list-item"
+    #: the task begins when something is seen to hold, and it does not yet
+    WAIT_TO_BEGIN = "wait-to-begin"
     STOPPED = "stopped"
     GAVE_UP = "gave-up"
 
@@ -127,6 +129,8 @@ class Executor:
 
     # ---- the cycle ----------------------------------------------------------------------
     def _cycle(self, segment: TaskSegment) -> Pause | None:
+        if segment.begin is not None:
+            return self._begin(segment)
         if self._end_clause_reached():
             return None
         if segment.decisions == 1 and not segment.executed:
@@ -194,6 +198,29 @@ class Executor:
                 self.finish(segment)
                 return True
         return False
+
+    def _begin(self, segment: TaskSegment) -> Pause | None:
+        """The task's start clause first: a wait of so long (a primitive), or, until the
+        condition is seen to hold, looking at what it names and waiting for the world (the
+        experimenter's change, or the instructor) like a goal that is kept."""
+        op = segment.begin
+        assert op is not None
+        if op.task != BEGIN_WHEN_TASK:
+            segment.begin = None
+            self._act(op)
+            self.rt.body.perceive()
+            return None
+        clause = op.args[0]
+        if _holds(clause, self.rt.memory.state(), self._unseeable):
+            segment.begin = None
+            return None
+        look = Op("view1", (Arg("arg1", clause.value),))
+        if Fact("visible", (clause.value,)) not in self.rt.memory.state() and \
+                not segment.keeping and clause.value in self.rt.memory:
+            segment.keeping = True  # looks once per wait, then waits
+            self.start(look).modifier = True
+            return None
+        return Pause(PauseKind.WAIT_TO_BEGIN, segment)
 
     def ending(self) -> bool:
         """Whether a task on the stack has reached its end clause (its time is up)."""
@@ -325,6 +352,8 @@ class Executor:
             self.retro.after_task(segment)
         self.rt.events.emit(TaskEnded(segment.depth, segment.label, failed))
         parent = self.stack.top
+        if segment.modifier and parent is not None:  # part of the start clause, no step
+            return
         inner = segment.problem or Problem(segment.op, segment.last_failure)
         if inner.failure is None and inner.blocker is None and self._cause is not None:
             # it failed for no reason of its own (a step it gave up on): the last command

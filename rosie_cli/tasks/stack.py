@@ -29,6 +29,11 @@ class Problem:
         return Problem(op, self.failure, self.blocker, self.obstructed)
 
 
+#: The pseudo-operator of a start clause's condition ("When the fridge is closed, ..."): not a
+#: task; the executor waits, looking, until its until-argument holds.
+BEGIN_WHEN_TASK = "begin-when"
+
+
 @dataclass
 class TaskSegment:
     """A task being executed: its operator, current goal and what happened under it."""
@@ -79,6 +84,13 @@ class TaskSegment:
     keeping: bool = False
     #: the current goal is a to-do list being taught: more tasks may come until its end
     listing: bool = False
+    #: what to do before the task begins (its start clause, ch. 9.3): a wait, or
+    #: ``BEGIN_WHEN_TASK(until(...))``, to wait until the condition is seen
+    begin: Op | None = None
+    #: this task is its parent's start clause: done, it is no step of the parent
+    modifier: bool = False
+    #: the agent said what it waits for before it begins
+    said_waiting: bool = False
 
     @property
     def task(self) -> str:

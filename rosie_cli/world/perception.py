@@ -94,6 +94,10 @@ class Perception:
         """The simulated time (the robot's own clock, not a percept)."""
         return self._clock.now_s
 
+    def seconds_of_day(self) -> float:
+        """The time of day on the robot's clock (``!set-time`` sets it), in seconds."""
+        return self._clock.seconds_of_day()
+
     def frame(self) -> PerceptFrame:
         """One perceptual update: the robot, the view volume and everything visible now."""
         view = self.view()
