@@ -113,6 +113,8 @@ class Command:
     state: str | None = None
     #: "After thirty seconds, ...": when the task begins
     start: Start | None = None
+    #: "... three times": how often the whole task is done (its arguments the same)
+    times: int = 1
     #: "Fill the mug with water.": the substance (a mass noun, a constant: not an entity)
     substance: str | None = None
 

@@ -50,6 +50,10 @@ class _Of:
         self.np = np
 
 
+#: the most times a task is repeated ("... a hundred times")
+MAX_TIMES = 100
+
+
 @v_args(meta=True)
 class MessageBuilder(ClauseBuilder):
     """Builds the message of one sentence; ``sentence`` is the original text (for spans)."""
@@ -121,7 +125,20 @@ class MessageBuilder(ClauseBuilder):
         start = next((p for p in parts if isinstance(p, Start)), None)
         action: Command = next(p for p in parts if isinstance(p, Command))
         until = next((p for p in parts if isinstance(p, GoalPredicate)), None)
-        return replace(action, until=until, start=start, text=self.sentence)
+        times = next((p for p in parts if isinstance(p, int)), 1)
+        return replace(action, until=until, start=start, times=times, text=self.sentence)
+
+    def times(self, meta: Meta, children: list[Any]) -> int:
+        """``three times``, ``for 3 times``, ``twice``: a whole number from 1 to 100."""
+        (number,) = children
+        if number.type == "TWICE":
+            return 2
+        value = str(number) if number.type == "DIGITS" else self._word(WordClass.NUMBER, number)
+        count = float(value)
+        if not count.is_integer() or not 1 <= count <= MAX_TIMES:
+            raise ParseError(f"I can do a task from 1 to {MAX_TIMES} times, not {value}.",
+                             text=self.sentence, examples=("Turn left four times.",))
+        return int(count)
 
     def after_start(self, meta: Meta, children: list[Any]) -> Start:
         return Start(StartKind.AFTER, delay=children[0])

@@ -238,7 +238,9 @@ class Interpreter:
             self.g.mention(bound)
             self.agent.discourse.push(Segment(Purpose.EXECUTE_TASK, Satisfaction.ACTION_EVENT,
                                               ground))
-            self.agent.executor.start(ground).begin = begin(bound) if begin else None
+            segment = self.agent.executor.start(ground)
+            segment.begin = begin(bound) if begin else None
+            segment.again = command.times - 1
         return commit
 
     def _from(self, op: Op) -> None:

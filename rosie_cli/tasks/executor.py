@@ -346,11 +346,15 @@ class Executor:
         self._renamed[old] = new
 
     def finish(self, segment: TaskSegment, failed: bool = False) -> None:
-        """Pop a task that reached its terminal goal (or failed) and tell its parent."""
+        """Pop a task that reached its terminal goal (or failed) and tell its parent; a task
+        to be done again starts again (its arguments the same)."""
         self.stack.pop()
         if not failed:
             self.retro.after_task(segment)
         self.rt.events.emit(TaskEnded(segment.depth, segment.label, failed))
+        if segment.again > 0 and not failed:
+            self.start(segment.op).again = segment.again - 1
+            return
         parent = self.stack.top
         if segment.modifier and parent is not None:  # part of the start clause, no step
             return

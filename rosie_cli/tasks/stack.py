@@ -91,6 +91,8 @@ class TaskSegment:
     modifier: bool = False
     #: the agent said what it waits for before it begins
     said_waiting: bool = False
+    #: how many more times the whole task is to be done ("... three times", ch. 9.5)
+    again: int = 0
 
     @property
     def task(self) -> str:
