@@ -225,7 +225,8 @@ class Grounder:
         if tcn is None:
             return
         expected = set(tcn.signature())
-        given = {a.role for a in op.args}
+        # an end clause the task was not taught with is a modifier, not an argument (ch. 9.3)
+        given = {a.role for a in op.args} - (END_ROLES - expected)
         if innate := BY_WORD.get(command.verb):
             allowed = [{a.role for a in v.op.args} for v in innate.variants]
             if given in allowed:
@@ -374,6 +375,11 @@ class Grounder:
     def ensure_tcn(self, verb: str, op: Op) -> None:
         if op.task not in self.agent.tcns:
             self.agent.tcns[op.task] = teach.new_tcn(verb, op)
+
+
+#: The roles of end clauses ("until the meeting is over", "for three minutes"): the executor
+#: ends any task by them.
+END_ROLES = frozenset({"until", FOR})
 
 
 def _handle(value: str, bound: Bound) -> str:

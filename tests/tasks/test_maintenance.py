@@ -134,3 +134,14 @@ def test_follow_is_innate_and_goes_after_someone_who_moves(annex: Session) -> No
     assert said(events)[-1].startswith("I'll keep it so")
     events = annex.say("You are done.")
     assert said(events)[-1] == "I'm ready for a new task."
+
+
+def test_an_end_clause_it_was_not_taught_with_ends_a_taught_task(annex: Session) -> None:
+    annex.say("Keep the door open.")
+    annex.say("The goal is that the door is always open.")
+    annex.say("You are done.")
+    events = annex.say("Keep the door open until the lecture is over.")
+    assert "What is the next goal" not in " ".join(said(events)) and annex.waiting
+    assert said(events)[-1] == "I'll keep it so until the lecture is over."
+    events = annex.say("The lecture is over.")
+    assert said(events)[-1] == "I'm ready for a new task." and not annex.waiting
