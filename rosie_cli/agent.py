@@ -210,7 +210,13 @@ class Agent:
         """The experimenter changed the world: a task keeping its goal looks (one perceptual
         update) and acts again if the goal no longer holds; otherwise nothing happens."""
         waiting = self.discourse.waiting
-        if waiting is None or not len(self.executor.stack):
+        if not len(self.executor.stack):  # idle: something to do whenever it is seen?
+            if waiting is None and self.rules.of_kind(RuleKind.OPPORTUNISTIC):
+                self.body.perceive()
+                if self.executor.opportunity():
+                    self.resume()
+            return
+        if waiting is None:
             return
         if waiting.purpose is not Purpose.KEEP_GOAL and not self.executor.ending():
             return  # a question stays asked, unless the task it is for is over (its time)

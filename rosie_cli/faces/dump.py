@@ -32,6 +32,8 @@ def action_text(rule: Rule) -> str:
         for e in rule.effects:
             effects += [f"+{f}" for f in e.add] + [f"-{f}" for f in e.delete]
         return f"{rule.op} => " + " ".join(effects)
+    if rule.kind is RuleKind.OPPORTUNISTIC:
+        return f"interrupt with {rule.op}"
     return f"propose {rule.op}"
 
 

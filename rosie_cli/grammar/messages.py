@@ -237,6 +237,16 @@ class YesNo:
 
 
 @dataclass(frozen=True)
+class Opportunistic:
+    """``Whenever <conditions>, <command>``: a task to do at any decision point of any task
+    when the conditions hold, interrupting it (ch. 9.4.4)."""
+
+    conditions: tuple[GoalPredicate, ...]
+    command: Command
+    text: str = ""
+
+
+@dataclass(frozen=True)
 class ListStart:
     """``Complete the following tasks.``: the tasks that follow, until the end of the list, are
     one goal, done in any order (ch. 8.2.1)."""
@@ -252,4 +262,4 @@ class ListEnd:
 
 
 Message = (Command | Conditional | GoalDescription | Statement | Done | YesNo | Unknown
-           | Answer | Placement | NewVerb | ListStart | ListEnd)
+           | Answer | Placement | NewVerb | ListStart | ListEnd | Opportunistic)

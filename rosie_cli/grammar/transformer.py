@@ -26,6 +26,7 @@ from rosie_cli.grammar.messages import (
     Measure,
     Message,
     NounPhrase,
+    Opportunistic,
     Placement,
     RelationPhrase,
     Start,
@@ -66,7 +67,8 @@ class MessageBuilder(ClauseBuilder):
     def build(self, tree: Tree) -> Message:
         message = self.transform(tree)
         if not isinstance(message, Command | Conditional | GoalDescription | Statement | Done
-                          | YesNo | Unknown | Answer | Placement | ListStart | ListEnd):
+                          | YesNo | Unknown | Answer | Placement | ListStart | ListEnd
+                          | Opportunistic):
             raise ParseError("I could not make sense of that sentence.", text=self.sentence)
         return message
 
@@ -270,6 +272,10 @@ class MessageBuilder(ClauseBuilder):
         *conditions, command = children
         return Conditional(conditions[0], command, text=self.sentence,
                            also=tuple(conditions[1:]))
+
+    def opportunistic(self, meta: Meta, children: list[Any]) -> Opportunistic:
+        *conditions, command = children
+        return Opportunistic(tuple(conditions), command, text=self.sentence)
 
     def category(self, meta: Meta, children: list[Any]) -> GoalPredicate:
         """``the cup is a utensil``, ``the drink is water``: what kind of thing it is."""

@@ -23,6 +23,7 @@ from rosie_cli.grammar.messages import (
     ListStart,
     Message,
     NewVerb,
+    Opportunistic,
     Statement,
     Unknown,
     YesNo,
@@ -34,6 +35,7 @@ from rosie_cli.interaction.clarify import Clarifier, Unclear
 from rosie_cli.interaction.discourse import Purpose, Satisfaction, Segment
 from rosie_cli.interaction.formulations import Formulations
 from rosie_cli.interaction.grounding import Bound, Grounder
+from rosie_cli.interaction.opportunities import opportunity_rule, variablized
 from rosie_cli.interaction.reference import Referent
 from rosie_cli.interaction.starts import begin_op
 from rosie_cli.memory.facts import Fact, State
@@ -82,6 +84,8 @@ class Interpreter:
         if waiting is not None and isinstance(message, Command) and message.verb == "stop" \
                 and message.object is None:
             return self.agent.stop
+        if isinstance(message, Opportunistic):
+            return self._opportunistic(message)
         if waiting is None:
             if isinstance(message, Command):
                 return self._new_task(message)
@@ -242,6 +246,22 @@ class Interpreter:
             segment.begin = begin(bound) if begin else None
             segment.again = command.times - 1
         return commit
+
+    def _opportunistic(self, message: Opportunistic) -> Commit:
+        """A standing instruction, at any time: learned at once, tried at every decision."""
+        bound = Bound()
+        facts, op, variables = opportunity_rule(self.g, message, bound)
+        if op.task not in self.agent.tcns:
+            verb = message.command.verb
+            raise DialogueError(f"I don't know how to {verb} yet: teach me first, then tell "
+                                f"me when to do it.", text=message.text,
+                                examples=(f"{verb.capitalize()} the fork.",))
+
+        def learn() -> None:
+            self.g.create(bound)
+            self.agent.runtime.learn(variablized(facts, op, variables, bound))
+            self.agent.events.emit(AgentSaid(templates.NOTED))
+        return learn
 
     def _from(self, op: Op) -> None:
         """"Fetch a radio from the eastern sentry-post": a thing not seen yet is believed to

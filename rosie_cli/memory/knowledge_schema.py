@@ -43,7 +43,7 @@ class EdgeKind(StrEnum):
 FIXED_NODES = {NodeKind.TASK: TASK, NodeKind.START: START, NodeKind.TERMINAL: TERMINAL}
 #: Rule kinds whose action is an operator, and the one whose action is a next goal
 OP_KINDS = frozenset({RuleKind.SUBTASK_PROPOSAL, RuleKind.POLICY, RuleKind.TASK_PROPOSAL,
-                      RuleKind.ACTION_MODEL})
+                      RuleKind.ACTION_MODEL, RuleKind.OPPORTUNISTIC})
 
 
 def describe(value: object) -> str:

@@ -25,6 +25,8 @@ class RuleKind(StrEnum):
     POLICY = "policy"
     TASK_PROPOSAL = "task-proposal"
     ACTION_MODEL = "action-model"
+    #: "Whenever you see a fire, then raise a fire-alarm." (ch. 9.4.4): at any decision point
+    OPPORTUNISTIC = "opportunistic"
 
 
 #: Kinds indexed by the task they propose or model rather than by the task they run in.

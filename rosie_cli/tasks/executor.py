@@ -15,6 +15,7 @@ from enum import StrEnum
 
 from rosie_cli.events import AgentSaid, Note, TaskEnded, TaskStarted
 from rosie_cli.memory.facts import Fact, State
+from rosie_cli.memory.procedural import RuleKind
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.vocabulary import BLOCKS, EVENT, FOR
 from rosie_cli.tasks.decide import Choice, Decider, How
@@ -84,6 +85,8 @@ class Executor:
         self._renamed: dict[str, str] = {}
         #: the last command that failed, since the last one that succeeded
         self._cause: Problem | None = None
+        #: opportunistic tasks started, each once
+        self.seized: set[Op] = set()
 
     # ---- entry points -------------------------------------------------------------------
     def start(self, op: Op) -> TaskSegment:
@@ -109,6 +112,8 @@ class Executor:
                 self.abandon()
                 return Pause(PauseKind.GAVE_UP, outermost)
             budget -= 1
+            if self.opportunity():
+                continue
             top.decisions += 1
             pause = self._cycle(top)
             if self.interrupted() and self.stack.top is not None:  # asked to stop meanwhile
@@ -196,6 +201,26 @@ class Executor:
                 while self.stack.top is not segment:
                     self.finish(self.stack.top)  # type: ignore[arg-type]
                 self.finish(segment)
+                return True
+        return False
+
+    def opportunity(self) -> bool:
+        """Start an opportunistic task whose conditions hold now (ch. 9.4.4), once for each
+        situation: it interrupts the current task, which resumes after it; it is no step of
+        that task, so retrospective learning ignores it."""
+        rules = self.rt.rules.of_kind(RuleKind.OPPORTUNISTIC)
+        if not rules:
+            return False
+        state = self.rt.memory.state()
+        for rule in rules:
+            assert rule.op is not None
+            for bindings in rule.matches(state):
+                op = rule.op.substitute(bindings)
+                if op.variables() or op in self.seized or any(s.op == op for s in self.stack):
+                    continue
+                self.seized.add(op)
+                self.rt.rules.note_fired(rule)
+                self.start(op).modifier = True
                 return True
         return False
 

@@ -77,7 +77,7 @@ def test_a_string_with_brackets_is_not_nesting() -> None:
     (lambda d: d["rules"].__setitem__(2, "a rule"), "rules[2]: expected a table, got a string"),
     (lambda d: d["rules"][1].update(kind="bogus"),
      "rules[1].kind: expected one of goal-elaboration, select-next-goal, subtask-proposal, "
-     "policy, task-proposal, action-model, got 'bogus'"),
+     "policy, task-proposal, action-model, opportunistic, got 'bogus'"),
     (lambda d: d["rules"][0]["condition"]["positive"].append([]),
      "rules[0].condition.positive[", ),
     (lambda d: d["tasks"][0]["graph"]["nodes"][1].update(slot_type=7),

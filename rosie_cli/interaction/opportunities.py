@@ -1,0 +1,69 @@
+"""Opportunistic tasks (ch. 9.4.4): "Whenever you see a fire, then raise a fire-alarm." A rule
+(kind opportunistic) that the executor tries at every decision point of any task, and when the
+world changes while the agent is idle: when its conditions hold it interrupts the current task
+with its own, then the current task resumes. It is learned from the sentence directly: what the
+conditions describe becomes variables (what an indefinite "a fire", and "it" or the same words
+in the command, refer to), anything else stays the entity it is; the dissertation instead
+imagines the situation and chunks the proposal, which gives the same rule."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from rosie_cli.errors import DialogueError
+from rosie_cli.grammar.messages import Opportunistic
+from rosie_cli.interaction.grounding import Bound, Grounder
+from rosie_cli.interaction.reference import Referent
+from rosie_cli.memory.facts import Fact
+from rosie_cli.memory.matcher import Condition
+from rosie_cli.memory.procedural import Rule, RuleKind
+from rosie_cli.memory.schema import Arg, Op
+from rosie_cli.tasks.innate.communication import description_fact
+
+PRONOUNS = frozenset({"it", "them"})
+
+
+def opportunity_rule(g: Grounder, message: Opportunistic, bound: Bound) -> tuple[
+        list[Fact], Op, dict[int, str]]:
+    """The condition facts and the command over ``bound``'s placeholders (``#i``), and which
+    placeholders become variables."""
+    facts = [f for c in message.conditions for f in g.condition(c, bound)]
+    described = len(bound.referents)
+    if not described:
+        raise DialogueError("Whenever what happens? Name something I can see.",
+                            text=message.text,
+                            examples=("Whenever you see a fire, then raise the alarm.",))
+    command = message.command
+    if command.object is not None and command.object.text.lower() in PRONOUNS:
+        command = replace(command, object=message.conditions[0].subject)  # "pick it up"
+    op = g.task_op(command, bound)
+    variables = {i: f"?w{i + 1}" for i in range(described)}
+    for i in range(described, len(bound.referents)):
+        referent = bound.referents[i]
+        same = next((j for j in range(described) if _same(bound.referents[j], referent)), None)
+        if same is not None:
+            variables[i] = variables[same]
+    return facts, op, variables
+
+
+def _same(a: Referent, b: Referent) -> bool:
+    """The command's thing is the condition's: the same entity, or the same new words."""
+    return a.handle == b.handle if a.handle is not None else b.handle is None and \
+        a.words == b.words
+
+
+def variablized(facts: list[Fact], op: Op, variables: dict[int, str], bound: Bound) -> Rule:
+    """The rule, once the referents that stay entities are made (``bound.handles``)."""
+    def term(value: str) -> str:
+        if not value.startswith("#"):
+            return value
+        index = int(value[1:])
+        return variables.get(index, bound.handles[index])
+
+    described = [description_fact(w, variables[i]) for i in sorted(set(variables))
+                 if i < len(bound.referents) and variables[i] == f"?w{i + 1}"
+                 for w in bound.referents[i].words]
+    positive = (*described, *(Fact(f.name, tuple(term(a) for a in f.args)) for f in facts))
+    template = Op(op.task, tuple(Arg(a.role, term(a.value), a.relation) for a in op.args))
+    return Rule(RuleKind.OPPORTUNISTIC, f"opportunistic*{op.task}*1", Condition(positive),
+                op=template)
