@@ -40,8 +40,9 @@ __all__ = ["FORMAT", "MAX_DEPTH", "VERSION", "Knowledge", "check_writable", "loa
 
 FORMAT = "rosie-cli-knowledge"
 #: 3: words taught as verbs ("verbs"); versions 1 and 2 files (without them) are read as well.
-#: 4: a message's sentence is the fact ``says`` (``sentence`` before; read as ``says``)
-VERSION = 4
+#: 4: a message's sentence is the fact ``says`` (``sentence`` before; read as ``says``).
+#: 5: opportunistic rules ("Whenever ..."); goal nodes may carry ``mode`` and ``composite``
+VERSION = 5
 #: How deeply lists and tables may nest (real files: 9)
 MAX_DEPTH = 32
 
