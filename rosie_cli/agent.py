@@ -30,7 +30,7 @@ from rosie_cli.memory.semantic import NAME_KEY, Building, Edge, SemanticEdges
 from rosie_cli.memory.working import WorkingMemory
 from rosie_cli.tasks.body import Body, Robot, Sensors
 from rosie_cli.tasks.compile import subtask_rule
-from rosie_cli.tasks.executor import Executor, PauseKind
+from rosie_cli.tasks.executor import Executor, Pause, PauseKind
 from rosie_cli.tasks.innate import BY_HANDLE, INNATE_TASKS
 from rosie_cli.tasks.innate.base import Family, build_rules, build_tcn, executed_fact
 from rosie_cli.tasks.mind import Mind
@@ -161,20 +161,17 @@ class Agent:
         assert segment is not None
         if pause.kind is PauseKind.KEEPING:
             self._keep(segment)
-            return
-        if pause.kind is PauseKind.WAIT_TO_BEGIN:
+        elif pause.kind is PauseKind.WAIT_TO_BEGIN:
             self._keep(segment, self.words.waiting_to_begin(segment.begin))
-            return
-        if pause.kind is PauseKind.ASK_LIST_ITEM:
-            item = Segment(Purpose.LEARN_LIST_ITEM, Satisfaction.LEARNING_EVENT, segment.op,
-                           segment.depth)
-            self.discourse.push(item)
-            self.events.emit(AgentSaid(templates.LIST_ITEM_QUESTION, item.question))
-            return
-        if pause.kind is PauseKind.AWAIT_ANSWER:
+        elif pause.kind is PauseKind.AWAIT_ANSWER:
             self.discourse.push(Segment(Purpose.GET_ANSWER, Satisfaction.LEARNING_EVENT,
                                         segment.op, segment.depth, pause.about))
-            return
+        else:
+            self._ask(pause, segment)
+
+    def _ask(self, pause: Pause, segment: TaskSegment) -> None:
+        """A question to the instructor: help to find something, the next goal or subtask,
+        the next task of a to-do list."""
         if pause.kind is PauseKind.ASK_FIND_HELP and pause.about is not None:
             question = Segment(Purpose.GET_FIND_HELP, Satisfaction.LEARNING_EVENT, segment.op,
                                segment.depth, pause.about)
@@ -184,10 +181,12 @@ class Agent:
                                                 named=self.memory.name_of(pause.about) is not None)
             self.events.emit(AgentSaid(text, question.question))
             return
-        purpose, text = (
-            (Purpose.LEARN_NEXT_GOAL, templates.next_goal_question(segment.task))
-            if pause.kind is PauseKind.ASK_NEXT_GOAL
-            else (Purpose.LEARN_NEXT_SUBTASK, self._next_subtask_question(segment)))
+        if pause.kind is PauseKind.ASK_LIST_ITEM:
+            purpose, text = Purpose.LEARN_LIST_ITEM, templates.LIST_ITEM_QUESTION
+        elif pause.kind is PauseKind.ASK_NEXT_GOAL:
+            purpose, text = Purpose.LEARN_NEXT_GOAL, templates.next_goal_question(segment.task)
+        else:
+            purpose, text = Purpose.LEARN_NEXT_SUBTASK, self._next_subtask_question(segment)
         question = Segment(purpose, Satisfaction.LEARNING_EVENT, segment.op, segment.depth)
         self.discourse.push(question)
         self.events.emit(AgentSaid(text, question.question))

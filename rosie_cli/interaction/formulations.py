@@ -1,6 +1,6 @@
 """What the instructor says while a goal is kept or a to-do list is taught (ch. 8.1.2, 8.2.1):
-"You are done." lets a kept goal go; a statement may be the event it waits for; a list's tasks
-come one by one until its end."""
+"You are done." lets a kept goal go; a statement may be the event it waits for ("The meeting
+is over.", which only the instructor can tell); a list's tasks come one by one until its end."""
 
 from __future__ import annotations
 
@@ -8,10 +8,14 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 from rosie_cli.errors import DialogueError
+from rosie_cli.events import AgentSaid
 from rosie_cli.grammar.messages import Command, Done, ListEnd, Message, Statement
+from rosie_cli.interaction import templates
 from rosie_cli.interaction.discourse import Satisfaction
 from rosie_cli.interaction.grounding import Bound, Grounder
+from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Op
+from rosie_cli.memory.vocabulary import EVENT
 from rosie_cli.tasks import teach
 
 if TYPE_CHECKING:
@@ -28,6 +32,26 @@ class Formulations:
         self.g = grounder
         self.statement = statement
         self.subtask_op = subtask_op
+
+    def event_statement(self, message: Statement, acknowledge: bool) -> Commit:
+        """``The meeting is over.``: what is so of an event, which only the instructor can
+        tell (what an until clause waits for)."""
+        p = message.predicate
+        referent = self.g.resolve(p.subject)
+        memory = self.agent.memory
+        if referent.handle is None or referent.handle not in memory or \
+                not memory.has(EVENT, referent.handle):
+            raise DialogueError("I can only be told where something is, or how an event I "
+                                "know of is (\"The meeting is over.\").", text=message.text,
+                                examples=("The stapler is in the copy room.",))
+        handle = referent.handle
+
+        def tell() -> None:
+            memory.add_fact(Fact(p.name, (handle,)))
+            self.agent.dialogue.mention(handle)
+            if acknowledge:
+                self.agent.events.emit(AgentSaid(templates.NOTED))
+        return tell
 
     def while_keeping(self, message: Message) -> Commit:
         """While the agent keeps a goal: "You are done." lets it go (the goal leads to the

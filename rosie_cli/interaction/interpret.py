@@ -35,7 +35,7 @@ from rosie_cli.interaction.clarify import Clarifier, Unclear
 from rosie_cli.interaction.discourse import Purpose, Satisfaction, Segment
 from rosie_cli.interaction.formulations import Formulations
 from rosie_cli.interaction.grounding import Bound, Grounder
-from rosie_cli.interaction.opportunities import opportunity_rule, variablized
+from rosie_cli.interaction.opportunities import standing
 from rosie_cli.interaction.reference import Referent
 from rosie_cli.interaction.starts import begin_op
 from rosie_cli.memory.facts import Fact, State
@@ -45,6 +45,7 @@ from rosie_cli.memory.working import EntityKind, Origin
 from rosie_cli.tasks import teach
 from rosie_cli.tasks.innate import BY_HANDLE
 from rosie_cli.tasks.innate.communication import MESSAGE
+from rosie_cli.tasks.stack import TaskSegment
 from rosie_cli.tasks.tcn import NEGATED, START, GoalMode
 
 if TYPE_CHECKING:
@@ -85,7 +86,7 @@ class Interpreter:
                 and message.object is None:
             return self.agent.stop
         if isinstance(message, Opportunistic):
-            return self._opportunistic(message)
+            return standing(self.agent, self.g, message)
         if waiting is None:
             if isinstance(message, Command):
                 return self._new_task(message)
@@ -148,7 +149,7 @@ class Interpreter:
     def _statement(self, message: Statement, acknowledge: bool = False) -> Commit:
         p = message.predicate
         if p.object is None and not p.negated and not p.always:
-            return self._event_statement(message, acknowledge)
+            return self.formulations.event_statement(message, acknowledge)
         if p.object is None or p.name not in ("in", "on") or p.negated or p.always:
             raise DialogueError("I can only be told where something is, e.g. \"The stapler "
                                 "is in the copy room.\"", text=message.text)
@@ -163,26 +164,6 @@ class Interpreter:
             told = self.g.materialize_fact(Fact(p.name, ("#0", "#1")), bound)
             self._believe(told)
             self.agent.dialogue.mention(told.args[0])
-            if acknowledge:
-                self.agent.events.emit(AgentSaid(templates.NOTED))
-        return tell
-
-    def _event_statement(self, message: Statement, acknowledge: bool) -> Commit:
-        """``The meeting is over.``: what is so of an event, which only the instructor can
-        tell (what an until clause waits for)."""
-        p = message.predicate
-        referent = self.g.resolve(p.subject)
-        memory = self.agent.memory
-        if referent.handle is None or referent.handle not in memory or \
-                not memory.has(EVENT, referent.handle):
-            raise DialogueError("I can only be told where something is, or how an event I "
-                                "know of is (\"The meeting is over.\").", text=message.text,
-                                examples=("The stapler is in the copy room.",))
-        handle = referent.handle
-
-        def tell() -> None:
-            memory.add_fact(Fact(p.name, (handle,)))
-            self.agent.dialogue.mention(handle)
             if acknowledge:
                 self.agent.events.emit(AgentSaid(templates.NOTED))
         return tell
@@ -247,22 +228,6 @@ class Interpreter:
             segment.again = command.times - 1
         return commit
 
-    def _opportunistic(self, message: Opportunistic) -> Commit:
-        """A standing instruction, at any time: learned at once, tried at every decision."""
-        bound = Bound()
-        facts, op, variables = opportunity_rule(self.g, message, bound)
-        if op.task not in self.agent.tcns:
-            verb = message.command.verb
-            raise DialogueError(f"I don't know how to {verb} yet: teach me first, then tell "
-                                f"me when to do it.", text=message.text,
-                                examples=(f"{verb.capitalize()} the fork.",))
-
-        def learn() -> None:
-            self.g.create(bound)
-            self.agent.runtime.learn(variablized(facts, op, variables, bound))
-            self.agent.events.emit(AgentSaid(templates.NOTED))
-        return learn
-
     def _from(self, op: Op) -> None:
         """"Fetch a radio from the eastern sentry-post": a thing not seen yet is believed to
         be in the place it is to come from."""
@@ -298,21 +263,7 @@ class Interpreter:
         assert segment is not None
         tcn = self.agent.tcns[segment.task]
         if isinstance(message, GoalDescription):
-            bound = Bound()
-            mode = GoalMode.AVOID if is_negative(message) else \
-                GoalMode.MAINTAIN if message.maintain else GoalMode.ACHIEVE
-            predicates = avoid_pattern(self.g, message, bound) if mode is GoalMode.AVOID \
-                else [self.g.predicate(p, bound) for p in message.predicates]
-
-            def learn_goal() -> None:
-                facts = [self.g.materialize_fact(f, bound) for f in predicates]
-                node = teach.learn_goal(tcn, segment.goal, segment.op, facts,
-                                        self.g.words(bound), message.only,
-                                        self._kinds(segment.op, segment.goal, facts), mode)
-                self.g.mention(bound)
-                self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
-                self.agent.executor.select_goal(segment, node)
-            return learn_goal
+            return self._goal(message, segment)
         if isinstance(message, Done):
             def learn_end() -> None:
                 teach.learn_terminal(tcn, segment.goal)
@@ -342,6 +293,26 @@ class Interpreter:
         raise DialogueError("I asked for the next goal or subtask.", text=_text(message),
                             examples=("The goal is that the fork is on the table.",
                                       "Pick up the fork.", "You are done."))
+
+    def _goal(self, message: GoalDescription, segment: TaskSegment) -> Commit:
+        """A goal node after the current one: to achieve, to keep ("always"), or that nothing
+        be so ("no objects are on the table")."""
+        tcn = self.agent.tcns[segment.task]
+        bound = Bound()
+        mode = GoalMode.AVOID if is_negative(message) else \
+            GoalMode.MAINTAIN if message.maintain else GoalMode.ACHIEVE
+        predicates = avoid_pattern(self.g, message, bound) if mode is GoalMode.AVOID \
+            else [self.g.predicate(p, bound) for p in message.predicates]
+
+        def learn_goal() -> None:
+            facts = [self.g.materialize_fact(f, bound) for f in predicates]
+            node = teach.learn_goal(tcn, segment.goal, segment.op, facts,
+                                    self.g.words(bound), message.only,
+                                    self._kinds(segment.op, segment.goal, facts), mode)
+            self.g.mention(bound)
+            self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
+            self.agent.executor.select_goal(segment, node)
+        return learn_goal
 
     def _kinds(self, op: Op, after: str, goal: list[Fact]) -> tuple[Fact, ...]:
         """What the first goal of a task is for: a person or a place among the arguments it

@@ -8,10 +8,14 @@ imagines the situation and chunks the proposal, which gives the same rule."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import replace
+from typing import TYPE_CHECKING
 
 from rosie_cli.errors import DialogueError
+from rosie_cli.events import AgentSaid
 from rosie_cli.grammar.messages import Opportunistic
+from rosie_cli.interaction import templates
 from rosie_cli.interaction.grounding import Bound, Grounder
 from rosie_cli.interaction.reference import Referent
 from rosie_cli.memory.facts import Fact
@@ -20,7 +24,28 @@ from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.tasks.innate.communication import description_fact
 
+if TYPE_CHECKING:
+    from rosie_cli.agent import Agent
+
 PRONOUNS = frozenset({"it", "them"})
+Commit = Callable[[], None]
+
+
+def standing(agent: Agent, g: Grounder, message: Opportunistic) -> Commit:
+    """A standing instruction, taken at any time: learned at once, tried at every decision."""
+    bound = Bound()
+    facts, op, variables = opportunity_rule(g, message, bound)
+    if op.task not in agent.tcns:
+        verb = message.command.verb
+        raise DialogueError(f"I don't know how to {verb} yet: teach me first, then tell "
+                            f"me when to do it.", text=message.text,
+                            examples=(f"{verb.capitalize()} the fork.",))
+
+    def learn() -> None:
+        g.create(bound)
+        agent.runtime.learn(variablized(facts, op, variables, bound))
+        agent.events.emit(AgentSaid(templates.NOTED))
+    return learn
 
 
 def opportunity_rule(g: Grounder, message: Opportunistic, bound: Bound) -> tuple[

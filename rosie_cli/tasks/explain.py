@@ -108,14 +108,8 @@ def backtrace(start: State, steps: list[Step], goal: Sequence[Fact],
                       None)
         pending.append((f, 0))
         if origin is not None:
-            explanation.used.add(origin)
             why = steps[origin].modelled.application.deleted[f]
-            pending.extend((p, origin) for p in why.present)
-            explanation.absent.extend(why.absent)
-            if origin not in done_steps:
-                done_steps.add(origin)
-                pending.extend((p, origin) for p in _step_dependencies(steps[origin],
-                                                                         explanation))
+            _through(steps, origin, why, explanation, done_steps, pending)
     seen: set[tuple[Fact, int]] = set()
     while pending:
         item = pending.pop()
@@ -128,16 +122,23 @@ def backtrace(start: State, steps: list[Step], goal: Sequence[Fact],
             if f in start and f not in explanation.support:
                 explanation.support.append(f)
             continue
-        why = steps[origin].modelled.application.added[f]
-        explanation.used.add(origin)
         explanation.literal.update(_effect_constants(steps[origin], f))
-        pending.extend((p, origin) for p in why.present)
-        explanation.absent.extend(why.absent)
-        if origin not in done_steps:
-            done_steps.add(origin)
-            pending.extend((p, origin) for p in _step_dependencies(steps[origin], explanation))
+        why = steps[origin].modelled.application.added[f]
+        _through(steps, origin, why, explanation, done_steps, pending)
     explanation.support.sort()
     return explanation
+
+
+def _through(steps: list[Step], origin: int, why: Why, explanation: Explanation,
+             done: set[int], pending: list[tuple[Fact, int]]) -> None:
+    """A fact the goal needed came from (or was taken away by) step ``origin``: what the step
+    needed for that, and, once per step, what the step itself needed."""
+    explanation.used.add(origin)
+    pending.extend((p, origin) for p in why.present)
+    explanation.absent.extend(why.absent)
+    if origin not in done:
+        done.add(origin)
+        pending.extend((p, origin) for p in _step_dependencies(steps[origin], explanation))
 
 
 def _effect_constants(step: Step, added: Fact) -> set[str]:

@@ -4,27 +4,16 @@ in the annex with tasks of our own; the list runs again with no question."""
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-from pathlib import Path
-
 import pytest
 
 from rosie_cli.errors import DialogueError
 from rosie_cli.events import AgentSaid, Event, QuestionKind, TaskStarted
-from rosie_cli.session import Session, SessionConfig
+from rosie_cli.session import Session
 from rosie_cli.tasks.tcn import NodeKind
 
-ANNEX = str(Path(__file__).parent.parent / "worlds" / "annex.world")
 LIST = ("Tidy the hallway.", "Complete the following tasks.", "Open the door.", "Scan.")
 
 
-@pytest.fixture
-def annex() -> Iterator[Session]:
-    made = Session(SessionConfig(world=ANNEX))
-    made.experiment("move robot wp02")  # the hallway, with the storage room's closed door
-    made.say("Scan.")
-    yield made
-    made.close()
 
 
 def said(events: list[Event]) -> list[AgentSaid]:

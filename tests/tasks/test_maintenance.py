@@ -6,26 +6,12 @@ the office, with wordings of our own."""
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-from pathlib import Path
-
 import pytest
 
 from rosie_cli.errors import DialogueError, InputError
 from rosie_cli.events import AgentSaid, Event, TaskEnded, TaskStarted
-from rosie_cli.session import Session, SessionConfig
+from rosie_cli.session import Session
 from rosie_cli.tasks.tcn import TERMINAL, GoalMode, NodeKind
-
-ANNEX = str(Path(__file__).parent.parent / "worlds" / "annex.world")
-
-
-@pytest.fixture
-def annex() -> Iterator[Session]:
-    made = Session(SessionConfig(world=ANNEX))
-    made.experiment("move robot wp02")  # the hallway, where the storage room's door is
-    made.say("Scan.")
-    yield made
-    made.close()
 
 
 def said(events: list[Event]) -> list[str]:

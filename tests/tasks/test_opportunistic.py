@@ -5,7 +5,6 @@ interrupts the current task, which then resumes, and it is done once for each th
 from __future__ import annotations
 
 from collections.abc import Iterator
-from pathlib import Path
 
 import pytest
 
@@ -13,12 +12,11 @@ from rosie_cli.errors import InputError
 from rosie_cli.events import AgentSaid, Event, TaskEnded, TaskStarted
 from rosie_cli.memory.procedural import RuleKind
 from rosie_cli.session import Session, SessionConfig
-
-ANNEX = str(Path(__file__).parent.parent / "worlds" / "annex.world")
+from tests.tasks.conftest import ANNEX
 
 
 @pytest.fixture
-def annex() -> Iterator[Session]:
+def annex() -> Iterator[Session]:  # the robot where the annex starts it (the study)
     made = Session(SessionConfig(world=ANNEX))
     yield made
     made.close()
