@@ -8,6 +8,8 @@ their default description (``garbage(?i1)``) and are bound by top-down anchoring
 
 from __future__ import annotations
 
+from typing import Any
+
 from rosie_cli.memory.facts import Fact, parse_fact
 from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.procedural import Rule, RuleKind
@@ -97,15 +99,32 @@ def next_goal_rules(tcn: TaskConceptNetwork, node: str) -> list[Rule]:
     rules = []
     sv = SlotVariables(tcn)
     for target, condition in tcn.successors(node):
-        facts = tuple(parse_fact(c) for c in condition or () if isinstance(c, str)
-                      and not c.startswith("not "))
-        terms = {t for f in facts for t in f.args}
-        when = Condition(sv.binding(terms) + tuple(sv.fact(f) for f in facts))
+        facts, negated = edge_condition(condition)
+        terms = {t for f in facts for t in f.args} | \
+            {t for conj in negated for f in conj for t in f.args}
+        when = Condition(sv.binding(terms) + tuple(sv.fact(f) for f in facts),
+                         tuple(tuple(sv.fact(f) for f in conj) for conj in negated))
         rules.append(Rule(RuleKind.SELECT_NEXT_GOAL,
                           f"select*{tcn.goal_handle(node)}*{tcn.goal_handle(target)}*1",
                           when, task=tcn.handle, goal=tcn.goal_handle(node),
                           next_goal=tcn.goal_handle(target)))
     return rules
+
+
+def edge_condition(condition: Any) -> tuple[tuple[Fact, ...], tuple[tuple[Fact, ...], ...]]:
+    """A ``next`` edge's condition as facts that must hold and conjunctions that must not
+    (stored as strings: ``utensil($1)``, ``not on($3, $2) and plate($3)``)."""
+    held: list[Fact] = []
+    negated: list[tuple[Fact, ...]] = []
+    for part in condition or ():
+        if not isinstance(part, str):
+            continue
+        if part.startswith(NEGATED):
+            negated.append(tuple(parse_fact(p.strip())
+                                 for p in part[len(NEGATED):].split(" and ")))
+        else:
+            held.append(parse_fact(part))
+    return tuple(held), tuple(negated)
 
 
 def subtask_rule(tcn: TaskConceptNetwork, node: str, preconditions: Rule | None) -> Rule:

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.matcher import match_all
-from rosie_cli.memory.procedural import RuleKind
+from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.vocabulary import IMAGINED, MENTAL_MODIFIERS, OUTCOMES
 from rosie_cli.memory.working import EntityKind, Origin
 from rosie_cli.tasks.compile import goal_rule, next_goal_rules
@@ -39,12 +39,21 @@ class GoalGraph:
             for rule in next_goal_rules(tcn, segment.goal):
                 self.rt.learn(rule)
         state = self.rt.state_with(segment.context())
-        for rule in self.rt.rules.get(RuleKind.SELECT_NEXT_GOAL, segment.task,
-                                      segment.goal_handle):
-            if next(rule.matches(state), None) is not None and rule.next_goal:
-                self.rt.rules.note_fired(rule)
-                return rule.next_goal[len(segment.task):]
-        return None
+        fitting = [rule for rule in self.rt.rules.get(RuleKind.SELECT_NEXT_GOAL, segment.task,
+                                                      segment.goal_handle)
+                   if rule.next_goal and next(rule.matches(state), None) is not None]
+        if not fitting:
+            return None
+        # an edge with conditions is more specific than one without (ch. 9.4.3): preferred
+        rule = next((r for r in fitting if tcn.conditioned(segment.goal, self._node(segment, r))),
+                    fitting[0])
+        self.rt.rules.note_fired(rule)
+        return self._node(segment, rule)
+
+    @staticmethod
+    def _node(segment: TaskSegment, rule: Rule) -> str:
+        assert rule.next_goal is not None
+        return rule.next_goal[len(segment.task):]
 
     def mode(self, segment: TaskSegment, node: str) -> GoalMode:
         """How goal ``node`` is to hold (the start node: achieved)."""

@@ -220,6 +220,11 @@ class TaskConceptNetwork:
                  if d.get("kind") == "next"]
         return sorted(edges, key=lambda e: _node_key(e[0]))
 
+    def conditioned(self, source: str, target: str) -> bool:
+        """Whether the ``next`` edge from ``source`` to ``target`` has a condition."""
+        data = self.graph.get_edge_data(source, target) or {}
+        return bool(data.get("condition"))
+
     def kind(self, node: str) -> NodeKind:
         return NodeKind(self.graph.nodes[node]["kind"])
 
