@@ -16,7 +16,8 @@ from rosie_cli.world.spec import WorldSpec
 from rosie_cli.world.types import MotorCommand, Passage, RegionKind, Relation
 
 ROOM, HALL = RegionKind.ROOM, RegionKind.HALLWAY
-BUILT_IN = ["barracks", "fill-kitchen", "guide", "kitchen", "moves-kitchen", "office"]
+BUILT_IN = ["barracks", "fill-kitchen", "guide", "kitchen", "modifiers-kitchen", "moves-kitchen",
+            "office"]
 SHARED_MAPS = sorted(p.name for p in Path(__file__).resolve().parents[3].joinpath(
     "shared", "rosie-maps").glob("*.info"))
 
