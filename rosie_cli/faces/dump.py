@@ -10,6 +10,7 @@ from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.persistence import Knowledge, rule_to_data
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.semantic import Edge
+from rosie_cli.tasks.branches import decision_of
 from rosie_cli.tasks.tcn import ANY, START, GoalMode, NodeKind, TaskConceptNetwork
 
 
@@ -113,6 +114,9 @@ def goal_clauses(tcn: TaskConceptNetwork, node: str) -> list[Clause]:
         clauses.append(Clause(f"execute {steps[0]}", ops))
     elif steps:
         clauses.append(Clause("execute in order", ops, ", then "))
+    decision = decision_of(tcn, node)
+    if not clauses and decision is not None:
+        clauses.append(Clause("join", (f"where the branches from {decision} meet",)))
     if not clauses:
         inner = ("its built-in procedure",) if tcn.innate else ("nothing yet",)
         clauses.append(Clause("execute", inner))

@@ -169,10 +169,40 @@ class Conditional:
     text: str = ""
     #: more conditions, all to hold ("If the fridge is closed and the cup is on the table")
     also: tuple[GoalPredicate, ...] = ()
+    #: "then first ...": at a decision point, a permanent split, not a branch that rejoins
+    first: bool = False
 
     @property
     def conditions(self) -> tuple[GoalPredicate, ...]:
         return (self.condition, *self.also)
+
+
+@dataclass(frozen=True)
+class ConditionalGoal:
+    """``If <conditions>, then the [only] goal is that ...``: a goal of the task for when the
+    conditions hold, a branch of its goal graph (ch. 9.4.3)."""
+
+    conditions: tuple[GoalPredicate, ...]
+    goal: GoalDescription
+    text: str = ""
+
+
+@dataclass(frozen=True)
+class ConditionalEnd:
+    """``If a sentry is present, then finish the task.``: the task ends there when the
+    conditions hold (ch. 9.4.3)."""
+
+    conditions: tuple[GoalPredicate, ...]
+    text: str = ""
+
+
+@dataclass(frozen=True)
+class Otherwise:
+    """``Otherwise, <step | conditional | goal | done>``: the else branch of the last
+    conditional taught at this decision point (9.7)."""
+
+    then: Command | Conditional | ConditionalGoal | ConditionalEnd | GoalDescription | Done
+    text: str = ""
 
 
 @dataclass(frozen=True)
@@ -262,4 +292,5 @@ class ListEnd:
 
 
 Message = (Command | Conditional | GoalDescription | Statement | Done | YesNo | Unknown
-           | Answer | Placement | NewVerb | ListStart | ListEnd | Opportunistic)
+           | Answer | Placement | NewVerb | ListStart | ListEnd | Opportunistic
+           | ConditionalGoal | ConditionalEnd | Otherwise)

@@ -17,6 +17,8 @@ from rosie_cli.grammar.messages import (
     Answer,
     Command,
     Conditional,
+    ConditionalEnd,
+    ConditionalGoal,
     Determiner,
     Done,
     GoalDescription,
@@ -27,6 +29,7 @@ from rosie_cli.grammar.messages import (
     Message,
     NounPhrase,
     Opportunistic,
+    Otherwise,
     Placement,
     RelationPhrase,
     Start,
@@ -68,7 +71,7 @@ class MessageBuilder(ClauseBuilder):
         message = self.transform(tree)
         if not isinstance(message, Command | Conditional | GoalDescription | Statement | Done
                           | YesNo | Unknown | Answer | Placement | ListStart | ListEnd
-                          | Opportunistic):
+                          | Opportunistic | ConditionalGoal | ConditionalEnd | Otherwise):
             raise ParseError("I could not make sense of that sentence.", text=self.sentence)
         return message
 
@@ -269,9 +272,20 @@ class MessageBuilder(ClauseBuilder):
         return meaning
 
     def conditional(self, meta: Meta, children: list[Any]) -> Conditional:
-        *conditions, command = children
+        *conditions, command = [c for c in children if not is_token(c, "FIRST")]
         return Conditional(conditions[0], command, text=self.sentence,
-                           also=tuple(conditions[1:]))
+                           also=tuple(conditions[1:]), first=has_token(children, "FIRST"))
+
+    def conditional_goal(self, meta: Meta, children: list[Any]) -> ConditionalGoal:
+        *conditions, goal = [c for c in children if not is_token(c, "THEN")]
+        return ConditionalGoal(tuple(conditions), goal, text=self.sentence)
+
+    def conditional_end(self, meta: Meta, children: list[Any]) -> ConditionalEnd:
+        conditions = [c for c in children if isinstance(c, GoalPredicate)]
+        return ConditionalEnd(tuple(conditions), text=self.sentence)
+
+    def otherwise(self, meta: Meta, children: list[Any]) -> Otherwise:
+        return Otherwise(children[-1], text=self.sentence)
 
     def opportunistic(self, meta: Meta, children: list[Any]) -> Opportunistic:
         *conditions, command = children

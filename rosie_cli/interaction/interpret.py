@@ -17,6 +17,8 @@ from rosie_cli.grammar.messages import (
     Answer,
     Command,
     Conditional,
+    ConditionalEnd,
+    ConditionalGoal,
     Done,
     GoalDescription,
     ListEnd,
@@ -24,6 +26,7 @@ from rosie_cli.grammar.messages import (
     Message,
     NewVerb,
     Opportunistic,
+    Otherwise,
     Statement,
     Unknown,
     YesNo,
@@ -31,6 +34,7 @@ from rosie_cli.grammar.messages import (
 from rosie_cli.grammar.parser import unknown_word_error
 from rosie_cli.interaction import templates
 from rosie_cli.interaction.avoid import avoid_pattern, is_negative
+from rosie_cli.interaction.branches import Branches, holds
 from rosie_cli.interaction.clarify import Clarifier, Unclear
 from rosie_cli.interaction.discourse import Purpose, Satisfaction, Segment
 from rosie_cli.interaction.formulations import Formulations
@@ -38,7 +42,7 @@ from rosie_cli.interaction.grounding import Bound, Grounder
 from rosie_cli.interaction.opportunities import standing
 from rosie_cli.interaction.reference import Referent
 from rosie_cli.interaction.starts import begin_op
-from rosie_cli.memory.facts import Fact, State
+from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.vocabulary import EVENT
 from rosie_cli.memory.working import EntityKind, Origin
@@ -46,7 +50,7 @@ from rosie_cli.tasks import teach
 from rosie_cli.tasks.innate import BY_HANDLE
 from rosie_cli.tasks.innate.communication import MESSAGE
 from rosie_cli.tasks.stack import TaskSegment
-from rosie_cli.tasks.tcn import NEGATED, START, GoalMode
+from rosie_cli.tasks.tcn import START, GoalMode
 
 if TYPE_CHECKING:
     from rosie_cli.agent import Agent
@@ -61,6 +65,7 @@ class Interpreter:
         self.g = Grounder(agent)
         self.clarifier = Clarifier(agent, self._interpret, self.interpret)
         self.formulations = Formulations(agent, self.g, self._statement, self._subtask_op)
+        self.branches = Branches(agent, self.g, self._goal_facts, self._kinds, self._subtask_op)
 
     # ---- entry --------------------------------------------------------------------------
     def interpret(self, readings: list[Message]) -> Commit:
@@ -264,6 +269,10 @@ class Interpreter:
         tcn = self.agent.tcns[segment.task]
         if isinstance(message, GoalDescription):
             return self._goal(message, segment)
+        if isinstance(message, Conditional | ConditionalGoal | ConditionalEnd):
+            return self.branches.branch(message, segment)
+        if isinstance(message, Otherwise):
+            return self.branches.otherwise(message, segment)
         if isinstance(message, Done):
             def learn_end() -> None:
                 teach.learn_terminal(tcn, segment.goal)
@@ -299,10 +308,7 @@ class Interpreter:
         be so ("no objects are on the table")."""
         tcn = self.agent.tcns[segment.task]
         bound = Bound()
-        mode = GoalMode.AVOID if is_negative(message) else \
-            GoalMode.MAINTAIN if message.maintain else GoalMode.ACHIEVE
-        predicates = avoid_pattern(self.g, message, bound) if mode is GoalMode.AVOID \
-            else [self.g.predicate(p, bound) for p in message.predicates]
+        predicates, mode = self._goal_facts(message, bound)
 
         def learn_goal() -> None:
             facts = [self.g.materialize_fact(f, bound) for f in predicates]
@@ -313,6 +319,15 @@ class Interpreter:
             self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
             self.agent.executor.select_goal(segment, node)
         return learn_goal
+
+    def _goal_facts(self, message: GoalDescription, bound: Bound) -> tuple[list[Fact], GoalMode]:
+        """The facts of a goal and how they are to hold: achieved, kept ("always"), or none
+        of them ("no objects are on the table")."""
+        mode = GoalMode.AVOID if is_negative(message) else \
+            GoalMode.MAINTAIN if message.maintain else GoalMode.ACHIEVE
+        predicates = avoid_pattern(self.g, message, bound) if mode is GoalMode.AVOID \
+            else [self.g.predicate(p, bound) for p in message.predicates]
+        return predicates, mode
 
     def _kinds(self, op: Op, after: str, goal: list[Fact]) -> tuple[Fact, ...]:
         """What the first goal of a task is for: a person or a place among the arguments it
@@ -349,7 +364,7 @@ class Interpreter:
                 self.g.mention(bound)
                 self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
                 self.agent.compile_subtask(tcn, step, ground)
-                if _holds(when, self.agent.memory.state()):
+                if holds(when, self.agent.memory.state()):
                     self.agent.executor.instructed_subtask(segment, ground)
                 else:
                     self.agent.events.emit(AgentSaid(templates.NOTED))
@@ -363,18 +378,12 @@ class Interpreter:
                             examples=("Pick up the fork.", "Open the fridge."))
 
 
-def _holds(condition: tuple[Fact, ...], state: State) -> bool:
-    """Whether a subtask's condition holds now (a ``not`` fact: that it does not hold)."""
-    return all((Fact(f.name[len(NEGATED):], f.args) not in state) if f.name.startswith(NEGATED)
-               else f in state for f in condition)
-
-
 def _text(message: Message) -> str:
     return getattr(message, "text", "")
 
 
 def _idle_complaint(message: Message) -> str:
-    if isinstance(message, GoalDescription):
+    if isinstance(message, GoalDescription | ConditionalGoal | ConditionalEnd | Otherwise):
         return "I'm not learning a task right now; give me a task first."
     if isinstance(message, Done):
         return "I'm not doing anything right now."

@@ -321,6 +321,7 @@ def _goal_node(r: Reader, data: dict[str, Any], where: str) -> None:
     r.list_of(data.get("predicates", []), at(where, "predicates"),
               lambda v, w: _predicate(r, v, w))
     r.strings(data.get("steps", []), at(where, "steps"))
+    r.maybe_string(data.get("join_of"), at(where, "join_of"))
 
 
 def _predicate(r: Reader, value: object, where: str) -> None:

@@ -93,6 +93,8 @@ class TaskSegment:
     said_waiting: bool = False
     #: how many more times the whole task is to be done ("... three times", ch. 9.5)
     again: int = 0
+    #: the goal node before the current one (which way the task came to a join node)
+    previous: str = START
 
     @property
     def task(self) -> str:
@@ -127,6 +129,7 @@ class TaskSegment:
             self.instructed = op(self.instructed)
 
     def new_goal(self, goal: str, desired: tuple[Fact, ...]) -> None:
+        self.previous = self.goal
         self.goal = goal
         self.desired = desired
         self.episodes.clear()

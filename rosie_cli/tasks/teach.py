@@ -79,18 +79,20 @@ def learn_goal(tcn: TaskConceptNetwork, after: str, op: Op, predicates: list[Fac
     mapper = SlotMapper(tcn, op, words)
     templates = tuple(mapper.fact(p, relation=len(p.args) == 2 or mapper.is_relation(p.name))
                       for p in predicates)
-    when = [str(mapper.fact(c, relation=False)) for c in condition] or None
-    node = tcn.add_goal(after, templates, condition=when, mode=mode)
+    node = tcn.add_goal(after, templates, condition=_edge_condition(mapper, condition),
+                        mode=mode)
     if only:
         tcn.add_next(node, TERMINAL)
     return node
 
 
 def learn_procedural_goal(tcn: TaskConceptNetwork, after: str, op: Op, sub: Op,
-                          words: Mapping[str, tuple[str, ...]]) -> tuple[str, str]:
-    """Add a goal node whose goal is to execute ``sub`` (ch. 8.2); returns (goal, subtask)."""
+                          words: Mapping[str, tuple[str, ...]],
+                          condition: tuple[Fact, ...] = ()) -> tuple[str, str]:
+    """Add a goal node whose goal is to execute ``sub`` (ch. 8.2), chosen after ``after``
+    when ``condition`` holds (a branch, ch. 9.4.3); returns (goal, subtask)."""
     mapper = SlotMapper(tcn, op, words)
-    node = tcn.add_goal(after)
+    node = tcn.add_goal(after, condition=_edge_condition(mapper, condition))
     subtask = tcn.add_subtask(node, mapper.op(sub))
     tcn.add_steps(node, (subtask,))
     return node, subtask
@@ -108,6 +110,19 @@ def learn_subtask(tcn: TaskConceptNetwork, owner: str, op: Op, sub: Op,
 
 def learn_terminal(tcn: TaskConceptNetwork, after: str) -> None:
     tcn.add_next(after, TERMINAL)
+
+
+def learn_conditional_end(tcn: TaskConceptNetwork, after: str, op: Op,
+                          condition: tuple[Fact, ...],
+                          words: Mapping[str, tuple[str, ...]]) -> None:
+    """"If a sentry is present, then finish the task.": the task ends after ``after`` when
+    ``condition`` holds."""
+    tcn.add_next(after, TERMINAL, _edge_condition(SlotMapper(tcn, op, words), condition))
+
+
+def _edge_condition(mapper: SlotMapper, condition: tuple[Fact, ...]) -> list[str] | None:
+    """A ``next`` edge's condition over the task's slots (``not ...``: must not hold)."""
+    return [str(mapper.fact(c, relation=False)) for c in condition] or None
 
 
 def learn_list(tcn: TaskConceptNetwork, after: str) -> str:

@@ -1,0 +1,192 @@
+"""Conditional goals and steps at a decision point: branches of the goal graph (ch. 9.4.3).
+
+When the agent asks for the next goal or subtask, "If the fork is a utensil, then the only goal
+is that the fork is in the drawer.", "If the fridge is closed, then [first] open the fridge." and
+"If you are in the lobby, then finish the task." add a node (or the terminal) whose incoming
+edge carries the conditions (tasks/branches.py says how the branch merges back). The agent then
+does what the branch says if its conditions hold now; if not, it takes note and goes on.
+
+"Otherwise, ..." (beyond the dissertation, 9.7) is the else branch of the conditional just
+taught there: a step, a goal, "you are done", or another conditional (an else-if chain).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import TYPE_CHECKING
+
+from rosie_cli.errors import DialogueError
+from rosie_cli.events import AgentSaid
+from rosie_cli.grammar.messages import (
+    Command,
+    Conditional,
+    ConditionalEnd,
+    ConditionalGoal,
+    Done,
+    GoalDescription,
+    GoalPredicate,
+    Otherwise,
+)
+from rosie_cli.interaction import templates
+from rosie_cli.interaction.discourse import Satisfaction
+from rosie_cli.interaction.grounding import Bound, Grounder
+from rosie_cli.memory.facts import Fact, State
+from rosie_cli.memory.schema import Op
+from rosie_cli.tasks import branches, teach
+from rosie_cli.tasks.stack import TaskSegment
+from rosie_cli.tasks.tcn import NEGATED, TERMINAL, GoalMode
+
+if TYPE_CHECKING:
+    from rosie_cli.agent import Agent
+
+Commit = Callable[[], None]
+#: the facts of a goal description and how they are to hold
+GoalFacts = Callable[[GoalDescription, Bound], tuple[list[Fact], GoalMode]]
+Kinds = Callable[[Op, str, list[Fact]], tuple[Fact, ...]]
+SubtaskOp = Callable[[Command, Bound], Op]
+EXAMPLES = ("Otherwise, close the fridge.", "Otherwise, you are done.",
+            "Otherwise, if the cup is a mug, then move the cup into the sink.")
+Branch = Conditional | ConditionalGoal | ConditionalEnd
+
+
+class Branches:
+    def __init__(self, agent: Agent, g: Grounder, goal_facts: GoalFacts, kinds: Kinds,
+                 subtask_op: SubtaskOp) -> None:
+        self.agent = agent
+        self.g = g
+        self._goal_facts = goal_facts
+        self._kinds = kinds
+        self._subtask_op = subtask_op
+
+    # ---- a conditional at the decision point the task is at ---------------------------
+    def branch(self, message: Branch, segment: TaskSegment) -> Commit:
+        return self._branch(message, segment, segment.goal, now=True)
+
+    def _branch(self, message: Branch, segment: TaskSegment, decision: str,
+                now: bool) -> Commit:
+        """A branch from ``decision``; ``now``: the agent is on the way it leaves from, so it
+        takes the branch at once if its conditions hold."""
+        bound = Bound()
+        conditions = [f for c in message.conditions for f in self._condition(c, bound)]
+        if isinstance(message, ConditionalEnd):
+            act = self._end(segment, decision, bound)
+        elif isinstance(message, ConditionalGoal):
+            act = self._goal(message.goal, segment, decision, bound, conditions)
+        else:
+            act = self._step(message.command, segment, decision, bound, rejoin=not message.first)
+
+        def commit() -> None:
+            when = tuple(self.g.materialize_fact(f, bound) for f in conditions)
+            taken = now and holds(when, self.agent.memory.state())
+            act(when, taken)
+            self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
+            if not taken:
+                self.agent.events.emit(AgentSaid(templates.NOTED))
+        return commit
+
+    def _condition(self, p: GoalPredicate, bound: Bound) -> list[Fact]:
+        return self.g.condition(p, bound)
+
+    def _end(self, segment: TaskSegment, decision: str,
+             bound: Bound) -> Callable[[tuple[Fact, ...], bool], None]:
+        tcn = self.agent.tcns[segment.task]
+
+        def end(when: tuple[Fact, ...], holds: bool) -> None:
+            teach.learn_conditional_end(tcn, decision, segment.op, when, self.g.words(bound))
+            if holds:
+                self.agent.executor.finish(segment)
+        return end
+
+    def _goal(self, goal: GoalDescription, segment: TaskSegment, decision: str, bound: Bound,
+              conditions: list[Fact]) -> Callable[[tuple[Fact, ...], bool], None]:
+        tcn = self.agent.tcns[segment.task]
+        predicates, mode = self._goal_facts(goal, bound)
+
+        def learn(when: tuple[Fact, ...], holds: bool) -> None:
+            facts = [self.g.materialize_fact(f, bound) for f in predicates]
+            kinds = self._kinds(segment.op, decision, facts) if when else ()
+            node = teach.learn_goal(tcn, decision, segment.op, facts, self.g.words(bound),
+                                    goal.only, (*when, *kinds), mode)
+            if when and not goal.only:
+                branches.join(tcn, decision, node)
+            self.g.mention(bound)
+            if holds:
+                self.agent.executor.select_goal(segment, node)
+        return learn
+
+    def _step(self, command: Command, segment: TaskSegment, decision: str, bound: Bound,
+              rejoin: bool) -> Callable[[tuple[Fact, ...], bool], None]:
+        tcn = self.agent.tcns[segment.task]
+        sub = self._subtask_op(command, bound)
+
+        def learn(when: tuple[Fact, ...], holds: bool) -> None:
+            ground = self.g.materialize(sub, bound)
+            self.g.ensure_tcn(command.verb, ground)
+            node, step = teach.learn_procedural_goal(tcn, decision, segment.op, ground,
+                                                     self.g.words(bound), when)
+            if when and rejoin:
+                branches.join(tcn, decision, node)
+            self.g.mention(bound)
+            self.agent.compile_subtask(tcn, step, ground)
+            if holds:
+                self.agent.executor.select_goal(segment, node)
+                self.agent.executor.instructed_subtask(segment, ground)
+        return learn
+
+    # ---- the else branch ----------------------------------------------------------------
+    def otherwise(self, message: Otherwise, segment: TaskSegment) -> Commit:
+        tcn = self.agent.tcns[segment.task]
+        decision = branches.decision_of(tcn, segment.goal)
+        now = decision is not None and segment.previous == decision
+        if decision is None and self._open(segment):
+            decision, now = segment.goal, True
+        if decision is None:
+            raise DialogueError("Otherwise than what? I have no conditional step or goal "
+                                "here to give another way to.", text=message.text,
+                                examples=("If the fridge is closed, then open the fridge.",
+                                          *EXAMPLES[:2]))
+        then = message.then
+        if isinstance(then, Conditional | ConditionalGoal | ConditionalEnd):
+            return self._branch(then, segment, decision, now)
+        return self._else(then, segment, decision, now)
+
+    def _open(self, segment: TaskSegment) -> bool:
+        """The current goal is a decision point whose branches all have conditions."""
+        tcn = self.agent.tcns[segment.task]
+        edges = tcn.successors(segment.goal) if segment.goal in tcn.graph else []
+        return bool(edges) and branches.default_edge(tcn, segment.goal) is None and \
+            branches.join_at(tcn, segment.goal) is None
+
+    def _else(self, then: Command | GoalDescription | Done, segment: TaskSegment, decision: str,
+              now: bool) -> Commit:
+        tcn = self.agent.tcns[segment.task]
+        rules = self.agent.rules
+        if isinstance(then, Done):
+            def end() -> None:
+                branches.otherwise(tcn, rules, decision, TERMINAL)
+                self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
+                if now:
+                    self.agent.executor.finish(segment)
+                else:
+                    self.agent.events.emit(AgentSaid(templates.NOTED))
+            return end
+        bound = Bound()
+        act = self._goal(then, segment, decision, bound, []) if isinstance(then, GoalDescription) \
+            else self._step(then, segment, decision, bound, rejoin=False)
+
+        def learn() -> None:
+            before = {t for t, _ in tcn.successors(decision)}
+            act((), now)
+            node = next(t for t, _ in tcn.successors(decision) if t not in before)
+            merge = not (isinstance(then, GoalDescription) and then.only)
+            branches.otherwise(tcn, rules, decision, node, merge)
+            self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
+            if not now:
+                self.agent.events.emit(AgentSaid(templates.NOTED))
+        return learn
+
+
+def holds(condition: tuple[Fact, ...], state: State) -> bool:
+    """Whether a condition holds now (a ``not`` fact: that it does not hold)."""
+    return all((Fact(f.name[len(NEGATED):], f.args) not in state) if f.name.startswith(NEGATED)
+               else f in state for f in condition)
