@@ -145,7 +145,9 @@ class SentenceParser:
             word = match.group()
             if word in self._known or NUMBER.fullmatch(word) or _contracted(word, self._known):
                 continue
-            close = difflib.get_close_matches(word, sorted(self._known), n=3, cutoff=0.75)
+            close = [c for c in difflib.get_close_matches(word, sorted(self._known), n=3,
+                                                          cutoff=0.75)
+                     if not _renumbered(c, word)]
             hint = f"Did you mean {_or_list(close)}?" if close else ""
             large = self.lexicon.table(Table.LARGE_NUMBERS, word)
             if large is not None:
@@ -208,6 +210,13 @@ def unknown_word_error(sentence: str, span: Span, word: str, hint: str = "",
     """``I don't know the word "guide".``, the word marked."""
     return UnknownWordError(f'I don\'t know the word "{sentence[span.start:span.end]}".',
                             hint=hint, text=sentence, span=span, word=word, examples=examples)
+
+
+def _renumbered(known: str, word: str) -> bool:
+    """``test2`` beside ``test1``: the same stem with another number is another word (the
+    instructor names tasks so), not a typo of it."""
+    stem = known.rstrip("0123456789")
+    return stem != known and stem == word.rstrip("0123456789")
 
 
 def _contracted(word: str, known: frozenset[str]) -> bool:

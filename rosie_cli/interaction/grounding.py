@@ -25,7 +25,7 @@ from rosie_cli.interaction.reference import Referent
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.semantic import NAME_KEY
-from rosie_cli.memory.vocabulary import COMPLEMENT, FOR, IMAGINED, MENTAL_MODIFIERS
+from rosie_cli.memory.vocabulary import COMPLEMENT, FOR, IMAGINED, MENTAL_MODIFIERS, START_ROLES
 from rosie_cli.memory.working import EntityKind, Origin
 from rosie_cli.tasks import teach
 from rosie_cli.tasks.innate import BY_WORD
@@ -226,7 +226,7 @@ class Grounder:
             return
         expected = set(tcn.signature())
         # an end clause the task was not taught with is a modifier, not an argument (ch. 9.3)
-        given = {a.role for a in op.args} - (END_ROLES - expected)
+        given = {a.role for a in op.args} - (MODIFIER_ROLES - expected)
         if innate := BY_WORD.get(command.verb):
             allowed = [{a.role for a in v.op.args} for v in innate.variants]
             if given in allowed:
@@ -380,6 +380,8 @@ class Grounder:
 #: The roles of end clauses ("until the meeting is over", "for three minutes"): the executor
 #: ends any task by them.
 END_ROLES = frozenset({"until", FOR})
+#: every clause that modifies when a task is done: no argument the task was taught with
+MODIFIER_ROLES = END_ROLES | START_ROLES
 
 
 def _handle(value: str, bound: Bound) -> str:

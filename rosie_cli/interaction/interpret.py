@@ -41,10 +41,9 @@ from rosie_cli.interaction.formulations import Formulations
 from rosie_cli.interaction.grounding import Bound, Grounder
 from rosie_cli.interaction.opportunities import standing
 from rosie_cli.interaction.reference import Referent
-from rosie_cli.interaction.starts import begin_op
+from rosie_cli.interaction.starts import with_start
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Op
-from rosie_cli.memory.vocabulary import EVENT
 from rosie_cli.memory.working import EntityKind, Origin
 from rosie_cli.tasks import teach
 from rosie_cli.tasks.innate import BY_HANDLE
@@ -212,8 +211,7 @@ class Interpreter:
     # ---- commands -----------------------------------------------------------------------
     def _new_task(self, command: Command) -> Commit:
         bound = Bound()
-        op = self.g.task_op(command, bound)
-        begin = begin_op(self.g, command, bound, self.agent.body.sensors.seconds_of_day())
+        op = with_start(self.g, command, self.g.task_op(command, bound), bound)
 
         def commit() -> None:
             if op.task not in BY_HANDLE:  # what earlier commands thought is done with
@@ -223,13 +221,11 @@ class Interpreter:
             if ground.task not in self.agent.tcns:
                 self.agent.tcns[ground.task] = teach.new_tcn(command.verb, ground)
             self._from(ground)
-            self._not_yet(ground)
             self.agent.dialogue.clear()
             self.g.mention(bound)
             self.agent.discourse.push(Segment(Purpose.EXECUTE_TASK, Satisfaction.ACTION_EVENT,
                                               ground))
             segment = self.agent.executor.start(ground)
-            segment.begin = begin(bound) if begin else None
             segment.again = command.times - 1
         return commit
 
@@ -245,16 +241,9 @@ class Interpreter:
         if memory.entity(source.value).kind is EntityKind.LOCATION:
             self._believe(Fact("in", (thing.value, source.value)))
 
-    def _not_yet(self, op: Op) -> None:
-        """"... until the meeting is over": a task waiting for an event means it has not
-        happened yet (what was told of an earlier one no longer holds)."""
-        until = op.arg("until")
-        if until is not None and self.agent.memory.has(EVENT, until.value):
-            self.agent.memory.remove_fact(Fact(until.relation, (until.value,)))
-
     def _subtask_op(self, command: Command, bound: Bound) -> Op:
         """A subtask the instructor gives; it may not be a task already being done."""
-        op = self.g.task_op(command, bound)
+        op = with_start(self.g, command, self.g.task_op(command, bound), bound)
         active = {s.task for s in self.agent.executor.stack}
         if op.task in active:
             raise DialogueError(

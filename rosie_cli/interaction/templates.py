@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 from rosie_cli.memory.schema import Op
-from rosie_cli.memory.vocabulary import IMAGINED, SAYS
+from rosie_cli.memory.vocabulary import AFTER, AT, IMAGINED, ONCE, SAYS
 from rosie_cli.memory.working import EntityKind, WorkingMemory
 from rosie_cli.tasks.innate.checks import Amount
 from rosie_cli.world.types import Failure
@@ -166,8 +166,10 @@ class Describer:
         parts = []
         for arg in op.args:
             described = self.entity(arg.value)
-            if arg.role in ("until", "when"):
+            if arg.role in ("until", "when", ONCE):
                 parts.append(f"{arg.role}1({arg.relation}({described}))")
+            elif arg.role in (AFTER, AT):  # a start clause: "after1(30 seconds)"
+                parts.append(f"{arg.role}1({described})")
             else:
                 parts.append(f"{arg.relation}1({described})" if arg.relation else described)
         return f"{op.task}({', '.join(parts)})"

@@ -92,6 +92,12 @@ IMAGINED = "imagined"
 #: The argument role of how long a task goes on ("Observe Bob for three minutes."): its value
 #: is a duration (``3 minutes``), simulated time from when the task started.
 FOR = "for"
+#: The argument roles of start clauses (ch. 9.3, Table 9.2): ``after`` (a delay, ``30
+#: seconds``), ``at`` (a time of day, ``8:15``), ``once`` (an entity and the state it is to be
+#: seen in: "when the fridge is open"; ``when`` is recall's cue). Like end clauses, modifiers
+#: of any task, not arguments it was taught with.
+AFTER, AT, ONCE = "after", "at", "once"
+START_ROLES = frozenset({AFTER, AT, ONCE})
 #: The category of what happens rather than is (a meeting): perception cannot see it; what
 #: the instructor tells of it ("The meeting is over.") is what the agent believes.
 EVENT = "event"

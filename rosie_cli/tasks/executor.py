@@ -18,6 +18,7 @@ from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.procedural import RuleKind
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.vocabulary import BLOCKS, EVENT, FOR
+from rosie_cli.tasks.begin import begin_of, not_yet
 from rosie_cli.tasks.decide import Choice, Decider, How
 from rosie_cli.tasks.goals import GoalGraph
 from rosie_cli.tasks.goaltest import goal_holds, goal_test
@@ -95,6 +96,8 @@ class Executor:
         segment = self.stack.push(op)
         segment.label = self.rt.label(op)
         segment.started_s = self.rt.body.now_s
+        segment.begin = begin_of(op, self.rt.body.sensors.seconds_of_day())
+        not_yet(self.rt.memory, op)
         self.rt.events.emit(TaskStarted(segment.depth, segment.label))
         return segment
 
@@ -241,7 +244,8 @@ class Executor:
             return None
         look = Op("view1", (Arg("arg1", clause.value),))
         if Fact("visible", (clause.value,)) not in self.rt.memory.state() and \
-                not segment.keeping and clause.value in self.rt.memory:
+                not segment.keeping and clause.value in self.rt.memory and \
+                not self._unseeable(clause.value):  # an event is told of, not seen
             segment.keeping = True  # looks once per wait, then waits
             self.start(look).modifier = True
             return None
@@ -377,8 +381,9 @@ class Executor:
         if not failed:
             self.retro.after_task(segment)
         self.rt.events.emit(TaskEnded(segment.depth, segment.label, failed))
-        if segment.again > 0 and not failed:
-            self.start(segment.op).again = segment.again - 1
+        if segment.again > 0 and not failed:  # its start clause was waited for once
+            restart = self.start(segment.op)
+            restart.again, restart.begin = segment.again - 1, None
             return
         parent = self.stack.top
         if segment.modifier and parent is not None:  # part of the start clause, no step
