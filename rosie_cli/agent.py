@@ -17,6 +17,7 @@ from rosie_cli.grammar.parser import SentenceParser
 from rosie_cli.interaction import templates
 from rosie_cli.interaction.discourse import DiscourseStack, Purpose, Satisfaction, Segment
 from rosie_cli.interaction.interpret import Interpreter
+from rosie_cli.interaction.interrupts import Aside
 from rosie_cli.interaction.reference import Dialogue, Resolver
 from rosie_cli.interaction.trouble import Words, english_verbs
 from rosie_cli.memory.anchoring import Anchoring
@@ -136,7 +137,8 @@ class Agent:
         self.body.perceive()
         commit = self.interpreter.interpret(readings)
         commit()
-        if not self.discourse.clarifying:  # else it asked what the sentence means
+        # else it asked what the sentence means, or the sentence was an aside to the question
+        if not self.discourse.clarifying and not isinstance(commit, Aside):
             self.resume()
 
     def learn_verbs(self, words: Iterable[str]) -> None:

@@ -261,5 +261,20 @@ class ListEnd:
     text: str = ""
 
 
+class Control(StrEnum):
+    INTERRUPT = "interrupt"
+    CONTINUE = "continue"
+
+
+@dataclass(frozen=True)
+class TaskControl:
+    """``Interrupt check.`` / ``Continue check.``: stop at the task's next decision point and
+    ask for steps to insert there, or choose the next goal from the graph again (ch. 9.4.5)."""
+
+    control: Control
+    verb: str
+    text: str = ""
+
+
 Message = (Command | Conditional | GoalDescription | Statement | Done | YesNo | Unknown
-           | Answer | Placement | NewVerb | ListStart | ListEnd | Opportunistic)
+           | Answer | Placement | NewVerb | ListStart | ListEnd | Opportunistic | TaskControl)

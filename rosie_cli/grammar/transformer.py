@@ -17,6 +17,7 @@ from rosie_cli.grammar.messages import (
     Answer,
     Command,
     Conditional,
+    Control,
     Determiner,
     Done,
     GoalDescription,
@@ -32,6 +33,7 @@ from rosie_cli.grammar.messages import (
     Start,
     StartKind,
     Statement,
+    TaskControl,
     Unknown,
     YesNo,
 )
@@ -68,7 +70,7 @@ class MessageBuilder(ClauseBuilder):
         message = self.transform(tree)
         if not isinstance(message, Command | Conditional | GoalDescription | Statement | Done
                           | YesNo | Unknown | Answer | Placement | ListStart | ListEnd
-                          | Opportunistic):
+                          | Opportunistic | TaskControl):
             raise ParseError("I could not make sense of that sentence.", text=self.sentence)
         return message
 
@@ -347,6 +349,11 @@ class MessageBuilder(ClauseBuilder):
 
     def list_end(self, meta: Meta, children: list[Any]) -> ListEnd:
         return ListEnd(text=self.sentence)
+
+    def task_control(self, meta: Meta, children: list[Any]) -> TaskControl:
+        word, verb, *particle = children
+        control = Control.INTERRUPT if str(word).lower() == "interrupt" else Control.CONTINUE
+        return TaskControl(control, self._verb(verb, *particle), text=self.sentence)
 
     def yes_no(self, meta: Meta, children: list[Any]) -> YesNo:
         return YesNo(children[0].type == "YES", text=self.sentence)

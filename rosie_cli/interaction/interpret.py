@@ -35,6 +35,7 @@ from rosie_cli.interaction.clarify import Clarifier, Unclear
 from rosie_cli.interaction.discourse import Purpose, Satisfaction, Segment
 from rosie_cli.interaction.formulations import Formulations
 from rosie_cli.interaction.grounding import Bound, Grounder
+from rosie_cli.interaction.interrupts import Interrupts
 from rosie_cli.interaction.opportunities import standing
 from rosie_cli.interaction.reference import Referent
 from rosie_cli.interaction.starts import begin_op
@@ -61,6 +62,7 @@ class Interpreter:
         self.g = Grounder(agent)
         self.clarifier = Clarifier(agent, self._interpret, self.interpret)
         self.formulations = Formulations(agent, self.g, self._statement, self._subtask_op)
+        self.interrupts = Interrupts(agent, self.g, self._next_goal, self._subtask_op)
 
     # ---- entry --------------------------------------------------------------------------
     def interpret(self, readings: list[Message]) -> Commit:
@@ -87,6 +89,8 @@ class Interpreter:
             return self.agent.stop
         if isinstance(message, Opportunistic):
             return standing(self.agent, self.g, message)
+        if self.interrupts.takes(message, waiting):
+            return self.interrupts.interpret(message, waiting)
         if waiting is None:
             if isinstance(message, Command):
                 return self._new_task(message)

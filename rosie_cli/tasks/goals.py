@@ -7,7 +7,9 @@ down: to an entity that has the slot's default description, or to a new one (ch.
 
 from __future__ import annotations
 
-from rosie_cli.memory.facts import Fact
+from itertools import islice
+
+from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.matcher import match_all
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.vocabulary import IMAGINED, MENTAL_MODIFIERS, OUTCOMES
@@ -17,6 +19,19 @@ from rosie_cli.tasks.innate.communication import description_fact, is_quoted
 from rosie_cli.tasks.runtime import Runtime
 from rosie_cli.tasks.stack import TaskSegment
 from rosie_cli.tasks.tcn import START, GoalMode, TaskConceptNetwork
+
+#: the bindings of a goal's rule compared when more than one fits (the first ones found)
+MOST_BINDINGS = 64
+
+
+def _anchoring(bindings: dict[str, str], state: State) -> tuple[int, list[tuple[str, int]]]:
+    """Which entities a goal is about, when several fit its description (an implicit argument
+    anchored in another room and the thing seen here): those seen first, then by handle, so
+    that the choice does not depend on the order of a set."""
+    values = [bindings[v] for v in sorted(bindings)]
+    unseen = sum(1 for v in values if Fact("confirmed", (v,)) not in state)
+    return unseen, [(v.rstrip("0123456789"), int(v[len(v.rstrip("0123456789")):] or 0))
+                    for v in values]
 
 
 class GoalGraph:
@@ -33,8 +48,11 @@ class GoalGraph:
             self.tcn(segment.task).mode(segment.goal) is GoalMode.MAINTAIN
 
     def next_goal(self, segment: TaskSegment) -> str | None:
-        """The local id of the next goal node, or None when the graph does not say."""
+        """The local id of the next goal node, or None when the graph does not say (or the
+        task is interrupted, past its start: then the instructor gives the next one)."""
         tcn = self.tcn(segment.task)
+        if segment.task in self.rt.interrupts and segment.goal != START:
+            return None
         if not tcn.innate:
             for rule in next_goal_rules(tcn, segment.goal):
                 self.rt.learn(rule)
@@ -79,8 +97,10 @@ class GoalGraph:
     def _match(self, segment: TaskSegment, handle: str) -> tuple[Fact, ...] | None:
         state = self.rt.state_with(segment.op.context_facts())
         for rule in self.rt.rules.get(RuleKind.GOAL_ELABORATION, segment.task, handle):
-            for bindings in rule.matches(state):
+            found = list(islice(rule.matches(state), MOST_BINDINGS))
+            if found:
                 self.rt.rules.note_fired(rule)
+                bindings = min(found, key=lambda b: _anchoring(b, state))
                 return tuple(d.substitute(bindings) for d in rule.desired)
         return None
 

@@ -84,6 +84,9 @@ class Runtime:
     voice: Voice | None = None
     #: whether the person asked to stop (Ctrl-C); long computations check it
     interrupted: Callable[[], bool] = field(default=lambda: False)
+    #: learned tasks to stop at their next decision point, asking for steps to insert there
+    #: ("Interrupt check.", ch. 9.4.5), until "Continue check."
+    interrupts: set[str] = field(default_factory=set)
 
     def state_with(self, context: Iterable[Fact]) -> State:
         """The belief state plus a task context."""

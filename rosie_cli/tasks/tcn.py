@@ -192,6 +192,22 @@ class TaskConceptNetwork:
         self.graph.add_edge(node, goal, kind="next", condition=None)
         return node, [source for source, _ in before]
 
+    def insert_after(self, node: str, new: str) -> list[str]:
+        """Put goal ``new`` (already reached by a ``next`` edge from ``node``) between
+        ``node`` and what followed it (ch. 9.4.5): the edges that left ``node`` leave ``new``
+        now. When the edge into ``new`` has a condition, they also stay at ``node``: where
+        the condition does not hold the task goes on as before. Returns the nodes that
+        ``node`` no longer leads to."""
+        after = [(v, d) for _, v, d in self.graph.out_edges(node, data=True)
+                 if d.get("kind") == "next" and v != new]
+        kept = self.conditioned(node, new)
+        for target, data in after:
+            if not kept:
+                self.graph.remove_edge(node, target)
+            if not self.graph.has_edge(new, target):
+                self.graph.add_edge(new, target, **data)
+        return [] if kept else [target for target, _ in after]
+
     def mode(self, goal: str) -> GoalMode:
         return GoalMode(self.graph.nodes[goal].get("mode", GoalMode.ACHIEVE.value))
 
