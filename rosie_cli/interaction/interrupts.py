@@ -107,10 +107,10 @@ class Interrupts:
 
     # ---- Interrupt / Continue ---------------------------------------------------------------
     def _control(self, message: TaskControl, waiting: Segment | None) -> Commit:
+        if message.control is Control.CONTINUE:
+            return self._continue(message, _handle(message.verb), waiting)
         task = self._task(message)
         word = message.verb
-        if message.control is Control.CONTINUE:
-            return self._continue(message, task, waiting)
         stack = {s.task for s in self.agent.executor.stack}
         if waiting is not None and task not in stack:
             doing = self.agent.tcns[self.agent.executor.stack.top.task].word \
@@ -149,7 +149,7 @@ class Interrupts:
             raise DialogueError(f"I can't add steps to {word}: I know how to do it without "
                                 "being taught. I can interrupt a task you taught me.",
                                 text=message.text, examples=EXAMPLES)
-        task = f"{word}1"
+        task = _handle(word)
         tcn = self.agent.tcns.get(task)
         if tcn is None or not any(tcn.nodes_of(NodeKind.GOAL)):
             raise DialogueError(f"I don't know how to {word} yet: teach me first, then "
@@ -197,6 +197,12 @@ class Interrupts:
             else:
                 self.agent.events.emit(AgentSaid(templates.NOTED))
         return learn
+
+
+def _handle(verb: str) -> str:
+    """The handle of the task a verb names (innate ones have their own)."""
+    innate = BY_WORD.get(verb)
+    return innate.handle if innate is not None else f"{verb}1"
 
 
 def _holds(condition: tuple[Fact, ...], state: State) -> bool:
