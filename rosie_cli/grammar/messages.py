@@ -84,6 +84,13 @@ class Start:
 
 
 @dataclass(frozen=True)
+class ClockTime:
+    """A time of day, 24-hour ``HH:MM`` ("until 8:15 pm" is ``20:15``)."""
+
+    clock: str
+
+
+@dataclass(frozen=True)
 class Command:
     """An imperative: ``verb`` is the canonical task word (``move``, ``pick-up``, ``turn-on``).
 
@@ -117,6 +124,8 @@ class Command:
     times: int = 1
     #: "Fill the mug with water.": the substance (a mass noun, a constant: not an entity)
     substance: str | None = None
+    #: "Follow Bob until 15:45.": the time of day the task ends (24-hour ``HH:MM``)
+    end_clock: str | None = None
 
 
 #: "nothing is on the table": the word, and the category the quantifier ranges over.

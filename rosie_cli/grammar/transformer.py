@@ -15,6 +15,7 @@ from rosie_cli.grammar.messages import (
     CURRENT,
     EXISTS,
     Answer,
+    ClockTime,
     Command,
     Conditional,
     Determiner,
@@ -127,8 +128,10 @@ class MessageBuilder(ClauseBuilder):
         start = next((p for p in parts if isinstance(p, Start)), None)
         action: Command = next(p for p in parts if isinstance(p, Command))
         until = next((p for p in parts if isinstance(p, GoalPredicate)), None)
+        end = next((p.clock for p in parts if isinstance(p, ClockTime)), None)
         times = next((p for p in parts if isinstance(p, int)), 1)
-        return replace(action, until=until, start=start, times=times, text=self.sentence)
+        return replace(action, until=until, start=start, times=times, text=self.sentence,
+                       end_clock=end)
 
     def times(self, meta: Meta, children: list[Any]) -> int:
         """``three times``, ``for 3 times``, ``twice``: a whole number from 1 to 100."""
@@ -147,17 +150,26 @@ class MessageBuilder(ClauseBuilder):
 
     def at_start(self, meta: Meta, children: list[Any]) -> Start:
         """``At 8:15``, ``at 8:15 pm``: a time of day, read as 24-hour ``HH:MM``."""
-        text = str(children[0])
+        clock = self._clock(str(children[0]), ("At 8:15, scan.", "At 15:45, scan."))
+        return Start(StartKind.AT, clock=clock)
+
+    def until_time(self, meta: Meta, children: list[Any]) -> ClockTime:
+        """``until 15:45``, ``till 5:30 pm``: the time of day the task ends."""
+        return ClockTime(self._clock(str(children[0]), ("Follow Bob until 15:45.",
+                                                        "Scan until 8:20 am.")))
+
+    def _clock(self, text: str, examples: tuple[str, ...]) -> str:
+        """``8:15 pm`` -> ``20:15``; hours to 23 (to 12 with am or pm), minutes to 59."""
         clock, _, half = text.partition(" ")
         hours, minutes = (int(p) for p in clock.split(":"))
         if hours > 23 or minutes > 59 or (half and not 1 <= hours <= 12):
             raise ParseError(f"{text} is not a time of day.", text=self.sentence,
-                             examples=("At 8:15, scan.", "At 15:45, scan."))
+                             examples=examples)
         if half == "pm" and hours < 12:
             hours += 12
         elif half == "am" and hours == 12:
             hours = 0
-        return Start(StartKind.AT, clock=f"{hours:02d}:{minutes:02d}")
+        return f"{hours:02d}:{minutes:02d}"
 
     def when_start(self, meta: Meta, children: list[Any]) -> Start:
         return Start(StartKind.WHEN, condition=children[0])

@@ -21,13 +21,15 @@ from rosie_cli.grammar.messages import (
 from rosie_cli.interaction import templates
 from rosie_cli.interaction.clarify import Doubt, Unclear
 from rosie_cli.interaction.destination import IN, ON, TO, meant_relation
+from rosie_cli.interaction.endings import end_args
 from rosie_cli.interaction.reference import Referent
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.semantic import NAME_KEY
-from rosie_cli.memory.vocabulary import COMPLEMENT, FOR, IMAGINED, MENTAL_MODIFIERS
+from rosie_cli.memory.vocabulary import COMPLEMENT, IMAGINED, MENTAL_MODIFIERS
 from rosie_cli.memory.working import EntityKind, Origin
 from rosie_cli.tasks import teach
+from rosie_cli.tasks.ends import END_ROLES
 from rosie_cli.tasks.innate import BY_WORD
 from rosie_cli.tasks.innate.checks import unfit_amount
 from rosie_cli.tasks.innate.communication import (
@@ -136,20 +138,7 @@ class Grounder:
             target = self.resolve(command.destination.target)
             relation = self._destination(command, target)
             args.append(Arg("arg2", self._ref(bound, target), relation))
-        if command.until is not None:
-            if command.until.subject.head == NOTHING:
-                raise DialogueError("I can't go on until I see nothing: say what to look for.",
-                                    text=command.text,
-                                    examples=("Scan until you see the mug.",
-                                              "Explore until the stapler is visible."))
-            if command.until.always:
-                raise DialogueError('"Always" says what to keep, not when to stop.',
-                                    text=command.text,
-                                    examples=("Monitor the door until the meeting is over.",))
-            subject = self._ref(bound, self.resolve(command.until.subject))
-            args.append(Arg("until", subject, command.until.name))
-        if command.duration is not None:  # how long the task goes on (simulated time)
-            args.append(Arg(FOR, str(command.duration)))
+        args.extend(end_args(self, command, bound))
         if command.substance is not None:  # "with water": a constant, as a colour is
             args.append(Arg("arg2", command.substance, WITH))
         return args
@@ -375,11 +364,6 @@ class Grounder:
     def ensure_tcn(self, verb: str, op: Op) -> None:
         if op.task not in self.agent.tcns:
             self.agent.tcns[op.task] = teach.new_tcn(verb, op)
-
-
-#: The roles of end clauses ("until the meeting is over", "for three minutes"): the executor
-#: ends any task by them.
-END_ROLES = frozenset({"until", FOR})
 
 
 def _handle(value: str, bound: Bound) -> str:

@@ -7,6 +7,7 @@ from collections.abc import Iterable
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.vocabulary import IMAGINED, SAYS
 from rosie_cli.memory.working import EntityKind, WorkingMemory
+from rosie_cli.tasks.ends import UNTIL_OBJECT, UNTIL_TIME
 from rosie_cli.tasks.innate.checks import Amount
 from rosie_cli.world.types import Failure
 
@@ -167,7 +168,13 @@ class Describer:
         for arg in op.args:
             described = self.entity(arg.value)
             if arg.role in ("until", "when"):
-                parts.append(f"{arg.role}1({arg.relation}({described}))")
+                other = op.arg(UNTIL_OBJECT) if arg.role == "until" else None
+                also = f", {self.entity(other.value)}" if other is not None else ""
+                parts.append(f"{arg.role}1({arg.relation}({described}{also}))")
+            elif arg.role == UNTIL_TIME:
+                parts.append(f"until1({arg.value})")
+            elif arg.role == UNTIL_OBJECT:
+                continue
             else:
                 parts.append(f"{arg.relation}1({described})" if arg.relation else described)
         return f"{op.task}({', '.join(parts)})"

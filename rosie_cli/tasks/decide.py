@@ -17,6 +17,7 @@ from rosie_cli.memory.facts import Fact, State, is_var
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.vocabulary import IMAGINED, OUTCOMES, is_context
+from rosie_cli.tasks.ends import clause_entities
 from rosie_cli.tasks.goaltest import description_words, goal_entities, goal_holds, goal_test
 from rosie_cli.tasks.innate import BY_HANDLE
 from rosie_cli.tasks.innate.base import Family, executed_fact
@@ -139,7 +140,8 @@ class Decider:
     def _search(self, segment: TaskSegment, space: OperatorSpace, state: State,
                 seeds: set[str]) -> tuple[tuple[Op, ...], Outcome]:
         seeds = seeds | _fitting_imagined(state, seeds) | _thoughts(state) | \
-            _regressed(self.rt.rules.of_kind(RuleKind.ACTION_MODEL), segment.desired, state)
+            _regressed(self.rt.rules.of_kind(RuleKind.ACTION_MODEL), segment.desired, state) | \
+            clause_entities(space.proposal_rules(), segment.desired, state)
         handles = self.rt.entity_handles()
         focus = relevant_entities(state, (s for s in seeds if s in handles))
         start = project(state, focus, handles)

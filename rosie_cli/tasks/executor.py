@@ -17,7 +17,8 @@ from rosie_cli.events import AgentSaid, Note, TaskEnded, TaskStarted
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.procedural import RuleKind
 from rosie_cli.memory.schema import Arg, Op
-from rosie_cli.memory.vocabulary import BLOCKS, EVENT, FOR
+from rosie_cli.memory.vocabulary import BLOCKS, EVENT
+from rosie_cli.tasks import ends
 from rosie_cli.tasks.decide import Choice, Decider, How
 from rosie_cli.tasks.goals import GoalGraph
 from rosie_cli.tasks.goaltest import goal_holds, goal_test
@@ -27,7 +28,6 @@ from rosie_cli.tasks.innate.checks import failed_check
 from rosie_cli.tasks.innate.communication import ASK_PRIMITIVE
 from rosie_cli.tasks.innate.finding import ASK_HELP, RETRY_ELSEWHERE
 from rosie_cli.tasks.innate.hooks import Step, finished_fact
-from rosie_cli.tasks.innate.mental import seconds
 from rosie_cli.tasks.learning import Episode
 from rosie_cli.tasks.mind import Outcome
 from rosie_cli.tasks.procedures import Procedures
@@ -236,7 +236,7 @@ class Executor:
             self.rt.body.perceive()
             return None
         clause = op.args[0]
-        if _holds(clause, self.rt.memory.state(), self._unseeable):
+        if ends.holds(op, self.rt.memory.state(), self._unseeable):
             segment.begin = None
             return None
         look = Op("view1", (Arg("arg1", clause.value),))
@@ -252,12 +252,9 @@ class Executor:
         return any(self._ended(segment) for segment in self.stack)
 
     def _ended(self, segment: TaskSegment) -> bool:
-        clause = segment.op.arg("until")
-        if clause is not None and _holds(clause, self.rt.memory.state(), self._unseeable):
-            return True
-        duration = segment.op.arg(FOR)
-        return duration is not None and \
-            self.rt.body.now_s - segment.started_s >= seconds(duration.value)
+        clock = ends.Clock(self.rt.body.now_s, self.rt.body.sensors.seconds_of_day())
+        return ends.holds(segment.op, self.rt.memory.state(), self._unseeable) or \
+            ends.time_is_up(segment.op, segment.started_s, clock)
 
     def _unseeable(self, handle: str) -> bool:
         """An event (the meeting): what it is is what the instructor tells."""
@@ -392,7 +389,7 @@ class Executor:
             self.failed_task = inner.of(segment.op) if failed else None
             clause = segment.op.arg("until")
             self.unmet_until = clause if clause is not None and not failed and \
-                not _holds(clause, self.rt.memory.state(), self._unseeable) else None
+                not ends.holds(segment.op, self.rt.memory.state(), self._unseeable) else None
             return
         if failed:
             parent.episodes.pop()
@@ -440,10 +437,3 @@ class Executor:
         segment.instructed = op
         segment.plan.clear()
 
-
-def _holds(clause: Arg, state: State,
-           told: Callable[[str], bool] = lambda handle: False) -> bool:
-    """Whether an end clause (``until1(visible(e3))``) holds: seen to, not remembered; of
-    what cannot be seen (``told``: an event), as the instructor said."""
-    seen = Fact("visible", (clause.value,)) in state or told(clause.value)
-    return seen and Fact(clause.relation, (clause.value,)) in state

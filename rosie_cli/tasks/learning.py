@@ -20,6 +20,7 @@ from rosie_cli.memory.matcher import Condition, match_all
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.vocabulary import ContextPredicate, is_context
+from rosie_cli.tasks.ends import END_ROLES
 from rosie_cli.tasks.explain import Explanation, Step, backtrace, simulate
 from rosie_cli.tasks.goaltest import GoalTest, avoided, goal_as_it_fits
 from rosie_cli.tasks.operators import OperatorSpace, Proposed
@@ -99,8 +100,10 @@ def explain_subtask(space: OperatorSpace, episode: Episode, goal: Sequence[Fact]
     entity on the simulated path than it was in the experience (ch. 7.4.3)."""
     assert episode.op is not None
     view = goal_as_it_fits if test is not None else None
-    steps = simulate(space, episode.state, episode.op, goal, _chooser(space, later, view),
-                     max_steps, holds=test.holds if test is not None else None)
+    holds = test.holds if test is not None else None
+    steps = simulate(space, episode.state, episode.op, goal,
+                     _chooser(space, later, view, holds or _holding(goal)), max_steps,
+                     holds=holds)
     if steps is None:
         return None
     return _trace(episode.state, steps, goal, test)
@@ -134,7 +137,8 @@ def policy_rule(task: str, goal_handle: str, episode: Episode, explanation: Expl
                 entities: frozenset[str]) -> Rule:
     first = explanation.steps[0].op
     seeds = _context_args(episode.state)
-    free = {a.relation for a in (*seeds, *first.args) if a.relation}
+    # an end clause's predicate is what the step brings about, not a relation to vary
+    free = {a.relation for a in (*seeds, *first.args) if a.relation and a.role not in END_ROLES}
     v = Variablizer(entities, seeds, free, explanation.literal)
     op = v.op(first)
     positive = tuple(sorted({v.fact(f) for f in explanation.support}))
@@ -192,12 +196,22 @@ def _goal_context(state: State) -> dict[Fact, Fact]:
     return {Fact(c.args[0], c.args[1:]): c for c in state.named(ContextPredicate.GOAL.value)}
 
 
+def _holding(goal: Sequence[Fact]) -> Callable[[State], bool]:
+    return lambda state: all(g in state for g in goal)
+
+
 def _chooser(space: OperatorSpace, later: Sequence[Op],
-             view: Callable[[State], State] | None = None):
+             view: Callable[[State], State] | None = None,
+             holds: Callable[[State], bool] | None = None):
     """Choose the next simulated step: what a policy prefers (in the state as ``view`` shows
-    it to policies), else what was actually done."""
+    it to policies; of several, one whose model reaches the goal, as the executor does),
+    else what was actually done."""
     def choose(state: State, candidates: list[Proposed], index: int) -> Proposed | None:
         preferred = space.preferred(view(state) if view is not None else state, candidates)
+        if len(preferred) > 1 and holds is not None:
+            finishing = [p for p, _ in preferred if _reaches(space, state, p.op, holds)]
+            if finishing:
+                return finishing[0]
         if preferred:
             return preferred[0][0]
         # what was done next, or, if the simulated state makes that unneeded or not
@@ -210,3 +224,8 @@ def _chooser(space: OperatorSpace, later: Sequence[Op],
         return found
     chosen: list[Op] = []
     return choose
+
+
+def _reaches(space: OperatorSpace, state: State, op: Op, holds: Callable[[State], bool]) -> bool:
+    modelled = space.model(state, op)
+    return modelled is not None and holds(modelled.application.state)

@@ -5,12 +5,13 @@ all decide through this one place, so they can never disagree about what is poss
 from __future__ import annotations
 
 from collections.abc import Iterable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from rosie_cli.memory.facts import SELF, Fact, State
 from rosie_cli.memory.procedural import Rule, RuleKind, RuleStore
 from rosie_cli.memory.schema import Application, Op, Why, apply_effects, why_of
 from rosie_cli.memory.vocabulary import BLOCKS, PART_OF, SpatialRelation, is_context
+from rosie_cli.tasks.ends import clause_model, plain, until_fact
 from rosie_cli.tasks.innate.base import executed_fact
 
 
@@ -82,18 +83,31 @@ class OperatorSpace:
         return out
 
     def model(self, state: State, op: Op) -> Modelled | None:
-        """Simulate ``op`` with the first action model that applies, or None if none does."""
+        """Simulate ``op`` with the first action model that applies (to it without its end
+        clause), or None if none does; an until predicate the op carries is a model of it
+        too (ch. 9.3.2), on its own or on top of the task's."""
+        clause = clause_model(op)
         for rule in _models_for(self.rules, op.task):
-            for bindings in rule.matches(state, op):
-                application = apply_effects(state, rule.effects, bindings)
-                done = executed_fact(op)
-                application.state = application.state.changed(add=(done,))
-                application.added.setdefault(done, Why())
-                return Modelled(rule, application, why_of(rule.condition, bindings))
-        return None
+            for bindings in rule.matches(state, plain(op)):
+                return _modelled(state, op, rule, bindings, clause)
+        return _modelled(state, op, *clause, None) if clause is not None else None
 
     def has_model(self, op: Op) -> bool:
-        return bool(_models_for(self.rules, op.task))
+        return bool(_models_for(self.rules, op.task)) or until_fact(op) is not None
+
+
+def _modelled(state: State, op: Op, rule: Rule, bindings: dict[str, str],
+              clause: tuple[Rule, dict[str, str]] | None) -> Modelled:
+    application = apply_effects(state, rule.effects, bindings)
+    if clause is not None:  # the end clause's predicate, after what the task's model did
+        extra = apply_effects(application.state, clause[0].effects, clause[1])
+        application = Application(extra.state, {**application.added, **extra.added},
+                                  {**application.deleted, **extra.deleted})
+        rule = replace(rule, effects=rule.effects + clause[0].effects)
+    done = executed_fact(op)
+    application.state = application.state.changed(add=(done,))
+    application.added.setdefault(done, Why())
+    return Modelled(rule, application, why_of(rule.condition, bindings))
 
 
 def _models_for(rules: RuleStore, task: str) -> list[Rule]:

@@ -16,6 +16,7 @@ from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.matcher import Condition, match
 from rosie_cli.memory.procedural import Rule
 from rosie_cli.memory.schema import Op, unify_op
+from rosie_cli.tasks.ends import plain, until_fact
 from rosie_cli.tasks.innate.base import EXECUTED, executed_fact
 from rosie_cli.tasks.operators import OperatorSpace
 
@@ -64,11 +65,15 @@ def _effects(space: OperatorSpace, state: State, op: Op) -> tuple[set[Fact], set
     deleted: set[Fact] = set()
     modelled = False
     for model in space.models(op.task):
-        effects = _model_effects(model, state, op)
+        effects = _model_effects(model, state, plain(op))
         if effects is not None:
             modelled = True
             added |= effects[0]
             deleted |= effects[1]
+    clause = until_fact(op)  # an until predicate is a model of its subtask (ch. 9.3.2)
+    if clause is not None:
+        modelled = True
+        added.add(clause)
     if modelled:
         added.add(executed_fact(op))
     return added, deleted
