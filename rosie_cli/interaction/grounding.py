@@ -259,6 +259,10 @@ class Grounder:
         if p.always:
             raise InputError('"Always" belongs in a goal to keep, not in a condition.',
                              text=p.subject.text)
+        if p.name != EXISTS and p.negated and p.object is not None:
+            # "if the mug is not in the cooler": a relation that does not hold now
+            held = self.predicate(replace(p, negated=False), bound)
+            return [Fact(NEGATED + held.name, held.args)]
         if p.name != EXISTS:
             return [self.predicate(p, bound)]
         referent = self.agent.resolver.in_mind(p.subject)

@@ -15,6 +15,7 @@ from rosie_cli.interaction.templates import FAILURE_REASONS, Describer, task_wor
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.vocabulary import FOR, StateWord
 from rosie_cli.memory.working import EntityKind
+from rosie_cli.tasks.ends import UNTIL_OBJECT, UNTIL_TIME
 from rosie_cli.tasks.stack import Problem
 from rosie_cli.tasks.tcn import TaskConceptNetwork
 from rosie_cli.world.types import Failure
@@ -22,7 +23,7 @@ from rosie_cli.world.types import Failure
 STOP_HINT = '(Or say "Stop.")'
 #: How a relation reads before its argument in a task's description.
 _RELATION_WORDS = {"on": "onto", "in": "into"}
-_CONTEXT_ROLES = frozenset({"until", "when", "mode"})
+_CONTEXT_ROLES = frozenset({"until", UNTIL_OBJECT, "when", "mode"})
 
 
 class Words:
@@ -57,7 +58,9 @@ class Words:
 
     def not_seen(self, clause: Arg) -> str:
         """An end clause that never held: ``I did not see the stapler.``, ``I did not see the
-        fridge open.``"""
+        fridge open.``; a time of day not reached yet: ``I finished before 20:20.``"""
+        if clause.role == UNTIL_TIME:
+            return f"I finished before {clause.value}."
         what = self._the(clause.value)
         state = "" if clause.relation == StateWord.VISIBLE.value else f" {clause.relation}"
         return f"I did not see {what}{state}."
@@ -94,7 +97,8 @@ class Words:
             if arg.role in _CONTEXT_ROLES:
                 continue
             if arg.value not in memory:  # a constant: "2 meters", "left", "for 3 minutes"
-                parts.append(f"for {arg.value}" if arg.role == FOR else arg.value)
+                said = {FOR: "for ", UNTIL_TIME: "until "}.get(arg.role, "")
+                parts.append(f"{said}{arg.value}")
                 continue
             if arg.relation:
                 parts.append(_RELATION_WORDS.get(arg.relation, arg.relation))
@@ -115,6 +119,9 @@ class Words:
             return f"I'll keep it so until {self._the(until.value)} is {until.relation}."
         if duration is not None:
             return f"I'll keep it so for {duration.value}."
+        clock = op.arg(UNTIL_TIME)
+        if clock is not None:
+            return f"I'll keep it so until {clock.value}."
         return 'I\'ll keep it so until you say "You are done."'
 
     def _the(self, handle: str) -> str:

@@ -387,9 +387,9 @@ class Executor:
             inner = self._cause.of(inner.op)
         if parent is None:
             self.failed_task = inner.of(segment.op) if failed else None
-            clause = segment.op.arg("until")
+            clause = segment.op.arg("until") or segment.op.arg(ends.UNTIL_TIME)
             self.unmet_until = clause if clause is not None and not failed and \
-                not ends.holds(segment.op, self.rt.memory.state(), self._unseeable) else None
+                not self._ended(segment) else None
             return
         if failed:
             parent.episodes.pop()
