@@ -6,6 +6,7 @@
     rosie diff A B
     rosie bench moves [--n 100] [--seed S] [--agent normal|strict|both] [--report FILE.json]
     rosie bench fill [--seed S] [--agent 1|2|3|all] [--report FILE.json]
+    rosie bench modifiers [--seed S] [--report FILE.json]
 
 Only this module (and the REPL) catch rosie_cli's errors; they print the message and exit 2.
 """
@@ -249,11 +250,23 @@ def _bench(argv: list[str]) -> int:
     fill.add_argument("--agent", choices=("1", "2", "3", "all"), default="all",
                       help="1: button-model, 2: normal, 3: no-subgoals (default all)")
     fill.add_argument("--report", type=Path, help="write the figures as JSON to this file")
+    modifiers = experiments.add_parser("modifiers", help="ch. 9.6: move taught once, then "
+                                       "nine tasks combining it with modifiers (Fig. 9.10, "
+                                       "9.11)", description="Teach move once in the modifiers "
+                                       "kitchen, then teach and test nine tasks that combine it "
+                                       "with a start time, delay or condition, an until clause, "
+                                       "category branches, a repetition and three loops; print "
+                                       "the instructions each needed and the goal graphs.")
+    modifiers.add_argument("--seed", type=int, default=0, help="seed of every random choice")
+    modifiers.add_argument("--report", type=Path, help="write the figures as JSON to this file")
     ns = parser.parse_args(argv)
     from rosie_cli.faces.bench import bench_fill, bench_moves
     from rosie_cli.faces.render import make_console
     from rosie_cli.tasks.innate.base import AgentVariant
 
+    if ns.experiment == "modifiers":
+        from rosie_cli.faces.modifiers_report import bench_modifiers
+        return 0 if bench_modifiers(ns.seed, ns.report, out=make_console(sys.stdout)) else 1
     if ns.experiment == "fill":
         agents = ("1", "2", "3") if ns.agent == "all" else (ns.agent,)
         bench_fill(agents, ns.seed, ns.report, out=make_console(sys.stdout))

@@ -9,7 +9,9 @@ from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.persistence import Knowledge, rule_to_data
 from rosie_cli.memory.procedural import Rule, RuleKind
+from rosie_cli.memory.schema import Op
 from rosie_cli.memory.semantic import Edge
+from rosie_cli.memory.vocabulary import START_ROLES, TIMES
 from rosie_cli.tasks.branches import decision_of
 from rosie_cli.tasks.tcn import ANY, START, GoalMode, NodeKind, TaskConceptNetwork
 
@@ -107,7 +109,7 @@ def goal_clauses(tcn: TaskConceptNetwork, node: str) -> list[Clause]:
             predicates = (f"no {ANY} with {predicates[0]}", *predicates[1:])
         clauses.append(Clause(mode.value, predicates, " and "))
     steps = tcn.steps(node)
-    ops = tuple(str(tcn.subtask(s)) for s in steps)
+    ops = tuple(op_text(tcn.subtask(s)) for s in steps)
     if tcn.composite(node):
         clauses.append(Clause("all of, any order", ops or ("nothing yet",)))
     elif len(steps) == 1:
@@ -121,6 +123,19 @@ def goal_clauses(tcn: TaskConceptNetwork, node: str) -> list[Clause]:
         inner = ("its built-in procedure",) if tcn.innate else ("nothing yet",)
         clauses.append(Clause("execute", inner))
     return clauses
+
+
+def op_text(op: Op) -> str:
+    """A subtask as the dump shows it; a start clause or repetition with its role
+    (``move1($1, on($2), at 08:15)``, ``times 3``, ``once over($4)``)."""
+    parts = []
+    for a in op.args:
+        text = f"{a.relation}({a.value})" if a.relation else a.value
+        parts.append(f"{a.role} {text}" if a.role in _SHOWN_ROLES else text)
+    return f"{op.task}({', '.join(parts)})"
+
+
+_SHOWN_ROLES = START_ROLES | {TIMES}
 
 
 def goal_words(tcn: TaskConceptNetwork, node: str) -> str:

@@ -3,8 +3,10 @@ canonical form, then nine tasks combine it with one modifier each, and each is t
 tested once, in one session in the modifiers kitchen.
 
 Each variation: lines that set the kitchen up (the experimenter's ``!`` lines), the training
-interaction, lines that put things back, and the test; it passes when the test asks no question
-and the world is as it should be (ground truth, which a face may read). Instructions count the
+interaction, lines that put things back (ending with "Scan." where the agent must see what the
+experimenter changed: it knows the world only by perception), and the test; it passes when
+the test asks no question and the world is as it should be (ground truth, which a face may
+read). Instructions count the
 instructor's sentences in training; move instructions, those given while move itself asked.
 The same lines, in order, are the golden transcript
 ``transcripts/modifiers-kitchen/move-variations.script`` (:func:`script_text`).
@@ -75,15 +77,16 @@ VARIATIONS = (
               holds("in(fork1,sink1)"),
               "start -> execute move -> execute move (start-clause dinner finished) -> "
               "terminal"),
-    Variation("test4", "condition and until clause (a model of move)",
+    Variation("test4", "condition, until clause",
               ("!place cup1 on table1",),
               ("Test4.", "Yes.", "The only goal is that the cup contains water.",
                "If the cup is not in the watercooler, then move the cup into the "
                "watercooler until the cup contains water."),
-              ("!place cup1 on table1",), ("Test4.",), holds("contains(cup1,water)"),
+              ("!empty cup1", "!place cup1 on table1", "Scan."), ("Test4.",),
+              holds("contains(cup1,water)"),
               "start -> achieve contains(cup, water) -> terminal; move learned with the "
               "condition and its until clause as a model"),
-    Variation("test5", "category branches (first)",
+    Variation("test5", "category branches",
               ("!place spoon1 on counter1", "!place ketchup1 on table1"),
               ("Test5 the spoon.", "Yes.",
                "If the spoon is a utensil, then first move the spoon into the drawer.",

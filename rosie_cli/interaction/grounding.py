@@ -26,7 +26,13 @@ from rosie_cli.interaction.reference import Referent
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.semantic import NAME_KEY
-from rosie_cli.memory.vocabulary import COMPLEMENT, IMAGINED, MENTAL_MODIFIERS, START_ROLES
+from rosie_cli.memory.vocabulary import (
+    COMPLEMENT,
+    IMAGINED,
+    MENTAL_MODIFIERS,
+    START_ROLES,
+    TIMES,
+)
 from rosie_cli.memory.working import EntityKind, Origin
 from rosie_cli.tasks import teach
 from rosie_cli.tasks.ends import END_ROLES
@@ -371,7 +377,7 @@ class Grounder:
 
 
 #: every clause that modifies when a task is done: no argument the task was taught with
-MODIFIER_ROLES = END_ROLES | START_ROLES
+MODIFIER_ROLES = END_ROLES | START_ROLES | {TIMES}
 
 
 def _handle(value: str, bound: Bound) -> str:

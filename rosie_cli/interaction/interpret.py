@@ -229,8 +229,7 @@ class Interpreter:
             self.g.mention(bound)
             self.agent.discourse.push(Segment(Purpose.EXECUTE_TASK, Satisfaction.ACTION_EVENT,
                                               ground))
-            segment = self.agent.executor.start(ground)
-            segment.again = command.times - 1
+            self.agent.executor.start(ground)
         return commit
 
     def _from(self, op: Op) -> None:

@@ -9,7 +9,7 @@ from rosie_cli.errors import DialogueError
 from rosie_cli.grammar.messages import Command, StartKind
 from rosie_cli.interaction.grounding import Bound, Grounder
 from rosie_cli.memory.schema import Arg, Op
-from rosie_cli.memory.vocabulary import AFTER, AT, ONCE, START_ROLES
+from rosie_cli.memory.vocabulary import AFTER, AT, ONCE, START_ROLES, TIMES
 from rosie_cli.tasks.innate.checks import Amount
 from rosie_cli.tasks.innate.mental import seconds
 
@@ -18,8 +18,11 @@ EXAMPLES = ("After thirty seconds, scan.", "At 8:15, scan.",
 
 
 def with_start(g: Grounder, command: Command, op: Op, bound: Bound) -> Op:
-    """``op`` with the command's start clause as arguments (its referent added to ``bound``).
+    """``op`` with the command's start clause and repetition as arguments (a referent added
+    to ``bound``).
     Refuses a delay out of range or a condition about nothing."""
+    if command.times > 1 and op.arg(TIMES) is None:  # "... three times" (ch. 9.5.1)
+        op = Op(op.task, (*op.args, Arg(TIMES, str(command.times))))
     start = command.start
     if start is None or any(a.role in START_ROLES for a in op.args):
         return op

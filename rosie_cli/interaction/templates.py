@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 from rosie_cli.memory.schema import Op
-from rosie_cli.memory.vocabulary import AFTER, AT, IMAGINED, ONCE, SAYS
+from rosie_cli.memory.vocabulary import AFTER, AT, IMAGINED, ONCE, SAYS, TIMES
 from rosie_cli.memory.working import EntityKind, WorkingMemory
 from rosie_cli.tasks.ends import UNTIL_OBJECT, UNTIL_TIME
 from rosie_cli.tasks.innate.checks import Amount
@@ -175,7 +175,7 @@ class Describer:
                 parts.append(f"until1({arg.value})")
             elif arg.role == UNTIL_OBJECT:
                 continue
-            elif arg.role in (AFTER, AT):  # a start clause: "after1(30 seconds)"
+            elif arg.role in (AFTER, AT, TIMES):  # "after1(30 seconds)", "times1(3)"
                 parts.append(f"{arg.role}1({described})")
             else:
                 parts.append(f"{arg.relation}1({described})" if arg.relation else described)

@@ -13,7 +13,7 @@ from collections.abc import Mapping
 
 from rosie_cli.interaction.templates import FAILURE_REASONS, Describer, task_word
 from rosie_cli.memory.schema import Arg, Op
-from rosie_cli.memory.vocabulary import FOR, START_ROLES, StateWord
+from rosie_cli.memory.vocabulary import FOR, START_ROLES, TIMES, StateWord
 from rosie_cli.memory.working import EntityKind
 from rosie_cli.tasks.ends import UNTIL_OBJECT, UNTIL_TIME
 from rosie_cli.tasks.stack import Problem
@@ -23,7 +23,7 @@ from rosie_cli.world.types import Failure
 STOP_HINT = '(Or say "Stop.")'
 #: How a relation reads before its argument in a task's description.
 _RELATION_WORDS = {"on": "onto", "in": "into"}
-_CONTEXT_ROLES = frozenset({"until", UNTIL_OBJECT, "when", "mode"}) | START_ROLES
+_CONTEXT_ROLES = frozenset({"until", UNTIL_OBJECT, "when", "mode", TIMES}) | START_ROLES
 
 
 class Words:

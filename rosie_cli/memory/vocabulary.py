@@ -98,6 +98,9 @@ FOR = "for"
 #: of any task, not arguments it was taught with.
 AFTER, AT, ONCE = "after", "at", "once"
 START_ROLES = frozenset({AFTER, AT, ONCE})
+#: The argument role of a fixed repetition ("... three times", ch. 9.5.1): how many times the
+#: whole task is done, its arguments the same.
+TIMES = "times"
 #: The category of what happens rather than is (a meeting): perception cannot see it; what
 #: the instructor tells of it ("The meeting is over.") is what the agent believes.
 EVENT = "event"

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Arg, Op
-from rosie_cli.memory.vocabulary import AFTER, AT, EVENT, ONCE
+from rosie_cli.memory.vocabulary import AFTER, AT, EVENT, ONCE, TIMES
 from rosie_cli.memory.working import WorkingMemory
 from rosie_cli.tasks.innate.mental import seconds
 from rosie_cli.tasks.stack import BEGIN_WHEN_TASK
@@ -42,3 +42,9 @@ def not_yet(memory: WorkingMemory, op: Op) -> None:
         arg = op.arg(role)
         if arg is not None and arg.value in memory and memory.has(EVENT, arg.value):
             memory.remove_fact(Fact(arg.relation, (arg.value,)))
+
+
+def repetitions(op: Op) -> int:
+    """How many times the whole task is to be done ("... three times")."""
+    times = op.arg(TIMES)
+    return int(times.value) if times is not None and times.value.isdigit() else 1

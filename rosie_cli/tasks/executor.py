@@ -19,7 +19,7 @@ from rosie_cli.memory.procedural import RuleKind
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.vocabulary import BLOCKS, EVENT
 from rosie_cli.tasks import ends
-from rosie_cli.tasks.begin import begin_of, not_yet
+from rosie_cli.tasks.begin import begin_of, not_yet, repetitions
 from rosie_cli.tasks.decide import Choice, Decider, How
 from rosie_cli.tasks.goals import GoalGraph
 from rosie_cli.tasks.goaltest import goal_holds, goal_test
@@ -97,6 +97,7 @@ class Executor:
         segment.label = self.rt.label(op)
         segment.started_s = self.rt.body.now_s
         segment.begin = begin_of(op, self.rt.body.sensors.seconds_of_day())
+        segment.again = repetitions(op) - 1
         not_yet(self.rt.memory, op)
         self.rt.events.emit(TaskStarted(segment.depth, segment.label))
         return segment

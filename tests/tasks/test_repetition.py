@@ -36,7 +36,7 @@ def test_a_task_taught_on_its_first_time_is_done_again_with_no_question(
     events = kitchen.say("Tidy the kitchen twice.")
     assert kitchen.waiting  # taught on the first time
     events = kitchen.say("The only goal is that the fork is on the table.")
-    assert started(events).count("tidy1(kitchen)") == 1  # the second time
+    assert started(events).count("tidy1(kitchen, times1(2))") == 1  # the second time
     assert [e.text for e in events if isinstance(e, AgentSaid)][-1] == \
         "I'm ready for a new task."
     assert not kitchen.waiting
