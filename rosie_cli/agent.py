@@ -154,7 +154,7 @@ class Agent:
             task = pause.segment.task if pause.segment else ""
             self.discourse.clear()
             text = templates.STOPPED if pause.kind is PauseKind.STOPPED else \
-                templates.gave_up(task)
+                templates.gave_up(task, pause.about)
             self.events.emit(AgentSaid(text))
             return
         segment = pause.segment

@@ -117,6 +117,9 @@ class Command:
     times: int = 1
     #: "Fill the mug with water.": the substance (a mass noun, a constant: not an entity)
     substance: str | None = None
+    #: "Move a plate from the table into the sink.": where the object is (it says which one
+    #: is meant; no argument of the task)
+    source: RelationPhrase | None = None
 
 
 #: "nothing is on the table": the word, and the category the quantifier ranges over.
@@ -261,5 +264,44 @@ class ListEnd:
     text: str = ""
 
 
+class RepeatKind(StrEnum):
+    """How a repeat block ends (ch. 9.5): after so many times, when its clause comes to hold,
+    or as soon as its clause stops holding."""
+
+    COUNT = "count"
+    UNTIL = "until"
+    WHILE = "while"
+
+
+@dataclass(frozen=True)
+class RepeatStart:
+    """``Repeat the following tasks three times.`` (``until ...``, ``while ...``): the steps
+    that follow, until ``Repeat.``, are a loop of the task being taught (ch. 9.5.1-9.5.2).
+    "The table is clear" is read as "no objects are on the table"."""
+
+    kind: RepeatKind
+    count: int = 0
+    conditions: tuple[GoalPredicate, ...] = ()
+    text: str = ""
+
+
+@dataclass(frozen=True)
+class RepeatEnd:
+    """``Repeat.`` (``End the loop.``): the innermost loop being taught is closed."""
+
+    text: str = ""
+
+
+@dataclass(frozen=True)
+class ForEach:
+    """``For each plate on the table, move it into the sink.``: the command once for each
+    thing the description fits when the loop starts; ``it`` is the current one (ch. 9.7)."""
+
+    each: NounPhrase
+    command: Command
+    text: str = ""
+
+
 Message = (Command | Conditional | GoalDescription | Statement | Done | YesNo | Unknown
-           | Answer | Placement | NewVerb | ListStart | ListEnd | Opportunistic)
+           | Answer | Placement | NewVerb | ListStart | ListEnd | Opportunistic | RepeatStart
+           | RepeatEnd | ForEach)

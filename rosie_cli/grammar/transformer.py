@@ -9,7 +9,7 @@ from lark import Token, Tree, v_args
 from lark.tree import Meta
 
 from rosie_cli.errors import ParseError, Span
-from rosie_cli.grammar.clauses import ClauseBuilder, has_token, is_token
+from rosie_cli.grammar.clauses import has_token, is_token
 from rosie_cli.grammar.lexicon import Lexicon, Table, WordClass
 from rosie_cli.grammar.messages import (
     CURRENT,
@@ -19,6 +19,7 @@ from rosie_cli.grammar.messages import (
     Conditional,
     Determiner,
     Done,
+    ForEach,
     GoalDescription,
     GoalPredicate,
     ListEnd,
@@ -29,12 +30,15 @@ from rosie_cli.grammar.messages import (
     Opportunistic,
     Placement,
     RelationPhrase,
+    RepeatEnd,
+    RepeatStart,
     Start,
     StartKind,
     Statement,
     Unknown,
     YesNo,
 )
+from rosie_cli.grammar.repeats import RepeatBuilder
 
 _DETERMINERS = {"the": Determiner.THE, "a": Determiner.A, "this": Determiner.THIS}
 
@@ -56,7 +60,7 @@ MAX_TIMES = 100
 
 
 @v_args(meta=True)
-class MessageBuilder(ClauseBuilder):
+class MessageBuilder(RepeatBuilder):
     """Builds the message of one sentence; ``sentence`` is the original text (for spans)."""
 
     def __init__(self, lexicon: Lexicon, sentence: str) -> None:
@@ -68,7 +72,7 @@ class MessageBuilder(ClauseBuilder):
         message = self.transform(tree)
         if not isinstance(message, Command | Conditional | GoalDescription | Statement | Done
                           | YesNo | Unknown | Answer | Placement | ListStart | ListEnd
-                          | Opportunistic):
+                          | Opportunistic | RepeatStart | RepeatEnd | ForEach):
             raise ParseError("I could not make sense of that sentence.", text=self.sentence)
         return message
 

@@ -23,6 +23,7 @@ from rosie_cli.interaction.clarify import Doubt, Unclear
 from rosie_cli.interaction.destination import IN, ON, TO, meant_relation
 from rosie_cli.interaction.reference import Referent
 from rosie_cli.memory.facts import Fact
+from rosie_cli.memory.ontology import Affordance
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.semantic import NAME_KEY
 from rosie_cli.memory.vocabulary import COMPLEMENT, FOR, IMAGINED, MENTAL_MODIFIERS
@@ -57,11 +58,15 @@ def _message(sentence: str, kind: str = MESSAGE) -> Referent:
     return Referent(None, (kind, quoted(sentence)), phrase=f'"{sentence}"', sentence=sentence)
 
 
-def _object_np(command: Command) -> NounPhrase:
+def _object_np(command: Command, on: bool = False) -> NounPhrase:
     """The object, as far as the command describes it: "a radio from the eastern
-    sentry-post" is a radio in that place (not the one in the robot's hand)."""
+    sentry-post" is a radio in that place (not the one in the robot's hand); "a plate from
+    the table into the sink" one on the table (``on``: the source is a surface)."""
     obj = command.object
     assert obj is not None
+    if command.source is not None and obj.restriction is None:
+        return replace(obj, restriction=RelationPhrase(ON if on else IN,
+                                                       command.source.target))
     source = command.destination
     if source is not None and source.relation == "from" and obj.restriction is None:
         return replace(obj, restriction=RelationPhrase("in", source.target))
@@ -124,8 +129,8 @@ class Grounder:
             kind = QUESTION if command.verb == "ask" else MESSAGE
             args.append(Arg("arg1", self._ref(bound, _message(command.quote, kind))))
         elif command.object is not None:  # with the state it is to be in, if one is said
-            args.append(Arg("arg1", self._ref(bound, self.resolve(_object_np(command))),
-                            command.state or ""))
+            np = _object_np(command, self._on_source(command))
+            args.append(Arg("arg1", self._ref(bound, self.resolve(np)), command.state or ""))
         constant = _constant(command)
         if constant is not None:
             args.append(Arg("arg1", constant))
@@ -153,6 +158,17 @@ class Grounder:
         if command.substance is not None:  # "with water": a constant, as a colour is
             args.append(Arg("arg2", command.substance, WITH))
         return args
+
+    def _on_source(self, command: Command) -> bool:
+        """Whether the thing a command takes "from" somewhere is on it (a surface), not in."""
+        if command.source is None:
+            return False
+        target = self.resolve(command.source.target)
+        if target.is_new and target.remembered is None:
+            raise DialogueError(f'I don\'t know of {command.source.target.text}.',
+                                text=command.text,
+                                examples=("Move a plate from the table into the sink.",))
+        return source_relation(target, self.agent) == ON
 
     def _destination(self, command: Command, target: Referent) -> str:
         """A destination's relation; what ``to`` means is decided by the target (it may be
@@ -375,6 +391,28 @@ class Grounder:
     def ensure_tcn(self, verb: str, op: Op) -> None:
         if op.task not in self.agent.tcns:
             self.agent.tcns[op.task] = teach.new_tcn(verb, op)
+
+
+def source_relation(target: Referent, agent: Agent) -> str:
+    """``on`` a surface, else ``in``: how a thing taken from ``target`` is there."""
+    handle = target.handle
+    kinds = agent.memory.properties(handle) if handle and handle in agent.memory else set()
+    return ON if Affordance.SURFACE.value in kinds else IN
+
+
+def source_constraint(g: Grounder, command: Command, ground: Op, bound: Bound
+                      ) -> tuple[tuple[Fact, ...], dict[str, tuple[str, ...]]]:
+    """A step's "from X" ("Move a plate from the table into the sink."): which thing is meant
+    (on or in X when the step is chosen), no argument of the task; and the words of the
+    message's entities with X's."""
+    words = g.words(bound)
+    thing = ground.arg("arg1")
+    if command.source is None or thing is None:
+        return (), words
+    target = g.resolve(command.source.target)
+    assert target.handle is not None
+    words.setdefault(target.handle, target.words)
+    return (Fact(source_relation(target, g.agent), (thing.value, target.handle)),), words
 
 
 #: The roles of end clauses ("until the meeting is over", "for three minutes"): the executor

@@ -18,12 +18,15 @@ from rosie_cli.grammar.messages import (
     Command,
     Conditional,
     Done,
+    ForEach,
     GoalDescription,
     ListEnd,
     ListStart,
     Message,
     NewVerb,
     Opportunistic,
+    RepeatEnd,
+    RepeatStart,
     Statement,
     Unknown,
     YesNo,
@@ -34,7 +37,8 @@ from rosie_cli.interaction.avoid import avoid_pattern, is_negative
 from rosie_cli.interaction.clarify import Clarifier, Unclear
 from rosie_cli.interaction.discourse import Purpose, Satisfaction, Segment
 from rosie_cli.interaction.formulations import Formulations
-from rosie_cli.interaction.grounding import Bound, Grounder
+from rosie_cli.interaction.grounding import Bound, Grounder, source_constraint
+from rosie_cli.interaction.loops import Loops
 from rosie_cli.interaction.opportunities import standing
 from rosie_cli.interaction.reference import Referent
 from rosie_cli.interaction.starts import begin_op
@@ -60,6 +64,7 @@ class Interpreter:
         self.agent = agent
         self.g = Grounder(agent)
         self.clarifier = Clarifier(agent, self._interpret, self.interpret)
+        self.loops = Loops(agent, self.g)
         self.formulations = Formulations(agent, self.g, self._statement, self._subtask_op)
 
     # ---- entry --------------------------------------------------------------------------
@@ -269,6 +274,12 @@ class Interpreter:
                 teach.learn_terminal(tcn, segment.goal)
                 self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
             return learn_end
+        if isinstance(message, RepeatStart):
+            return self.loops.start(message, segment)
+        if isinstance(message, RepeatEnd):
+            return self.loops.end(message, segment)
+        if isinstance(message, ForEach):
+            return self.loops.each(message)
         if isinstance(message, ListStart):
             def open_list() -> None:
                 node = teach.learn_list(tcn, segment.goal)
@@ -282,8 +293,9 @@ class Interpreter:
             def learn_step() -> None:
                 ground = self.g.materialize(sub, bound)
                 self.g.ensure_tcn(message.verb, ground)
+                where, words = source_constraint(self.g, message, ground, bound)
                 node, step = teach.learn_procedural_goal(tcn, segment.goal, segment.op,
-                                                         ground, self.g.words(bound))
+                                                         ground, words, where)
                 self.g.mention(bound)
                 self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
                 self.agent.compile_subtask(tcn, step, ground)
@@ -380,6 +392,8 @@ def _idle_complaint(message: Message) -> str:
         return "I'm not doing anything right now."
     if isinstance(message, ListStart | ListEnd):
         return "I'm not learning a task right now; give me a task first."
+    if isinstance(message, RepeatStart | RepeatEnd | ForEach):
+        return "I can only learn a loop as a step of a task I'm learning; give me a task first."
     if isinstance(message, YesNo | Unknown | Answer):
         return "I didn't ask anything."
     return "I can't take that in right now."

@@ -57,8 +57,9 @@ NOTED = "Okay."
 STOPPED = "I stopped."
 
 
-def gave_up(task: str) -> str:
-    return f"I gave up on {task_word(task)}: it took too many steps."
+def gave_up(task: str, why: str | None = None) -> str:
+    """Giving up on a task that did not end; ``why``: a loop that did not exit (ch. 9.5)."""
+    return f"I gave up on {task_word(task)}: {why or 'it took too many steps'}."
 
 
 #: Why a motor command failed, as the agent says it.

@@ -89,8 +89,11 @@ def goal_rule(tcn: TaskConceptNetwork, goal: str) -> Rule:
         template = tcn.subtask(node)
         desired.append(executed_fact(sv.op(template)))
         terms |= {t for a in template.args for t in (a.value, a.relation)}
+    where = tcn.where(goal)  # which things its steps are about ("from the table")
+    terms |= {t for f in where for t in f.args}
     return Rule(RuleKind.GOAL_ELABORATION, f"elaborate*{tcn.goal_handle(goal)}*1",
-                Condition(sv.binding(terms)), task=tcn.handle, goal=tcn.goal_handle(goal),
+                Condition(sv.binding(terms) + tuple(sv.fact(f) for f in where)),
+                task=tcn.handle, goal=tcn.goal_handle(goal),
                 desired=tuple(desired))
 
 

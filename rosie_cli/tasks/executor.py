@@ -29,6 +29,7 @@ from rosie_cli.tasks.innate.finding import ASK_HELP, RETRY_ELSEWHERE
 from rosie_cli.tasks.innate.hooks import Step, finished_fact
 from rosie_cli.tasks.innate.mental import seconds
 from rosie_cli.tasks.learning import Episode
+from rosie_cli.tasks.loops import loop_limit
 from rosie_cli.tasks.mind import Outcome
 from rosie_cli.tasks.procedures import Procedures
 from rosie_cli.tasks.retrospect import Retrospection
@@ -62,7 +63,7 @@ class PauseKind(StrEnum):
 class Pause:
     kind: PauseKind
     segment: TaskSegment | None = None
-    #: what the question is about (the entity to find)
+    #: what the question is about (the entity to find); why the agent gave up
     about: str | None = None
 
 
@@ -87,6 +88,8 @@ class Executor:
         self._cause: Problem | None = None
         #: opportunistic tasks started, each once
         self.seized: set[Op] = set()
+        #: the task whose loop went round too often (ch. 9.5)
+        self.looped: str | None = None
 
     # ---- entry points -------------------------------------------------------------------
     def start(self, op: Op) -> TaskSegment:
@@ -100,6 +103,7 @@ class Executor:
 
     def run(self) -> Pause:
         budget = self.rt.config.max_decisions
+        self.looped = None
         while True:
             top = self.stack.top
             if top is None:
@@ -107,10 +111,13 @@ class Executor:
             if self.interrupted():
                 self.abandon()
                 return Pause(PauseKind.STOPPED, top)
-            if budget <= 0:
+            if budget <= 0 or self.looped is not None:
                 outermost = self._outermost(top)
+                config = self.rt.config
+                why = loop_limit([s.task for s in self.stack if s.loops], self.looped,
+                                 config.max_decisions, config.max_loop_rounds)
                 self.abandon()
-                return Pause(PauseKind.GAVE_UP, outermost)
+                return Pause(PauseKind.GAVE_UP, outermost, why)
             budget -= 1
             if self.opportunity():
                 continue
@@ -300,6 +307,8 @@ class Executor:
         return None
 
     def select_goal(self, segment: TaskSegment, node: str) -> None:
+        if self.goals.loop_round(segment, node) > self.rt.config.max_loop_rounds:
+            self.looped = segment.task
         desired = self.goals.elaborate(segment, node)
         segment.new_goal(node, desired)
         segment.goal_test = goal_test(desired, self.rt.memory.state(),

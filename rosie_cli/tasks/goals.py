@@ -7,16 +7,30 @@ down: to an entity that has the slot's default description, or to a new one (ch.
 
 from __future__ import annotations
 
+from itertools import islice
+
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.matcher import match_all
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.vocabulary import IMAGINED, MENTAL_MODIFIERS, OUTCOMES
 from rosie_cli.memory.working import EntityKind, Origin
+from rosie_cli.tasks import loops
 from rosie_cli.tasks.compile import goal_rule, next_goal_rules
+from rosie_cli.tasks.innate.base import executed_fact
 from rosie_cli.tasks.innate.communication import description_fact, is_quoted
 from rosie_cli.tasks.runtime import Runtime
 from rosie_cli.tasks.stack import TaskSegment
 from rosie_cli.tasks.tcn import START, GoalMode, TaskConceptNetwork
+
+#: The bindings of a goal's implicit arguments looked at, for one not done yet.
+MAX_OPTIONS = 64
+
+
+def fresh(options: list[tuple[Fact, ...]], segment: TaskSegment) -> tuple[Fact, ...]:
+    """The first elaboration of a goal whose steps this task instance has not done yet
+    (another condiment the second time round a loop, ch. 9.5.1); else the first."""
+    done = {executed_fact(op) for op in segment.all_executed}
+    return next((o for o in options if not done.issuperset(o)), options[0])
 
 
 class GoalGraph:
@@ -35,6 +49,8 @@ class GoalGraph:
     def next_goal(self, segment: TaskSegment) -> str | None:
         """The local id of the next goal node, or None when the graph does not say."""
         tcn = self.tcn(segment.task)
+        if loops.is_open(tcn, segment.goal):  # a loop being taught: its body comes next
+            return None
         if not tcn.innate:
             for rule in next_goal_rules(tcn, segment.goal):
                 self.rt.learn(rule)
@@ -49,6 +65,11 @@ class GoalGraph:
                     fitting[0])
         self.rt.rules.note_fired(rule)
         return self._node(segment, rule)
+
+    def loop_round(self, segment: TaskSegment, node: str) -> int:
+        """The task goes from its current goal to ``node``: counts a loop's rounds (ch. 9.5)."""
+        return loops.entered(self.tcn(segment.task), segment.loops, segment.loop_items,
+                             segment.goal, node)
 
     @staticmethod
     def _node(segment: TaskSegment, rule: Rule) -> str:
@@ -77,11 +98,13 @@ class GoalGraph:
         return self._match(segment, handle) or ()
 
     def _match(self, segment: TaskSegment, handle: str) -> tuple[Fact, ...] | None:
-        state = self.rt.state_with(segment.op.context_facts())
+        state = self.rt.state_with(segment.context_of_task())
         for rule in self.rt.rules.get(RuleKind.GOAL_ELABORATION, segment.task, handle):
-            for bindings in rule.matches(state):
+            options = [tuple(d.substitute(b) for d in rule.desired)
+                       for b in islice(rule.matches(state), MAX_OPTIONS)]
+            if options:
                 self.rt.rules.note_fired(rule)
-                return tuple(d.substitute(bindings) for d in rule.desired)
+                return fresh(options, segment)
         return None
 
     def anchor_implicit(self, tcn: TaskConceptNetwork) -> None:

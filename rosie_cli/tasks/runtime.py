@@ -27,6 +27,8 @@ class AgentConfig:
     limits: Limits = field(default_factory=Limits)
     #: Decisions one instruction may take before the agent gives up (a task that never ends).
     max_decisions: int = 2000
+    #: Times a loop of a goal graph may go round before the agent gives up on it (ch. 9.5).
+    max_loop_rounds: int = 100
     #: How often a subtask may fail in one task before the agent stops trying it.
     max_failures: int = 2
     #: How often one primitive may be done under one goal before it counts as not working.

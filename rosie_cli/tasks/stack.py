@@ -9,6 +9,7 @@ from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.schema import Op, goal_facts
 from rosie_cli.tasks.goaltest import GoalTest
 from rosie_cli.tasks.learning import Episode
+from rosie_cli.tasks.loops import context as loop_context
 from rosie_cli.tasks.tcn import START, GoalMode
 from rosie_cli.world.types import Failure
 
@@ -93,6 +94,10 @@ class TaskSegment:
     said_waiting: bool = False
     #: how many more times the whole task is to be done ("... three times", ch. 9.5)
     again: int = 0
+    #: the loop counter of each repeat node being gone round (ch. 9.5), and the things a
+    #: for-each loop goes through (fixed when it begins)
+    loops: dict[str, int] = field(default_factory=dict)
+    loop_items: dict[str, list[str]] = field(default_factory=dict)
 
     @property
     def task(self) -> str:
@@ -109,7 +114,12 @@ class TaskSegment:
 
     def context(self) -> tuple[Fact, ...]:
         """Context facts rules match against: arguments, the current goal, what was done."""
-        return (*self.op.context_facts(), *goal_facts(self.desired), *sorted(self.done))
+        return (*self.op.context_facts(), *goal_facts(self.desired), *sorted(self.done),
+                *loop_context(self.loops, self.loop_items))
+
+    def context_of_task(self) -> tuple[Fact, ...]:
+        """What a goal is elaborated from: the arguments and where its loops are."""
+        return (*self.op.context_facts(), *loop_context(self.loops, self.loop_items))
 
     def rename(self, old: str, new: str) -> None:
         """Refer to entity ``new`` wherever this task referred to ``old``."""

@@ -8,6 +8,9 @@ Nodes (local ids) and their ``kind``:
 - ``start``, ``goal1``..., ``terminal``: the goal graph. A goal holds either ``predicates``
   (templates ``(name, args)`` whose terms are slots ``$n`` or constants) or ``steps``
   (subtask nodes to execute: a procedural goal);
+  A goal with neither may be a loop's repeat or exit node (``loop``, tasks/loops.py); a
+  goal's ``where`` (condition strings) says more about which things its steps are about
+  ("a plate from the table": ``on($3,$2)``);
 - ``subtask1``...: subtask descriptions (``task`` handle, ``args`` templates).
 Edges: ``arg`` (task -> slot), ``next`` (goal -> goal, optional ``condition``), ``subtask``
 (task or goal -> subtask). Handles shown to people follow Rosie: ``move1goal1``.
@@ -24,6 +27,7 @@ import networkx as nx
 
 from rosie_cli.memory.facts import Fact, parse_fact
 from rosie_cli.memory.schema import Arg, Op
+from rosie_cli.tasks import loops
 
 #: The quantified term of an AVOID goal ("no objects are on the table": ``on(?any, $1)``
 #: and ``object(?any)``): any entity. A variable to the matcher, and one that no variablizer
@@ -202,6 +206,8 @@ class TaskConceptNetwork:
     def add_next(self, after: str, node: str, condition: Any = None) -> None:
         if node == TERMINAL and TERMINAL not in self.graph:
             self.graph.add_node(TERMINAL, kind=NodeKind.TERMINAL.value)
+        if condition is None and self.graph.nodes[after].get("body"):  # a while loop's
+            condition = loops.body_condition(self, after, node)  # way into its body
         self.graph.add_edge(after, node, kind="next", condition=condition)
 
     def add_steps(self, goal: str, steps: tuple[str, ...]) -> None:
@@ -211,6 +217,10 @@ class TaskConceptNetwork:
     def predicates(self, goal: str) -> tuple[Fact, ...]:
         data = self.graph.nodes[goal]
         return tuple(Fact(n, tuple(a)) for n, a in data.get("predicates", []))
+
+    def where(self, goal: str) -> tuple[Fact, ...]:
+        """What more its steps' things must be when the goal is chosen ("from the table")."""
+        return tuple(parse_fact(w) for w in self.graph.nodes[goal].get("where", []))
 
     def steps(self, goal: str) -> tuple[str, ...]:
         return tuple(self.graph.nodes[goal].get("steps", []))

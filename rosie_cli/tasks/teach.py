@@ -87,10 +87,14 @@ def learn_goal(tcn: TaskConceptNetwork, after: str, op: Op, predicates: list[Fac
 
 
 def learn_procedural_goal(tcn: TaskConceptNetwork, after: str, op: Op, sub: Op,
-                          words: Mapping[str, tuple[str, ...]]) -> tuple[str, str]:
-    """Add a goal node whose goal is to execute ``sub`` (ch. 8.2); returns (goal, subtask)."""
+                          words: Mapping[str, tuple[str, ...]],
+                          where: tuple[Fact, ...] = ()) -> tuple[str, str]:
+    """Add a goal node whose goal is to execute ``sub`` (ch. 8.2); returns (goal, subtask).
+    ``where``: what its things must be when it is chosen ("a plate from the table")."""
     mapper = SlotMapper(tcn, op, words)
     node = tcn.add_goal(after)
+    if where:
+        tcn.graph.nodes[node]["where"] = [str(mapper.fact(f, relation=False)) for f in where]
     subtask = tcn.add_subtask(node, mapper.op(sub))
     tcn.add_steps(node, (subtask,))
     return node, subtask
