@@ -10,6 +10,7 @@ from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.persistence import Knowledge, rule_to_data
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.semantic import Edge
+from rosie_cli.tasks import loops
 from rosie_cli.tasks.tcn import ANY, START, GoalMode, NodeKind, TaskConceptNetwork
 
 
@@ -98,6 +99,9 @@ def fact_text(fact: Fact) -> str:
 def goal_clauses(tcn: TaskConceptNetwork, node: str) -> list[Clause]:
     """What the goal ``node`` asks, in words (ch. 8.1-8.2): predicates to achieve, maintain
     or avoid; a subtask to execute, several in order, or a to-do list in any order."""
+    loop = loop_clause(tcn, node)
+    if loop is not None:
+        return [loop]
     clauses = []
     predicates = tuple(fact_text(p) for p in tcn.predicates(node))
     if predicates:
@@ -113,10 +117,27 @@ def goal_clauses(tcn: TaskConceptNetwork, node: str) -> list[Clause]:
         clauses.append(Clause(f"execute {steps[0]}", ops))
     elif steps:
         clauses.append(Clause("execute in order", ops, ", then "))
+    where = tcn.where(node)
+    if where:
+        clauses.append(Clause("about things with", tuple(fact_text(f) for f in where), " and "))
     if not clauses:
         inner = ("its built-in procedure",) if tcn.innate else ("nothing yet",)
         clauses.append(Clause("execute", inner))
     return clauses
+
+
+def loop_clause(tcn: TaskConceptNetwork, node: str) -> Clause | None:
+    """``repeat (4 times)``, ``repeat (while ...)``, ``loop exit of goal1`` (ch. 9.5)."""
+    role = loops.role(tcn, node)
+    if role is None:
+        return None
+    if role is loops.LoopRole.EXIT:
+        return Clause(f"loop exit of {tcn.graph.nodes[node]['repeat']}", ())
+    data = tcn.graph.nodes[node]
+    kind = loops.kind(tcn, node)
+    how = f"{data.get('count', 0)} times" if kind is loops.LoopKind.COUNT else kind.value
+    still = " (being taught)" if loops.is_open(tcn, node) else ""
+    return Clause(f"repeat, {how}{still}", ())
 
 
 def goal_words(tcn: TaskConceptNetwork, node: str) -> str:
@@ -136,9 +157,17 @@ def condition_words(condition: Any) -> str:
     if not condition:
         return ""
     if isinstance(condition, list | tuple):
-        parts = [fact_text(c) if isinstance(c, Fact) else str(c) for c in condition]
+        parts = [fact_text(c) if isinstance(c, Fact) else _counter(str(c)) for c in condition]
         return " if " + " and ".join(parts)
     return f" if {condition}"
+
+
+def _counter(text: str) -> str:
+    """``^loop(goal1,4)`` in words: the loop counter of goal1 is 4."""
+    if not text.startswith(loops.COUNTER + "("):
+        return text
+    repeat, _, count = text[len(loops.COUNTER) + 1:-1].partition(",")
+    return f"loop counter of {repeat} = {count}"
 
 
 def next_text(source: str, target: str, condition: Any) -> str:

@@ -11,7 +11,6 @@ from typing import Any
 from lark import v_args
 from lark.tree import Meta
 
-from rosie_cli.errors import ParseError
 from rosie_cli.grammar.clauses import ClauseBuilder
 from rosie_cli.grammar.lexicon import WordClass
 from rosie_cli.grammar.messages import (
@@ -75,15 +74,13 @@ class RepeatBuilder(ClauseBuilder):
                           restriction=restriction, text=self._text(meta))
         return ForEach(each, replace(command, text=self.sentence), text=self.sentence)
 
+    def source(self, meta: Meta, children: list[Any]) -> RelationPhrase:
+        return RelationPhrase(FROM, children[0])
+
     def source_action(self, meta: Meta, children: list[Any]) -> Command:
         """``Move a plate from the table into the sink.``: where the object is, and where it
         is to go."""
-        verb, obj, first, second = children
-        if (first.relation == FROM) == (second.relation == FROM):
-            raise ParseError("Say where it goes once (and where it comes from with "
-                             "\"from\").", text=self.sentence,
-                             examples=("Move a plate from the table into the sink.",))
-        source, destination = (first, second) if first.relation == FROM else (second, first)
+        verb, obj, source, destination = children
         return Command(self._verb(verb), obj, destination, source=source)
 
     def _verb(self, token: Any, particle: Any = None, after: str | None = None) -> str:

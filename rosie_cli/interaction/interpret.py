@@ -299,7 +299,7 @@ class Interpreter:
                 self.g.mention(bound)
                 self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
                 self.agent.compile_subtask(tcn, step, ground)
-                self.agent.executor.select_goal(segment, node)
+                self.agent.executor.select_goal(segment, node, ground)
                 self.agent.executor.instructed_subtask(segment, ground)
             return learn_step
         raise DialogueError("I asked for the next goal or subtask.", text=_text(message),

@@ -22,6 +22,7 @@ from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Arg, Effect, Op
 from rosie_cli.memory.semantic import Edge
 from rosie_cli.memory.vocabulary import SAYS
+from rosie_cli.tasks.loops import LoopKind, LoopRole
 from rosie_cli.tasks.tcn import START, TASK, TERMINAL, NodeKind, SlotType
 
 T = TypeVar("T")
@@ -321,6 +322,25 @@ def _goal_node(r: Reader, data: dict[str, Any], where: str) -> None:
     r.list_of(data.get("predicates", []), at(where, "predicates"),
               lambda v, w: _predicate(r, v, w))
     r.strings(data.get("steps", []), at(where, "steps"))
+    r.strings(data.get("where", []), at(where, "where"))
+    _loop_fields(r, data, where)
+
+
+def _loop_fields(r: Reader, data: dict[str, Any], where: str) -> None:
+    """A loop's repeat or exit node (tasks/loops.py): its role, kind, count, conditions."""
+    if "loop" not in data:
+        return
+    role = r.choice(data["loop"], at(where, "loop"), LoopRole)
+    if role is LoopRole.EXIT:
+        r.string(data.get("repeat"), at(where, "repeat"))
+        return
+    r.choice(data.get("loop_kind"), at(where, "loop_kind"), LoopKind)
+    r.string(data.get("exit"), at(where, "exit"))
+    count = data.get("count", 1)
+    if not isinstance(count, int) or isinstance(count, bool) or count < 1:
+        raise r.expected(at(where, "count"), "a whole number of times, at least 1", count)
+    r.strings(data.get("body", []), at(where, "body"))
+    r.boolean(data.get("open", False), at(where, "open"))
 
 
 def _predicate(r: Reader, value: object, where: str) -> None:
@@ -355,6 +375,9 @@ def _check_node_refs(r: Reader, node: dict[str, Any], where: str, kinds: dict[st
             if node[field] != expected:
                 raise r.fail(at(where, field), f"{node[field]!r} differs from the task's "
                              f"{field} {expected!r}")
+    for field in ("exit", "repeat") if node["kind"] == "goal" else ():
+        if field in node and kinds.get(node[field]) is not NodeKind.GOAL:
+            raise r.fail(at(where, field), f"{node[field]!r} is not a goal node")
     for i, step in enumerate(node.get("steps", []) if node["kind"] == "goal" else []):
         if kinds.get(step) is not NodeKind.SUBTASK:
             raise r.fail(at(at(where, "steps"), i), f"{step!r} is not a subtask node")

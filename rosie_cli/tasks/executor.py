@@ -306,10 +306,11 @@ class Executor:
         self.select_goal(segment, node)
         return None
 
-    def select_goal(self, segment: TaskSegment, node: str) -> None:
+    def select_goal(self, segment: TaskSegment, node: str, given: Op | None = None) -> None:
+        """``given``: the step the instructor just gave for it (its goal is about that)."""
         if self.goals.loop_round(segment, node) > self.rt.config.max_loop_rounds:
             self.looped = segment.task
-        desired = self.goals.elaborate(segment, node)
+        desired = self.goals.elaborate(segment, node, given)
         segment.new_goal(node, desired)
         segment.goal_test = goal_test(desired, self.rt.memory.state(),
                                       self.goals.mode(segment, node))

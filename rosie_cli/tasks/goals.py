@@ -12,6 +12,7 @@ from itertools import islice
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.matcher import match_all
 from rosie_cli.memory.procedural import Rule, RuleKind
+from rosie_cli.memory.schema import Op
 from rosie_cli.memory.vocabulary import IMAGINED, MENTAL_MODIFIERS, OUTCOMES
 from rosie_cli.memory.working import EntityKind, Origin
 from rosie_cli.tasks import loops
@@ -26,9 +27,14 @@ from rosie_cli.tasks.tcn import START, GoalMode, TaskConceptNetwork
 MAX_OPTIONS = 64
 
 
-def fresh(options: list[tuple[Fact, ...]], segment: TaskSegment) -> tuple[Fact, ...]:
-    """The first elaboration of a goal whose steps this task instance has not done yet
-    (another condiment the second time round a loop, ch. 9.5.1); else the first."""
+def fresh(options: list[tuple[Fact, ...]], segment: TaskSegment, given: Op | None = None
+          ) -> tuple[Fact, ...]:
+    """The elaboration of a goal about the step just given, if one is; else the first whose
+    steps this task instance has not done yet (another condiment the second time round a
+    loop, ch. 9.5.1); else the first."""
+    if given is not None:
+        meant = executed_fact(given)
+        return next((o for o in options if meant in o), options[0])
     done = {executed_fact(op) for op in segment.all_executed}
     return next((o for o in options if not done.issuperset(o)), options[0])
 
@@ -68,8 +74,11 @@ class GoalGraph:
 
     def loop_round(self, segment: TaskSegment, node: str) -> int:
         """The task goes from its current goal to ``node``: counts a loop's rounds (ch. 9.5)."""
-        return loops.entered(self.tcn(segment.task), segment.loops, segment.loop_items,
-                             segment.goal, node)
+        rounds = loops.entered(self.tcn(segment.task), segment.loops, segment.loop_items,
+                               segment.goal, node)
+        if rounds > 1:  # a new round may do again what an earlier one did from that state
+            segment.done_from.clear()
+        return rounds
 
     @staticmethod
     def _node(segment: TaskSegment, rule: Rule) -> str:
@@ -80,8 +89,10 @@ class GoalGraph:
         """How goal ``node`` is to hold (the start node: achieved)."""
         return GoalMode.ACHIEVE if node == START else self.tcn(segment.task).mode(node)
 
-    def elaborate(self, segment: TaskSegment, node: str) -> tuple[Fact, ...]:
-        """The desired facts of goal ``node`` for this task instance."""
+    def elaborate(self, segment: TaskSegment, node: str, given: Op | None = None
+                  ) -> tuple[Fact, ...]:
+        """The desired facts of goal ``node`` for this task instance (about ``given``, the
+        step the instructor just gave, when it fits)."""
         if node == START:
             return ()
         handle = f"{segment.task}{node}"
@@ -95,16 +106,17 @@ class GoalGraph:
             self.rt.learn(goal_rule(tcn, node))
         if not tcn.innate:
             self.anchor_implicit(tcn)  # the task's implicit arguments, its subtasks' too
-        return self._match(segment, handle) or ()
+        return self._match(segment, handle, given) or ()
 
-    def _match(self, segment: TaskSegment, handle: str) -> tuple[Fact, ...] | None:
+    def _match(self, segment: TaskSegment, handle: str, given: Op | None = None
+               ) -> tuple[Fact, ...] | None:
         state = self.rt.state_with(segment.context_of_task())
         for rule in self.rt.rules.get(RuleKind.GOAL_ELABORATION, segment.task, handle):
             options = [tuple(d.substitute(b) for d in rule.desired)
                        for b in islice(rule.matches(state), MAX_OPTIONS)]
             if options:
                 self.rt.rules.note_fired(rule)
-                return fresh(options, segment)
+                return fresh(options, segment, given)
         return None
 
     def anchor_implicit(self, tcn: TaskConceptNetwork) -> None:
