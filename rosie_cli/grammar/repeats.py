@@ -8,7 +8,7 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import Any
 
-from lark import v_args
+from lark import Token, v_args
 from lark.tree import Meta
 
 from rosie_cli.grammar.clauses import ClauseBuilder
@@ -65,12 +65,12 @@ class RepeatBuilder(ClauseBuilder):
         return RepeatEnd(text=self.sentence)
 
     def for_each(self, meta: Meta, children: list[Any]) -> ForEach:
-        *middle, command = [c for c in children if not _is_word(c, ("for", "each", "every"))]
-        restriction = middle.pop() if middle and isinstance(middle[-1], RelationPhrase) \
-            else None
-        noun = middle.pop()
+        command = children[-1]
+        noun = next(c for c in children if isinstance(c, Token) and c.type == "NOUN")
+        restriction = next((c for c in children if isinstance(c, RelationPhrase)), None)
         each = NounPhrase(Determiner.A, head=self._word(WordClass.NOUN, noun),
-                          adjectives=tuple(m for m in middle if isinstance(m, str)),
+                          adjectives=tuple(c for c in children if isinstance(c, str)
+                                           and not isinstance(c, Token)),
                           restriction=restriction, text=self._text(meta))
         return ForEach(each, replace(command, text=self.sentence), text=self.sentence)
 
@@ -89,8 +89,3 @@ class RepeatBuilder(ClauseBuilder):
 
 def _predicates(children: list[Any]) -> tuple[GoalPredicate, ...]:
     return tuple(c for c in children if isinstance(c, GoalPredicate))
-
-
-def _is_word(child: Any, words: tuple[str, ...]) -> bool:
-    return not isinstance(child, str | Command | RelationPhrase) and \
-        str(child).lower() in words
