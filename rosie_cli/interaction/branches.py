@@ -29,7 +29,7 @@ from rosie_cli.grammar.messages import (
 )
 from rosie_cli.interaction import templates
 from rosie_cli.interaction.discourse import Satisfaction
-from rosie_cli.interaction.grounding import Bound, Grounder
+from rosie_cli.interaction.grounding import Bound, Grounder, source_constraint
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.schema import Op
 from rosie_cli.tasks import branches, teach
@@ -122,14 +122,15 @@ class Branches:
         def learn(when: tuple[Fact, ...], holds: bool) -> None:
             ground = self.g.materialize(sub, bound)
             self.g.ensure_tcn(command.verb, ground)
-            node, step = teach.learn_procedural_goal(tcn, decision, segment.op, ground,
-                                                     self.g.words(bound), when)
+            where, words = source_constraint(self.g, command, ground, bound)
+            node, step = teach.learn_procedural_goal(tcn, decision, segment.op, ground, words,
+                                                     when, where)
             if when and rejoin:
                 branches.join(tcn, decision, node)
             self.g.mention(bound)
             self.agent.compile_subtask(tcn, step, ground)
             if holds:
-                self.agent.executor.select_goal(segment, node)
+                self.agent.executor.select_goal(segment, node, ground)
                 self.agent.executor.instructed_subtask(segment, ground)
         return learn
 

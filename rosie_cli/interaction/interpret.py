@@ -20,6 +20,7 @@ from rosie_cli.grammar.messages import (
     ConditionalEnd,
     ConditionalGoal,
     Done,
+    ForEach,
     GoalDescription,
     ListEnd,
     ListStart,
@@ -27,6 +28,8 @@ from rosie_cli.grammar.messages import (
     NewVerb,
     Opportunistic,
     Otherwise,
+    RepeatEnd,
+    RepeatStart,
     Statement,
     Unknown,
     YesNo,
@@ -38,8 +41,9 @@ from rosie_cli.interaction.branches import Branches, holds
 from rosie_cli.interaction.clarify import Clarifier, Unclear
 from rosie_cli.interaction.discourse import Purpose, Satisfaction, Segment
 from rosie_cli.interaction.formulations import Formulations
-from rosie_cli.interaction.grounding import Bound, Grounder
+from rosie_cli.interaction.grounding import Bound, Grounder, source_constraint
 from rosie_cli.interaction.interrupts import Interrupts
+from rosie_cli.interaction.loops import Loops
 from rosie_cli.interaction.opportunities import standing
 from rosie_cli.interaction.reference import Referent
 from rosie_cli.interaction.starts import with_start
@@ -64,6 +68,7 @@ class Interpreter:
         self.agent = agent
         self.g = Grounder(agent)
         self.clarifier = Clarifier(agent, self._interpret, self.interpret)
+        self.loops = Loops(agent, self.g)
         self.formulations = Formulations(agent, self.g, self._statement, self._subtask_op)
         self.branches = Branches(agent, self.g, self._goal_facts, self._kinds, self._subtask_op)
         self.interrupts = Interrupts(agent, self.g, self._next_goal, self._subtask_op)
@@ -270,6 +275,12 @@ class Interpreter:
                 teach.learn_terminal(tcn, segment.goal)
                 self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
             return learn_end
+        if isinstance(message, RepeatStart):
+            return self.loops.start(message, segment)
+        if isinstance(message, RepeatEnd):
+            return self.loops.end(message, segment)
+        if isinstance(message, ForEach):
+            return self.loops.each(message)
         if isinstance(message, ListStart):
             def open_list() -> None:
                 node = teach.learn_list(tcn, segment.goal)
@@ -283,12 +294,13 @@ class Interpreter:
             def learn_step() -> None:
                 ground = self.g.materialize(sub, bound)
                 self.g.ensure_tcn(message.verb, ground)
+                where, words = source_constraint(self.g, message, ground, bound)
                 node, step = teach.learn_procedural_goal(tcn, segment.goal, segment.op,
-                                                         ground, self.g.words(bound))
+                                                         ground, words, where=where)
                 self.g.mention(bound)
                 self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
                 self.agent.compile_subtask(tcn, step, ground)
-                self.agent.executor.select_goal(segment, node)
+                self.agent.executor.select_goal(segment, node, ground)
                 self.agent.executor.instructed_subtask(segment, ground)
             return learn_step
         raise DialogueError("I asked for the next goal or subtask.", text=_text(message),
@@ -381,6 +393,8 @@ def _idle_complaint(message: Message) -> str:
         return "I'm not doing anything right now."
     if isinstance(message, ListStart | ListEnd):
         return "I'm not learning a task right now; give me a task first."
+    if isinstance(message, RepeatStart | RepeatEnd | ForEach):
+        return "I can only learn a loop as a step of a task I'm learning; give me a task first."
     if isinstance(message, YesNo | Unknown | Answer):
         return "I didn't ask anything."
     return "I can't take that in right now."

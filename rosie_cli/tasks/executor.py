@@ -30,6 +30,7 @@ from rosie_cli.tasks.innate.communication import ASK_PRIMITIVE
 from rosie_cli.tasks.innate.finding import ASK_HELP, RETRY_ELSEWHERE
 from rosie_cli.tasks.innate.hooks import Step, finished_fact
 from rosie_cli.tasks.learning import Episode
+from rosie_cli.tasks.loops import loop_limit
 from rosie_cli.tasks.mind import Outcome
 from rosie_cli.tasks.procedures import Procedures
 from rosie_cli.tasks.retrospect import Retrospection
@@ -63,7 +64,7 @@ class PauseKind(StrEnum):
 class Pause:
     kind: PauseKind
     segment: TaskSegment | None = None
-    #: what the question is about (the entity to find)
+    #: what the question is about (the entity to find); why the agent gave up
     about: str | None = None
 
 
@@ -88,6 +89,8 @@ class Executor:
         self._cause: Problem | None = None
         #: opportunistic tasks started, each once
         self.seized: set[Op] = set()
+        #: the task whose loop went round too often (ch. 9.5)
+        self.looped: str | None = None
 
     # ---- entry points -------------------------------------------------------------------
     def start(self, op: Op) -> TaskSegment:
@@ -104,6 +107,7 @@ class Executor:
 
     def run(self) -> Pause:
         budget = self.rt.config.max_decisions
+        self.looped = None
         while True:
             top = self.stack.top
             if top is None:
@@ -111,10 +115,13 @@ class Executor:
             if self.interrupted():
                 self.abandon()
                 return Pause(PauseKind.STOPPED, top)
-            if budget <= 0:
+            if budget <= 0 or self.looped is not None:
                 outermost = self._outermost(top)
+                config = self.rt.config
+                why = loop_limit([s.task for s in self.stack if s.loops], self.looped,
+                                 config.max_decisions, config.max_loop_rounds)
                 self.abandon()
-                return Pause(PauseKind.GAVE_UP, outermost)
+                return Pause(PauseKind.GAVE_UP, outermost, why)
             budget -= 1
             if self.opportunity():
                 continue
@@ -301,8 +308,11 @@ class Executor:
         self.select_goal(segment, node)
         return None
 
-    def select_goal(self, segment: TaskSegment, node: str) -> None:
-        desired = self.goals.elaborate(segment, node)
+    def select_goal(self, segment: TaskSegment, node: str, given: Op | None = None) -> None:
+        """``given``: the step the instructor just gave for it (its goal is about that)."""
+        if self.goals.loop_round(segment, node) > self.rt.config.max_loop_rounds:
+            self.looped = segment.task
+        desired = self.goals.elaborate(segment, node, given)
         segment.new_goal(node, desired)
         segment.goal_test = goal_test(desired, self.rt.memory.state(),
                                       self.goals.mode(segment, node))

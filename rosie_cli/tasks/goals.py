@@ -12,9 +12,12 @@ from itertools import islice
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.matcher import match_all
 from rosie_cli.memory.procedural import Rule, RuleKind
+from rosie_cli.memory.schema import Op
 from rosie_cli.memory.vocabulary import IMAGINED, MENTAL_MODIFIERS, OUTCOMES
 from rosie_cli.memory.working import EntityKind, Origin
+from rosie_cli.tasks import loops
 from rosie_cli.tasks.compile import goal_rule, next_goal_rules
+from rosie_cli.tasks.innate.base import executed_fact
 from rosie_cli.tasks.innate.communication import description_fact, is_quoted
 from rosie_cli.tasks.runtime import Runtime
 from rosie_cli.tasks.stack import TaskSegment
@@ -32,6 +35,18 @@ def _anchoring(bindings: dict[str, str], state: State) -> tuple[int, list[tuple[
     unseen = sum(1 for v in values if Fact("confirmed", (v,)) not in state)
     return unseen, [(v.rstrip("0123456789"), int(v[len(v.rstrip("0123456789")):] or 0))
                     for v in values]
+
+
+def fresh(options: list[tuple[Fact, ...]], segment: TaskSegment, given: Op | None = None
+          ) -> tuple[Fact, ...]:
+    """The elaboration of a goal about the step just given, if one is; else the first whose
+    steps this task instance has not done yet (another condiment the second time round a
+    loop, ch. 9.5.1); else the first."""
+    if given is not None:
+        meant = executed_fact(given)
+        return next((o for o in options if meant in o), options[0])
+    done = {executed_fact(op) for op in segment.all_executed}
+    return next((o for o in options if not done.issuperset(o)), options[0])
 
 
 class GoalGraph:
@@ -53,6 +68,8 @@ class GoalGraph:
         tcn = self.tcn(segment.task)
         if segment.task in self.rt.interrupts and segment.goal != START:
             return None
+        if loops.is_open(tcn, segment.goal):  # a loop being taught: its body comes next
+            return None
         if not tcn.innate:
             for rule in next_goal_rules(tcn, segment.goal):
                 self.rt.learn(rule)
@@ -68,6 +85,14 @@ class GoalGraph:
         self.rt.rules.note_fired(rule)
         return self._node(segment, rule)
 
+    def loop_round(self, segment: TaskSegment, node: str) -> int:
+        """The task goes from its current goal to ``node``: counts a loop's rounds (ch. 9.5)."""
+        rounds = loops.entered(self.tcn(segment.task), segment.loops, segment.loop_items,
+                               segment.goal, node)
+        if rounds > 1:  # a new round may do again what an earlier one did from that state
+            segment.done_from.clear()
+        return rounds
+
     @staticmethod
     def _node(segment: TaskSegment, rule: Rule) -> str:
         assert rule.next_goal is not None
@@ -77,8 +102,10 @@ class GoalGraph:
         """How goal ``node`` is to hold (the start node: achieved)."""
         return GoalMode.ACHIEVE if node == START else self.tcn(segment.task).mode(node)
 
-    def elaborate(self, segment: TaskSegment, node: str) -> tuple[Fact, ...]:
-        """The desired facts of goal ``node`` for this task instance."""
+    def elaborate(self, segment: TaskSegment, node: str, given: Op | None = None
+                  ) -> tuple[Fact, ...]:
+        """The desired facts of goal ``node`` for this task instance (about ``given``, the
+        step the instructor just gave, when it fits)."""
         if node == START:
             return ()
         handle = f"{segment.task}{node}"
@@ -92,16 +119,18 @@ class GoalGraph:
             self.rt.learn(goal_rule(tcn, node))
         if not tcn.innate:
             self.anchor_implicit(tcn)  # the task's implicit arguments, its subtasks' too
-        return self._match(segment, handle) or ()
+        return self._match(segment, handle, given) or ()
 
-    def _match(self, segment: TaskSegment, handle: str) -> tuple[Fact, ...] | None:
-        state = self.rt.state_with(segment.op.context_facts())
+    def _match(self, segment: TaskSegment, handle: str, given: Op | None = None
+               ) -> tuple[Fact, ...] | None:
+        state = self.rt.state_with(segment.context_of_task())
         for rule in self.rt.rules.get(RuleKind.GOAL_ELABORATION, segment.task, handle):
             found = list(islice(rule.matches(state), MOST_BINDINGS))
             if found:
                 self.rt.rules.note_fired(rule)
-                bindings = min(found, key=lambda b: _anchoring(b, state))
-                return tuple(d.substitute(bindings) for d in rule.desired)
+                found.sort(key=lambda b: _anchoring(b, state))
+                return fresh([tuple(d.substitute(b) for d in rule.desired) for b in found],
+                             segment, given)
         return None
 
     def anchor_implicit(self, tcn: TaskConceptNetwork) -> None:

@@ -88,11 +88,15 @@ def learn_goal(tcn: TaskConceptNetwork, after: str, op: Op, predicates: list[Fac
 
 def learn_procedural_goal(tcn: TaskConceptNetwork, after: str, op: Op, sub: Op,
                           words: Mapping[str, tuple[str, ...]],
-                          condition: tuple[Fact, ...] = ()) -> tuple[str, str]:
+                          condition: tuple[Fact, ...] = (),
+                          where: tuple[Fact, ...] = ()) -> tuple[str, str]:
     """Add a goal node whose goal is to execute ``sub`` (ch. 8.2), chosen after ``after``
-    when ``condition`` holds (a branch, ch. 9.4.3); returns (goal, subtask)."""
+    when ``condition`` holds (a branch, ch. 9.4.3); returns (goal, subtask). ``where``: what
+    its things must be when it is chosen ("a plate from the table")."""
     mapper = SlotMapper(tcn, op, words)
     node = tcn.add_goal(after, condition=_edge_condition(mapper, condition))
+    if where:
+        tcn.graph.nodes[node]["where"] = [str(mapper.fact(f, relation=False)) for f in where]
     subtask = tcn.add_subtask(node, mapper.op(sub))
     tcn.add_steps(node, (subtask,))
     return node, subtask
