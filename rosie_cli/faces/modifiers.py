@@ -3,11 +3,11 @@ canonical form, then nine tasks combine it with one modifier each, and each is t
 tested once, in one session in the modifiers kitchen.
 
 Each variation: lines that set the kitchen up (the experimenter's ``!`` lines), the training
-interaction, lines that put things back (ending with "Scan." where the agent must see what the
-experimenter changed: it knows the world only by perception), and the test; it passes when
-the test asks no question and the world is as it should be (ground truth, which a face may
-read). Instructions count the
-instructor's sentences in training; move instructions, those given while move itself asked.
+interaction, lines that put things back, and the test. After the experimenter's lines the agent
+is told "Scan.", so that it sees what changed (it knows the world only by perception). A
+variation passes when its test asks no question and the world is as it should be (ground truth,
+which a face may read). Instructions count the instructor's sentences in training; move
+instructions, those given while move itself asked.
 The same lines, in order, are the golden transcript
 ``transcripts/modifiers-kitchen/move-variations.script`` (:func:`script_text`).
 """
@@ -19,13 +19,16 @@ from dataclasses import dataclass, field
 
 from rosie_cli.errors import InputError
 from rosie_cli.events import AgentSaid, Event
-from rosie_cli.faces.dump import goal_words, next_text
+from rosie_cli.faces.dump import goal_words, next_text, subtask_text
 from rosie_cli.session import Session, SessionConfig
 from rosie_cli.tasks.tcn import NodeKind, TaskConceptNetwork
 
 WORLD = "modifiers-kitchen"
 MOVE = "move1"
 EXPERIMENTER = "!"
+#: said after the experimenter set things up or put them back, before each training and
+#: each test (not counted)
+LOOK = "Scan."
 MOVE_TRAINING = ("Move the fork onto the table.",
                  "The only goal is that the fork is on the table.")
 
@@ -82,7 +85,7 @@ VARIATIONS = (
               ("Test4.", "Yes.", "The only goal is that the cup contains water.",
                "If the cup is not in the watercooler, then move the cup into the "
                "watercooler until the cup contains water."),
-              ("!empty cup1", "!place cup1 on table1", "Scan."), ("Test4.",),
+              ("!empty cup1", "!place cup1 on table1"), ("Test4.",),
               holds("contains(cup1,water)"),
               "start -> achieve contains(cup, water) -> terminal; move learned with the "
               "condition and its until clause as a model"),
@@ -163,11 +166,11 @@ class Evaluation:
 
     def variation(self, v: Variation) -> VariationRecord:
         record = VariationRecord(v.name, v.modifier, dissertation=v.dissertation)
-        self._lines(v.setup)
+        self._lines((*v.setup, LOOK))
         before, self.problems = self.move_questions, []
         record.instructions = self._lines(v.training)
         self._unstick()
-        self._lines(v.reset)
+        self._lines((*v.reset, LOOK))
         record.test_questions = self._questions(v.test)
         self._unstick()
         record.move_instructions = self.move_questions - before
@@ -225,6 +228,8 @@ def graph_lines(tcn: TaskConceptNetwork) -> list[str]:
     for node in ("start", *sorted(nodes, key=lambda n: int(n[4:]))):
         lines += [next_text(node, target, condition) for target, condition
                   in tcn.successors(node)]
+    steps = {s for n in nodes for s in tcn.steps(n)}
+    lines += [f"proposed {subtask_text(tcn, n)}" for n, _ in tcn.subtasks() if n not in steps]
     return lines
 
 
@@ -234,6 +239,6 @@ def script_text(variations: Iterable[Variation] = VARIATIONS) -> str:
              "modifiers` runs it:", "# move taught once, then nine tasks, each taught once "
              "and tested once.", *MOVE_TRAINING]
     for v in variations:
-        lines += [f"# {v.name}: {v.modifier}", *v.setup, *v.training, f"# {v.name}: the test",
-                  *v.reset, *v.test]
+        lines += [f"# {v.name}: {v.modifier}", *v.setup, LOOK, *v.training, f"# {v.name}: the test",
+                  *v.reset, LOOK, *v.test]
     return "\n".join(lines) + "\n"

@@ -25,7 +25,7 @@ from rosie_cli.memory.facts import Fact, State, is_var
 from rosie_cli.memory.matcher import Condition, match_all
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Arg, Effect, Op
-from rosie_cli.memory.vocabulary import COMPLEMENT, FOR, is_context
+from rosie_cli.memory.vocabulary import COMPLEMENT, FOR, START_ROLES, TIMES, is_context
 from rosie_cli.tasks.innate.mental import seconds
 
 UNTIL, UNTIL_OBJECT, UNTIL_TIME = "until", "until-object", "until-time"
@@ -86,11 +86,16 @@ def time_is_up(op: Op, started_s: float, clock: Clock) -> bool:
     return elapsed >= seconds_to(until.value, began)
 
 
+#: the clauses that say when or how often a task is done, not what it brings about
+_WHEN_ROLES = END_ROLES | START_ROLES | {TIMES}
+
+
 def plain(op: Op) -> Op:
-    """The op without its end clause: what the task's own models are about."""
-    if not any(a.role in END_ROLES for a in op.args):
+    """The op without its end or start clause or repetition: what the task's own models are
+    about (moving the spoon onto the table at 8:15 puts it there as moving it does)."""
+    if not any(a.role in _WHEN_ROLES for a in op.args):
         return op
-    return Op(op.task, tuple(a for a in op.args if a.role not in END_ROLES))
+    return Op(op.task, tuple(a for a in op.args if a.role not in _WHEN_ROLES))
 
 
 def clause_model(op: Op) -> tuple[Rule, dict[str, str]] | None:
