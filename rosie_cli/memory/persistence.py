@@ -42,7 +42,12 @@ FORMAT = "rosie-cli-knowledge"
 #: 3: words taught as verbs ("verbs"); versions 1 and 2 files (without them) are read as well.
 #: 4: a message's sentence is the fact ``says`` (``sentence`` before; read as ``says``).
 #: 5: opportunistic rules ("Whenever ..."); goal nodes may carry ``mode`` and ``composite``
-VERSION = 5
+#: 6: the modifiers of ch. 9: goal nodes may be join nodes (``join_of``), loop nodes (``loop``,
+#: ``loop_kind``, ``exit``, ``repeat``, ``count``, ``body``, ``open``) or carry ``where``; next
+#: edges may test the loop counter (``^loop(R,N)``); subtasks may carry start clauses
+#: (``after``, ``at``, ``once``), a repetition (``times``) and end clauses by the clock
+#: (``until-time``) or with an object (``until-object``)
+VERSION = 6
 #: How deeply lists and tables may nest (real files: 9)
 MAX_DEPTH = 32
 
