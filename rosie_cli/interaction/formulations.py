@@ -68,7 +68,7 @@ class Formulations:
                 if not tcn.successors(segment.goal):
                     teach.learn_terminal(tcn, segment.goal)
                 self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
-                self.agent.executor.release(segment)
+                segment.released = True  # the goal kept is let go
             return let_go
         if isinstance(message, Statement):
             tell = self.statement(message)
@@ -93,7 +93,7 @@ class Formulations:
 
             def close() -> None:
                 self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
-                self.agent.executor.close_list(segment)
+                segment.listing = False  # the list is whole
             return close
         if isinstance(message, Command):
             bound = Bound()

@@ -22,6 +22,7 @@ from rosie_cli.interaction import templates
 from rosie_cli.interaction.clarify import Doubt, Unclear
 from rosie_cli.interaction.destination import IN, ON, TO, meant_relation
 from rosie_cli.interaction.endings import end_args
+from rosie_cli.interaction.mental_args import recall_args, remember_args
 from rosie_cli.interaction.reference import Referent
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.ontology import Affordance
@@ -46,7 +47,6 @@ from rosie_cli.tasks.innate.communication import (
     is_quoted,
     quoted,
 )
-from rosie_cli.tasks.innate.mental import PERMANENTLY
 from rosie_cli.tasks.tcn import NEGATED
 
 if TYPE_CHECKING:
@@ -81,12 +81,6 @@ def _object_np(command: Command, on: bool = False) -> NounPhrase:
     return obj
 
 
-def edge_label(np: NounPhrase) -> str:
-    """The label of a semantic edge a description names: ``the storage location of ...`` is
-    ``storage location`` (its modifiers, sorted, then its head)."""
-    return " ".join([*sorted(np.adjectives), *([np.head] if np.head else [])])
-
-
 @dataclass
 class Bound:
     """Referents of one message, materialized into entity handles on commit."""
@@ -99,6 +93,10 @@ class Bound:
     def add(self, referent: Referent) -> int:
         self.referents.append(referent)
         return len(self.referents) - 1
+
+    def ref(self, referent: Referent) -> str:
+        """The placeholder of a referent added (``#2``), which commit makes its handle."""
+        return f"#{self.add(referent)}"
 
 
 
@@ -118,9 +116,9 @@ class Grounder:
         handle = innate.handle if innate else f"{verb}1"
         bound.transient = bound.transient or verb in _MENTAL_WORDS
         if verb == "remember":
-            args = self._remember_args(command, bound)
+            args = remember_args(self, command, bound)
         elif verb == "recall":
-            args = self._recall_args(command, bound)
+            args = recall_args(self, command, bound)
         else:
             args = self._args(command, bound)
         op = Op(handle, tuple(args))
@@ -179,57 +177,9 @@ class Grounder:
             raise Unclear(Doubt.RELATION, templates.relation_question(what), (ON, IN))
         return relation
 
-    def _remember_args(self, command: Command, bound: Bound) -> list[Arg]:
-        """``Remember A as B``: two descriptions of one thing; permanently, ``B`` is the label
-        of an edge from its owner (``the storage location of a soda``)."""
-        if command.object is None or command.alias is None:
-            raise DialogueError("What should I remember, and as what?", text=command.text,
-                                examples=("Remember the current location as the starting "
-                                          "location.",))
-        if not command.permanently and command.alias.of is not None:
-            raise Unclear(Doubt.PERMANENCE, templates.PERMANENT_QUESTION)
-        thing = self.resolve(command.object)
-        first = Arg("arg1", self._ref(bound, thing))
-        if not command.permanently:
-            alias = self.agent.resolver.resolve(command.alias, other_than=thing.handle)
-            return [first, Arg("arg2", self._ref(bound, alias))]
-        owner = command.alias.of
-        if owner is None:
-            raise DialogueError("Permanently remember it as what of what?", text=command.text,
-                                examples=("Permanently remember the fridge as the storage "
-                                          "location of a soda.",))
-        return [first, Arg("arg2", edge_label(command.alias)),
-                Arg("arg3", self._ref(bound, self.resolve(owner))),
-                Arg("mode", PERMANENTLY)]
-
-    def _recall_args(self, command: Command, bound: Bound) -> list[Arg]:
-        """``Recall the L of X`` (semantic) or ``Recall the Q when C`` (episodic)."""
-        query = command.object
-        if query is None or (query.of is None and command.when is None):
-            raise DialogueError("Recall what? Say what of what, or when.", text=command.text,
-                                examples=("Recall the storage location of the ketchup.",
-                                          "Recall the current location when Alice was "
-                                          "visible."))
-        if command.when is not None:
-            cue = self._ref(bound, self.resolve(command.when.subject))
-            return [Arg("arg1", self._ref(bound, self.resolve(query))),
-                    Arg("when", cue, command.when.name)]
-        assert query.of is not None
-        asked = self.resolve(replace(query, of=None))
-        if asked.handle is not None and not self._only_described(asked.handle):
-            # "the office of Charlie" asks which thing it is: a description, not the main
-            # office that happens to be an office too
-            asked = Referent(None, asked.words, phrase=asked.phrase)
-        return [Arg("arg1", self._ref(bound, asked)),
-                Arg("arg2", self._ref(bound, self.resolve(query.of)))]
-
-    def _only_described(self, handle: str) -> bool:
-        entity = self.agent.memory.entity(handle)
-        return entity.anchor is None and entity.origin in (Origin.DESCRIBED, Origin.IMPLICIT)
-
     @staticmethod
     def _ref(bound: Bound, referent: Referent) -> str:
-        return f"#{bound.add(referent)}"
+        return bound.ref(referent)
 
     def check_signature(self, op: Op, command: Command) -> None:
         tcn = self.agent.tcns.get(op.task)

@@ -14,15 +14,14 @@ from dataclasses import dataclass
 from enum import StrEnum
 
 from rosie_cli.events import AgentSaid, Note, TaskEnded, TaskStarted
-from rosie_cli.memory.facts import Fact, State
-from rosie_cli.memory.procedural import RuleKind
+from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.vocabulary import BLOCKS, EVENT
 from rosie_cli.tasks import ends
 from rosie_cli.tasks.begin import begin_of, not_yet, repetitions
 from rosie_cli.tasks.decide import Choice, Decider, How
 from rosie_cli.tasks.goals import GoalGraph
-from rosie_cli.tasks.goaltest import goal_holds, goal_test
+from rosie_cli.tasks.goaltest import goal_holds, goal_test, unseen_evidence
 from rosie_cli.tasks.innate import BY_HANDLE, BY_PRIMITIVE, is_primitive
 from rosie_cli.tasks.innate.base import executed_fact
 from rosie_cli.tasks.innate.checks import failed_check
@@ -32,6 +31,7 @@ from rosie_cli.tasks.innate.hooks import Step, finished_fact
 from rosie_cli.tasks.learning import Episode
 from rosie_cli.tasks.loops import loop_limit
 from rosie_cli.tasks.mind import Outcome
+from rosie_cli.tasks.opportunism import opportunity
 from rosie_cli.tasks.procedures import Procedures
 from rosie_cli.tasks.retrospect import Retrospection
 from rosie_cli.tasks.runtime import Runtime
@@ -157,7 +157,8 @@ class Executor:
                 self.finish(segment, failed=True)
                 return None
         if self._satisfied(segment):
-            check = self._unseen_evidence(segment)
+            check = unseen_evidence(segment, self.rt.state_with(segment.context()),
+                                    self.decider.space(segment).proposals)
             if check is None and self.goals.kept(segment):
                 return Pause(PauseKind.KEEPING, segment)
             if check is None and segment.listing:
@@ -185,25 +186,6 @@ class Executor:
             return Pause(PauseKind.ASK_FIND_HELP, segment, choice.op.args[0].value)
         return self.perform(segment, choice)
 
-    def _unseen_evidence(self, segment: TaskSegment) -> Op | None:
-        """A goal that holds as soon as it is chosen, on the strength of beliefs about things
-        that can be moved and are out of sight, is checked once: the agent looks at them
-        (view) first, since someone may have moved them."""
-        if not segment.verify or segment.executed or segment.goal == START:
-            return None
-        segment.verify = False
-        state = self.rt.state_with(segment.context())
-        for entity in sorted({a for d in segment.desired for a in d.args}):
-            look = Op("view1", (Arg("arg1", entity),))
-            movable = Fact("grabbable", (entity,)) in state  # furniture stays put
-            if movable and Fact("not-visible", (entity,)) in state and look not in \
-                    {*segment.outer, segment.op} and self._proposed(segment, state, look):
-                return look
-        return None
-
-    def _proposed(self, segment: TaskSegment, state: State, op: Op) -> bool:
-        return any(p.op == op for p in self.decider.space(segment).proposals(state))
-
     def _end_clause_reached(self) -> bool:
         """Finish (successfully) the outermost task whose end clause holds (until, or for how
         long), and all inside it."""
@@ -219,21 +201,12 @@ class Executor:
         """Start an opportunistic task whose conditions hold now (ch. 9.4.4), once for each
         situation: it interrupts the current task, which resumes after it; it is no step of
         that task, so retrospective learning ignores it."""
-        rules = self.rt.rules.of_kind(RuleKind.OPPORTUNISTIC)
-        if not rules:
+        op = opportunity(self.rt, self.seized, {s.op for s in self.stack})
+        if op is None:
             return False
-        state = self.rt.memory.state()
-        for rule in rules:
-            assert rule.op is not None
-            for bindings in rule.matches(state):
-                op = rule.op.substitute(bindings)
-                if op.variables() or op in self.seized or any(s.op == op for s in self.stack):
-                    continue
-                self.seized.add(op)
-                self.rt.rules.note_fired(rule)
-                self.start(op).modifier = True
-                return True
-        return False
+        self.seized.add(op)
+        self.start(op).modifier = True
+        return True
 
     def _begin(self, segment: TaskSegment) -> Pause | None:
         """The task's start clause first: a wait of so long (a primitive), or, until the
@@ -283,13 +256,6 @@ class Executor:
         segment.goal_test = goal_test(segment.desired, self.rt.memory.state(),
                                       self.goals.mode(segment, segment.goal))
         self.instructed_subtask(segment, op)
-
-    def close_list(self, segment: TaskSegment) -> None:
-        segment.listing = False
-
-    def release(self, segment: TaskSegment) -> None:
-        """The instructor let the goal being kept go ("You are done.")."""
-        segment.released = True
 
     def _satisfied(self, segment: TaskSegment) -> bool:
         if segment.goal == START:

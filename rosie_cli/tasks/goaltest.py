@@ -5,11 +5,13 @@ nothing believed."""
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 from rosie_cli.memory.facts import Fact, State, is_var
 from rosie_cli.memory.matcher import Condition, match
+from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.vocabulary import (
     COMPLEMENT,
     IMAGINED,
@@ -17,7 +19,11 @@ from rosie_cli.memory.vocabulary import (
     MIND_MARKS,
     ContextPredicate,
 )
-from rosie_cli.tasks.tcn import GoalMode
+from rosie_cli.tasks.tcn import START, GoalMode
+
+if TYPE_CHECKING:
+    from rosie_cli.tasks.operators import Proposed
+    from rosie_cli.tasks.stack import TaskSegment
 
 
 def goal_holds(desired: Sequence[Fact], state: State,
@@ -129,3 +135,25 @@ def _fitting(state: State, handle: str) -> str:
     found = next((b["?x"] for b in match(pattern, state) if b["?x"] != handle), None) \
         if words else None
     return found or handle
+
+
+def unseen_evidence(segment: TaskSegment, state: State,
+                    proposals: Callable[[State], Iterable[Proposed]]) -> Op | None:
+    """A goal that holds as soon as it is chosen, on the strength of beliefs about things
+    that can be moved and are out of sight, is checked once: the agent looks at them (view)
+    first, since someone may have moved them (``state``: with the task's context)."""
+    if not segment.verify or segment.executed or segment.goal == START:
+        return None
+    segment.verify = False
+    offered: set[Op] | None = None
+    for entity in sorted({a for d in segment.desired for a in d.args}):
+        look = Op("view1", (Arg("arg1", entity),))
+        movable = Fact("grabbable", (entity,)) in state  # furniture stays put
+        if not movable or Fact("not-visible", (entity,)) not in state or \
+                look in {*segment.outer, segment.op}:
+            continue
+        if offered is None:
+            offered = {p.op for p in proposals(state)}
+        if look in offered:
+            return look
+    return None
