@@ -53,3 +53,32 @@ def test_ctrl_c_during_a_long_search_stops_within_a_second(unbounded: Session,
     assert unbounded.stack() == [] and not unbounded.waiting
     tidy = unbounded.tcn("tidy")  # the goal taught before the stop is kept
     assert any(tidy.predicates(g) for g in tidy.nodes_of(NodeKind.GOAL))
+
+
+def test_ctrl_c_ends_a_loop_that_never_exits(recorder: Recorder) -> None:
+    """A loop whose condition never comes to hold, with no round limit that would end it
+    soon: Ctrl-C stops it within a second, and the loop taught is kept."""
+    session = Session(SessionConfig(agent=AgentConfig(max_loop_rounds=10**6,
+                                                      max_decisions=10**7)))
+    try:
+        state = ReplState(session, recorder.console)
+        for line in ("Twirl.", "Yes.", "Repeat the following tasks until the fridge is open.",
+                     "Turn left."):
+            handle_line(state, line)
+        sent = {}
+
+        def press_ctrl_c() -> None:
+            sent["at"] = time.perf_counter()
+            os.kill(os.getpid(), signal.SIGINT)
+
+        timer = threading.Timer(0.5, press_ctrl_c)
+        timer.start()
+        handle_line(state, "Repeat.")
+        returned = time.perf_counter()
+        timer.join()
+        assert returned - sent["at"] < 1.0 and "I stopped." in recorder.text
+        assert not session.waiting
+        twirl = session.tcn("twirl")
+        assert any(twirl.graph.nodes[n].get("loop") for n in twirl.graph)
+    finally:
+        session.close()
