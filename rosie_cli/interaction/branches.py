@@ -31,6 +31,7 @@ from rosie_cli.interaction import templates
 from rosie_cli.interaction.discourse import Satisfaction
 from rosie_cli.interaction.grounding import Bound, Grounder, source_constraint
 from rosie_cli.memory.facts import Fact, State
+from rosie_cli.memory.matcher import Condition, match
 from rosie_cli.memory.schema import Op
 from rosie_cli.tasks import branches, teach
 from rosie_cli.tasks.stack import TaskSegment
@@ -188,6 +189,10 @@ class Branches:
 
 
 def holds(condition: tuple[Fact, ...], state: State) -> bool:
-    """Whether a condition holds now (a ``not`` fact: that it does not hold)."""
-    return all((Fact(f.name[len(NEGATED):], f.args) not in state) if f.name.startswith(NEGATED)
-               else f in state for f in condition)
+    """Whether a condition holds now (a ``not`` fact: that it does not hold; over ``?any``,
+    that nothing fits it)."""
+    def fits(f: Fact) -> bool:
+        return next(match(Condition((f,)), state), None) is not None if f.variables() \
+            else f in state
+    return all(not fits(Fact(f.name[len(NEGATED):], f.args)) if f.name.startswith(NEGATED)
+               else fits(f) for f in condition)

@@ -11,6 +11,7 @@ from typing import TYPE_CHECKING
 from rosie_cli.errors import DialogueError, InputError
 from rosie_cli.events import Note
 from rosie_cli.grammar.messages import (
+    ANY_OBJECT,
     EXISTS,
     Command,
     Determiner,
@@ -47,7 +48,7 @@ from rosie_cli.tasks.innate.communication import (
     is_quoted,
     quoted,
 )
-from rosie_cli.tasks.tcn import NEGATED
+from rosie_cli.tasks.tcn import ANY, NEGATED
 
 if TYPE_CHECKING:
     from rosie_cli.agent import Agent
@@ -57,6 +58,8 @@ NOTHING = "nothing"
 #: The relation of a command's substance: "Fill the mug with water." is fill(mug, with water).
 WITH = "with"
 #: Commands whose new entities are thoughts about this task, not things in the world.
+#: "the table is clear", "the sink is empty": nothing on a surface, nothing in a receptacle
+_CLEARED = frozenset({"clear", "empty"})
 _MENTAL_WORDS = frozenset({"remember", "recall", "ask", "say", "describe"})
 
 
@@ -231,8 +234,12 @@ class Grounder:
         if p.always:
             raise InputError('"Always" belongs in a goal to keep, not in a condition.',
                              text=p.subject.text)
-        if p.name != EXISTS and p.negated and p.object is not None:
-            # "if the mug is not in the cooler": a relation that does not hold now
+        if p.subject.determiner is Determiner.NO:
+            return [self._nothing(p, bound)]
+        if p.name != EXISTS and p.negated and (p.object is not None or
+                                               p.name not in COMPLEMENT):
+            # "if the mug is not in the cooler", "if the fork is not a utensil": what does
+            # not hold now (a state with an opposite is that opposite: "not open" is closed)
             held = self.predicate(replace(p, negated=False), bound)
             return [Fact(NEGATED + held.name, held.args)]
         if p.name != EXISTS:
@@ -240,6 +247,18 @@ class Grounder:
         referent = self.agent.resolver.in_mind(p.subject)
         slot = f"#{bound.add(referent)}"
         return [*(Fact(w, (slot,)) for w in referent.words), Fact(NEGATED + IMAGINED, (slot,))]
+
+    def _nothing(self, p: GoalPredicate, bound: Bound) -> Fact:
+        """``if the table is empty``, ``if nothing is on the table``: no entity at all stands
+        in the relation to it (a description of what is not there is not read)."""
+        if p.object is None or p.subject.head != ANY_OBJECT or p.subject.adjectives:
+            raise DialogueError("I can only test that nothing at all is somewhere, e.g. \"if "
+                                "the table is empty\".", text=p.subject.text,
+                                examples=("If the table is empty, then scan.",
+                                          "If nothing is on the table, then scan."))
+        target = self.resolve(p.object)
+        relation = source_relation(target, self.agent) if p.subject.text in _CLEARED else p.name
+        return Fact(NEGATED + relation, (ANY, f"#{bound.add(target)}"))
 
     def materialize(self, op: Op, bound: Bound) -> Op:
         self.create(bound)

@@ -183,3 +183,23 @@ def test_otherwise_with_no_conditional(kitchen: Session, line: str) -> None:
 def test_branches_when_no_task_is_being_learned(kitchen: Session, line: str) -> None:
     with pytest.raises(InputError, match="not learning a task"):
         kitchen.say(line)
+
+
+def test_a_negated_category_and_emptiness_as_conditions(kitchen: Session) -> None:
+    """Table 9.4: negation ("if the fork is not a utensil") and emptiness ("if the table is
+    empty": nothing at all is on it) are tested as they are believed."""
+    kitchen.say("Scan.")  # the agent sees what is on the table
+    new_task(kitchen, "Inspect the kitchen.")
+    events = kitchen.say("If the fork is not a utensil, then pick up the fork.")
+    assert "pick-up1(gray fork)" not in started(events) and said(events)[0] == "Okay."
+    events = kitchen.say("If the table is empty, then pick up the fork.")
+    assert "pick-up1(gray fork)" not in started(events)  # the apple, the cup... are on it
+    events = kitchen.say("If nothing is in the sink, then pick up the fork.")
+    assert "pick-up1(gray fork)" in started(events)
+    inspect = kitchen.tcn("inspect")
+    conditions = [d["condition"] for _, _, d in inspect.graph.edges(data=True)
+                  if d.get("condition")]  # each at the join the last one left
+    assert ["not utensil($2)"] in conditions
+    assert any(c[0].startswith("not on(?any,") for c in conditions)
+    with pytest.raises(InputError, match="nothing at all"):
+        kitchen.say("If no forks are on the table, then scan.")
