@@ -25,6 +25,23 @@ LONG_GOAL = ("The goal is that the soda is in the fridge and the ketchup is in t
              "the apple is in the fridge and the fridge is closed.")
 
 
+def ctrl_c_during(state: ReplState, line: str, after_s: float) -> float:
+    """Say ``line`` in the REPL and press Ctrl-C (SIGINT to this process) ``after_s`` seconds
+    into it; how long after the press the line returned."""
+    sent = {}
+
+    def press_ctrl_c() -> None:
+        sent["at"] = time.perf_counter()
+        os.kill(os.getpid(), signal.SIGINT)
+
+    timer = threading.Timer(after_s, press_ctrl_c)
+    timer.start()
+    handle_line(state, line)
+    returned = time.perf_counter()
+    timer.join()
+    return returned - sent["at"]
+
+
 @pytest.fixture
 def unbounded() -> Iterator[Session]:
     limits = Limits(max_depth=30, max_nodes=10**7)
@@ -37,18 +54,7 @@ def test_ctrl_c_during_a_long_search_stops_within_a_second(unbounded: Session,
                                                           recorder: Recorder) -> None:
     state = ReplState(unbounded, recorder.console)
     handle_line(state, "Tidy the kitchen.")
-    sent = {}
-
-    def press_ctrl_c() -> None:
-        sent["at"] = time.perf_counter()
-        os.kill(os.getpid(), signal.SIGINT)
-
-    timer = threading.Timer(0.4, press_ctrl_c)
-    timer.start()
-    handle_line(state, LONG_GOAL)
-    returned = time.perf_counter()
-    timer.join()
-    assert returned - sent["at"] < 1.0
+    assert ctrl_c_during(state, LONG_GOAL, after_s=0.4) < 1.0
     assert "I stopped." in recorder.text
     assert unbounded.stack() == [] and not unbounded.waiting
     tidy = unbounded.tcn("tidy")  # the goal taught before the stop is kept
@@ -65,18 +71,8 @@ def test_ctrl_c_ends_a_loop_that_never_exits(recorder: Recorder) -> None:
         for line in ("Twirl.", "Yes.", "Repeat the following tasks until the fridge is open.",
                      "Turn left."):
             handle_line(state, line)
-        sent = {}
-
-        def press_ctrl_c() -> None:
-            sent["at"] = time.perf_counter()
-            os.kill(os.getpid(), signal.SIGINT)
-
-        timer = threading.Timer(0.5, press_ctrl_c)
-        timer.start()
-        handle_line(state, "Repeat.")
-        returned = time.perf_counter()
-        timer.join()
-        assert returned - sent["at"] < 1.0 and "I stopped." in recorder.text
+        assert ctrl_c_during(state, "Repeat.", after_s=0.5) < 1.0
+        assert "I stopped." in recorder.text
         assert not session.waiting
         twirl = session.tcn("twirl")
         assert any(twirl.graph.nodes[n].get("loop") for n in twirl.graph)

@@ -20,3 +20,11 @@ def annex() -> Iterator[Session]:
     made.say("Scan.")
     yield made
     made.close()
+
+
+@pytest.fixture
+def kitchen() -> Iterator[Session]:
+    """A session in the default kitchen."""
+    made = Session(SessionConfig())
+    yield made
+    made.close()

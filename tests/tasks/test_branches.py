@@ -5,8 +5,6 @@ temporary branch merges back through a join node, "first" splits for good, "only
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
 import pytest
 
 from rosie_cli.errors import InputError
@@ -14,13 +12,6 @@ from rosie_cli.events import AgentSaid, Event, TaskStarted
 from rosie_cli.session import Session, SessionConfig
 from rosie_cli.tasks.branches import decision_of
 from rosie_cli.tasks.tcn import START, TERMINAL, TaskConceptNetwork
-
-
-@pytest.fixture
-def kitchen() -> Iterator[Session]:
-    made = Session(SessionConfig())
-    yield made
-    made.close()
 
 
 def started(events: list[Event]) -> list[str]:

@@ -3,20 +3,11 @@ is done again, its arguments the same, with no further instruction."""
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
 import pytest
 
 from rosie_cli.errors import InputError
 from rosie_cli.events import AgentSaid, Event, TaskStarted
-from rosie_cli.session import Session, SessionConfig
-
-
-@pytest.fixture
-def kitchen() -> Iterator[Session]:
-    made = Session(SessionConfig())
-    yield made
-    made.close()
+from rosie_cli.session import Session
 
 
 def started(events: list[Event]) -> list[str]:
