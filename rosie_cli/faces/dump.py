@@ -146,7 +146,8 @@ _SHOWN_ROLES = START_ROLES | {TIMES}
 
 
 def loop_clause(tcn: TaskConceptNetwork, node: str) -> Clause | None:
-    """``repeat (4 times)``, ``repeat (while ...)``, ``loop exit of goal1`` (ch. 9.5)."""
+    """``repeat, 4 times``, ``repeat, while``, ``repeat, for each plate on the table ($2)``,
+    ``loop exit of goal1`` (ch. 9.5)."""
     role = loops.role(tcn, node)
     if role is None:
         return None
@@ -154,7 +155,9 @@ def loop_clause(tcn: TaskConceptNetwork, node: str) -> Clause | None:
         return Clause(f"loop exit of {tcn.graph.nodes[node]['repeat']}", ())
     data = tcn.graph.nodes[node]
     kind = loops.kind(tcn, node)
-    how = f"{data.get('count', 0)} times" if kind is loops.LoopKind.COUNT else kind.value
+    how = f"{data.get('count', 0)} times" if kind is loops.LoopKind.COUNT else \
+        f"for each {data.get('phrase') or 'thing'} ({data.get('thing', '')})" \
+        if kind is loops.LoopKind.EACH else kind.value
     still = " (being taught)" if loops.is_open(tcn, node) else ""
     return Clause(f"repeat, {how}{still}", ())
 
@@ -182,7 +185,10 @@ def condition_words(condition: Any) -> str:
 
 
 def _counter(text: str) -> str:
-    """``^loop(goal1,4)`` in words: the loop counter of goal1 is 4."""
+    """``^loop(goal1,4)`` in words: the loop counter of goal1 is 4; ``^loop-done(goal1)``:
+    the for-each loop of goal1 has been through all its things."""
+    if text.startswith(loops.FINISHED + "("):
+        return f"loop {text[len(loops.FINISHED) + 1:-1]} went through all"
     if not text.startswith(loops.COUNTER + "("):
         return text
     repeat, _, count = text[len(loops.COUNTER) + 1:-1].partition(",")

@@ -325,6 +325,8 @@ class RepeatKind(StrEnum):
     COUNT = "count"
     UNTIL = "until"
     WHILE = "while"
+    #: once for each thing a description fits when the loop begins (``each``)
+    EACH = "each"
 
 
 @dataclass(frozen=True)
@@ -337,6 +339,9 @@ class RepeatStart:
     count: int = 0
     conditions: tuple[GoalPredicate, ...] = ()
     text: str = ""
+    #: the things a for-each block goes through ("Do the following tasks for each plate on
+    #: the table."): a description, no one referent
+    each: NounPhrase | None = None
 
 
 @dataclass(frozen=True)

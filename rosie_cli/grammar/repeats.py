@@ -44,6 +44,8 @@ class _Clauses:
 class RepeatBuilder(ClauseBuilder):
     def repeat_start(self, meta: Meta, children: list[Any]) -> RepeatStart:
         how = children[-1]
+        if isinstance(how, NounPhrase):  # "Repeat the following tasks for each plate ..."
+            return RepeatStart(RepeatKind.EACH, each=how, text=self.sentence)
         if isinstance(how, _Clauses):
             return RepeatStart(how.kind, conditions=how.clauses, text=self.sentence)
         return RepeatStart(RepeatKind.COUNT, count=int(how), text=self.sentence)
@@ -65,14 +67,22 @@ class RepeatBuilder(ClauseBuilder):
         return RepeatEnd(text=self.sentence)
 
     def for_each(self, meta: Meta, children: list[Any]) -> ForEach:
-        command = children[-1]
+        each = next(c for c in children if isinstance(c, NounPhrase))
+        return ForEach(each, replace(children[-1], text=self.sentence), text=self.sentence)
+
+    def each_start(self, meta: Meta, children: list[Any]) -> RepeatStart:
+        """``Do the following tasks for each plate on the table.``: a for-each block."""
+        each = next(c for c in children if isinstance(c, NounPhrase))
+        return RepeatStart(RepeatKind.EACH, each=each, text=self.sentence)
+
+    def each(self, meta: Meta, children: list[Any]) -> NounPhrase:
+        """``plate on the table`` after "for each": a description of the things in mind."""
         noun = next(c for c in children if isinstance(c, Token) and c.type == "NOUN")
         restriction = next((c for c in children if isinstance(c, RelationPhrase)), None)
-        each = NounPhrase(Determiner.A, head=self._word(WordClass.NOUN, noun),
+        return NounPhrase(Determiner.A, head=self._word(WordClass.NOUN, noun),
                           adjectives=tuple(c for c in children if isinstance(c, str)
                                            and not isinstance(c, Token)),
                           restriction=restriction, text=self._text(meta))
-        return ForEach(each, replace(command, text=self.sentence), text=self.sentence)
 
     def source(self, meta: Meta, children: list[Any]) -> RelationPhrase:
         return RelationPhrase(FROM, children[0])

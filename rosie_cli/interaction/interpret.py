@@ -101,6 +101,8 @@ class Interpreter:
         if self.interrupts.takes(message, waiting):
             return self.interrupts.interpret(message, waiting)
         if waiting is None:
+            if isinstance(message, ForEach):
+                return self.loops.command(message)
             if isinstance(message, Command):
                 return self._new_task(message)
             if isinstance(message, Statement):
@@ -280,7 +282,9 @@ class Interpreter:
         if isinstance(message, RepeatEnd):
             return self.loops.end(message, segment)
         if isinstance(message, ForEach):
-            return self.loops.each(message)
+            return self.loops.each(message, segment)
+        if (step := self.loops.each_step(message, segment)) is not None:
+            return step
         if isinstance(message, ListStart):
             def open_list() -> None:
                 node = teach.learn_list(tcn, segment.goal)

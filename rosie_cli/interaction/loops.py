@@ -16,9 +16,11 @@ from rosie_cli.grammar.messages import (
     ForEach,
     GoalPredicate,
     RepeatEnd,
+    RepeatKind,
     RepeatStart,
 )
 from rosie_cli.interaction.discourse import Satisfaction
+from rosie_cli.interaction.each import Each
 from rosie_cli.interaction.grounding import Bound, Grounder
 from rosie_cli.memory.facts import Fact
 from rosie_cli.tasks import loops, teach
@@ -33,7 +35,8 @@ Commit = Callable[[], None]
 
 EXAMPLES = ("Repeat the following tasks three times.",
             "Repeat the following task until the table is clear.",
-            "Repeat the following tasks while a plate is on the table.")
+            "Repeat the following tasks while a plate is on the table.",
+            "Do the following tasks for each plate on the table.")
 END_EXAMPLES = ("Repeat.", "End the loop.")
 
 
@@ -41,9 +44,12 @@ class Loops:
     def __init__(self, agent: Agent, g: Grounder) -> None:
         self.agent = agent
         self.g = g
+        self.each_ = Each(agent, g)
 
     def start(self, message: RepeatStart, segment: TaskSegment) -> Commit:
         """A repeat block begins after the current goal."""
+        if message.kind is RepeatKind.EACH:
+            return self.each_.block(message, segment)
         tcn = self.agent.tcns[segment.task]
         bound = Bound()
         conditions = [self._condition(p, bound, message.text) for p in message.conditions]
@@ -74,14 +80,17 @@ class Loops:
             self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
         return close
 
-    @staticmethod
-    def each(message: ForEach) -> Commit:
-        """"For each plate on the table, ...": not learned yet (it says what to say)."""
-        raise DialogueError("I can't learn a for-each loop yet: say it as a loop with a "
-                            "while clause.", text=message.text,
-                            examples=("Repeat the following tasks while a plate is on the "
-                                      "table.", "Move a plate from the table into the sink.",
-                                      "Repeat."))
+    def each(self, message: ForEach, segment: TaskSegment) -> Commit:
+        """"For each plate on the table, move it into the sink." (interaction/each.py)."""
+        return self.each_.step_form(message, segment)
+
+    def each_step(self, message: object, segment: TaskSegment) -> Commit | None:
+        """A step of a for-each block being taught; None when none is open."""
+        return self.each_.block_step(message, segment)
+
+    def command(self, message: ForEach) -> Commit:
+        """The for-each sentence as a command, when the agent is idle."""
+        return self.each_.command(message)
 
     def _condition(self, p: GoalPredicate, bound: Bound, text: str) -> list[Fact]:
         """The facts of an until or while clause; a negative one ("the table is clear": no

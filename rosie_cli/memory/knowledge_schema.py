@@ -335,8 +335,12 @@ def _loop_fields(r: Reader, data: dict[str, Any], where: str) -> None:
     if role is LoopRole.EXIT:
         r.string(data.get("repeat"), at(where, "repeat"))
         return
-    r.choice(data.get("loop_kind"), at(where, "loop_kind"), LoopKind)
+    kind = r.choice(data.get("loop_kind"), at(where, "loop_kind"), LoopKind)
     r.string(data.get("exit"), at(where, "exit"))
+    if kind is LoopKind.EACH:  # the description of the things it goes through
+        r.strings(data.get("each", []), at(where, "each"))
+        r.string(data.get("thing"), at(where, "thing"))
+        r.maybe_string(data.get("phrase"), at(where, "phrase"))
     count = data.get("count", 1)
     if not isinstance(count, int) or isinstance(count, bool) or count < 1:
         raise r.expected(at(where, "count"), "a whole number of times, at least 1", count)

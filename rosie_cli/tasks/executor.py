@@ -393,6 +393,9 @@ class Executor:
             restart = self.start(segment.op)
             restart.again, restart.begin = segment.again - 1, None
             return
+        if segment.then and not failed:  # a for-each command: the next thing's instance
+            self.start(segment.then[0]).then = segment.then[1:]
+            return
         parent = self.stack.top
         if segment.modifier and parent is not None:  # part of the start clause, no step
             return

@@ -10,13 +10,13 @@ from __future__ import annotations
 from itertools import islice
 
 from rosie_cli.memory.facts import Fact, State
-from rosie_cli.memory.matcher import match_all
+from rosie_cli.memory.matcher import Condition, match, match_all
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.vocabulary import IMAGINED, MENTAL_MODIFIERS, OUTCOMES
 from rosie_cli.memory.working import EntityKind, Origin
 from rosie_cli.tasks import loops
-from rosie_cli.tasks.compile import goal_rule, next_goal_rules
+from rosie_cli.tasks.compile import SlotVariables, goal_rule, next_goal_rules
 from rosie_cli.tasks.innate.base import executed_fact
 from rosie_cli.tasks.innate.communication import description_fact, is_quoted
 from rosie_cli.tasks.runtime import Runtime
@@ -25,6 +25,8 @@ from rosie_cli.tasks.tcn import START, GoalMode, TaskConceptNetwork
 
 #: the bindings of a goal's rule compared when more than one fits (the first ones found)
 MOST_BINDINGS = 64
+#: the most things a for-each loop goes through (the ones found first)
+MOST_THINGS = 1000
 
 
 def _anchoring(bindings: dict[str, str], state: State) -> tuple[int, list[tuple[str, int]]]:
@@ -86,12 +88,29 @@ class GoalGraph:
         return self._node(segment, rule)
 
     def loop_round(self, segment: TaskSegment, node: str) -> int:
-        """The task goes from its current goal to ``node``: counts a loop's rounds (ch. 9.5)."""
+        """The task goes from its current goal to ``node``: counts a loop's rounds (ch. 9.5);
+        a for-each loop begun fixes the things it goes through."""
+        if loops.starts(self.tcn(segment.task), segment.loops, node):
+            segment.loop_items[node] = self.loop_things(segment, node)
         rounds = loops.entered(self.tcn(segment.task), segment.loops, segment.loop_items,
                                segment.goal, node)
         if rounds > 1:  # a new round may do again what an earlier one did from that state
             segment.done_from.clear()
         return rounds
+
+    def loop_things(self, segment: TaskSegment, repeat: str) -> list[str]:
+        """What a for-each loop's description fits now, in what the agent believes (more than
+        a description: not imagined), by handle."""
+        tcn = self.tcn(segment.task)
+        thing, facts = loops.description(tcn, repeat)
+        sv = SlotVariables(tcn)
+        terms = {t for f in facts for t in f.args} - {thing}
+        var = sv.term(thing)
+        condition = Condition(sv.binding(terms) + tuple(sv.fact(f) for f in facts),
+                              ((Fact(IMAGINED, (var,)),),))
+        state = self.rt.state_with(segment.context_of_task())
+        found = {b[var] for b in islice(match(condition, state), MOST_THINGS)}
+        return sorted(found, key=lambda h: _anchoring({"?x": h}, state)[1])
 
     @staticmethod
     def _node(segment: TaskSegment, rule: Rule) -> str:
@@ -137,8 +156,10 @@ class GoalGraph:
         """Make sure each implicit argument's description matches some believed entity."""
         state = self.rt.memory.state()
         for slot in tcn.slots():
-            if not slot.implicit or not slot.default or set(slot.default) & OUTCOMES:
-                continue  # an answer, what was recalled: there when a subtask brings it
+            if not slot.implicit or not slot.default or set(slot.default) & OUTCOMES \
+                    or slot.id in loops.things(tcn):
+                continue  # an answer, what was recalled: there when a subtask brings it;
+                # what a for-each loop goes through: only what fits
             facts = [description_fact(w, "?x") for w in slot.default]
             if next(match_all(facts, state), None) is not None:
                 continue

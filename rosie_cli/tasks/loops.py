@@ -10,7 +10,11 @@ links the last body node back to R. How the loop ends is on the edges:
 - a while loop: R -> (first body node) holds the while clause's predicates (the repeat node
   keeps them as ``body`` until that node is taught), R -> X is the default;
 - a for-each loop: R -> X holds ``^loop-done(R)``; the body's goal binds "it" by
-  ``^each(R,$n)``, the current one of the things that fit when the loop began.
+  ``^each(R,$n)``, the current one of the things that fit when the loop began. R keeps the
+  description (``each``: conditions over the slot ``thing``, an implicit argument that is
+  never anchored to a new entity; ``phrase``: the instructor's words); the things that fit it
+  are fixed in ``TaskSegment.loop_items`` when the task comes to R from outside the loop,
+  in the order of their handles, each taken once.
 
 The counter is kept per task instance (``TaskSegment.loops``), per repeat node, incremented
 each time the task goes from R into the body and dropped when it leaves by X; rules see it as
@@ -24,7 +28,8 @@ from collections.abc import Iterable, Iterator
 from enum import StrEnum
 from typing import TYPE_CHECKING
 
-from rosie_cli.memory.facts import Fact
+from rosie_cli.memory.facts import Fact, parse_fact
+from rosie_cli.memory.schema import Op
 
 if TYPE_CHECKING:
     from rosie_cli.tasks.tcn import TaskConceptNetwork
@@ -76,10 +81,12 @@ def open_loops(tcn: TaskConceptNetwork) -> list[str]:
 
 
 def add_loop(tcn: TaskConceptNetwork, after: str, loop: LoopKind, count: int = 0,
-             conditions: Iterable[str] = ()) -> tuple[str, str]:
+             conditions: Iterable[str] = (), thing: str = "", phrase: str = ""
+             ) -> tuple[str, str]:
     """A repeat node after ``after`` and its exit; returns both. ``conditions``: the until or
     while predicates (strings over slots, ``not ...`` for what must not hold), or the
-    description of the things a for-each loop goes through."""
+    description of the things a for-each loop goes through (over its slot ``thing``; in
+    words, ``phrase``)."""
     terms = list(conditions)
     repeat = tcn.add_goal(after)
     if loop is LoopKind.COUNT:
@@ -99,7 +106,7 @@ def add_loop(tcn: TaskConceptNetwork, after: str, loop: LoopKind, count: int = 0
     if loop is LoopKind.WHILE:
         data["body"] = terms  # the condition of the edge into the first body node
     if loop is LoopKind.EACH:
-        data["each"] = terms
+        data.update(each=terms, thing=thing, phrase=phrase)
     tcn.graph.nodes[exit_].update(loop=LoopRole.EXIT.value, repeat=repeat)
     return repeat, exit_
 
@@ -126,6 +133,48 @@ def body(tcn: TaskConceptNetwork, repeat: str) -> list[str]:
         out.append(node)
         frontier += [t for t, _ in tcn.successors(node)]
     return out
+
+
+def description(tcn: TaskConceptNetwork, repeat: str) -> tuple[str, list[Fact]]:
+    """A for-each loop's thing (its slot) and what it must be: ``$3``, ``plate($3)``,
+    ``on($3,$1)``."""
+    data = tcn.graph.nodes[repeat]
+    return str(data["thing"]), [parse_fact(t) for t in data.get("each", [])]
+
+
+def things(tcn: TaskConceptNetwork) -> frozenset[str]:
+    """The slots for-each loops go through (never anchored to a new entity)."""
+    return frozenset(str(d["thing"]) for _, d in tcn.graph.nodes(data=True) if d.get("thing"))
+
+
+def innermost_each(tcn: TaskConceptNetwork) -> str | None:
+    """The innermost for-each loop still being taught: its steps' "it" is its thing."""
+    open_ = [n for n in open_loops(tcn) if kind(tcn, n) is LoopKind.EACH]
+    return open_[-1] if open_ else None
+
+
+def current(repeat: str, thing: str) -> str:
+    """The where-constraint of a body step about the loop's current thing."""
+    return f"{CURRENT}({repeat},{thing})"
+
+
+def add_step(tcn: TaskConceptNetwork, after: str, template: Op, where: Iterable[str] = ()
+             ) -> tuple[str, str]:
+    """A procedural goal after ``after`` doing ``template`` (over slots); ``where``: which
+    things it is about when chosen (``^each(goal2,$3)``). Returns (goal, subtask)."""
+    node = tcn.add_goal(after)
+    constraint = list(where)
+    if constraint:
+        tcn.graph.nodes[node]["where"] = constraint
+    subtask = tcn.add_subtask(node, template)
+    tcn.add_steps(node, (subtask,))
+    return node, subtask
+
+
+def starts(tcn: TaskConceptNetwork, loops: dict[str, int], target: str) -> bool:
+    """Whether going to ``target`` begins a for-each loop (from outside it: no round yet)."""
+    return role(tcn, target) is LoopRole.REPEAT and kind(tcn, target) is LoopKind.EACH \
+        and target not in loops
 
 
 def close(tcn: TaskConceptNetwork, last: str, repeat: str) -> None:

@@ -94,6 +94,9 @@ class TaskSegment:
     said_waiting: bool = False
     #: how many more times the whole task is to be done ("... three times", ch. 9.5)
     again: int = 0
+    #: the instances of the task to do after this one ("For each plate on the table, move it
+    #: into the sink." as a command: one for each plate)
+    then: tuple[Op, ...] = ()
     #: the goal node before the current one (which way the task came to a join node)
     previous: str = START
     #: the loop counter of each repeat node being gone round (ch. 9.5), and the things a
@@ -134,6 +137,8 @@ class TaskSegment:
         self.desired = tuple(fact(f) for f in self.desired)
         self.plan = [op(o) for o in self.plan]
         self.done = {fact(f) for f in self.done}
+        self.loop_items = {r: [new if h == old else h for h in hs]
+                           for r, hs in self.loop_items.items()}
         self.outer = tuple(op(o) for o in self.outer)
         if self.instructed is not None:
             self.instructed = op(self.instructed)

@@ -186,12 +186,6 @@ def test_a_loop_that_never_exits_stops_at_its_limit() -> None:
     session.close()
 
 
-def test_for_each_says_how_to_say_it(mk: Session) -> None:
-    teach(mk, "Test11.", "Yes.")
-    with pytest.raises(DialogueError, match="for-each"):
-        mk.say("For each plate on the table, move it into the sink.")
-
-
 def test_a_loop_is_saved_and_loaded(tmp_path: object, kitchen: Session) -> None:
     from pathlib import Path
 
