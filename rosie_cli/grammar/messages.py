@@ -209,11 +209,31 @@ class ConditionalEnd:
 
 
 @dataclass(frozen=True)
-class Otherwise:
-    """``Otherwise, <step | conditional | goal | done>``: the else branch of the last
-    conditional taught at this decision point (9.7)."""
+class BlockStart:
+    """``If <conditions>, then do the following tasks.``: the steps that follow, until ``End of
+    if.``, are one branch of the goal graph that rejoins (beyond the dissertation, 9.7, Fig.
+    9.12). With no conditions (``Otherwise.``, ``Otherwise, do the following tasks.``, only
+    after an ``Otherwise``), the else branch of the block being taught."""
 
-    then: Command | Conditional | ConditionalGoal | ConditionalEnd | GoalDescription | Done
+    conditions: tuple[GoalPredicate, ...] = ()
+    text: str = ""
+
+
+@dataclass(frozen=True)
+class BlockEnd:
+    """``End of if.`` (``That is the end of the if.``, ``End the branch.``): the innermost
+    block being taught is closed; its branches merge."""
+
+    text: str = ""
+
+
+@dataclass(frozen=True)
+class Otherwise:
+    """``Otherwise, <step | conditional | goal | done | block>``: the else branch of the last
+    conditional taught at this decision point (9.7), or of the block being taught."""
+
+    then: (Command | Conditional | ConditionalGoal | ConditionalEnd | GoalDescription | Done
+           | BlockStart)
     text: str = ""
 
 
@@ -359,4 +379,4 @@ class ForEach:
 Message = (Command | Conditional | GoalDescription | Statement | Done | YesNo | Unknown
            | Answer | Placement | NewVerb | ListStart | ListEnd | Opportunistic
            | ConditionalGoal | ConditionalEnd | Otherwise | TaskControl
-           | RepeatStart | RepeatEnd | ForEach)
+           | RepeatStart | RepeatEnd | ForEach | BlockStart | BlockEnd)

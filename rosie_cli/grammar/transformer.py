@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 from dataclasses import replace
-from typing import Any
+from typing import Any, get_args
 
 from lark import Token, Tree, v_args
 from lark.tree import Meta
 
 from rosie_cli.errors import ParseError, Span
+from rosie_cli.grammar.blocks import BlockBuilder
 from rosie_cli.grammar.clauses import has_token, is_token
 from rosie_cli.grammar.lexicon import Lexicon, Table, WordClass
 from rosie_cli.grammar.messages import (
@@ -23,8 +24,6 @@ from rosie_cli.grammar.messages import (
     Control,
     Determiner,
     Done,
-    ForEach,
-    GoalDescription,
     GoalPredicate,
     ListEnd,
     ListStart,
@@ -35,8 +34,6 @@ from rosie_cli.grammar.messages import (
     Otherwise,
     Placement,
     RelationPhrase,
-    RepeatEnd,
-    RepeatStart,
     Start,
     StartKind,
     Statement,
@@ -66,7 +63,7 @@ MAX_TIMES = 100
 
 
 @v_args(meta=True)
-class MessageBuilder(RepeatBuilder):
+class MessageBuilder(RepeatBuilder, BlockBuilder):
     """Builds the message of one sentence; ``sentence`` is the original text (for spans)."""
 
     def __init__(self, lexicon: Lexicon, sentence: str) -> None:
@@ -76,11 +73,7 @@ class MessageBuilder(RepeatBuilder):
 
     def build(self, tree: Tree) -> Message:
         message = self.transform(tree)
-        if not isinstance(message, Command | Conditional | GoalDescription | Statement | Done
-                          | YesNo | Unknown | Answer | Placement | ListStart | ListEnd
-                          | Opportunistic | ConditionalGoal | ConditionalEnd | Otherwise
-                          | TaskControl | RepeatStart | RepeatEnd
-                          | ForEach):
+        if not isinstance(message, get_args(Message)):
             raise ParseError("I could not make sense of that sentence.", text=self.sentence)
         return message
 

@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING
 from rosie_cli.errors import DialogueError
 from rosie_cli.events import AgentSaid
 from rosie_cli.grammar.messages import (
+    BlockStart,
     Command,
     Conditional,
     ConditionalEnd,
@@ -34,7 +35,7 @@ from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.schema import Op
 from rosie_cli.tasks import branches, teach
 from rosie_cli.tasks.stack import TaskSegment
-from rosie_cli.tasks.tcn import NEGATED, TERMINAL, GoalMode
+from rosie_cli.tasks.tcn import NEGATED, TERMINAL, GoalMode, TaskConceptNetwork
 
 if TYPE_CHECKING:
     from rosie_cli.agent import Agent
@@ -47,6 +48,7 @@ SubtaskOp = Callable[[Command, Bound], Op]
 EXAMPLES = ("Otherwise, close the fridge.", "Otherwise, you are done.",
             "Otherwise, if the cup is a mug, then move the cup into the sink.")
 Branch = Conditional | ConditionalGoal | ConditionalEnd
+Words = dict[str, tuple[str, ...]]
 
 
 class Branches:
@@ -61,6 +63,18 @@ class Branches:
     # ---- a conditional at the decision point the task is at ---------------------------
     def branch(self, message: Branch, segment: TaskSegment) -> Commit:
         return self._branch(message, segment, segment.goal, now=True)
+
+    def at(self, message: Branch, segment: TaskSegment, decision: str, now: bool) -> Commit:
+        """A conditional at ``decision`` (in a block: where its next step goes)."""
+        return self._branch(message, segment, decision, now)
+
+    def step(self, message: Command | GoalDescription, segment: TaskSegment, after: str,
+             bound: Bound, words: Words | None) -> Callable[[tuple[Fact, ...], bool], None]:
+        """A step or goal of a block's branch after ``after`` (it does not rejoin by itself;
+        ``words``: the descriptions of the things its condition is about)."""
+        if isinstance(message, GoalDescription):
+            return self._goal(message, segment, after, bound, [], rejoin=False, words=words)
+        return self._step(message, segment, after, bound, rejoin=False, extra=words)
 
     def _branch(self, message: Branch, segment: TaskSegment, decision: str,
                 now: bool) -> Commit:
@@ -98,16 +112,18 @@ class Branches:
         return end
 
     def _goal(self, goal: GoalDescription, segment: TaskSegment, decision: str, bound: Bound,
-              conditions: list[Fact]) -> Callable[[tuple[Fact, ...], bool], None]:
+              conditions: list[Fact], rejoin: bool = True, words: Words | None = None
+              ) -> Callable[[tuple[Fact, ...], bool], None]:
         tcn = self.agent.tcns[segment.task]
         predicates, mode = self._goal_facts(goal, bound)
 
         def learn(when: tuple[Fact, ...], holds: bool) -> None:
             facts = [self.g.materialize_fact(f, bound) for f in predicates]
             kinds = self._kinds(segment.op, decision, facts) if when else ()
-            node = teach.learn_goal(tcn, decision, segment.op, facts, self.g.words(bound),
+            node = teach.learn_goal(tcn, decision, segment.op, facts,
+                                    {**(words or {}), **self.g.words(bound)},
                                     goal.only, (*when, *kinds), mode)
-            if when and not goal.only:
+            if when and rejoin and not goal.only:
                 branches.join(tcn, decision, node)
             self.g.mention(bound)
             if holds:
@@ -115,7 +131,8 @@ class Branches:
         return learn
 
     def _step(self, command: Command, segment: TaskSegment, decision: str, bound: Bound,
-              rejoin: bool) -> Callable[[tuple[Fact, ...], bool], None]:
+              rejoin: bool, extra: Words | None = None
+              ) -> Callable[[tuple[Fact, ...], bool], None]:
         tcn = self.agent.tcns[segment.task]
         sub = self._subtask_op(command, bound)
 
@@ -123,6 +140,7 @@ class Branches:
             ground = self.g.materialize(sub, bound)
             self.g.ensure_tcn(command.verb, ground)
             where, words = source_constraint(self.g, command, ground, bound)
+            words = {**(extra or {}), **words}
             node, step = teach.learn_procedural_goal(tcn, decision, segment.op, ground, words,
                                                      when, where)
             if when and rejoin:
@@ -135,12 +153,17 @@ class Branches:
         return learn
 
     # ---- the else branch ----------------------------------------------------------------
-    def otherwise(self, message: Otherwise, segment: TaskSegment) -> Commit:
+    def otherwise(self, message: Otherwise, segment: TaskSegment, at: str | None = None
+                  ) -> Commit:
+        """The else branch of the conditional taught last where the next step goes (``at``:
+        in a block, its branch's last node; else the task's current goal)."""
         tcn = self.agent.tcns[segment.task]
-        decision = branches.decision_of(tcn, segment.goal)
-        now = decision is not None and segment.previous == decision
-        if decision is None and self._open(segment):
-            decision, now = segment.goal, True
+        at = segment.goal if at is None else at
+        here = segment.goal == at
+        decision = branches.decision_of(tcn, at)
+        now = decision is not None and here and segment.previous == decision
+        if decision is None and self._open(tcn, at):
+            decision, now = at, here
         if decision is None:
             raise DialogueError("Otherwise than what? I have no conditional step or goal "
                                 "here to give another way to.", text=message.text,
@@ -149,14 +172,19 @@ class Branches:
         then = message.then
         if isinstance(then, Conditional | ConditionalGoal | ConditionalEnd):
             return self._branch(then, segment, decision, now)
+        assert not isinstance(then, BlockStart)  # the else of a block: interaction/blocks.py
+        default = branches.default_edge(tcn, decision)
+        if default is not None and default != branches.join_at(tcn, decision):
+            raise DialogueError("That conditional has its otherwise already.",
+                                text=message.text, examples=EXAMPLES[2:])
         return self._else(then, segment, decision, now)
 
-    def _open(self, segment: TaskSegment) -> bool:
-        """The current goal is a decision point whose branches all have conditions."""
-        tcn = self.agent.tcns[segment.task]
-        edges = tcn.successors(segment.goal) if segment.goal in tcn.graph else []
-        return bool(edges) and branches.default_edge(tcn, segment.goal) is None and \
-            branches.join_at(tcn, segment.goal) is None
+    @staticmethod
+    def _open(tcn: TaskConceptNetwork, node: str) -> bool:
+        """``node`` is a decision point whose branches all have conditions."""
+        edges = tcn.successors(node) if node in tcn.graph else []
+        return bool(edges) and branches.default_edge(tcn, node) is None and \
+            branches.join_at(tcn, node) is None
 
     def _else(self, then: Command | GoalDescription | Done, segment: TaskSegment, decision: str,
               now: bool) -> Commit:

@@ -17,8 +17,6 @@ from rosie_cli.grammar.messages import (
     Answer,
     Command,
     Conditional,
-    ConditionalEnd,
-    ConditionalGoal,
     Done,
     ForEach,
     GoalDescription,
@@ -27,7 +25,6 @@ from rosie_cli.grammar.messages import (
     Message,
     NewVerb,
     Opportunistic,
-    Otherwise,
     RepeatEnd,
     RepeatStart,
     Statement,
@@ -37,7 +34,8 @@ from rosie_cli.grammar.messages import (
 from rosie_cli.grammar.parser import unknown_word_error
 from rosie_cli.interaction import templates
 from rosie_cli.interaction.avoid import avoid_pattern, is_negative
-from rosie_cli.interaction.branches import Branches, holds
+from rosie_cli.interaction.blocks import TEACHING, Blocks
+from rosie_cli.interaction.branches import holds
 from rosie_cli.interaction.clarify import Clarifier, Unclear
 from rosie_cli.interaction.discourse import Purpose, Satisfaction, Segment
 from rosie_cli.interaction.formulations import Formulations
@@ -70,7 +68,7 @@ class Interpreter:
         self.clarifier = Clarifier(agent, self._interpret, self.interpret)
         self.loops = Loops(agent, self.g)
         self.formulations = Formulations(agent, self.g, self._statement, self._subtask_op)
-        self.branches = Branches(agent, self.g, self._goal_facts, self._kinds, self._subtask_op)
+        self.branches = Blocks(agent, self.g, self._goal_facts, self._kinds, self._subtask_op)
         self.interrupts = Interrupts(agent, self.g, self._next_goal, self._subtask_op)
 
     # ---- entry --------------------------------------------------------------------------
@@ -264,12 +262,10 @@ class Interpreter:
         segment = self.agent.executor.stack.top
         assert segment is not None
         tcn = self.agent.tcns[segment.task]
+        if self.branches.takes(message, segment):
+            return self.branches.interpret(message, segment)
         if isinstance(message, GoalDescription):
             return self._goal(message, segment)
-        if isinstance(message, Conditional | ConditionalGoal | ConditionalEnd):
-            return self.branches.branch(message, segment)
-        if isinstance(message, Otherwise):
-            return self.branches.otherwise(message, segment)
         if isinstance(message, Done):
             def learn_end() -> None:
                 teach.learn_terminal(tcn, segment.goal)
@@ -387,7 +383,7 @@ def _text(message: Message) -> str:
 
 
 def _idle_complaint(message: Message) -> str:
-    if isinstance(message, GoalDescription | ConditionalGoal | ConditionalEnd | Otherwise):
+    if isinstance(message, GoalDescription | TEACHING):
         return "I'm not learning a task right now; give me a task first."
     if isinstance(message, Done):
         return "I'm not doing anything right now."

@@ -10,10 +10,22 @@ with conditions is preferred over one without when both fit (tasks/goals.py).
 Beyond the dissertation: "Otherwise, ..." fills the else branch of the last conditional (it
 replaces the decision point's edge to the join), and "Otherwise, if ..., then ..." adds another
 conditional branch to the same join, an else-if chain.
+
+Blocks (beyond the dissertation, 9.7, Fig. 9.12: a branch of several steps, and several
+branches, that rejoin): "If C, then do the following tasks." opens a :class:`Block` at the
+decision point G; its steps chain from G, the first on the edge with C; "Otherwise." (or
+"Otherwise, if C2, then do the following tasks.") begins another branch from G; "End of if."
+makes a join node J that the last node of each branch leads to (and G itself, unconditioned,
+when there was no else branch). While a block is taught, where the next step goes (the last
+node of the branch being taught) is kept apart from where the task is: a branch whose
+condition does not hold now is learned, not done.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
+
+from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.procedural import RuleKind, RuleStore
 from rosie_cli.tasks.tcn import TERMINAL, TaskConceptNetwork
 
@@ -75,3 +87,62 @@ def forget_edge(tcn: TaskConceptNetwork, rules: RuleStore, source: str, target: 
     for rule in list(rules.get(RuleKind.SELECT_NEXT_GOAL, tcn.handle, tcn.goal_handle(source))):
         if rule.next_goal == handle:
             rules.remove(rule.name)
+
+
+@dataclass
+class Block:
+    """A block being taught (a task instance's ``blocks``, innermost last)."""
+
+    #: the decision point its branches leave from
+    decision: str
+    #: the condition of the branch being taught (over entities; none: the else branch)
+    when: tuple[Fact, ...] = ()
+    #: the descriptions of the entities of ``when`` (implicit slots keep them)
+    words: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    #: the last node of the branch being taught (None: it has no step yet)
+    last: str | None = None
+    #: the task is on the branch being taught: its steps are done as they are taught (and
+    #: the next one goes after the task's current goal)
+    follows: bool = False
+    #: the last nodes of the branches taught before it
+    ends: list[str] = field(default_factory=list)
+    #: the branch being taught is the else branch
+    otherwise: bool = False
+    #: how many loops were being taught when the block began (one begun in it ends in it)
+    loops: int = 0
+
+
+def position(block: Block, goal: str) -> str | None:
+    """Where the next step of ``block`` goes: after the task's current goal ``goal`` when the
+    task is on the branch, else after the branch's last node (None: the branch has no step
+    yet, so the step's edge leaves the decision point with the branch's condition)."""
+    if block.last is None:
+        return None
+    return goal if block.follows else block.last
+
+
+def close(tcn: TaskConceptNetwork, block: Block, last: str) -> str:
+    """"End of if.": the last node of each branch (``last``: of the one being taught) leads to
+    a new join node, which is returned; the decision point too, with no condition, when the
+    block had no else branch."""
+    ends = [e for e in (*block.ends, last) if e != TERMINAL]
+    node = tcn.add_goal(ends[0])
+    tcn.graph.nodes[node][JOIN_OF] = block.decision
+    for end in ends[1:]:
+        tcn.add_next(end, node)
+    if not block.otherwise:
+        tcn.add_next(block.decision, node)
+    return node
+
+
+def after_branch(tcn: TaskConceptNetwork, decision: str, before: set[str]) -> str:
+    """Where the next step goes after a conditional step taught at ``decision`` (its targets
+    were ``before``): the join node, if the branch rejoins; the new node of a permanent split;
+    else (the branch ends the task) the decision point."""
+    joined = join_at(tcn, decision)
+    if joined is not None:
+        return joined
+    new = [t for t, _ in tcn.successors(decision) if t not in before]
+    if not new or new[0] == TERMINAL or TERMINAL in {t for t, _ in tcn.successors(new[0])}:
+        return decision
+    return new[0]

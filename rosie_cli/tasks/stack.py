@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.schema import Op, goal_facts
+from rosie_cli.tasks.branches import Block
 from rosie_cli.tasks.goaltest import GoalTest
 from rosie_cli.tasks.learning import Episode
 from rosie_cli.tasks.loops import context as loop_context
@@ -100,6 +101,9 @@ class TaskSegment:
     #: for-each loop goes through (fixed when it begins)
     loops: dict[str, int] = field(default_factory=dict)
     loop_items: dict[str, list[str]] = field(default_factory=dict)
+    #: the blocks of branches being taught ("If ..., then do the following tasks."), the
+    #: innermost last (tasks/branches.py)
+    blocks: list[Block] = field(default_factory=list)
 
     @property
     def task(self) -> str:
