@@ -3,38 +3,30 @@
 from __future__ import annotations
 
 from dataclasses import replace
-from typing import Any
+from typing import Any, get_args
 
 from lark import Token, Tree, v_args
 from lark.tree import Meta
 
 from rosie_cli.errors import ParseError, Span
+from rosie_cli.grammar.blocks import BlockBuilder
 from rosie_cli.grammar.clauses import has_token, is_token
 from rosie_cli.grammar.lexicon import Lexicon, Table, WordClass
 from rosie_cli.grammar.messages import (
     Answer,
     ClockTime,
     Command,
-    Conditional,
-    ConditionalEnd,
-    ConditionalGoal,
     Control,
     Determiner,
     Done,
-    ForEach,
-    GoalDescription,
     GoalPredicate,
     ListEnd,
     ListStart,
     Measure,
     Message,
     NounPhrase,
-    Opportunistic,
-    Otherwise,
     Placement,
     RelationPhrase,
-    RepeatEnd,
-    RepeatStart,
     Start,
     Statement,
     TaskControl,
@@ -63,7 +55,7 @@ class _Of:
 
 
 @v_args(meta=True)
-class MessageBuilder(RepeatBuilder, ModifierBuilder):
+class MessageBuilder(RepeatBuilder, ModifierBuilder, BlockBuilder):
     """Builds the message of one sentence; ``sentence`` is the original text (for spans)."""
 
     def __init__(self, lexicon: Lexicon, sentence: str) -> None:
@@ -73,11 +65,7 @@ class MessageBuilder(RepeatBuilder, ModifierBuilder):
 
     def build(self, tree: Tree) -> Message:
         message = self.transform(tree)
-        if not isinstance(message, Command | Conditional | GoalDescription | Statement | Done
-                          | YesNo | Unknown | Answer | Placement | ListStart | ListEnd
-                          | Opportunistic | ConditionalGoal | ConditionalEnd | Otherwise
-                          | TaskControl | RepeatStart | RepeatEnd
-                          | ForEach):
+        if not isinstance(message, get_args(Message)):
             raise ParseError("I could not make sense of that sentence.", text=self.sentence)
         return message
 
