@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from rosie_cli.errors import ExperimenterError, InputError, ParseError
-from rosie_cli.events import AgentSaid, Event, Learned, Note, TaskStarted
+from rosie_cli.events import Event, Learned, Note, TaskStarted
 from rosie_cli.faces.fill import TESTS, Chooser, FillExperiment
 from rosie_cli.grammar.lexicon import Lexicon
 from rosie_cli.grammar.messages import Command, Determiner, GoalDescription
@@ -20,6 +20,7 @@ from rosie_cli.tasks.runtime import AgentConfig
 from rosie_cli.world.loaders.info import load_info
 from rosie_cli.world.simulation import Simulation
 from rosie_cli.world.types import Failure, MotorCommand
+from tests.events import said
 
 from .conftest import shared_maps
 
@@ -114,10 +115,6 @@ def test_perception_and_belief_contains() -> None:
 
 
 # ---- the innate tasks through a session -----------------------------------------------------
-def said(events: list[Event]) -> list[str]:
-    return [e.text for e in events if isinstance(e, AgentSaid)]
-
-
 def test_press_and_pour_through_a_session() -> None:
     session = fill_session()
     try:

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from rosie_cli.errors import DialogueError, ExperimenterError, ParseError
-from rosie_cli.events import AgentSaid, Event, TaskStarted
+from rosie_cli.events import TaskStarted
 from rosie_cli.faces.cli import main
 from rosie_cli.grammar.lexicon import Lexicon, WordClass
 from rosie_cli.memory.facts import State
@@ -20,10 +20,7 @@ from rosie_cli.session import Session, SessionConfig
 from rosie_cli.tasks.innate.checks import failed_check
 from rosie_cli.world.catalogue import default_catalogue
 from rosie_cli.world.types import Failure
-
-
-def said(events: list[Event]) -> list[str]:
-    return [e.text for e in events if isinstance(e, AgentSaid)]
+from tests.events import said
 
 
 def still_works(session: Session) -> None:

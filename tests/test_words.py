@@ -21,6 +21,7 @@ from rosie_cli.faces.dump import diff, dump_text
 from rosie_cli.faces.script import ScriptRunner, check, read_script
 from rosie_cli.memory.persistence import Knowledge, load_knowledge, parse_knowledge
 from rosie_cli.session import Session, SessionConfig
+from tests.events import said
 
 from .conftest import TRANSCRIPTS
 from .test_transcripts import run_script
@@ -30,10 +31,6 @@ HOUSE = str(Path(__file__).with_name("words") / "house.world")
 
 def started(events: list[Event]) -> list[str]:
     return [e.label for e in events if isinstance(e, TaskStarted) and e.depth == 0]
-
-
-def said(events: list[Event]) -> list[str]:
-    return [e.text for e in events if isinstance(e, AgentSaid)]
 
 
 @pytest.fixture

@@ -10,10 +10,11 @@ from pathlib import Path
 import pytest
 
 from rosie_cli.errors import InputError
-from rosie_cli.events import AgentSaid, Event, TaskStarted
+from rosie_cli.events import Event
 from rosie_cli.session import Session, SessionConfig
 from rosie_cli.tasks.branches import decision_of
 from rosie_cli.tasks.tcn import START, TaskConceptNetwork
+from tests.events import said, started
 
 
 @pytest.fixture
@@ -23,17 +24,9 @@ def kitchen() -> Iterator[Session]:
     made.close()
 
 
-def started(events: list[Event]) -> list[str]:
-    return [e.label for e in events if isinstance(e, TaskStarted)]
-
-
 def done(events: list[Event]) -> list[str]:
     """The tasks started, but for the approaches and the put-downs on the way."""
     return [s for s in started(events) if not s.startswith(("approach", "put-down"))]
-
-
-def said(events: list[Event]) -> list[str]:
-    return [e.text for e in events if isinstance(e, AgentSaid)]
 
 
 def edges(tcn: TaskConceptNetwork, node: str) -> list[tuple[str, bool]]:

@@ -8,18 +8,10 @@ from __future__ import annotations
 import pytest
 
 from rosie_cli.errors import InputError
-from rosie_cli.events import AgentSaid, Event, TaskStarted
 from rosie_cli.session import Session, SessionConfig
 from rosie_cli.tasks.branches import decision_of
 from rosie_cli.tasks.tcn import START, TERMINAL, TaskConceptNetwork
-
-
-def started(events: list[Event]) -> list[str]:
-    return [e.label for e in events if isinstance(e, TaskStarted)]
-
-
-def said(events: list[Event]) -> list[str]:
-    return [e.text for e in events if isinstance(e, AgentSaid)]
+from tests.events import said, started
 
 
 def edges(tcn: TaskConceptNetwork, node: str) -> list[tuple[str, bool]]:

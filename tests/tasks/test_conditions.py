@@ -10,11 +10,12 @@ from collections.abc import Iterator
 import pytest
 
 from rosie_cli.errors import InputError
-from rosie_cli.events import AgentSaid, Event, TaskStarted
+from rosie_cli.events import AgentSaid
 from rosie_cli.grammar.lexicon import Lexicon
 from rosie_cli.grammar.messages import CURRENT, Conditional
 from rosie_cli.grammar.parser import SentenceParser
 from rosie_cli.session import Session, SessionConfig
+from tests.events import started
 
 
 @pytest.fixture
@@ -25,10 +26,6 @@ def serving() -> Iterator[Session]:
     assert made.waiting  # "What do I do next for serve?"
     yield made
     made.close()
-
-
-def started(events: list[Event]) -> list[str]:
-    return [e.label for e in events if isinstance(e, TaskStarted)]
 
 
 @pytest.mark.parametrize(("sentence", "names"), [

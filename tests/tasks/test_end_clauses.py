@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 from rosie_cli.errors import InputError
-from rosie_cli.events import AgentSaid, Event, Note, TaskEnded, TaskStarted
+from rosie_cli.events import Event, Note, TaskEnded
 from rosie_cli.grammar.lexicon import Lexicon
 from rosie_cli.grammar.messages import Command
 from rosie_cli.grammar.parser import SentenceParser
@@ -19,14 +19,7 @@ from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.session import Session, SessionConfig
 from rosie_cli.tasks.ends import UNTIL_OBJECT, UNTIL_TIME, clause_model, plain
 from rosie_cli.tasks.operators import OperatorSpace
-
-
-def started(events: list[Event]) -> list[str]:
-    return [e.label for e in events if isinstance(e, TaskStarted)]
-
-
-def said(events: list[Event]) -> list[str]:
-    return [e.text for e in events if isinstance(e, AgentSaid)]
+from tests.events import said, started
 
 
 @pytest.fixture

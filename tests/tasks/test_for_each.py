@@ -12,27 +12,20 @@ from pathlib import Path
 import pytest
 
 from rosie_cli.errors import DialogueError, KnowledgeFileError, UnknownWordError
-from rosie_cli.events import AgentSaid, Event, TaskStarted
+from rosie_cli.events import Event
 from rosie_cli.faces.dump import dump_text, loop_clause
 from rosie_cli.memory.persistence import load_knowledge
 from rosie_cli.session import Session, SessionConfig
 from rosie_cli.tasks import loops
 from rosie_cli.tasks.runtime import AgentConfig
 from rosie_cli.tasks.tcn import TaskConceptNetwork
+from tests.events import said, started
 
 MOVE = ("Move the fork onto the table.", "The only goal is that the fork is on the table.")
 
 
-def started(events: list[Event]) -> list[str]:
-    return [e.label for e in events if isinstance(e, TaskStarted)]
-
-
 def moved(events: list[Event]) -> list[str]:
     return [label for label in started(events) if label.startswith("move1")]
-
-
-def said(events: list[Event]) -> list[str]:
-    return [e.text for e in events if isinstance(e, AgentSaid)]
 
 
 def questions(events: list[Event]) -> int:

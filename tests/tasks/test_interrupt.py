@@ -14,6 +14,7 @@ from rosie_cli.events import AgentSaid, Event, TaskStarted
 from rosie_cli.memory.procedural import RuleKind
 from rosie_cli.session import Session, SessionConfig
 from rosie_cli.tasks.tcn import NodeKind, TaskConceptNetwork
+from tests.events import said
 
 ANNEX = str(Path(__file__).parent.parent / "worlds" / "annex.world")
 NEXT_GOAL = "What is the next goal or subtask of check?"
@@ -24,10 +25,6 @@ def office() -> Iterator[Session]:
     made = Session(SessionConfig(world="office"))
     yield made
     made.close()
-
-
-def said(events: list[Event]) -> list[str]:
-    return [e.text for e in events if isinstance(e, AgentSaid)]
 
 
 def started(events: list[Event]) -> list[str]:

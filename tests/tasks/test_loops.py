@@ -10,21 +10,14 @@ from dataclasses import replace
 import pytest
 
 from rosie_cli.errors import DialogueError, InputError
-from rosie_cli.events import AgentSaid, Event, TaskStarted
+from rosie_cli.events import Event
 from rosie_cli.session import Session, SessionConfig
 from rosie_cli.tasks import loops
 from rosie_cli.tasks.runtime import AgentConfig
 from rosie_cli.tasks.tcn import TaskConceptNetwork
+from tests.events import said, started
 
 MOVE = ("Move the fork onto the table.", "The only goal is that the fork is on the table.")
-
-
-def started(events: list[Event]) -> list[str]:
-    return [e.label for e in events if isinstance(e, TaskStarted)]
-
-
-def said(events: list[Event]) -> list[str]:
-    return [e.text for e in events if isinstance(e, AgentSaid)]
 
 
 def questions(events: list[Event]) -> int:

@@ -9,17 +9,10 @@ from __future__ import annotations
 import pytest
 
 from rosie_cli.errors import DialogueError, InputError
-from rosie_cli.events import AgentSaid, Event, TaskEnded, TaskStarted
+from rosie_cli.events import TaskEnded
 from rosie_cli.session import Session
 from rosie_cli.tasks.tcn import TERMINAL, GoalMode, NodeKind
-
-
-def said(events: list[Event]) -> list[str]:
-    return [e.text for e in events if isinstance(e, AgentSaid)]
-
-
-def started(events: list[Event]) -> list[str]:
-    return [e.label for e in events if isinstance(e, TaskStarted)]
+from tests.events import said, started
 
 
 def test_a_door_kept_open_is_opened_again_until_the_lecture_is_over(annex: Session) -> None:

@@ -9,9 +9,10 @@ from collections.abc import Iterator
 import pytest
 
 from rosie_cli.errors import InputError
-from rosie_cli.events import AgentSaid, Event, TaskEnded, TaskStarted
+from rosie_cli.events import AgentSaid, TaskEnded
 from rosie_cli.memory.procedural import RuleKind
 from rosie_cli.session import Session, SessionConfig
+from tests.events import started
 from tests.tasks.conftest import ANNEX
 
 
@@ -20,10 +21,6 @@ def annex() -> Iterator[Session]:  # the robot where the annex starts it (the st
     made = Session(SessionConfig(world=ANNEX))
     yield made
     made.close()
-
-
-def started(events: list[Event]) -> list[str]:
-    return [e.label for e in events if isinstance(e, TaskStarted)]
 
 
 def test_the_rule_is_about_any_such_thing(annex: Session) -> None:

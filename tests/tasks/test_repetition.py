@@ -6,12 +6,9 @@ from __future__ import annotations
 import pytest
 
 from rosie_cli.errors import InputError
-from rosie_cli.events import AgentSaid, Event, TaskStarted
+from rosie_cli.events import AgentSaid
 from rosie_cli.session import Session
-
-
-def started(events: list[Event]) -> list[str]:
-    return [e.label for e in events if isinstance(e, TaskStarted)]
+from tests.events import started
 
 
 @pytest.mark.parametrize(("line", "count"), [("Turn left four times.", 4),

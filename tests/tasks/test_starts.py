@@ -7,12 +7,9 @@ from __future__ import annotations
 import pytest
 
 from rosie_cli.errors import InputError
-from rosie_cli.events import AgentSaid, Event, TaskStarted
+from rosie_cli.events import AgentSaid, TaskStarted
 from rosie_cli.session import Session, SessionConfig
-
-
-def said(events: list[Event]) -> list[str]:
-    return [e.text for e in events if isinstance(e, AgentSaid)]
+from tests.events import said
 
 
 def test_after_a_delay(kitchen: Session) -> None:

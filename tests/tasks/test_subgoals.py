@@ -9,11 +9,12 @@ from collections.abc import Iterator
 
 import pytest
 
-from rosie_cli.events import AgentSaid, Event, TaskStarted
+from rosie_cli.events import AgentSaid, Event
 from rosie_cli.session import Session, SessionConfig
 from rosie_cli.tasks.innate.base import AgentVariant
 from rosie_cli.tasks.runtime import AgentConfig
 from rosie_cli.tasks.tcn import START, NodeKind
+from tests.events import started
 
 TEACH = ("Go to the main office.", "Scan.", "Go to the kitchen.", "Serve Alice.",
          "The goal is that Alice is holding the desired drink.",
@@ -32,10 +33,6 @@ def taught() -> Iterator[Session]:
         made.say(line)
     yield made
     made.close()
-
-
-def started(events: list[Event]) -> list[str]:
-    return [e.label for e in events if isinstance(e, TaskStarted)]
 
 
 def questions(events: list[Event]) -> list[str]:
