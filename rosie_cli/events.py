@@ -7,6 +7,7 @@ plain trace line each, or styled in the REPL).
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from enum import StrEnum
 
@@ -108,11 +109,15 @@ class EventLog:
 
     events: list[Event] = field(default_factory=list)
     stamps: list[float] = field(default_factory=list)
+    #: called with each event as it is emitted (the experimenter's cues listen)
+    listeners: list[Callable[[Event], None]] = field(default_factory=list)
     _cursor: int = 0
 
     def emit(self, event: Event) -> None:
         self.events.append(event)
         self.stamps.append(time.perf_counter())
+        for listener in self.listeners:
+            listener(event)
 
     def since_last(self) -> list[Event]:
         out = self.events[self._cursor:]

@@ -19,6 +19,7 @@ from typing import ParamSpec, TypeVar
 
 from rosie_cli import views
 from rosie_cli.agent import Agent
+from rosie_cli.cues import Cues, parse_cue
 from rosie_cli.errors import InternalError, RosieError, UsageError
 from rosie_cli.events import AgentSaid, Event, EventLog, ExperimenterDid, InstructorSaid
 from rosie_cli.grammar.lexicon import Lexicon
@@ -75,6 +76,8 @@ class Session:
             check_writable(self.config.knowledge)
         self.started = time.perf_counter()
         self.events = EventLog()
+        self.cues = Cues(self._cued_change, self.events.emit)
+        self.events.listeners.append(self.cues.heard)
         self._stop = threading.Event()
         self.sim = Simulation.load(self.config.world, seed=self.config.seed)
         known_map = self.sim.known_map()
@@ -118,11 +121,22 @@ class Session:
 
     def experiment(self, line: str) -> list[Event]:
         """An experimenter's action on the world (``place fork1 on table1``); an agent that
-        keeps a goal looks and acts on what changed."""
+        keeps a goal looks and acts on what changed. ``when LABEL: ACTION`` (``after``) is
+        done the moment a task with that label starts (ends): :mod:`rosie_cli.cues`."""
         self._stop.clear()
+        cue = parse_cue(line)
+        if cue is not None:
+            self.cues.add(cue)
+            self.events.emit(ExperimenterDid(line.strip(), "cued"))
+            return self.events.since_last()
         self._change_world(line)
         self._turn(self.agent.world_changed, "looking at what the experimenter did")
         return self.events.since_last()
+
+    def _cued_change(self, line: str) -> str:
+        """Change the world as the experimenter says (no agent turn: a cue's change, made
+        while the agent works)."""
+        return self.sim.experiment(line)
 
     def pending(self) -> list[Event]:
         return self.events.since_last()

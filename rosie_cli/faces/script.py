@@ -90,6 +90,8 @@ class ScriptRunner:
             self.step(line)
         if self.session.waiting:
             self._emit([Note("the script ended while the agent was waiting for an answer")])
+        self._emit([Note(f"the cued change never came: {c.moment} {c.label}: {c.command}")
+                    for c in self.session.cues.pending])
         return self.trace
 
     def step(self, line: ScriptLine) -> None:
