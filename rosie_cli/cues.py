@@ -2,6 +2,8 @@
 to the simulator before each step"): ``when inspect1(messhall): place plate1 on table1`` makes
 the change the moment a task with that label starts (``after LABEL: ...``: the moment it ends),
 once, while the agent goes on with its task; it finds out what changed only by perception.
+Several changes at one moment are one cue, joined by ``; ``; several cues with the same label
+come one at each time the task starts (the first cue the first time, and so on).
 
 A line is checked when it is given (its form); the change itself can still fail when it comes
 (a thing removed meanwhile), and then the failure is an event in the trace, and the task goes
@@ -65,11 +67,14 @@ class Cues:
         self.pending.append(cue)
 
     def heard(self, event: Event) -> None:
-        """An event of the agent's: the changes cued on it, now."""
-        for cue in [c for c in self.pending if c.fits(event)]:
-            cue.fired = True
-            self.pending.remove(cue)
+        """An event of the agent's: the changes of the first cue on it, now."""
+        cue = next((c for c in self.pending if c.fits(event)), None)
+        if cue is None:
+            return
+        cue.fired = True
+        self.pending.remove(cue)
+        for command in cue.command.split("; "):
             try:
-                self._emit(ExperimenterDid(cue.command, self._change(cue.command)))
+                self._emit(ExperimenterDid(command, self._change(command)))
             except RosieError as error:  # the world went on without it: said, not raised
-                self._emit(ExperimenterFailed(cue.command, error.message))
+                self._emit(ExperimenterFailed(command, error.message))

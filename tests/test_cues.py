@@ -70,3 +70,12 @@ def test_a_script_says_which_cued_changes_never_came(barracks: Session) -> None:
     lines = parse_script("!when fly1(): move co1 messhall\nScan.\n")
     trace = ScriptRunner(barracks).run(lines)
     assert trace[-1] == "# the cued change never came: when fly1(): move co1 messhall"
+
+
+def test_cues_with_one_label_come_one_each_time(barracks: Session) -> None:
+    barracks.experiment("when scan1(): place plate1 on table3; move sentry2 messhall")
+    barracks.experiment("when scan1(): place plate1 on counter1")
+    first = [e.command for e in barracks.say("Scan.") if isinstance(e, ExperimenterDid)]
+    second = [e.command for e in barracks.say("Scan.") if isinstance(e, ExperimenterDid)]
+    assert first == ["place plate1 on table3", "move sentry2 messhall"]
+    assert second == ["place plate1 on counter1"]
