@@ -10,9 +10,10 @@ Execution is synchronous (a sentence runs the task until the agent needs the ins
 "Interrupt check." is taken
 - when the agent is idle: a standing request for the next time check runs, which stops after
   its first goal (as if said while it did its first step);
-- while the agent waits for the instructor with check on its task stack (a question, a goal it
-  keeps, a start clause it waits for): the question stays open, and check stops at its next
-  decision point.
+- while the agent waits for the instructor (a question, a goal it keeps, a start clause it
+  waits for): the question stays open, and check stops at its next decision point, whether it
+  is being done now or is a step still to come (ch. 10.2.4: inspect, interrupted in the messhall
+  while guard is being taught).
 """
 
 from __future__ import annotations
@@ -33,14 +34,14 @@ from rosie_cli.grammar.messages import (
     TaskControl,
 )
 from rosie_cli.interaction import templates
+from rosie_cli.interaction.branches import holds
 from rosie_cli.interaction.discourse import Purpose, Satisfaction, Segment
 from rosie_cli.interaction.grounding import Bound, Grounder
-from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.schema import Op
 from rosie_cli.tasks.innate import BY_WORD
 from rosie_cli.tasks.insertion import insert_after, learn_conditional_step
 from rosie_cli.tasks.stack import TaskSegment
-from rosie_cli.tasks.tcn import NEGATED, NodeKind
+from rosie_cli.tasks.tcn import NodeKind
 
 if TYPE_CHECKING:
     from rosie_cli.agent import Agent
@@ -110,17 +111,8 @@ class Interrupts:
         if message.control is Control.CONTINUE:
             return self._continue(message, _handle(message.verb), waiting)
         task = self._task(message)
-        word = message.verb
-        stack = {s.task for s in self.agent.executor.stack}
-        if waiting is not None and task not in stack:
-            doing = self.agent.tcns[self.agent.executor.stack.top.task].word \
-                if self.agent.executor.stack.top is not None else "something else"
-            raise DialogueError(f"I'm not doing {word} now (I'm doing {doing}): I can "
-                                f"interrupt a task I'm doing, or, when I'm idle, the next "
-                                f"time it runs.", text=message.text,
-                                examples=(f"Interrupt {doing}.", "Stop."))
 
-        def interrupt() -> None:
+        def interrupt() -> None:  # now, or the next time it runs (a step still to come)
             self.pending.add(task)
             self.agent.events.emit(AgentSaid(templates.NOTED))
         return Aside(interrupt) if waiting is not None else interrupt
@@ -191,7 +183,7 @@ class Interrupts:
             self.g.mention(bound)
             self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
             self.agent.compile_subtask(tcn, step, ground)
-            if _holds(when, self.agent.memory.state()):
+            if holds(when, self.agent.memory.state()):
                 self.agent.executor.select_goal(segment, node)
                 self.agent.executor.instructed_subtask(segment, ground)
             else:
@@ -205,6 +197,3 @@ def _handle(verb: str) -> str:
     return innate.handle if innate is not None else f"{verb}1"
 
 
-def _holds(condition: tuple[Fact, ...], state: State) -> bool:
-    return all((Fact(f.name[len(NEGATED):], f.args) not in state) if f.name.startswith(NEGATED)
-               else f in state for f in condition)

@@ -181,16 +181,20 @@ def test_misuse_when_idle(office: Session, line: str, words: str) -> None:
     assert said(events)[-1] == NEXT_GOAL
 
 
-def test_a_task_not_being_done_cannot_be_interrupted_while_busy(office: Session) -> None:
+def test_a_task_still_to_come_is_interrupted_the_next_time_it_runs(office: Session) -> None:
+    """Said while the agent is busy with another task (ch. 10.2.4: inspect, while guard is
+    taught): the question stays asked, and the task stops when it runs next."""
     teach_check(office)
     run(office, ["Tidy the main office.", "Scan.", "You are done."])
     run(office, KITCHEN[:2])
     assert office.waiting
-    with pytest.raises(DialogueError) as error:
-        office.say("Interrupt tidy.")
-    assert "not doing tidy" in error.value.message and error.value.examples
+    assert said(office.say("Interrupt tidy.")) == ["Okay."]
     assert office.waiting  # the question stays asked
     assert started(office.say("Continue check.")) == ["scan1()"]
+    if office.waiting:
+        office.say("You are done.")
+    events = office.say("Tidy the main office.")
+    assert office.waiting and said(events)[-1] == "What is the next goal or subtask of tidy?"
 
 
 @pytest.mark.parametrize(("line", "words"), [
