@@ -39,7 +39,7 @@ class Cue:
         if self.fired:
             return False
         kind = TaskStarted if self.moment is Moment.WHEN else TaskEnded
-        return isinstance(event, kind) and event.label == self.label
+        return isinstance(event, kind) and event.label.lower() == self.label.lower()
 
 
 def parse_cue(line: str) -> Cue | None:
