@@ -145,9 +145,7 @@ class SentenceParser:
             word = match.group()
             if word in self._known or NUMBER.fullmatch(word) or _contracted(word, self._known):
                 continue
-            close = [c for c in difflib.get_close_matches(word, sorted(self._known), n=3,
-                                                          cutoff=0.75)
-                     if not _renumbered(c, word)]
+            close = self._close(word)
             hint = f"Did you mean {_or_list(close)}?" if close else ""
             large = self.lexicon.table(Table.LARGE_NUMBERS, word)
             if large is not None:
@@ -157,6 +155,21 @@ class SentenceParser:
                                       _examples_for(lowered, self.lexicon))
         return None
 
+    def _close(self, word: str) -> list[str]:
+        """The known words an unknown word may be a typo of."""
+        return [c for c in difflib.get_close_matches(word, sorted(self._known), n=3,
+                                                     cutoff=0.75)
+                if not _renumbered(c, word)]
+
+    def _typo_of_verb(self, word: str) -> bool:
+        """Whether the unknown word is close to a verb (or a phrasal verb's first word): then
+        it is a typo ("Moev the fork."), not a new verb. A close word of another class does
+        not block the new verb ("Ensure ..." is not "sure")."""
+        verbs = set(self.lexicon.classes[WordClass.VERB])
+        verbs |= {phrase.split()[0] for phrase in self.lexicon.phrasal_verbs}
+        verbs |= {phrase.split()[0] for phrase in verbs}
+        return any(c in verbs for c in self._close(word))
+
     def _new_verb(self, sentence: str, lowered: str, unknown: UnknownWordError
                   ) -> NewVerb | None:
         """The unknown word as the verb of a command: with a known verb in its place, the
@@ -165,7 +178,10 @@ class SentenceParser:
         only that (see interaction/interpret.py)."""
         span = unknown.span
         stand_in = next((v for v in self._stand_ins if v not in lowered), None)
-        if unknown.hint or span is None or stand_in is None:
+        if span is None or stand_in is None or self.lexicon.table(
+                Table.LARGE_NUMBERS, unknown.word) is not None:
+            return None
+        if self._typo_of_verb(unknown.word):
             return None
         replaced = lowered[:span.start] + stand_in + lowered[span.end:]
         if self._unknown_word(replaced, replaced) is not None:

@@ -183,6 +183,12 @@ class MessageBuilder(RepeatBuilder, ModifierBuilder, BlockBuilder):
         verb, np, state = children
         return Command(self._verb(verb), object=np, state=self._word(WordClass.STATE, state))
 
+    def clause_action(self, meta: Meta, children: list[Any]) -> Command:
+        """``Ensure a sentry is present.``: a task whose argument is a clause, the thing and
+        the state (ch. 10.1: ensure(e_sentry, p_present)), as ``Keep the door closed.``."""
+        verb, np, _be, state = children
+        return Command(self._verb(verb), object=np, state=self._word(WordClass.STATE, state))
+
     def object_duration_action(self, meta: Meta, children: list[Any]) -> Command:
         """``Observe Bob for three minutes.``: a task with how long it goes on."""
         verb, np, measure = children
