@@ -73,6 +73,7 @@ FAILURE_REASONS: dict[Failure, str] = {
     Failure.NOT_GRABBABLE: "it can't be picked up",
     Failure.NOT_OPENABLE: "it can't be opened or closed",
     Failure.NOT_ACTIVATABLE: "it can't be turned on or off",
+    Failure.NOT_LOCKABLE: "it can't be locked or unlocked",
     Failure.NOT_PRESSABLE: "it can't be pressed",
     Failure.NOT_FILLABLE: "it can't hold a liquid",
     Failure.EMPTY: "there is nothing in it to pour",

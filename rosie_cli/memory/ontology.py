@@ -24,6 +24,7 @@ class Affordance(StrEnum):
     POURABLE = "pourable"
     PRESSABLE = "pressable"
     DRAIN = "drain"
+    LOCKABLE = "lockable"
 
 
 @dataclass(frozen=True)

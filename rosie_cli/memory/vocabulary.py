@@ -22,6 +22,8 @@ class StateWord(StrEnum):
     NOT_CONFIRMED = "not-confirmed"
     HOLDING_OBJECT = "holding-object"
     NOT_HOLDING_OBJECT = "not-holding-object"
+    LOCKED = "locked"
+    NOT_LOCKED = "not-locked"
 
 
 _PAIRS = (
@@ -32,6 +34,7 @@ _PAIRS = (
     (StateWord.REACHABLE, StateWord.NOT_REACHABLE),
     (StateWord.CONFIRMED, StateWord.NOT_CONFIRMED),
     (StateWord.HOLDING_OBJECT, StateWord.NOT_HOLDING_OBJECT),
+    (StateWord.LOCKED, StateWord.NOT_LOCKED),
 )
 
 COMPLEMENT: dict[str, str] = {}

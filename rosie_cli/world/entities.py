@@ -10,6 +10,11 @@ from rosie_cli.world.geometry import IN_MARGIN, to_world
 from rosie_cli.world.spec import ObjectSpec, ObjectState, RobotSpec
 from rosie_cli.world.types import Box
 
+#: The property of a thing with a lock, and its values (perceived as the thing's state).
+LOCK_PROPERTY = "is-locked"
+LOCKED, NOT_LOCKED = "locked", "not-locked"
+LOCK_STATES = frozenset({LOCKED, NOT_LOCKED})
+
 ROBOT_RADIUS = 0.3
 ROBOT_HEIGHT = 1.3
 ROBOT_REACH = 0.9
@@ -47,6 +52,11 @@ class Entity:
         return self.is_on is not None
 
     @property
+    def lockable(self) -> bool:
+        """A thing with a lock (the truck: ``properties = { is-locked = "not-locked" }``)."""
+        return self.properties.get(LOCK_PROPERTY) in LOCK_STATES
+
+    @property
     def accessible(self) -> bool:
         """Things can be put in or taken out: always-open receptacles, or open ones."""
         return self.info.receptacle and self.is_open is not False
@@ -58,6 +68,8 @@ class Entity:
             words.add("open" if self.is_open else "closed")
         if self.is_on is not None:
             words.add("activated" if self.is_on else "not-activated")
+        if self.lockable:
+            words.add(self.properties[LOCK_PROPERTY])
         return frozenset(words)
 
     def slide_offset(self) -> float:

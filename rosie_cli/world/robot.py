@@ -40,6 +40,7 @@ from rosie_cli.world.handling import (
     set_open,
     slide_blocker,
 )
+from rosie_cli.world import locks
 from rosie_cli.world.navigation import Navigator
 from rosie_cli.world.perception import Perception, robot_state
 from rosie_cli.world.scene import Scene
@@ -167,6 +168,8 @@ class RobotController:
             return self._press(entity)
         if command is MotorCommand.POUR:
             return self._pour(entity, destination)
+        if command in (MotorCommand.LOCK, MotorCommand.UNLOCK):
+            return locks.lock(command, entity, self._access(command, entity))
         return self._switch(command, entity)
 
     # ------------------------------------------------------------------ driving

@@ -6,6 +6,7 @@ from rosie_cli.tasks.innate import (
     communication,
     finding,
     liquids,
+    locking,
     manipulation,
     mental,
     movement,
@@ -17,6 +18,7 @@ from rosie_cli.tasks.innate.base import MOTOR_PREFIX, AgentVariant, InnateTask
 INNATE_TASKS: tuple[InnateTask, ...] = (
     *manipulation.TASKS, *movement.TASKS, *steering.TASKS, *perception.TASKS, *finding.TASKS,
     *communication.TASKS, *mental.TASKS, *liquids.TASKS,
+    *locking.TASKS,
 )
 
 BY_HANDLE: dict[str, InnateTask] = {t.handle: t for t in INNATE_TASKS}

@@ -3,7 +3,7 @@ planned around): one gives to, asks, or talks to a person; one asks about, waits
 for a thing known as more than a description ("the relieving officer" before anyone is
 remembered as one); one drives, turns, orients or waits by a direction or an amount it can
 do, never by a thing ("Turn the fork."), and by a number in a sane range; one presses a
-button, and pours from a container into a container or the sink ("Pour the table into the
+button, locks or unlocks a thing with a lock, and pours from a container into a container or the sink ("Pour the table into the
 cup." is answered).
 
 The amounts are checked twice: when the command is interpreted (the instructor is told the
@@ -48,6 +48,8 @@ CHECKS: dict[str, tuple[ArgCheck, ...]] = {
     "wait1": (ArgCheck("until", Failure.ONLY_DESCRIBED, known=True),),
     "find1": (_KNOWN,),
     "press1": (ArgCheck("arg1", Failure.NOT_PRESSABLE, needs="pressable"),),
+    "lock1": (ArgCheck("arg1", Failure.NOT_LOCKABLE, needs="lockable"),),
+    "unlock1": (ArgCheck("arg1", Failure.NOT_LOCKABLE, needs="lockable"),),
     "pour1": (ArgCheck("arg1", Failure.NOT_FILLABLE, needs="fillable"),
               ArgCheck("arg2", Failure.NOT_FILLABLE, needs="fillable", instead="drain")),
 }
