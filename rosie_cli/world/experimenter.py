@@ -14,7 +14,8 @@ has no room for an object, on a surface there (:mod:`rosie_cli.world.relocation`
 ROOM`` puts the robot at the room's waypoint. ``give OBJ PERSON`` puts the object in the
 person's hands, beside what they hold. Placing, teleporting or moving an object the robot or a
 person holds takes it out of their hands; a teleported or moved person carries what they hold.
-``fill OBJ SUBSTANCE`` and ``empty OBJ`` set what a container holds (``world.liquids``).
+``remove OBJ`` takes an object or a person out of every room (off stage, where
+perception never looks; ``move OBJ ROOM`` brings it back). ``fill OBJ SUBSTANCE`` and ``empty OBJ`` set what a container holds (``world.liquids``).
 The original harness's ``CMD ...`` lines are read by :mod:`rosie_cli.world.harness`.
 """
 
@@ -48,7 +49,7 @@ from rosie_cli.world.quantities import (
     decimal,
     position,
 )
-from rosie_cli.world.relocation import floor_spot, robot_spot
+from rosie_cli.world.relocation import floor_spot, offstage_spot, robot_spot
 from rosie_cli.world.scene import Scene
 from rosie_cli.world.spec import RoomSpec
 from rosie_cli.world.timers import switch
@@ -72,6 +73,7 @@ class Verb(StrEnum):
     WAIT = "wait"
     FILL = "fill"
     EMPTY = "empty"
+    REMOVE = "remove"
 
 
 USAGE = {
@@ -87,6 +89,7 @@ USAGE = {
     Verb.WAIT: "wait SECONDS",
     Verb.FILL: "fill OBJ SUBSTANCE",
     Verb.EMPTY: "empty OBJ",
+    Verb.REMOVE: "remove OBJ",
 }
 _LIQUID = frozenset({Verb.FILL, Verb.EMPTY})
 _PLACEABLE = frozenset({PhysicalKind.OBJECT, PhysicalKind.OBSTACLE, PhysicalKind.ACTIVATABLE})
@@ -135,7 +138,8 @@ class Experimenter:
         if verb in (Verb.FILL, Verb.EMPTY):
             return self._liquid(verb, args)
         plain = {Verb.PLACE: self._place, Verb.TELEPORT: self._teleport, Verb.MOVE: self._move,
-                 Verb.GIVE: self._give, Verb.SET_TIME: self._set_time, Verb.WAIT: self._wait}
+                 Verb.GIVE: self._give, Verb.SET_TIME: self._set_time, Verb.WAIT: self._wait,
+                 Verb.REMOVE: self._remove}
         return plain[verb](args)
 
     # ------------------------------------------------------------------ parsing
@@ -338,6 +342,15 @@ class Experimenter:
                 self._put(entity, placed)
                 return f"moved {entity.id} onto {surface.id} in {where}"
         raise self._error(f"impossible placement: no free spot for {entity.id} in {where}")
+
+    def _remove(self, args: list[str]) -> str:
+        """``remove OBJ``: off stage, in no room (``move OBJ ROOM`` brings it back)."""
+        self._arity(Verb.REMOVE, args, (1,))
+        entity = self._entity(args[0])
+        if entity.kind not in _TELEPORTABLE:
+            raise self._error(f"{entity.id} is furniture: only objects and people can be removed")
+        self._put(entity, offstage_spot(self._scene, entity.id))
+        return f"removed {entity.id} (in no room now)"
 
     def _surfaces(self, room: RoomSpec) -> list[Entity]:
         """The furniture of a room things can be put on, nearest its centre first."""

@@ -123,3 +123,15 @@ def robot_spot(scene: Scene, room: RoomSpec) -> tuple[float, float] | None:
 
     spot = free_spot(shape, _room_area(room), others, (room.x, room.y), free)
     return (spot.x, spot.y) if spot is not None else None
+
+
+#: Where removed things wait, in no room: a row far outside every map, one place each.
+OFFSTAGE_XY = (-500.0, -500.0)
+OFFSTAGE_STEP_M = 5.0
+
+
+def offstage_spot(scene: Scene, entity_id: str) -> Box:
+    """The entity's place off stage (its own, so removed things never overlap)."""
+    index = sorted(scene.entities).index(entity_id)
+    box = scene.entities[entity_id].box
+    return box.moved_to(OFFSTAGE_XY[0] - OFFSTAGE_STEP_M * index, OFFSTAGE_XY[1], 0.0)
