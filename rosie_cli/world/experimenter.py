@@ -15,7 +15,8 @@ ROOM`` puts the robot at the room's waypoint. ``give OBJ PERSON`` puts the objec
 person's hands, beside what they hold. Placing, teleporting or moving an object the robot or a
 person holds takes it out of their hands; a teleported or moved person carries what they hold.
 ``remove OBJ`` takes an object or a person out of every room (off stage, where
-perception never looks; ``move OBJ ROOM`` brings it back). ``fill OBJ SUBSTANCE`` and ``empty OBJ`` set what a container holds (``world.liquids``).
+perception never looks; ``move OBJ ROOM`` brings it back).
+``fill OBJ SUBSTANCE`` and ``empty OBJ`` set what a container holds (``world.liquids``).
 The original harness's ``CMD ...`` lines are read by :mod:`rosie_cli.world.harness`.
 """
 

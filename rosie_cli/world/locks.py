@@ -7,8 +7,8 @@ reports it as the thing's state. The robot locks or unlocks it when it sees it w
 
 from __future__ import annotations
 
-from rosie_cli.world.entities import LOCK_PROPERTY, LOCKED, NOT_LOCKED, Entity
 from rosie_cli.world.driving import failed, succeeded
+from rosie_cli.world.entities import LOCK_PROPERTY, LOCKED, NOT_LOCKED, Entity
 from rosie_cli.world.types import CommandResult, Failure, MotorCommand
 
 LOCK_S = 2.0

@@ -20,7 +20,7 @@ from __future__ import annotations
 import math
 from dataclasses import replace
 
-from rosie_cli.world import liquids
+from rosie_cli.world import liquids, locks
 from rosie_cli.world.approach import PLACE_IN_SIGHT, Approach
 from rosie_cli.world.catalogue import PhysicalKind
 from rosie_cli.world.clock import SimClock
@@ -40,7 +40,6 @@ from rosie_cli.world.handling import (
     set_open,
     slide_blocker,
 )
-from rosie_cli.world import locks
 from rosie_cli.world.navigation import Navigator
 from rosie_cli.world.perception import Perception, robot_state
 from rosie_cli.world.scene import Scene

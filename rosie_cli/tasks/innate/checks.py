@@ -3,8 +3,8 @@ planned around): one gives to, asks, or talks to a person; one asks about, waits
 for a thing known as more than a description ("the relieving officer" before anyone is
 remembered as one); one drives, turns, orients or waits by a direction or an amount it can
 do, never by a thing ("Turn the fork."), and by a number in a sane range; one presses a
-button, locks or unlocks a thing with a lock, and pours from a container into a container or the sink ("Pour the table into the
-cup." is answered).
+button, locks or unlocks a thing with a lock, and pours from a container into a container
+or the sink ("Pour the table into the cup." is answered).
 
 The amounts are checked twice: when the command is interpreted (the instructor is told the
 range, nothing changed) and before the task starts (a step of a learned task)."""
