@@ -20,7 +20,7 @@ from __future__ import annotations
 import math
 from dataclasses import replace
 
-from rosie_cli.world import liquids
+from rosie_cli.world import liquids, locks
 from rosie_cli.world.approach import PLACE_IN_SIGHT, Approach
 from rosie_cli.world.catalogue import PhysicalKind
 from rosie_cli.world.clock import SimClock
@@ -167,6 +167,8 @@ class RobotController:
             return self._press(entity)
         if command is MotorCommand.POUR:
             return self._pour(entity, destination)
+        if command in (MotorCommand.LOCK, MotorCommand.UNLOCK):
+            return locks.lock(command, entity, self._access(command, entity))
         return self._switch(command, entity)
 
     # ------------------------------------------------------------------ driving
