@@ -7,6 +7,7 @@
     rosie bench moves [--n 100] [--seed S] [--agent normal|strict|both] [--report FILE.json]
     rosie bench fill [--seed S] [--agent 1|2|3|all] [--report FILE.json]
     rosie bench modifiers [--seed S] [--report FILE.json]
+    rosie bench guard [--seed S] [--report FILE.json]
 
 Only this module (and the REPL) catch rosie_cli's errors; they print the message and exit 2.
 """
@@ -259,11 +260,23 @@ def _bench(argv: list[str]) -> int:
                                        "the instructions each needed and the goal graphs.")
     modifiers.add_argument("--seed", type=int, default=0, help="seed of every random choice")
     modifiers.add_argument("--report", type=Path, help="write the figures as JSON to this file")
+    guard = experiments.add_parser(
+        "guard", help="ch. 10: the interior guard of the barracks, trained once and tested in "
+        "a changed barracks (Table 10.1, Fig. 10.10; in progress)",
+        description="Teach fetch and ensure, then train the guard task in one session and "
+        "test it in a changed barracks; print Table 10.1 beside the dissertation's and the "
+        "learned hierarchy. In progress: the training does not complete yet, and each problem "
+        "met is printed.")
+    guard.add_argument("--seed", type=int, default=0, help="seed of every random choice")
+    guard.add_argument("--report", type=Path, help="write the figures as JSON to this file")
     ns = parser.parse_args(argv)
     from rosie_cli.faces.bench import bench_fill, bench_moves
     from rosie_cli.faces.render import make_console
     from rosie_cli.tasks.innate.base import AgentVariant
 
+    if ns.experiment == "guard":
+        from rosie_cli.faces.guard_report import bench_guard
+        return 0 if bench_guard(ns.seed, ns.report, out=make_console(sys.stdout)) else 1
     if ns.experiment == "modifiers":
         from rosie_cli.faces.modifiers_report import bench_modifiers
         return 0 if bench_modifiers(ns.seed, ns.report, out=make_console(sys.stdout)) else 1
