@@ -175,10 +175,11 @@ class _Drawing:
         return [Text.assemble(_axis("│ "), line) for line in wrapped]
 
     def reference(self, source: str, target: str) -> str:
-        """``back to goal1`` (the edge closes a loop) or ``goal3 (drawn above)``."""
+        """``back to goal1`` (the edge closes a loop) or ``goal3 (drawn already)``: drawn above,
+        or in a column to the left."""
         if nx.has_path(self.flow, target, source):
             return f"back to {target}"
-        return f"{target} (drawn above)"
+        return f"{target} (drawn already)"
 
     # ---- forks ------------------------------------------------------------------------------
     def fork(self, node: str, successors: Sequence[tuple[str, Any]], join: str | None,
