@@ -46,11 +46,12 @@ def test_a_close_word_of_another_class_does_not_block_a_new_verb() -> None:
 def test_ensure_is_a_conditional_end_then_steps(barracks: Session) -> None:
     barracks.say("Go to the eastern sentry-post.")
     barracks.say("Scan until a sentry is visible.")
-    assert "ensure1(visible1(sentry))" in started(barracks.say("Ensure a sentry is present."))
+    assert "ensure1(present1(sentry))" in started(barracks.say("Ensure a sentry is present."))
     barracks.say("If a sentry is present, then finish the task.")
     assert not barracks.waiting
     ensure = barracks.tcn("ensure")
-    assert ensure.successors(START) == [(TERMINAL, ["visible($2)"])]
+    # present: believed in the room the robot is in (not only in view now)
+    assert ensure.successors(START) == [(TERMINAL, ["in($2,?here)", "current(?here)"])]
     barracks.experiment("!remove dispatcher1")
     barracks.say("Go to the motorpool.")
     barracks.say("Ensure a dispatcher is present.")
@@ -59,10 +60,11 @@ def test_ensure_is_a_conditional_end_then_steps(barracks: Session) -> None:
         barracks.say(line)
     assert not barracks.waiting
     edges = barracks.tcn("ensure").successors(START)
-    assert (TERMINAL, ["visible($2)"]) in edges and len(edges) == 2  # the steps: the default
+    assert (TERMINAL, ["in($2,?here)", "current(?here)"]) in edges and len(edges) == 2
     barracks.say("Go to the messhall.")
     events = barracks.say("Ensure a sentry is present.")  # none here: the steps, no question
     assert not barracks.waiting
+    assert started(events)[1] == "scan1()"  # it looks around the messhall before deciding
     assert "is not present" in said(events)
     assert "find1(co)" in started(events)
 
@@ -88,7 +90,7 @@ def test_ensure_a_unicorn_is_refused(barracks: Session) -> None:
     with pytest.raises(UnknownWordError, match="unicorn"):
         barracks.say("Ensure a unicorn is present.")
     assert not barracks.waiting
-    assert "ensure1(visible1(sentry))" in started(barracks.say("Ensure a sentry is present."))
+    assert "ensure1(present1(sentry))" in started(barracks.say("Ensure a sentry is present."))
 
 
 def test_fire_moved_in_and_removed(barracks: Session) -> None:

@@ -34,9 +34,9 @@ from rosie_cli.interaction.grounding import Bound, Grounder, source_constraint
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.matcher import Condition, match
 from rosie_cli.memory.schema import Op
-from rosie_cli.tasks import branches, teach
+from rosie_cli.tasks import branches, conditions, teach
 from rosie_cli.tasks.stack import TaskSegment
-from rosie_cli.tasks.tcn import NEGATED, TERMINAL, GoalMode, TaskConceptNetwork
+from rosie_cli.tasks.tcn import TERMINAL, GoalMode, TaskConceptNetwork
 
 if TYPE_CHECKING:
     from rosie_cli.agent import Agent
@@ -218,9 +218,6 @@ class Branches:
 
 def holds(condition: tuple[Fact, ...], state: State) -> bool:
     """Whether a condition holds now (a ``not`` fact: that it does not hold; over ``?any``,
-    that nothing fits it)."""
-    def fits(f: Fact) -> bool:
-        return next(match(Condition((f,)), state), None) is not None if f.variables() \
-            else f in state
-    return all(not fits(Fact(f.name[len(NEGATED):], f.args)) if f.name.startswith(NEGATED)
-               else fits(f) for f in condition)
+    that nothing fits it): tasks/conditions.py."""
+    held, negated = conditions.split(condition)
+    return next(match(Condition(held, negated), state), None) is not None

@@ -24,6 +24,7 @@ from rosie_cli.interaction.clarify import Doubt, Unclear
 from rosie_cli.interaction.destination import IN, ON, TO, meant_relation
 from rosie_cli.interaction.endings import end_args
 from rosie_cli.interaction.mental_args import recall_args, remember_args
+from rosie_cli.interaction.presence import PRESENT, present
 from rosie_cli.interaction.reference import Referent
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.ontology import Affordance
@@ -236,6 +237,8 @@ class Grounder:
                              text=p.subject.text)
         if p.subject.determiner is Determiner.NO:
             return [self._nothing(p, bound)]
+        if p.name == PRESENT and p.object is None:
+            return present(p, bound, self.resolve)
         if p.name != EXISTS and p.negated and (p.object is not None or
                                                p.name not in COMPLEMENT):
             # "if the mug is not in the cooler", "if the fork is not a utensil": what does

@@ -15,6 +15,7 @@ from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Arg, Effect, Op
 from rosie_cli.memory.vocabulary import OUTCOMES
+from rosie_cli.tasks import conditions
 from rosie_cli.tasks.innate.base import executed_fact
 from rosie_cli.tasks.innate.communication import description_fact
 from rosie_cli.tasks.tcn import (
@@ -139,10 +140,9 @@ def subtask_rule(tcn: TaskConceptNetwork, node: str, preconditions: Rule | None)
     condition = tcn.subtask_condition(node)
     terms = {t for a in template.args for t in (a.value, a.relation)}
     terms |= {t for c in condition for t in c.args}
-    held = tuple(c for c in condition if not c.name.startswith(NEGATED))
+    held, groups = conditions.split(condition)
     positive = sv.binding(terms) + tuple(sv.fact(c) for c in held)
-    negated: tuple[tuple[Fact, ...], ...] = tuple(
-        (sv.fact(Fact(c.name[len(NEGATED):], c.args)),) for c in condition if c not in held)
+    negated: tuple[tuple[Fact, ...], ...] = tuple(tuple(sv.fact(c) for c in g) for g in groups)
     if preconditions is not None and preconditions.op is not None:
         renaming = _rename_to(preconditions.op, op)
         positive += tuple(p.substitute(renaming) for p in preconditions.condition.positive)

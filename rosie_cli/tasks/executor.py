@@ -264,6 +264,10 @@ class Executor:
         return goal_holds(segment.desired, state, segment.mode)
 
     def _advance(self, segment: TaskSegment) -> Pause | None:
+        look = self.goals.look_first(segment)
+        if look is not None:  # what the next goal depends on is seen first, as no step
+            self.start(look).modifier = True
+            return None
         self.retro.after_goal(segment)
         node = self.goals.next_goal(segment)
         if node is None:

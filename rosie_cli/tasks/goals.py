@@ -17,6 +17,7 @@ from rosie_cli.memory.vocabulary import IMAGINED, MENTAL_MODIFIERS, OUTCOMES
 from rosie_cli.memory.working import EntityKind, Origin
 from rosie_cli.tasks import loops
 from rosie_cli.tasks.compile import SlotVariables, goal_rule, next_goal_rules
+from rosie_cli.tasks.conditions import HERE
 from rosie_cli.tasks.innate.base import executed_fact
 from rosie_cli.tasks.innate.communication import description_fact, is_quoted
 from rosie_cli.tasks.runtime import Runtime
@@ -49,6 +50,12 @@ def fresh(options: list[tuple[Fact, ...]], segment: TaskSegment, given: Op | Non
         return next((o for o in options if meant in o), options[0])
     done = {executed_fact(op) for op in segment.all_executed}
     return next((o for o in options if not done.issuperset(o)), options[0])
+
+
+#: the task that looks around the room the robot is in
+LOOK_AROUND = "scan1"
+#: the context fact of the room the robot is in
+CURRENT = "current"
 
 
 class GoalGraph:
@@ -116,6 +123,20 @@ class GoalGraph:
     def _node(segment: TaskSegment, rule: Rule) -> str:
         assert rule.next_goal is not None
         return rule.next_goal[len(segment.task):]
+
+    def look_first(self, segment: TaskSegment) -> Op | None:
+        """Before a decision on what is present in the room (an edge whose condition is about
+        ``?here``), the task looks around the room once: what is behind the robot is there
+        too (ch. 10: "If a sentry is present, ...")."""
+        tcn = self.tcn(segment.task)
+        if tcn.innate or segment.goal not in tcn.graph or not any(
+                HERE in part for _, c in tcn.successors(segment.goal) for part in c or ()):
+            return None
+        here = next((f.args[0] for f in self.rt.memory.state().named(CURRENT)), None)
+        if here is None or segment.looked_in == here:
+            return None
+        segment.looked_in = here
+        return Op(LOOK_AROUND, ())
 
     def mode(self, segment: TaskSegment, node: str) -> GoalMode:
         """How goal ``node`` is to hold (the start node: achieved)."""

@@ -15,6 +15,7 @@ from collections.abc import Mapping
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.procedural import RuleKind, RuleStore
 from rosie_cli.memory.schema import Op
+from rosie_cli.tasks import conditions
 from rosie_cli.tasks.tcn import TaskConceptNetwork
 from rosie_cli.tasks.teach import SlotMapper
 
@@ -39,7 +40,7 @@ def learn_conditional_step(tcn: TaskConceptNetwork, after: str, op: Op, sub: Op,
     template = mapper.op(sub)
     for place in places:
         mapper.slot_of.pop(place, None)
-    when = [str(mapper.fact(c, relation=False)) for c in condition] or None
+    when = conditions.strings(mapper.fact(c, relation=False) for c in condition) or None
     node = tcn.add_goal(after, condition=when)
     subtask = tcn.add_subtask(node, template)
     tcn.add_steps(node, (subtask,))

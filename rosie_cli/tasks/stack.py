@@ -100,6 +100,8 @@ class TaskSegment:
     then: tuple[Op, ...] = ()
     #: the goal node before the current one (which way the task came to a join node)
     previous: str = START
+    #: the room the task last looked around in to decide what is present there
+    looked_in: str | None = None
     #: the loop counter of each repeat node being gone round (ch. 9.5), and the things a
     #: for-each loop goes through (fixed when it begins)
     loops: dict[str, int] = field(default_factory=dict)

@@ -12,6 +12,7 @@ from collections.abc import Mapping
 
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Arg, Op
+from rosie_cli.tasks import conditions
 from rosie_cli.tasks.tcn import TERMINAL, GoalMode, SlotType, TaskConceptNetwork
 
 
@@ -126,7 +127,7 @@ def learn_conditional_end(tcn: TaskConceptNetwork, after: str, op: Op,
 
 def _edge_condition(mapper: SlotMapper, condition: tuple[Fact, ...]) -> list[str] | None:
     """A ``next`` edge's condition over the task's slots (``not ...``: must not hold)."""
-    return [str(mapper.fact(c, relation=False)) for c in condition] or None
+    return conditions.strings(mapper.fact(c, relation=False) for c in condition) or None
 
 
 def learn_list(tcn: TaskConceptNetwork, after: str) -> str:
