@@ -112,12 +112,19 @@ PUT_DOWN = InnateTask(
 
 def _state_change(word: str, before: str, after: str, affordance: str,
                   command: MotorCommand, hand_free: bool, *extra: Effect) -> InnateTask:
-    pre: tuple[Fact, ...] = (fact(affordance, OBJ), fact(before, OBJ),
-                             fact(S.CONFIRMED.value, OBJ))
-    pre += (HAND_FREE,) if hand_free else ()
+    hand: tuple[Fact, ...] = (HAND_FREE,) if hand_free else ()
+    pre = (fact(affordance, OBJ), fact(before, OBJ), fact(S.CONFIRMED.value, OBJ), *hand)
+    # A thing not seen yet ("Turn on the alarm." behind the robot) has no state in mind: its
+    # finding is planned as making it confirmed, and its state is only seen once found. Within
+    # the task, then, the command may be planned on a thing confirmed in an imagined state
+    # whose state is not known (neither before nor after); perception gives the state before
+    # the command runs. Not proposed as a task on its own.
+    unknown = (fact(affordance, OBJ), fact(S.CONFIRMED.value, OBJ), *hand)
     return InnateTask(
         word, Family.MANIPULATION,
-        (Variant(_one(f"{word}1"), pre, SEEN_REACHABLE_O, pre + SEEN_REACHABLE_O),),
+        (Variant(_one(f"{word}1"), pre, SEEN_REACHABLE_O, pre + SEEN_REACHABLE_O),
+         Variant(_one(f"{word}1"), unknown, (), unknown + SEEN_REACHABLE_O,
+                 motor_negated=((fact(before, OBJ),), (fact(after, OBJ),)), proposed=False)),
         (GoalSpec((fact(after, OBJ),)),),
         (becomes(after, OBJ), *extra),
         command,
