@@ -87,7 +87,9 @@ def test_known_map_of_guide_and_barracks() -> None:
     co_office = barracks.region("wp02")
     assert co_office is not None and co_office.name == "co's office"
     assert Passage("wp01", "wp11", (9.0, 15.0)) in barracks.passages
-    assert len(barracks.passages) == 16
+    # the map's 16, and the two it comments out (the western sentry-post, the armory)
+    assert len(barracks.passages) == 18
+    assert Passage("wp09", "wp15", (21.0, 5.0)) in barracks.passages
 
 
 def test_known_map_of_one_room_worlds(world_file: Callable[..., Path]) -> None:
