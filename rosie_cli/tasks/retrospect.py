@@ -102,8 +102,8 @@ class Retrospection:
             return None
         step = subtask_node(tcn, op, segment.started_as or segment.op,
                             segment.episodes[index].state)
-        if step is None:
-            return None
+        if step is None or step in tcn.steps(target.node):
+            return None  # it is a step of the goal itself (its entities merged since: recall)
         node = subgoals.insert(tcn, self.rt.rules, target.node, step)
         self.rt.events.emit(Note(f"learned the procedural subgoal {tcn.goal_handle(node)}: "
                                  f"{self.rt.label(op)}"))
