@@ -76,10 +76,11 @@ class Session:
             check_writable(self.config.knowledge)
         self.started = time.perf_counter()
         self.events = EventLog()
-        self.cues = Cues(self._cued_change, self.events.emit)
-        self.events.listeners.append(self.cues.heard)
         self._stop = threading.Event()
         self.sim = Simulation.load(self.config.world, seed=self.config.seed)
+        #: the experimenter's changes cued on the agent's tasks, made while it works
+        self.cues = Cues(self.sim.experiment, self.events.emit)
+        self.events.listeners.append(self.cues.heard)
         known_map = self.sim.known_map()
         names = {str(o["name"]): str(o["name"]) for o in self.sim.objects() if o.get("name")}
         names.update({r.name: r.name for r in known_map.regions if r.name})
@@ -132,11 +133,6 @@ class Session:
         self._change_world(line)
         self._turn(self.agent.world_changed, "looking at what the experimenter did")
         return self.events.since_last()
-
-    def _cued_change(self, line: str) -> str:
-        """Change the world as the experimenter says (no agent turn: a cue's change, made
-        while the agent works)."""
-        return self.sim.experiment(line)
 
     def pending(self) -> list[Event]:
         return self.events.since_last()

@@ -168,10 +168,10 @@ class Evaluation:
         record = VariationRecord(v.name, v.modifier, dissertation=v.dissertation)
         self._lines((*v.setup, LOOK))
         before, self.problems = self.move_questions, []
-        record.instructions = self._lines(v.training)
+        record.instructions, _ = self._lines(v.training)
         self._unstick()
         self._lines((*v.reset, LOOK))
-        record.test_questions = self._questions(v.test)
+        _, record.test_questions = self._lines(v.test)
         self._unstick()
         record.move_instructions = self.move_questions - before
         world = frozenset(self.session.sim.facts())
@@ -181,25 +181,17 @@ class Evaluation:
         record.graph = graph_lines(tcn) if tcn is not None else []
         return record
 
-    def _lines(self, lines: Iterable[str]) -> int:
-        """Say or do each line; the instructor's sentences said."""
-        said = 0
+    def _lines(self, lines: Iterable[str]) -> tuple[int, int]:
+        """Say or do each line: how many sentences the instructor said, and how many
+        questions the agent asked."""
+        said = asked = 0
         for line in lines:
             if line.startswith(EXPERIMENTER):
                 self.session.experiment(line[1:])
                 continue
             said += 1
-            self._say(line)
-        return said
-
-    def _questions(self, lines: Iterable[str]) -> int:
-        asked = 0
-        for line in lines:
-            if line.startswith(EXPERIMENTER):
-                self.session.experiment(line[1:])
-                continue
             asked += sum(1 for e in self._say(line) if isinstance(e, AgentSaid) and e.question)
-        return asked
+        return said, asked
 
     def _say(self, line: str) -> list[Event]:
         try:

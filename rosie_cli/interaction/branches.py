@@ -25,7 +25,6 @@ from rosie_cli.grammar.messages import (
     ConditionalGoal,
     Done,
     GoalDescription,
-    GoalPredicate,
     Otherwise,
 )
 from rosie_cli.interaction import templates
@@ -82,7 +81,7 @@ class Branches:
         """A branch from ``decision``; ``now``: the agent is on the way it leaves from, so it
         takes the branch at once if its conditions hold."""
         bound = Bound()
-        conditions = [f for c in message.conditions for f in self._condition(c, bound)]
+        conditions = [f for c in message.conditions for f in self.g.condition(c, bound)]
         if isinstance(message, ConditionalEnd):
             act = self._end(segment, decision, bound)
         elif isinstance(message, ConditionalGoal):
@@ -98,9 +97,6 @@ class Branches:
             if not taken:
                 self.agent.events.emit(AgentSaid(templates.NOTED))
         return commit
-
-    def _condition(self, p: GoalPredicate, bound: Bound) -> list[Fact]:
-        return self.g.condition(p, bound)
 
     def _end(self, segment: TaskSegment, decision: str,
              bound: Bound) -> Callable[[tuple[Fact, ...], bool], None]:

@@ -80,10 +80,7 @@ class Each:
     def step_form(self, message: ForEach, segment: TaskSegment) -> Commit:
         """"For each plate on the table, move it into the sink.": a loop of one step."""
         bound = Bound()
-        d = self._describe(message.each, bound, message.text)
-        op, used = self._step(message.command, bound, d.thing)
-        if not used:
-            raise _not_about(d, message.text)
+        d, op = self._about_each(message, bound)
 
         def learn() -> None:
             tcn = self.agent.tcns[segment.task]
@@ -141,10 +138,7 @@ class Each:
         """The sentence as a command: the command once for each thing that fits now, in the
         order of their handles (no task is learned for it)."""
         bound = Bound()
-        d = self._describe(message.each, bound, message.text)
-        op, used = self._step(message.command, bound, d.thing)
-        if not used:
-            raise _not_about(d, message.text)
+        d, op = self._about_each(message, bound)
 
         def run() -> None:
             self._place(bound, d.thing)
@@ -164,6 +158,15 @@ class Each:
         return run
 
     # ---- checking -----------------------------------------------------------------------
+    def _about_each(self, message: ForEach, bound: Bound) -> tuple[Description, Op]:
+        """The things the sentence goes through and its command about the current one ("it",
+        "the plate"); a command not about them is refused."""
+        d = self._describe(message.each, bound, message.text)
+        op, used = self._step(message.command, bound, d.thing)
+        if not used:
+            raise _not_about(d, message.text)
+        return d, op
+
     def _describe(self, np: NounPhrase, bound: Bound, text: str) -> Description:
         words = tuple(dict.fromkeys((*np.adjectives, *([np.head] if np.head else []))))
         thing = Referent(None, words, phrase=np.text, hypothetical=True)

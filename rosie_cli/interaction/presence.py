@@ -10,6 +10,7 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 from rosie_cli.grammar.messages import CURRENT, Determiner, GoalPredicate, NounPhrase
+from rosie_cli.interaction.destination import IN
 from rosie_cli.interaction.reference import Referent
 from rosie_cli.memory.facts import Fact
 from rosie_cli.tasks.conditions import HERE
@@ -19,7 +20,6 @@ from rosie_cli.tasks.tcn import ANY, NEGATED
 if TYPE_CHECKING:
     from rosie_cli.interaction.grounding import Bound
 
-IN = "in"
 
 PRESENT = "present"
 

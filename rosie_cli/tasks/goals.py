@@ -12,6 +12,7 @@ from itertools import islice
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.matcher import Condition, match, match_all
 from rosie_cli.memory.procedural import Rule, RuleKind
+from rosie_cli.memory.rooms import CURRENT
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.vocabulary import IMAGINED, MENTAL_MODIFIERS, OUTCOMES
 from rosie_cli.memory.working import EntityKind, Origin
@@ -54,8 +55,6 @@ def fresh(options: list[tuple[Fact, ...]], segment: TaskSegment, given: Op | Non
 
 #: the task that looks around the room the robot is in
 LOOK_AROUND = "scan1"
-#: the context fact of the room the robot is in
-CURRENT = "current"
 
 
 class GoalGraph:
