@@ -225,7 +225,7 @@ def _diff(argv: list[str]) -> int:
     return 1
 
 
-def _bench(argv: list[str]) -> int:
+def _bench_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="rosie bench", description="Run an experiment of "
                                      "the dissertation and print its figures.")
     experiments = parser.add_subparsers(dest="experiment", required=True, metavar="EXPERIMENT")
@@ -258,8 +258,7 @@ def _bench(argv: list[str]) -> int:
                                        "with a start time, delay or condition, an until clause, "
                                        "category branches, a repetition and three loops; print "
                                        "the instructions each needed and the goal graphs.")
-    modifiers.add_argument("--seed", type=int, default=0, help="seed of every random choice")
-    modifiers.add_argument("--report", type=Path, help="write the figures as JSON to this file")
+    _seed_and_report(modifiers)
     guard = experiments.add_parser(
         "guard", help="ch. 10: the interior guard of the barracks, trained once and tested in "
         "a changed barracks (Table 10.1, Fig. 10.10; in progress)",
@@ -267,9 +266,18 @@ def _bench(argv: list[str]) -> int:
         "test it in a changed barracks; print Table 10.1 beside the dissertation's and the "
         "learned hierarchy. In progress: the training does not complete yet, and each problem "
         "met is printed.")
-    guard.add_argument("--seed", type=int, default=0, help="seed of every random choice")
-    guard.add_argument("--report", type=Path, help="write the figures as JSON to this file")
-    ns = parser.parse_args(argv)
+    _seed_and_report(guard)
+    return parser
+
+
+def _seed_and_report(experiment: argparse.ArgumentParser) -> None:
+    experiment.add_argument("--seed", type=int, default=0, help="seed of every random choice")
+    experiment.add_argument("--report", type=Path,
+                            help="write the figures as JSON to this file")
+
+
+def _bench(argv: list[str]) -> int:
+    ns = _bench_parser().parse_args(argv)
     from rosie_cli.faces.bench import bench_fill, bench_moves
     from rosie_cli.faces.render import make_console
     from rosie_cli.tasks.innate.base import AgentVariant

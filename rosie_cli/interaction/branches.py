@@ -149,6 +149,16 @@ class Branches:
                 self.agent.executor.instructed_subtask(segment, ground)
         return learn
 
+    def next_step(self, command: Command, segment: TaskSegment) -> Commit:
+        """The next step of the task, with no condition: learned after the current goal, and
+        done now."""
+        act = self._step(command, segment, segment.goal, Bound(), rejoin=False)
+
+        def commit() -> None:
+            act((), True)
+            self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
+        return commit
+
     # ---- the else branch ----------------------------------------------------------------
     def otherwise(self, message: Otherwise, segment: TaskSegment, at: str | None = None
                   ) -> Commit:

@@ -39,7 +39,7 @@ from rosie_cli.interaction.branches import holds
 from rosie_cli.interaction.clarify import Clarifier, Unclear
 from rosie_cli.interaction.discourse import Purpose, Satisfaction, Segment
 from rosie_cli.interaction.formulations import Formulations
-from rosie_cli.interaction.grounding import Bound, Grounder, source_constraint
+from rosie_cli.interaction.grounding import Bound, Grounder
 from rosie_cli.interaction.interrupts import Interrupts
 from rosie_cli.interaction.loops import Loops
 from rosie_cli.interaction.opportunities import standing
@@ -287,22 +287,8 @@ class Interpreter:
                 self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
                 self.agent.executor.open_list(segment, node)
             return open_list
-        if isinstance(message, Command):
-            bound = Bound()
-            sub = self._subtask_op(message, bound)
-
-            def learn_step() -> None:
-                ground = self.g.materialize(sub, bound)
-                self.g.ensure_tcn(message.verb, ground)
-                where, words = source_constraint(self.g, message, ground, bound)
-                node, step = teach.learn_procedural_goal(tcn, segment.goal, segment.op,
-                                                         ground, words, where=where)
-                self.g.mention(bound)
-                self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
-                self.agent.compile_subtask(tcn, step, ground)
-                self.agent.executor.select_goal(segment, node, ground)
-                self.agent.executor.instructed_subtask(segment, ground)
-            return learn_step
+        if isinstance(message, Command):  # the next step, done now
+            return self.branches.single.next_step(message, segment)
         raise DialogueError("I asked for the next goal or subtask.", text=_text(message),
                             examples=("The goal is that the fork is on the table.",
                                       "Pick up the fork.", "You are done."))
