@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING
 from rosie_cli.errors import DialogueError
 from rosie_cli.events import AgentSaid
 from rosie_cli.grammar.messages import (
+    CURRENT,
     BlockStart,
     Command,
     Conditional,
@@ -30,7 +31,7 @@ from rosie_cli.grammar.messages import (
 from rosie_cli.interaction import templates
 from rosie_cli.interaction.discourse import Satisfaction
 from rosie_cli.interaction.grounding import Bound, Grounder, source_constraint
-from rosie_cli.memory.facts import Fact, State
+from rosie_cli.memory.facts import Fact, State, is_var
 from rosie_cli.memory.matcher import Condition, match
 from rosie_cli.memory.schema import Op
 from rosie_cli.tasks import branches, conditions, teach
@@ -62,7 +63,7 @@ class Branches:
 
     # ---- a conditional at the decision point the task is at ---------------------------
     def branch(self, message: Branch, segment: TaskSegment) -> Commit:
-        return self._branch(message, segment, segment.goal, now=True)
+        return self._branch(message, segment, segment.goal, now=True, look=True)
 
     def at(self, message: Branch, segment: TaskSegment, decision: str, now: bool) -> Commit:
         """A conditional at ``decision`` (in a block: where its next step goes)."""
@@ -77,9 +78,11 @@ class Branches:
         return self._step(message, segment, after, bound, rejoin=False, extra=words)
 
     def _branch(self, message: Branch, segment: TaskSegment, decision: str,
-                now: bool) -> Commit:
+                now: bool, look: bool = False) -> Commit:
         """A branch from ``decision``; ``now``: the agent is on the way it leaves from, so it
-        takes the branch at once if its conditions hold."""
+        takes the branch at once if its conditions hold (``look``: unless they are about what
+        is in a room it has not looked around: then it looks, and decides as it will each
+        time; a block's branch is judged at once, as its steps come next)."""
         bound = Bound()
         conditions = [f for c in message.conditions for f in self.g.condition(c, bound)]
         if isinstance(message, ConditionalEnd):
@@ -91,12 +94,24 @@ class Branches:
 
         def commit() -> None:
             when = tuple(self.g.materialize_fact(f, bound) for f in conditions)
-            taken = now and holds(when, self.agent.memory.state())
+            # about what is in a room the task has not looked around yet: the agent looks
+            # first, then takes the edge as it will each time (tasks/goals.py look_first)
+            taken = now and not (look and self._look_first(segment, when)) and \
+                holds(when, self.agent.memory.state())
             act(when, taken)
             self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
             if not taken:
                 self.agent.events.emit(AgentSaid(templates.NOTED))
         return commit
+
+    def _look_first(self, segment: TaskSegment, when: tuple[Fact, ...]) -> bool:
+        """Whether a condition is about things in a room that the task has not looked around
+        yet (a thing other than the task's arguments, or any thing there; not where the robot
+        is)."""
+        memory, own = self.agent.memory, set(segment.op.entities())
+        about = {a for f in when if f.name != CURRENT for a in f.args if a not in own}
+        return any(is_var(a) or (a in memory and memory.entity(a).physical) for a in about) \
+            and self.agent.executor.goals.unlooked(segment)
 
     def _end(self, segment: TaskSegment, decision: str,
              bound: Bound) -> Callable[[tuple[Fact, ...], bool], None]:

@@ -7,6 +7,7 @@ down: to an entity that has the slot's default description, or to a new one (ch.
 
 from __future__ import annotations
 
+import re
 from itertools import islice
 
 from rosie_cli.memory.facts import Fact, State
@@ -23,7 +24,7 @@ from rosie_cli.tasks.innate.base import executed_fact
 from rosie_cli.tasks.innate.communication import description_fact, is_quoted
 from rosie_cli.tasks.runtime import Runtime
 from rosie_cli.tasks.stack import TaskSegment
-from rosie_cli.tasks.tcn import START, GoalMode, TaskConceptNetwork
+from rosie_cli.tasks.tcn import ANY, START, GoalMode, TaskConceptNetwork
 
 #: the bindings of a goal's rule compared when more than one fits (the first ones found)
 MOST_BINDINGS = 64
@@ -55,6 +56,23 @@ def fresh(options: list[tuple[Fact, ...]], segment: TaskSegment, given: Op | Non
 
 #: the task that looks around the room the robot is in
 LOOK_AROUND = "scan1"
+
+_TERMS = re.compile(r"[$?][\w-]+")
+_CURRENT = re.compile(rf"\b{CURRENT}\([^)]*\)")
+
+
+def about_room(tcn: TaskConceptNetwork, condition: list[str] | None) -> bool:
+    """Whether an edge's condition is about what is in the room: the room the robot is in
+    (``?here``), anything (``?any``), or a thing the task finds by its description (an
+    implicit argument), not only its arguments, where the robot is and what it knows."""
+    slots = {s.id: s for s in tcn.slots()}
+    text = _CURRENT.sub("", " ".join(condition or ()))  # where the robot is: it knows
+    for term in _TERMS.findall(text):
+        slot = slots.get(term)
+        if term in (HERE, ANY) or (slot is not None and slot.implicit
+                                   and not set(slot.default) & OUTCOMES):
+            return True
+    return False
 
 
 class GoalGraph:
@@ -124,18 +142,28 @@ class GoalGraph:
         return rule.next_goal[len(segment.task):]
 
     def look_first(self, segment: TaskSegment) -> Op | None:
-        """Before a decision on what is present in the room (an edge whose condition is about
-        ``?here``), the task looks around the room once: what is behind the robot is there
-        too (ch. 10: "If a sentry is present, ...")."""
+        """Before a decision on what is in the room (an edge whose condition is about
+        ``?here`` or about a thing the task finds by its description), the task looks around
+        the room once: what is behind the robot is there too (ch. 10: "If a sentry is present,
+        ...", "If a plate is on the table, ...")."""
         tcn = self.tcn(segment.task)
-        if tcn.innate or segment.goal not in tcn.graph or not any(
-                HERE in part for _, c in tcn.successors(segment.goal) for part in c or ()):
+        if tcn.innate or segment.blocks or segment.goal not in tcn.graph or not any(
+                about_room(tcn, c) for _, c in tcn.successors(segment.goal)):
             return None
+        return self.look_once(segment)
+
+    def look_once(self, segment: TaskSegment) -> Op | None:
+        """The look around the room the robot is in, unless this task has looked there."""
         here = next((f.args[0] for f in self.rt.memory.state().named(CURRENT)), None)
         if here is None or segment.looked_in == here:
             return None
         segment.looked_in = here
         return Op(LOOK_AROUND, ())
+
+    def unlooked(self, segment: TaskSegment) -> bool:
+        """Whether the task has not looked around the room the robot is in yet."""
+        here = next((f.args[0] for f in self.rt.memory.state().named(CURRENT)), None)
+        return here is not None and segment.looked_in != here
 
     def mode(self, segment: TaskSegment, node: str) -> GoalMode:
         """How goal ``node`` is to hold (the start node: achieved)."""

@@ -105,8 +105,9 @@ def test_a_block_not_taken_is_learned_not_done(kitchen: Session) -> None:
     (after,) = split(tidy, join, False)
     assert tidy.steps(after)
     events = kitchen.say("Tidy the kitchen.")  # the fridge is closed now: the block is done
-    assert not kitchen.waiting
-    assert done(events)[1:] == ["open1(fridge)", "pick-up1(blue soda)", "close1(fridge)"]
+    assert not kitchen.waiting  # (the task looks around before it decides about the fridge)
+    assert done(events)[1:] == ["scan1()", "open1(fridge)", "pick-up1(blue soda)",
+                                "close1(fridge)"]
 
 
 def test_an_else_if_chain_of_blocks(kitchen: Session) -> None:
@@ -164,7 +165,7 @@ def test_a_nested_block_first_in_a_branch_not_taken(kitchen: Session) -> None:
         "If the fridge is closed, then do the following tasks.",
         "If the drawer is closed, then do the following tasks.", "Open the drawer.",
         "End of if.", "If the cupboard is closed, then open the cupboard.", "End of if."])
-    assert not started(events)
+    assert started(events) == ["scan1()"]  # the block taught, it looks before it goes on
     arrange = kitchen.tcn("clean")
     entry, join = split(arrange, START, True, False)
     assert not arrange.steps(entry) and not arrange.predicates(entry)
@@ -179,7 +180,7 @@ def test_a_nested_block_first_in_a_branch_not_taken(kitchen: Session) -> None:
     events = kitchen.say("Clean the kitchen.")
     assert not kitchen.waiting
     assert [s for s in done(events) if not s.startswith("view")][1:] == [
-        "open1(drawer)", "open1(cupboard)", "pick-up1(gray fork)"]
+        "scan1()", "open1(drawer)", "open1(cupboard)", "pick-up1(gray fork)"]
 
 
 def test_a_loop_in_a_block_taken(kitchen: Session) -> None:
