@@ -11,15 +11,24 @@ from typing import Any
 from lark import Token, Transformer, v_args
 from lark.tree import Meta
 
-from rosie_cli.grammar.messages import BlockEnd, BlockStart, GoalPredicate, Otherwise
+from rosie_cli.grammar.messages import BlockEnd, BlockStart, GoalPredicate, ListStart, Otherwise
+
+#: the verb that makes "If ..., then complete the following tasks." a to-do list
+COMPLETE = "complete"
 
 
 @v_args(meta=True)
 class BlockBuilder(Transformer[Token, Any]):
     sentence: str
 
-    def block_start(self, meta: Meta, children: list[Any]) -> BlockStart:
+    def block_start(self, meta: Meta, children: list[Any]) -> BlockStart | ListStart:
+        """``If C, then do the following tasks.``: a block; ``If C, then complete the
+        following tasks.`` (the dissertation's words, Fig. 10.8): a to-do list on a branch, its
+        tasks done in any order."""
         conditions = tuple(c for c in children if isinstance(c, GoalPredicate))
+        kind = next(str(c) for c in children if isinstance(c, Token) and c.type == "LIST_START")
+        if kind.lower().startswith(COMPLETE):
+            return ListStart(conditions, text=self.sentence)
         return BlockStart(conditions, text=self.sentence)
 
     def otherwise_block(self, meta: Meta, children: list[Any]) -> Otherwise:

@@ -311,8 +311,10 @@ class Opportunistic:
 @dataclass(frozen=True)
 class ListStart:
     """``Complete the following tasks.``: the tasks that follow, until the end of the list, are
-    one goal, done in any order (ch. 8.2.1)."""
+    one goal, done in any order (ch. 8.2.1). With conditions (``If you are in the motorpool,
+    then complete the following tasks.``, ch. 10.2.5): a to-do list on a branch."""
 
+    conditions: tuple[GoalPredicate, ...] = ()
     text: str = ""
 
 

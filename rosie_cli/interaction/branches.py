@@ -26,6 +26,7 @@ from rosie_cli.grammar.messages import (
     ConditionalGoal,
     Done,
     GoalDescription,
+    ListStart,
     Otherwise,
 )
 from rosie_cli.interaction import templates
@@ -163,6 +164,23 @@ class Branches:
                 self.agent.executor.select_goal(segment, node, ground)
                 self.agent.executor.instructed_subtask(segment, ground)
         return learn
+
+    def to_do(self, message: ListStart, segment: TaskSegment) -> Commit:
+        """A to-do list on a branch from the current goal ("If you are in the motorpool, then
+        complete the following tasks.", ch. 10.2.5): it merges back through a join node; its
+        tasks come next, done as they come when the condition holds now."""
+        tcn = self.agent.tcns[segment.task]
+        bound, decision = Bound(), segment.goal
+        conditions = [f for c in message.conditions for f in self.g.condition(c, bound)]
+
+        def commit() -> None:
+            when = tuple(self.g.materialize_fact(f, bound) for f in conditions)
+            node = teach.learn_list(tcn, decision, segment.op, when, self.g.words(bound))
+            branches.join(tcn, decision, node)
+            self.g.mention(bound)
+            self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
+            self.agent.executor.open_list(segment, node, holds(when, self.agent.memory.state()))
+        return commit
 
     def next_step(self, command: Command, segment: TaskSegment) -> Commit:
         """The next step of the task, with no condition: learned after the current goal, and

@@ -87,13 +87,14 @@ class Formulations:
         assert segment is not None
         tcn = self.agent.tcns[segment.task]
         if isinstance(message, Done | ListEnd):
-            if not tcn.steps(segment.goal):
+            assert segment.listing is not None
+            if not tcn.steps(segment.listing):
                 raise DialogueError("The list has no task yet: give me one, or say \"Stop.\"",
                                     text=_text(message), examples=("Open the door.", "Stop."))
 
             def close() -> None:
                 self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
-                segment.listing = False  # the list is whole
+                segment.listing = None  # the list is whole
             return close
         if isinstance(message, Command):
             bound = Bound()
@@ -102,12 +103,14 @@ class Formulations:
             def learn_item() -> None:
                 ground = self.g.materialize(sub, bound)
                 self.g.ensure_tcn(message.verb, ground)
-                step = teach.learn_list_item(tcn, segment.goal, segment.op, ground,
+                assert segment.listing is not None
+                step = teach.learn_list_item(tcn, segment.listing, segment.op, ground,
                                              self.g.words(bound))
                 self.g.mention(bound)
                 self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
                 self.agent.compile_subtask(tcn, step, ground, once=True)
-                self.agent.executor.list_item(segment, ground)
+                if not self.agent.executor.list_item(segment, ground):  # a branch not taken
+                    self.agent.events.emit(AgentSaid(templates.NOTED))
             return learn_item
         raise DialogueError("I asked for the next task of the list.", text=_text(message),
                             examples=("Open the door.", "End of list.", "You are done."))

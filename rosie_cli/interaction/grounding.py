@@ -24,7 +24,7 @@ from rosie_cli.interaction.clarify import Doubt, Unclear
 from rosie_cli.interaction.destination import IN, ON, TO, meant_relation
 from rosie_cli.interaction.endings import end_args
 from rosie_cli.interaction.mental_args import recall_args, remember_args
-from rosie_cli.interaction.presence import PRESENT, present
+from rosie_cli.interaction.presence import PRESENT, is_room, nobody_in, present
 from rosie_cli.interaction.reference import Referent
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.ontology import Affordance
@@ -236,7 +236,7 @@ class Grounder:
             raise InputError('"Always" belongs in a goal to keep, not in a condition.',
                              text=p.subject.text)
         if p.subject.determiner is Determiner.NO:
-            return [self._nothing(p, bound)]
+            return self._nothing(p, bound)
         if p.name == PRESENT and p.object is None:
             return present(p, bound, self.resolve)
         if p.name != EXISTS and p.negated and (p.object is not None or
@@ -251,17 +251,20 @@ class Grounder:
         slot = f"#{bound.add(referent)}"
         return [*(Fact(w, (slot,)) for w in referent.words), Fact(NEGATED + IMAGINED, (slot,))]
 
-    def _nothing(self, p: GoalPredicate, bound: Bound) -> Fact:
+    def _nothing(self, p: GoalPredicate, bound: Bound) -> list[Fact]:
         """``if the table is empty``, ``if nothing is on the table``: no entity at all stands
-        in the relation to it (a description of what is not there is not read)."""
+        in the relation to it (a description of what is not there is not read); a room is
+        empty when no person is in it."""
         if p.object is None or p.subject.head != ANY_OBJECT or p.subject.adjectives:
             raise DialogueError("I can only test that nothing at all is somewhere, e.g. \"if "
                                 "the table is empty\".", text=p.subject.text,
                                 examples=("If the table is empty, then scan.",
                                           "If nothing is on the table, then scan."))
         target = self.resolve(p.object)
+        if is_room(target, self.agent.memory):  # "if the current location is empty"
+            return nobody_in(p.object, lambda: f"#{bound.add(target)}")
         relation = source_relation(target, self.agent) if p.subject.text in _CLEARED else p.name
-        return Fact(NEGATED + relation, (ANY, f"#{bound.add(target)}"))
+        return [Fact(NEGATED + relation, (ANY, f"#{bound.add(target)}"))]
 
     def materialize(self, op: Op, bound: Bound) -> Op:
         self.create(bound)

@@ -229,25 +229,12 @@ class Interpreter:
             ground = self.g.materialize(op, bound)
             if ground.task not in self.agent.tcns:
                 self.agent.tcns[ground.task] = teach.new_tcn(command.verb, ground)
-            self._from(ground)
             self.agent.dialogue.clear()
             self.g.mention(bound)
             self.agent.discourse.push(Segment(Purpose.EXECUTE_TASK, Satisfaction.ACTION_EVENT,
                                               ground))
             self.agent.executor.start(ground)
         return commit
-
-    def _from(self, op: Op) -> None:
-        """"Fetch a radio from the eastern sentry-post": a thing not seen yet is believed to
-        be in the place it is to come from."""
-        source = next((a for a in op.args if a.relation == "from"), None)
-        thing = op.arg("arg1")
-        memory = self.agent.memory
-        if source is None or thing is None or thing.value not in memory or \
-                memory.has("confirmed", thing.value):
-            return
-        if memory.entity(source.value).kind is EntityKind.LOCATION:
-            self._believe(Fact("in", (thing.value, source.value)))
 
     def _subtask_op(self, command: Command, bound: Bound) -> Op:
         """A subtask the instructor gives; it may not be a task already being done."""
@@ -281,6 +268,8 @@ class Interpreter:
             return self.loops.each(message, segment)
         if (step := self.loops.each_step(message, segment)) is not None:
             return step
+        if isinstance(message, ListStart) and message.conditions:
+            return self.branches.single.to_do(message, segment)
         if isinstance(message, ListStart):
             def open_list() -> None:
                 node = teach.learn_list(tcn, segment.goal)

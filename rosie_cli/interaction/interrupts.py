@@ -30,6 +30,7 @@ from rosie_cli.grammar.messages import (
     Control,
     Done,
     GoalDescription,
+    ListStart,
     Message,
     TaskControl,
 )
@@ -38,6 +39,7 @@ from rosie_cli.interaction.branches import holds
 from rosie_cli.interaction.discourse import Purpose, Satisfaction, Segment
 from rosie_cli.interaction.grounding import Bound, Grounder
 from rosie_cli.memory.schema import Op
+from rosie_cli.tasks import teach
 from rosie_cli.tasks.innate import BY_WORD
 from rosie_cli.tasks.insertion import insert_after, learn_conditional_step
 from rosie_cli.tasks.stack import TaskSegment
@@ -94,6 +96,8 @@ class Interrupts:
         assert segment is not None
         if isinstance(message, Conditional):
             return self._conditional(message, segment)
+        if isinstance(message, ListStart) and message.conditions:
+            return self._conditional_list(message, segment)
         word = self.agent.tcns[segment.task].word
         if isinstance(message, Done):
             raise DialogueError(f"I'm adding steps to {word} here, and what came next still "
@@ -188,6 +192,25 @@ class Interrupts:
                 self.agent.executor.instructed_subtask(segment, ground)
             else:
                 self.agent.events.emit(AgentSaid(templates.NOTED))
+        return learn
+
+    def _conditional_list(self, message: ListStart, segment: TaskSegment) -> Commit:
+        """A to-do list on a branch ("If you are in the motorpool, then complete the following
+        tasks.", ch. 10.2.5): one goal node whose incoming edge carries the condition; its
+        tasks come next, done as they come when the condition holds."""
+        tcn = self.agent.tcns[segment.task]
+        bound = Bound()
+        condition = [f for c in message.conditions for f in self.g.condition(c, bound)]
+
+        def learn() -> None:
+            when = tuple(self.g.materialize_fact(f, bound) for f in condition)
+            places = frozenset(a for f in when if f.name == CURRENT for a in f.args)
+            node = teach.learn_list(tcn, segment.goal, segment.op, when, self.g.words(bound),
+                                    places)
+            insert_after(tcn, self.agent.rules, segment.goal, node)
+            self.g.mention(bound)
+            self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
+            self.agent.executor.open_list(segment, node, holds(when, self.agent.memory.state()))
         return learn
 
 

@@ -13,6 +13,7 @@ from rosie_cli.grammar.messages import CURRENT, Determiner, GoalPredicate, NounP
 from rosie_cli.interaction.destination import IN
 from rosie_cli.interaction.reference import Referent
 from rosie_cli.memory.facts import Fact
+from rosie_cli.memory.working import EntityKind, WorkingMemory
 from rosie_cli.tasks.conditions import HERE
 from rosie_cli.tasks.innate.communication import description_fact
 from rosie_cli.tasks.tcn import ANY, NEGATED
@@ -22,6 +23,24 @@ if TYPE_CHECKING:
 
 
 PRESENT = "present"
+#: the category of whoever makes a room not empty
+PERSON = "person"
+
+
+def is_room(target: Referent, memory: WorkingMemory) -> bool:
+    """Whether a referent is a location (a room, a hallway)."""
+    return target.handle is not None and target.handle in memory and \
+        memory.entity(target.handle).kind is EntityKind.LOCATION
+
+
+def nobody_in(room: NounPhrase, slot: Callable[[], str]) -> list[Fact]:
+    """"If the current location is empty" (ch. 10.2.1: "if the room is empty (no people are
+    present)"): no person is in the room; "the current location" is wherever the robot is
+    when the task decides (``?here``), another room is that room (``slot``)."""
+    where = [Fact(CURRENT, (HERE,))] if CURRENT in room.adjectives else []
+    place = HERE if where else slot()
+    facts = [Fact(IN, (ANY, place)), *where, description_fact(PERSON, ANY)]
+    return [Fact(NEGATED + f.name, f.args) for f in facts]
 
 
 def present(p: GoalPredicate, bound: Bound, resolve: Callable[[NounPhrase], Referent]

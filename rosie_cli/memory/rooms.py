@@ -37,6 +37,8 @@ class RoomContext:
         self.episodic = episodic
         self.keep = keep
         self.current: str | None = None
+        #: how many times the robot has come into a region (a visit to a room is one of them)
+        self.visits = 0
         self._locations: dict[str, str] = {}
 
     def learn_map(self, building: Building, ontology: Ontology) -> None:
@@ -67,6 +69,7 @@ class RoomContext:
         if self.current is not None:
             self._leave(self.current, time_s)
         self.current = waypoint
+        self.visits += 1
         for f in self.memory.state().named(CURRENT):
             self.memory.remove_fact(f)
         here = self.location(waypoint)

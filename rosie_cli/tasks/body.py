@@ -77,6 +77,12 @@ class Body:
         return report
 
     @property
+    def visit(self) -> int:
+        """Which visit to a region the robot is on (each time it comes into one, the next)."""
+        rooms = self.anchoring.rooms
+        return rooms.visits if rooms is not None else 0
+
+    @property
     def now_s(self) -> float:
         """Simulated time now (the robot's clock)."""
         return self.sensors.now_s()

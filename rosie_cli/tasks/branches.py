@@ -27,10 +27,7 @@ from dataclasses import dataclass, field
 
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.procedural import RuleKind, RuleStore
-from rosie_cli.tasks.tcn import TERMINAL, TaskConceptNetwork
-
-#: node attribute of a join node: the decision point whose branches merge there
-JOIN_OF = "join_of"
+from rosie_cli.tasks.tcn import JOIN_OF, TERMINAL, TaskConceptNetwork
 
 
 def join(tcn: TaskConceptNetwork, decision: str, branch: str) -> str:

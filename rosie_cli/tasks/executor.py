@@ -18,7 +18,7 @@ from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.vocabulary import BLOCKS, EVENT
 from rosie_cli.tasks import ends
-from rosie_cli.tasks.begin import begin_of, not_yet, repetitions
+from rosie_cli.tasks.begin import begin_of, believe_source, not_yet, repetitions
 from rosie_cli.tasks.decide import Choice, Decider, How
 from rosie_cli.tasks.goals import GoalGraph
 from rosie_cli.tasks.goaltest import goal_holds, goal_test, unseen_evidence
@@ -102,6 +102,8 @@ class Executor:
         segment.begin = begin_of(op, self.rt.body.sensors.seconds_of_day())
         segment.again = repetitions(op) - 1
         not_yet(self.rt.memory, op)
+        if believe_source(self.rt.memory, op):
+            self.rt.body.anchoring.recompute_spatial()
         self.rt.events.emit(TaskStarted(segment.depth, segment.label))
         return segment
 
@@ -161,7 +163,7 @@ class Executor:
                                     self.decider.space(segment).proposals)
             if check is None and self.goals.kept(segment):
                 return Pause(PauseKind.KEEPING, segment)
-            if check is None and segment.listing:
+            if check is None and segment.listing is not None:
                 return Pause(PauseKind.ASK_LIST_ITEM, segment)
             if check is None:
                 return self._advance(segment)
@@ -245,17 +247,23 @@ class Executor:
         """An event (the meeting): what it is is what the instructor tells."""
         return self.rt.memory.has(EVENT, handle)
 
-    def open_list(self, segment: TaskSegment, node: str) -> None:
-        """A to-do list begins: its tasks come one by one until its end."""
-        segment.listing = True
-        self.select_goal(segment, node)
+    def open_list(self, segment: TaskSegment, node: str, taken: bool = True) -> None:
+        """A to-do list begins: its tasks come one by one until its end (``taken``: the task
+        goes there now; not, when the list is on a branch whose condition does not hold)."""
+        segment.listing = node
+        if taken:
+            self.select_goal(segment, node)
 
-    def list_item(self, segment: TaskSegment, op: Op) -> None:
-        """A task of the list being taught: it is part of the goal now, and done next."""
+    def list_item(self, segment: TaskSegment, op: Op) -> bool:
+        """A task of the list being taught: it is part of the goal now, and done next, if the
+        task is at the list (returns whether it is)."""
+        if segment.goal != segment.listing:
+            return False
         segment.desired = self.goals.elaborate(segment, segment.goal)
         segment.goal_test = goal_test(segment.desired, self.rt.memory.state(),
                                       self.goals.mode(segment, segment.goal))
         self.instructed_subtask(segment, op)
+        return True
 
     def _satisfied(self, segment: TaskSegment) -> bool:
         if segment.goal == START:

@@ -153,17 +153,21 @@ class GoalGraph:
         return self.look_once(segment)
 
     def look_once(self, segment: TaskSegment) -> Op | None:
-        """The look around the room the robot is in, unless this task has looked there."""
-        here = next((f.args[0] for f in self.rt.memory.state().named(CURRENT)), None)
-        if here is None or segment.looked_in == here:
+        """The look around the room the robot is in, unless this task has looked there since
+        the robot came in."""
+        if not self.unlooked(segment):
             return None
-        segment.looked_in = here
+        segment.looked_in = self._visit()
         return Op(LOOK_AROUND, ())
 
     def unlooked(self, segment: TaskSegment) -> bool:
-        """Whether the task has not looked around the room the robot is in yet."""
+        """Whether the task has not looked around the room the robot is in since it came."""
+        visit = self._visit()
+        return visit is not None and segment.looked_in != visit
+
+    def _visit(self) -> tuple[str, int] | None:
         here = next((f.args[0] for f in self.rt.memory.state().named(CURRENT)), None)
-        return here is not None and segment.looked_in != here
+        return (here, self.rt.body.visit) if here is not None else None
 
     def mode(self, segment: TaskSegment, node: str) -> GoalMode:
         """How goal ``node`` is to hold (the start node: achieved)."""
@@ -177,7 +181,7 @@ class GoalGraph:
             return ()
         handle = f"{segment.task}{node}"
         tcn = self.tcn(segment.task)
-        if segment.listing:  # a to-do list still being taught: its rule is learned once whole
+        if segment.listing == node:  # a to-do list still being taught: its rule comes once whole
             rule = goal_rule(tcn, node)
             state = self.rt.state_with(segment.op.context_facts())
             return next((tuple(d.substitute(b) for d in rule.desired)

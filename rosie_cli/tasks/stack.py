@@ -84,8 +84,9 @@ class TaskSegment:
     released: bool = False
     #: the agent said it keeps its goal (again after it acted to restore it)
     keeping: bool = False
-    #: the current goal is a to-do list being taught: more tasks may come until its end
-    listing: bool = False
+    #: the to-do list being taught (its goal node; the current goal, unless the list is on a
+    #: branch not taken): more tasks may come until its end
+    listing: str | None = None
     #: what to do before the task begins (its start clause, ch. 9.3): a wait, or
     #: ``BEGIN_WHEN_TASK(until(...))``, to wait until the condition is seen
     begin: Op | None = None
@@ -100,8 +101,9 @@ class TaskSegment:
     then: tuple[Op, ...] = ()
     #: the goal node before the current one (which way the task came to a join node)
     previous: str = START
-    #: the room the task last looked around in to decide what is present there
-    looked_in: str | None = None
+    #: the room (and which visit to it) the task last looked around in, to decide what is
+    #: present there
+    looked_in: tuple[str, int] | None = None
     #: the loop counter of each repeat node being gone round (ch. 9.5), and the things a
     #: for-each loop goes through (fixed when it begins)
     loops: dict[str, int] = field(default_factory=dict)

@@ -32,6 +32,8 @@ from rosie_cli.tasks import loops
 #: The quantified term of an AVOID goal ("no objects are on the table": ``on(?any, $1)``
 #: and ``object(?any)``): any entity. A variable to the matcher, and one that no variablizer
 #: ever names, so a learned rule that tests the goal keeps it apart from the things it binds.
+#: node attribute of a join node: the decision point whose branches merge there (9.4.3)
+JOIN_OF = "join_of"
 ANY = "?any"
 
 #: A subtask condition fact named ``not <name>`` must not hold ("if there is a preferred drink":
@@ -199,18 +201,25 @@ class TaskConceptNetwork:
     def insert_after(self, node: str, new: str) -> list[str]:
         """Put goal ``new`` (already reached by a ``next`` edge from ``node``) between
         ``node`` and what followed it (ch. 9.4.5): the edges that left ``node`` leave ``new``
-        now. When the edge into ``new`` has a condition, they also stay at ``node``: where
-        the condition does not hold the task goes on as before. Returns the nodes that
-        ``node`` no longer leads to."""
+        now. When the edge into ``new`` has a condition, ``new`` is a branch that rejoins:
+        where the condition does not hold the task goes on as before. When what followed was
+        itself a choice (conditioned edges), the branch rejoins at a join node that makes
+        that choice after it, so that the inserted step comes first and the choice still
+        follows. Returns the nodes that ``node`` no longer leads to."""
         after = [(v, d) for _, v, d in self.graph.out_edges(node, data=True)
                  if d.get("kind") == "next" and v != new]
-        kept = self.conditioned(node, new)
+        branch = self.conditioned(node, new)
+        if branch and any(d.get("condition") for _, d in after):
+            join = self.add_goal(node)
+            self.graph.nodes[join][JOIN_OF] = node
+            self.add_next(new, join)
+            branch, new = False, join  # what followed follows the join now
         for target, data in after:
-            if not kept:
+            if not branch:
                 self.graph.remove_edge(node, target)
             if not self.graph.has_edge(new, target):
                 self.graph.add_edge(new, target, **data)
-        return [] if kept else [target for target, _ in after]
+        return [] if branch else [target for target, _ in after]
 
     def mode(self, goal: str) -> GoalMode:
         return GoalMode(self.graph.nodes[goal].get("mode", GoalMode.ACHIEVE.value))

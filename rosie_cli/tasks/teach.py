@@ -130,10 +130,21 @@ def _edge_condition(mapper: SlotMapper, condition: tuple[Fact, ...]) -> list[str
     return conditions.strings(mapper.fact(c, relation=False) for c in condition) or None
 
 
-def learn_list(tcn: TaskConceptNetwork, after: str) -> str:
+def learn_list(tcn: TaskConceptNetwork, after: str, op: Op | None = None,
+               condition: tuple[Fact, ...] = (), words: Mapping[str, tuple[str, ...]] | None = None,
+               places: frozenset[str] = frozenset()) -> str:
     """A to-do list after ``after`` ("Complete the following tasks.", ch. 8.2.1): a goal node
-    done when all its steps are, in any order; its steps come with :func:`learn_list_item`."""
-    return tcn.add_goal(after, composite=True)
+    done when all its steps are, in any order; its steps come with :func:`learn_list_item`.
+    ``condition``: on a branch, when the list is the one to do (ch. 10.2.5, "If you are in the
+    motorpool, then complete the following tasks."); ``places``: the places it says the robot
+    is in, which stay those places (not the task's argument)."""
+    when = None
+    if condition and op is not None:
+        mapper = SlotMapper(tcn, op, words or {})
+        for place in places:
+            mapper.slot_of.pop(place, None)
+        when = _edge_condition(mapper, condition)
+    return tcn.add_goal(after, composite=True, condition=when)
 
 
 def learn_list_item(tcn: TaskConceptNetwork, goal: str, op: Op, sub: Op,

@@ -13,6 +13,7 @@ from rosie_cli.errors import DialogueError
 from rosie_cli.events import AgentSaid, Event, TaskStarted
 from rosie_cli.memory.procedural import RuleKind
 from rosie_cli.session import Session, SessionConfig
+from rosie_cli.tasks.branches import decision_of
 from rosie_cli.tasks.tcn import NodeKind, TaskConceptNetwork
 from tests.events import said
 
@@ -45,8 +46,9 @@ def edges(tcn: TaskConceptNetwork) -> set[tuple[str, str, str]]:
 
 
 def steps(tcn: TaskConceptNetwork) -> dict[str, str]:
-    """What each goal node does: the task of its step."""
-    return {goal: tcn.subtask(tcn.steps(goal)[0]).task for goal in tcn.nodes_of(NodeKind.GOAL)}
+    """What each goal node does: the task of its step (a join node does nothing)."""
+    return {goal: tcn.subtask(tcn.steps(goal)[0]).task for goal in tcn.nodes_of(NodeKind.GOAL)
+            if tcn.steps(goal)}
 
 
 def rules_follow_graph(session: Session, tcn: TaskConceptNetwork) -> bool:
@@ -111,10 +113,13 @@ def test_each_room_gets_its_steps_with_no_questions(office: Session) -> None:
     check = office.tcn("check")
     copy_room = "current($5)"
     assert check.slot("$5").default == ("name:copy room",)
-    assert {e for e in edges(check) if e[0] in ("goal5", "goal6") or e[1] == "goal5"} == {
-        ("goal1", "goal5", copy_room), ("goal5", "goal6", ""), ("goal6", "goal2", ""),
-        ("goal6", "goal3", "current($3)")}
-    assert steps(check)["goal5"] == "pick-up1" and steps(check)["goal6"] == "put-down1"
+    # after goal1 came a choice (the kitchen's branch or on): the copy room's branch rejoins
+    # at a join node that makes that choice after it
+    assert {e for e in edges(check) if "goal5" in e or "goal6" in e or "goal7" in e} == {
+        ("goal1", "goal5", copy_room), ("goal1", "goal6", ""), ("goal5", "goal7", ""),
+        ("goal7", "goal6", ""), ("goal6", "goal2", ""), ("goal6", "goal3", "current($3)")}
+    assert decision_of(check, "goal6") == "goal1" and "goal6" not in steps(check)
+    assert steps(check)["goal5"] == "pick-up1" and steps(check)["goal7"] == "put-down1"
     kitchen = office.say("Check the kitchen.")
     copy = office.say("Check the copy room.")
     main = office.say("Check the main office.")
