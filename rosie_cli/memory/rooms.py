@@ -13,7 +13,7 @@ from collections.abc import Callable
 from rosie_cli.memory.episodic import EpisodicMemory, RememberedEntity, RoomSnapshot
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.ontology import Ontology
-from rosie_cli.memory.semantic import Building
+from rosie_cli.memory.semantic import NAME_KEY, Building
 from rosie_cli.memory.vocabulary import IMAGINED, MENTAL_MODIFIERS, OUTCOMES, StateWord
 from rosie_cli.memory.working import BeliefEntity, EntityKind, Origin, WorkingMemory
 
@@ -28,6 +28,14 @@ _MOMENTARY = frozenset({StateWord.VISIBLE.value, StateWord.NOT_VISIBLE.value,
 #: What the agent's tasks thought of a thing (desired, recalled, imagined): it ends with the
 #: task, so a thing brought back from a snapshot does not bring it back.
 _THOUGHTS = MENTAL_MODIFIERS | OUTCOMES | {IMAGINED}
+
+
+def _fits(remembered: RememberedEntity, words: frozenset[str]) -> bool:
+    """Whether a remembered entity has every description word (``name:co``: that name)."""
+    unary = {f.name for f in remembered.facts if len(f.args) == 1}
+    names = {f.args[1] for f in remembered.facts if f.name == "name" and len(f.args) == 2}
+    return all(w[len(NAME_KEY):] in names if w.startswith(NAME_KEY) else w in unary
+               for w in words)
 
 
 class RoomContext:
@@ -127,8 +135,7 @@ class RoomContext:
                         remembered.anchor and self.memory.by_anchor(remembered.anchor)):
                     continue
                 seen.add(remembered.handle)
-                unary = {f.name for f in remembered.facts if len(f.args) == 1}
-                if snapshot.waypoint != self.current and words <= unary:
+                if snapshot.waypoint != self.current and _fits(remembered, words):
                     entity = self.restore(remembered, snapshot.waypoint)
                     place = self.location(snapshot.waypoint)
                     if place is not None:

@@ -169,6 +169,18 @@ class GoalGraph:
         here = next((f.args[0] for f in self.rt.memory.state().named(CURRENT)), None)
         return (here, self.rt.body.visit) if here is not None else None
 
+    def _recollect(self, words: tuple[str, ...]) -> bool:
+        """Bring back into mind a thing the description fits that was seen in another room
+        (the CO, seen in the CO's office before the robot left it): an implicit argument is
+        that thing, where it was seen, rather than a new one of unknown whereabouts."""
+        mind = self.rt.mind
+        if mind is None or any(is_quoted(w) for w in words):
+            return False
+        found = mind.rooms.recollect(frozenset(words), limit=1)
+        for handle in found:
+            mind.keep_for_task(handle)
+        return bool(found)
+
     def mode(self, segment: TaskSegment, node: str) -> GoalMode:
         """How goal ``node`` is to hold (the start node: achieved)."""
         return GoalMode.ACHIEVE if node == START else self.tcn(segment.task).mode(node)
@@ -213,15 +225,14 @@ class GoalGraph:
                 continue  # an answer, what was recalled: there when a subtask brings it;
                 # what a for-each loop goes through: only what fits
             facts = [description_fact(w, "?x") for w in slot.default]
-            if next(match_all(facts, state), None) is not None:
+            if next(match_all(facts, state), None) is not None or self._recollect(slot.default):
                 continue
             words = [w for w in slot.default if not is_quoted(w)]
-            if len(words) < len(slot.default):  # a message the task says: it says it again
-                entity = self.rt.memory.new_entity(EntityKind.MESSAGE, Origin.IMPLICIT, words)
-                for f in facts:
-                    self.rt.memory.add_fact(f.substitute({"?x": entity.handle}))
-            else:
-                entity = self.rt.memory.new_entity(EntityKind.OBJECT, Origin.IMPLICIT, words)
+            kind = EntityKind.MESSAGE if len(words) < len(slot.default) else EntityKind.OBJECT
+            entity = self.rt.memory.new_entity(kind, Origin.IMPLICIT)
+            for f in facts:  # a message the task says: it says it again
+                self.rt.memory.add_fact(f.substitute({"?x": entity.handle}))
+            if kind is EntityKind.OBJECT:
                 self.rt.memory.unseen_states(entity.handle)
                 if set(words) & MENTAL_MODIFIERS:
                     self.rt.memory.add_fact(Fact(IMAGINED, (entity.handle,)))
