@@ -3,8 +3,11 @@
 world changes while the agent is idle: when its conditions hold it interrupts the current task
 with its own, then the current task resumes. It is learned from the sentence directly: what the
 conditions describe becomes variables (what an indefinite "a fire", and "it" or the same words
-in the command, refer to), anything else stays the entity it is; the dissertation instead
-imagines the situation and chunks the proposal, which gives the same rule."""
+in the command, refer to); anything else the command is about is kept as its description (the
+rule's ``desired`` facts over ``?d`` variables: "a fire-alarm", "the CO"), found or made when
+the rule fires, so that a knowledge file holds no entity of the session that taught it. The
+dissertation instead imagines the situation and chunks the proposal, which gives the same
+rule."""
 
 from __future__ import annotations
 
@@ -23,11 +26,13 @@ from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.tasks.innate.communication import description_fact
+from rosie_cli.tasks.opportunism import OPPORTUNITY_THING
 
 if TYPE_CHECKING:
     from rosie_cli.agent import Agent
 
 PRONOUNS = frozenset({"it", "them"})
+THING = OPPORTUNITY_THING
 Commit = Callable[[], None]
 
 
@@ -83,12 +88,16 @@ def variablized(facts: list[Fact], op: Op, variables: dict[int, str], bound: Bou
         if not value.startswith("#"):
             return value
         index = int(value[1:])
-        return variables.get(index, bound.handles[index])
+        return variables.get(index, f"{THING}{index + 1}")
 
     described = [description_fact(w, variables[i]) for i in sorted(set(variables))
                  if i < len(bound.referents) and variables[i] == f"?w{i + 1}"
                  for w in bound.referents[i].words]
     positive = (*described, *(Fact(f.name, tuple(term(a) for a in f.args)) for f in facts))
     template = Op(op.task, tuple(Arg(a.role, term(a.value), a.relation) for a in op.args))
+    things = tuple(description_fact(w, f"{THING}{i + 1}") for i in sorted(bound.handles)
+                   if i not in variables and f"#{i}" in {a.value for a in op.args}
+                   for w in bound.referents[i].words)
     return Rule(RuleKind.OPPORTUNISTIC, f"opportunistic*{op.task}*1", Condition(positive),
-                op=template)
+                op=template, desired=things)
+

@@ -203,10 +203,11 @@ class Executor:
         """Start an opportunistic task whose conditions hold now (ch. 9.4.4), once for each
         situation: it interrupts the current task, which resumes after it; it is no step of
         that task, so retrospective learning ignores it."""
-        op = opportunity(self.rt, self.seized, {s.op for s in self.stack})
-        if op is None:
+        found = opportunity(self.rt, self.seized, {s.op for s in self.stack})
+        if found is None:
             return False
-        self.seized.add(op)
+        situation, op = found
+        self.seized.add(situation)
         self.start(op).modifier = True
         return True
 
