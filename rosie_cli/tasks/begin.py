@@ -6,16 +6,13 @@ condition is seen to hold (``BEGIN_WHEN_TASK``, which the executor waits on, loo
 from __future__ import annotations
 
 from rosie_cli.memory.facts import Fact
-from rosie_cli.memory.rooms import WAYPOINT
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.vocabulary import AFTER, AT, EVENT, ONCE, TIMES
-from rosie_cli.memory.vocabulary import StateWord as S
-from rosie_cli.memory.working import EntityKind, WorkingMemory
+from rosie_cli.memory.working import WorkingMemory
 from rosie_cli.tasks.innate.mental import seconds
 from rosie_cli.tasks.stack import BEGIN_WHEN_TASK
 
 DAY_S = 24 * 3600.0
-FROM, IN = "from", "in"
 #: the primitive that waits
 WAIT_PRIMITIVE = "!wait"
 
@@ -45,22 +42,6 @@ def not_yet(memory: WorkingMemory, op: Op) -> None:
         arg = op.arg(role)
         if arg is not None and arg.value in memory and memory.has(EVENT, arg.value):
             memory.remove_fact(Fact(arg.relation, (arg.value,)))
-
-
-def believe_source(memory: WorkingMemory, op: Op) -> bool:
-    """"Fetch a radio from the eastern sentry-post": a thing not seen yet is believed to be in
-    the place it is to come from, whether the instructor says it or a learned task's step
-    does. Returns whether the belief changed."""
-    source = next((a for a in op.args if a.relation == FROM), None)
-    thing = op.arg("arg1")
-    if source is None or thing is None or thing.value not in memory or \
-            source.value not in memory or memory.has(S.CONFIRMED.value, thing.value) or \
-            memory.entity(source.value).kind is not EntityKind.LOCATION:
-        return False
-    room = next((f.args[1] for f in memory.state().named(WAYPOINT)
-                 if f.args[0] == source.value), None)
-    memory.tell(thing.value, Fact(IN, (thing.value, source.value)), room)
-    return True
 
 
 def repetitions(op: Op) -> int:

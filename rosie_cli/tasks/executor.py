@@ -18,7 +18,7 @@ from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.vocabulary import BLOCKS, EVENT
 from rosie_cli.tasks import ends
-from rosie_cli.tasks.begin import begin_of, believe_source, not_yet, repetitions
+from rosie_cli.tasks.begin import begin_of, not_yet, repetitions
 from rosie_cli.tasks.decide import Choice, Decider, How
 from rosie_cli.tasks.goals import GoalGraph
 from rosie_cli.tasks.goaltest import goal_holds, goal_test, unseen_evidence
@@ -35,6 +35,7 @@ from rosie_cli.tasks.opportunism import opportunity
 from rosie_cli.tasks.procedures import Procedures
 from rosie_cli.tasks.retrospect import Retrospection
 from rosie_cli.tasks.runtime import Runtime
+from rosie_cli.tasks.sources import believe_source
 from rosie_cli.tasks.stack import BEGIN_WHEN_TASK, Problem, TaskSegment, TaskStack
 from rosie_cli.tasks.tcn import START, TERMINAL
 from rosie_cli.world.types import Failure

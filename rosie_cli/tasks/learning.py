@@ -24,6 +24,7 @@ from rosie_cli.tasks.ends import END_ROLES
 from rosie_cli.tasks.explain import Explanation, Step, backtrace, simulate
 from rosie_cli.tasks.goaltest import GoalTest, avoided, goal_as_it_fits
 from rosie_cli.tasks.operators import OperatorSpace, Proposed
+from rosie_cli.tasks.sources import source_fact
 from rosie_cli.tasks.tcn import GoalMode
 
 
@@ -163,11 +164,14 @@ def explain_task(space: OperatorSpace, start: State, goal: Sequence[Fact],
 
 
 def precondition_rule(task_op: Op, explanation: Explanation, entities: frozenset[str]) -> Rule:
-    """A task-proposal rule: the support of the whole task, minus the task's own context."""
+    """A task-proposal rule: the support of the whole task, minus the task's own context and
+    what starting it makes believed (a thing fetched "from the supply room" is in it)."""
     free = {a.relation for a in task_op.args if a.relation}
     v = Variablizer(entities, task_op.args, free, explanation.literal)
     op = v.op(task_op)
-    positive = tuple(sorted({v.fact(f) for f in explanation.support if not is_context(f.name)}))
+    started = source_fact(task_op)
+    positive = tuple(sorted({v.fact(f) for f in explanation.support
+                             if not is_context(f.name) and f != started}))
     negated = _negations(explanation, v)
     return Rule(RuleKind.TASK_PROPOSAL, f"propose*{task_op.task}*1",
                 Condition(positive, negated), op=op)
