@@ -22,13 +22,14 @@ from rosie_cli.interaction.reference import Dialogue, Resolver
 from rosie_cli.interaction.trouble import Words, english_verbs
 from rosie_cli.memory.anchoring import Anchoring
 from rosie_cli.memory.episodic import EpisodicMemory, Moment
+from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.ontology import Ontology
 from rosie_cli.memory.procedural import Rule, RuleKind, RuleStore
 from rosie_cli.memory.rooms import RoomContext
 from rosie_cli.memory.schema import Op, unify_op
 from rosie_cli.memory.semantic import NAME_KEY, Building, Edge, SemanticEdges
-from rosie_cli.memory.working import WorkingMemory
+from rosie_cli.memory.working import Origin, WorkingMemory
 from rosie_cli.tasks.body import Body, Robot, Sensors
 from rosie_cli.tasks.compile import subtask_rule
 from rosie_cli.tasks.executor import Executor, Pause, PauseKind
@@ -54,6 +55,10 @@ class Checkpoint:
     verbs: dict[str, str]
     lexicon: Lexicon
     parser: SentenceParser
+
+
+#: how the agent knows of a thing it has not perceived
+UNSEEN = frozenset({Origin.IMPLICIT, Origin.DESCRIBED})
 
 
 class Agent:
@@ -278,19 +283,28 @@ class Agent:
     def _matching_proposal(self, ground: Op) -> Rule | None:
         """The task proposal that fits the subtask: one that matches now, else the one of
         which the most conditions hold (so its preconditions are kept even when they do not
-        hold yet, and the agent can plan to meet them next time)."""
+        hold yet, and the agent can plan to meet them next time), but for what it could not
+        know of a thing it has not seen (the alarm's state, when "Turn on the alarm." is
+        taught with no alarm seen yet: the step's own task found it)."""
         state = self.memory.state()
-        best: tuple[int, Rule] | None = None
+        best: tuple[int, Rule, Condition] | None = None
         for rule in self.rules.of_kind(RuleKind.TASK_PROPOSAL):
             bindings = unify_op(rule.op, ground) if rule.op is not None else None
             if bindings is None:
                 continue
             if next(rule.matches(state, ground), None) is not None:
                 return rule
-            held = sum(1 for p in rule.condition.positive if p.substitute(bindings) in state)
+            facts = [(p, p.substitute(bindings)) for p in rule.condition.positive]
+            held = sum(1 for _, f in facts if f in state)
+            kept = tuple(p for p, f in facts if f in state or not self._unseen(f))
             if best is None or held > best[0]:
-                best = (held, rule)
-        return best[1] if best else None
+                best = (held, rule, replace(rule.condition, positive=kept))
+        return replace(best[1], condition=best[2]) if best else None
+
+    def _unseen(self, f: Fact) -> bool:
+        """Whether a fact is about a thing the agent has not perceived (only described)."""
+        return any(a in self.memory and self.memory.entity(a).origin in UNSEEN
+                   for a in f.args)
 
     def checkpoint(self) -> Checkpoint:
         return Checkpoint({h: t.copy() for h, t in self.tcns.items()}, self.rules.snapshot(),
