@@ -57,13 +57,26 @@ def test_the_alarm_behind_the_robot_is_found_and_turned_on(barracks: Session) ->
     assert len(alarms) == 1 and fact("activated", *alarms) in state
 
 
-def test_a_told_room_is_where_the_person_is_looked_for_first(barracks: Session) -> None:
+def test_a_person_not_where_last_seen_is_looked_for_before_asking(barracks: Session) -> None:
+    """A person moves about: not in their office, the CO is looked for around the building
+    before the instructor is asked (ch. 10.3, the CO moved to the messhall)."""
     barracks.experiment("!move co1 quarters")  # behind the robot's back
     barracks.say("Scan.")  # the CO is not in the office any more
     barracks.say("Go to the eastern hallway.")
-    asked = barracks.say('Say "There is a fire." to the CO.')
-    assert barracks.waiting and any("can you help" in s for s in said(asked))
-    events = barracks.say("The CO is in the quarters.")
+    events = barracks.say('Say "There is a fire." to the CO.')
     labels = started(events)
-    assert labels[0] == "go-to-location1(to1(quarters))" and "explore1" not in str(labels)
+    assert not barracks.waiting and not [s for s in said(events) if "can you help" in s]
+    assert "go-to-location1(to1(co's office))" in labels and "explore1(until1(visible(co)))" in \
+        labels and "There is a fire." in said(events)
+
+
+def test_a_told_room_is_where_the_person_is_looked_for_first(barracks: Session) -> None:
+    barracks.experiment("!move co1 quarters")
+    barracks.say("Scan.")
+    barracks.say("Go to the eastern hallway.")
+    barracks.say("The CO is in the quarters.")
+    events = barracks.say('Say "There is a fire." to the CO.')
+    labels = started(events)
+    drives = [label for label in labels if label.startswith("go-to-location1")]
+    assert drives[0] == "go-to-location1(to1(quarters))" and "explore1" not in str(labels)
     assert "There is a fire." in said(events) and not barracks.waiting

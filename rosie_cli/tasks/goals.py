@@ -20,7 +20,7 @@ from rosie_cli.memory.working import EntityKind, Origin
 from rosie_cli.tasks import loops
 from rosie_cli.tasks.compile import SlotVariables, goal_rule, next_goal_rules
 from rosie_cli.tasks.conditions import HERE
-from rosie_cli.tasks.innate.base import executed_fact
+from rosie_cli.tasks.innate.base import EXECUTED, executed_fact
 from rosie_cli.tasks.innate.communication import description_fact, is_quoted
 from rosie_cli.tasks.runtime import Runtime
 from rosie_cli.tasks.stack import TaskSegment
@@ -32,14 +32,27 @@ MOST_BINDINGS = 64
 MOST_THINGS = 1000
 
 
-def _anchoring(bindings: dict[str, str], state: State) -> tuple[int, list[tuple[str, int]]]:
+def _anchoring(bindings: dict[str, str], state: State
+               ) -> tuple[int, int, list[tuple[str, int]]]:
     """Which entities a goal is about, when several fit its description (an implicit argument
-    anchored in another room and the thing seen here): those seen first, then by handle, so
-    that the choice does not depend on the order of a set."""
+    anchored in another room and the thing seen here): those in the room the robot is in
+    first ("ensure a sentry is present": the sentry here, not the one in the motorpool), then
+    those seen, then by handle, so that the choice does not depend on the order of a set."""
     values = [bindings[v] for v in sorted(bindings)]
+    here = {f.args[0] for f in state.named(CURRENT)}
+    elsewhere = sum(1 for v in values if not any(Fact(IN, (v, h)) in state for h in here))
     unseen = sum(1 for v in values if Fact("confirmed", (v,)) not in state)
-    return unseen, [(v.rstrip("0123456789"), int(v[len(v.rstrip("0123456789")):] or 0))
-                    for v in values]
+    return elsewhere, unseen, [(v.rstrip("0123456789"), int(v[len(v.rstrip("0123456789")):]
+                                                        or 0)) for v in values]
+
+
+def _remembered(desired: Fact) -> bool:
+    """A step that remembers a thing as what it is already (the eastern sentry-post as the
+    starting location, when it is that): done, with nothing to do."""
+    if desired.name != EXECUTED or desired.args[:1] != (REMEMBER,):
+        return False
+    values = {a for a in desired.args[1:] if a and not a.startswith("arg")}
+    return len(values) == 1
 
 
 def fresh(options: list[tuple[Fact, ...]], segment: TaskSegment, given: Op | None = None
@@ -54,6 +67,11 @@ def fresh(options: list[tuple[Fact, ...]], segment: TaskSegment, given: Op | Non
     return next((o for o in options if not done.issuperset(o)), options[0])
 
 
+IN = "in"
+#: the task that remembers a thing as another
+REMEMBER = "remember1"
+#: the category of people (an implicit argument of it is a person)
+PERSON = "person"
 #: the task that looks around the room the robot is in
 LOOK_AROUND = "scan1"
 
@@ -134,7 +152,7 @@ class GoalGraph:
                               ((Fact(IMAGINED, (var,)),),))
         state = self.rt.state_with(segment.context_of_task())
         found = {b[var] for b in islice(match(condition, state), MOST_THINGS)}
-        return sorted(found, key=lambda h: _anchoring({"?x": h}, state)[1])
+        return sorted(found, key=lambda h: _anchoring({"?x": h}, state)[2])
 
     @staticmethod
     def _node(segment: TaskSegment, rule: Rule) -> str:
@@ -168,6 +186,14 @@ class GoalGraph:
     def _visit(self) -> tuple[str, int] | None:
         here = next((f.args[0] for f in self.rt.memory.state().named(CURRENT)), None)
         return (here, self.rt.body.visit) if here is not None else None
+
+    def _kinds(self, words: list[str]) -> list[str]:
+        ontology = self.rt.memory.ontology
+        out: list[str] = []
+        for word in words:
+            if word in ontology:
+                out += [*ontology.lineage(word), *ontology.affordances(word)]
+        return list(dict.fromkeys(out))
 
     def _recollect(self, words: tuple[str, ...]) -> bool:
         """Bring back into mind a thing the description fits that was seen in another room
@@ -212,8 +238,8 @@ class GoalGraph:
             if found:
                 self.rt.rules.note_fired(rule)
                 found.sort(key=lambda b: _anchoring(b, state))
-                return fresh([tuple(d.substitute(b) for d in rule.desired) for b in found],
-                             segment, given)
+                return fresh([tuple(f for f in (d.substitute(b) for d in rule.desired)
+                                    if not _remembered(f)) for b in found], segment, given)
         return None
 
     def anchor_implicit(self, tcn: TaskConceptNetwork) -> None:
@@ -228,11 +254,13 @@ class GoalGraph:
             if next(match_all(facts, state), None) is not None or self._recollect(slot.default):
                 continue
             words = [w for w in slot.default if not is_quoted(w)]
-            kind = EntityKind.MESSAGE if len(words) < len(slot.default) else EntityKind.OBJECT
-            entity = self.rt.memory.new_entity(kind, Origin.IMPLICIT)
+            kinds = self._kinds(words)  # its categories, their supercategories, affordances
+            kind = EntityKind.MESSAGE if len(words) < len(slot.default) else \
+                EntityKind.PERSON if PERSON in kinds else EntityKind.OBJECT
+            entity = self.rt.memory.new_entity(kind, Origin.IMPLICIT, kinds)
             for f in facts:  # a message the task says: it says it again
                 self.rt.memory.add_fact(f.substitute({"?x": entity.handle}))
-            if kind is EntityKind.OBJECT:
+            if kind is not EntityKind.MESSAGE:
                 self.rt.memory.unseen_states(entity.handle)
                 if set(words) & MENTAL_MODIFIERS:
                     self.rt.memory.add_fact(Fact(IMAGINED, (entity.handle,)))

@@ -110,10 +110,21 @@ class Mind:
         keep, drop = self._concrete_first(a, b)
         if self._mergeable(drop):
             self._merge(keep, drop)
+        elif self._places(a, b):  # a place remembered as another: what makes the other
+            # that one moves ("the starting location" is one place at a time), not what it
+            # is (the motorpool is no sentry-post for being remembered as the starting
+            # location that was one)
+            for word in self._description(b):
+                if word not in self.ontology:
+                    self._add(Fact(word, (a,)))
+                    self.memory.remove_fact(Fact(word, (b,)))
         else:  # two things in the world: the second description's words go to the first
             for word in self._description(b):
                 self._add(Fact(word, (a,)))
         return Outcome(True, f"remembered {a} as {b}")
+
+    def _places(self, a: str, b: str) -> bool:
+        return all(self.memory.entity(h).kind is EntityKind.LOCATION for h in (a, b))
 
     def _remember_permanently(self, op: Op) -> Outcome:
         tail, label, head = op.args[0].value, op.args[1].value, op.args[2].value

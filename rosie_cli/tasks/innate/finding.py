@@ -6,8 +6,10 @@ are innate subtask proposals preferred in this order: short-term memory (go to t
 in; find the surface or receptacle it is on or in; open that receptacle, or go and look into it
 or at the surface), a local scan, long-term
 memory (recall: its rules are added by the mental tasks when they exist, at the same priority),
-asking the instructor for help, and exploring the building. A scan, a request for help and an
-exploration are each done at most once per find (and, for scan and help, once per room).
+asking the instructor for help, and exploring the building; a person, who moves about, is
+looked for around the building before the instructor is asked (beyond Table B.3). A scan, a
+request for help and an exploration are each done at most once per find (and, for scan and
+help, once per room).
 """
 
 from __future__ import annotations
@@ -32,8 +34,10 @@ OBJ = "?o"
 ARG = fact("^arg1", OBJ)
 ASK_HELP = "!ask-help"
 
-#: Strategy priorities, highest first (Table B.3: P1 .. P5).
-SHORT_TERM, LOCAL, LONG_TERM, INTERACT, GLOBAL = 5, 4, 3, 2, 1
+#: Strategy priorities, highest first (Table B.3: P1 .. P5; a person is looked for around the
+#: building before the instructor is asked, between P4 and P3).
+SHORT_TERM, LOCAL, LONG_TERM, INTERACT, GLOBAL = 10, 8, 6, 4, 2
+PERSON_SEARCH = INTERACT + 1
 
 UNTIL_VISIBLE = (Arg("until", OBJ, S.VISIBLE.value),)
 SCAN_FOR_IT = Op("scan1", UNTIL_VISIBLE)
@@ -81,6 +85,10 @@ STRATEGIES = (
     _strategy(SCAN_FOR_IT, LOCAL, negated=_once(SCAN_FOR_IT)),
     _strategy(RECALL_WHERE, LONG_TERM,
               negated=(*_once(RECALL_WHERE), (fact("in", OBJ, "?l"), fact("location", "?l")))),
+    # a person moves about: not where last seen, nor in their office, they are looked for
+    # around the building before the instructor is asked (ch. 10.3: the CO moved to the
+    # messhall, found with no help)
+    _strategy(EXPLORE_FOR_IT, PERSON_SEARCH, fact("person", OBJ), negated=_once(EXPLORE_FOR_IT)),
     _strategy(HELP, INTERACT, negated=_once(HELP)),
     _strategy(EXPLORE_FOR_IT, GLOBAL, negated=_once(EXPLORE_FOR_IT)),
 )
