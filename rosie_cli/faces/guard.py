@@ -7,10 +7,8 @@ The lines are package data (``faces/data/guard/``, the same as the golden transc
 lines, among them the changes cued on what the agent does (``!when LABEL: ...``,
 :mod:`rosie_cli.cues`), which make Fig. 10.9's changes happen during the patrol.
 
-In progress (issue 12): the prior phase runs whole, but the training does not complete yet:
-"present" is read as visible now, so a room's sentry or extinguisher behind the robot counts as
-absent, and the inspect task taught on it goes wrong from there. The bench prints each problem
-it meets and exits 1.
+Each phase's trace is a golden trace (``transcripts/guard/``); the bench prints each problem
+it meets (a line refused, a question left open) and exits 1 then, or when the test asks.
 """
 
 from __future__ import annotations
@@ -112,26 +110,30 @@ def run_guard(seed: int = 0) -> GuardRecord:
 def hierarchy_lines(tcns: dict[str, TaskConceptNetwork],
                     roots: Iterable[str] = ROOTS) -> list[str]:
     """Fig. 10.10 as a text tree: each task's subtasks, learned tasks marked ``*``, several
-    versions of one subtask numbered."""
+    versions of one subtask numbered; a learned task's subtasks are drawn where it first
+    appears (again: ``as above``)."""
     lines: list[str] = []
+    shown: set[str] = set()
     for root in roots:
         if root in tcns:
-            _tree(tcns, root, "", lines, frozenset())
+            _tree(tcns, root, "", lines, shown)
     return lines
 
 
 def _tree(tcns: dict[str, TaskConceptNetwork], task: str, indent: str, lines: list[str],
-          above: frozenset[str], version: str = "") -> None:
+          shown: set[str], version: str = "") -> None:
     tcn = tcns.get(task)
     learned = tcn is not None and not tcn.innate and task not in BY_HANDLE
     word = tcn.word if tcn is not None else task.rstrip("0123456789")
-    lines.append(f"{indent}{word}{' *' if learned else ''}{version}")
-    if not learned or tcn is None or task in above:
+    again = learned and task in shown
+    lines.append(f"{indent}{word}{' *' if learned else ''}{version}{' as above' if again else ''}")
+    if not learned or tcn is None or again:
         return
+    shown.add(task)
     children = [op.task for _, op in tcn.subtasks()]
     counts = {c: children.count(c) for c in children}
     seen: dict[str, int] = {}
     for child in children:
         seen[child] = seen.get(child, 0) + 1
         number = f" ({seen[child]})" if counts[child] > 1 else ""
-        _tree(tcns, child, indent + "  ", lines, above | {task}, number)
+        _tree(tcns, child, indent + "  ", lines, shown, number)

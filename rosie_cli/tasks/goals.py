@@ -15,6 +15,7 @@ from rosie_cli.memory.matcher import Condition, match, match_all
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.rooms import CURRENT
 from rosie_cli.memory.schema import Op
+from rosie_cli.memory.semantic import NAME_KEY
 from rosie_cli.memory.vocabulary import IMAGINED, MENTAL_MODIFIERS, OUTCOMES
 from rosie_cli.memory.working import EntityKind, Origin
 from rosie_cli.tasks import loops
@@ -24,7 +25,7 @@ from rosie_cli.tasks.innate.base import EXECUTED, executed_fact
 from rosie_cli.tasks.innate.communication import description_fact, is_quoted
 from rosie_cli.tasks.runtime import Runtime
 from rosie_cli.tasks.stack import TaskSegment
-from rosie_cli.tasks.tcn import ANY, START, GoalMode, TaskConceptNetwork
+from rosie_cli.tasks.tcn import ANY, START, GoalMode, NodeKind, Slot, TaskConceptNetwork
 
 #: the bindings of a goal's rule compared when more than one fits (the first ones found)
 MOST_BINDINGS = 64
@@ -76,7 +77,25 @@ PERSON = "person"
 LOOK_AROUND = "scan1"
 
 _TERMS = re.compile(r"[$?][\w-]+")
-_CURRENT = re.compile(rf"\b{CURRENT}\([^)]*\)")
+_CURRENT = re.compile(rf"\b{CURRENT}\(([^)]*)\)")
+
+
+def _finds(tcn: TaskConceptNetwork, node: str) -> bool:
+    """Whether a branch's steps are about things found by their description: a branch for
+    being in a room ("If you are in the motorpool, then complete the following tasks.":
+    ensure a sentry, lock the vehicle) is about that room's things, which ones decided when
+    the branch is taken, so after the look."""
+    if node not in tcn.graph or tcn.kind(node) is not NodeKind.GOAL:
+        return False
+    slots = {s.id: s for s in tcn.slots()}
+    return any(_described(slots.get(a.value)) for step in tcn.steps(node)
+               for a in tcn.subtask(step).args)
+
+
+def _described(slot: Slot | None) -> bool:
+    return slot is not None and slot.implicit and bool(slot.default) and not any(
+        w.startswith(NAME_KEY) or w in OUTCOMES or w in MENTAL_MODIFIERS or is_quoted(w)
+        for w in slot.default)
 
 
 def about_room(tcn: TaskConceptNetwork, condition: list[str] | None) -> bool:
@@ -166,9 +185,21 @@ class GoalGraph:
         ...", "If a plate is on the table, ...")."""
         tcn = self.tcn(segment.task)
         if tcn.innate or segment.blocks or segment.goal not in tcn.graph or not any(
-                about_room(tcn, c) for _, c in tcn.successors(segment.goal)):
+                about_room(tcn, c) or (self._here(tcn, c) and _finds(tcn, target))
+                for target, c in tcn.successors(segment.goal)):
             return None
         return self.look_once(segment)
+
+    def _here(self, tcn: TaskConceptNetwork, condition: list[str] | None) -> bool:
+        """Whether a condition says the robot is in a room, and the room it is in fits."""
+        rooms = _CURRENT.findall(" ".join(condition or ()))
+        state = self.rt.memory.state()
+        here = next((f.args[0] for f in state.named(CURRENT)), None)
+        slots = {s.id: s for s in tcn.slots()}
+        return bool(rooms) and here is not None and all(
+            (slot := slots.get(term)) is None or not slot.implicit or all(
+                description_fact(w, here) in state for w in slot.default)
+            for term in rooms)
 
     def look_once(self, segment: TaskSegment) -> Op | None:
         """The look around the room the robot is in, unless this task has looked there since

@@ -125,7 +125,8 @@ def test_each_room_gets_its_steps_with_no_questions(office: Session) -> None:
     main = office.say("Check the main office.")
     for events in (kitchen, copy, main):
         assert not [e for e in events if isinstance(e, AgentSaid) and e.question]
-    assert started(kitchen) == ["go-to-location1(to1(kitchen))", "open1(fridge)",
+    # the branches for being in the kitchen: it looks around the kitchen before it takes them
+    assert started(kitchen) == ["go-to-location1(to1(kitchen))", "scan1()", "open1(fridge)",
                                 "close1(fridge)", "scan1()"]
     assert "pick-up1(black stapler)" in started(copy)
     assert "put-down1(black stapler, on1(table))" in started(copy)
