@@ -8,8 +8,8 @@ from rosie_cli.session import Session, SessionConfig
 
 
 def test_the_prior_phase_runs_whole() -> None:
-    """Fetch and ensure are taught in the barracks with no problem (the training and test
-    phases are in progress: issue 12)."""
+    """Fetch and ensure are taught in the barracks with no problem (the training and the test:
+    tests/test_guard.py)."""
     session = Session(SessionConfig(world="barracks"))
     try:
         record = run_phase(session, "prior", phase_lines("prior"))
