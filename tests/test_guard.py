@@ -125,5 +125,8 @@ def test_a_plate_two_condiments_and_a_late_relief_ask_nothing(trained: Session) 
         "Guard the barracks.", "Officer Williams."])))
     assert asked == [] and not trained.waiting
     assert begun.count("inspect1(messhall)") == 3  # relieved in the third round
-    # once per inspect (10.2.4): the plate and one condiment the first time round
-    assert "move1(white plate, in1(sink))" in begun and "store1(red ketchup)" in begun
+    # once per inspect (10.2.4): the plate and one condiment the first time round, the other
+    # condiment the next (no plate then: the store step does not hang on the move's branch)
+    assert "move1(white plate, in1(sink))" in begun
+    assert [b for b in begun if b.startswith("store1")] == ["store1(red ketchup)",
+                                                           "store1(yellow mustard)"]

@@ -41,7 +41,7 @@ from rosie_cli.interaction.grounding import Bound, Grounder
 from rosie_cli.memory.schema import Op
 from rosie_cli.tasks import teach
 from rosie_cli.tasks.innate import BY_WORD
-from rosie_cli.tasks.insertion import insert_after, learn_conditional_step
+from rosie_cli.tasks.insertion import insert_after, learn_conditional_step, rejoin_of
 from rosie_cli.tasks.stack import TaskSegment
 from rosie_cli.tasks.tcn import NodeKind
 
@@ -181,9 +181,10 @@ class Interrupts:
             when = tuple(self.g.materialize_fact(f, bound) for f in condition)
             self.g.ensure_tcn(command.verb, ground)
             places = frozenset(a for f in when if f.name == CURRENT for a in f.args)
-            node, step = learn_conditional_step(tcn, segment.goal, segment.op, ground, when,
+            after = rejoin_of(tcn, segment.goal)
+            node, step = learn_conditional_step(tcn, after, segment.op, ground, when,
                                                 self.g.words(bound), places)
-            insert_after(tcn, self.agent.rules, segment.goal, node)
+            insert_after(tcn, self.agent.rules, after, node)
             self.g.mention(bound)
             self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
             self.agent.compile_subtask(tcn, step, ground)
@@ -205,9 +206,9 @@ class Interrupts:
         def learn() -> None:
             when = tuple(self.g.materialize_fact(f, bound) for f in condition)
             places = frozenset(a for f in when if f.name == CURRENT for a in f.args)
-            node = teach.learn_list(tcn, segment.goal, segment.op, when, self.g.words(bound),
-                                    places)
-            insert_after(tcn, self.agent.rules, segment.goal, node)
+            after = rejoin_of(tcn, segment.goal)
+            node = teach.learn_list(tcn, after, segment.op, when, self.g.words(bound), places)
+            insert_after(tcn, self.agent.rules, after, node)
             self.g.mention(bound)
             self.agent.discourse.satisfy(Satisfaction.LEARNING_EVENT)
             self.agent.executor.open_list(segment, node, holds(when, self.agent.memory.state()))

@@ -16,7 +16,7 @@ from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.procedural import RuleKind, RuleStore
 from rosie_cli.memory.schema import Op
 from rosie_cli.tasks import conditions
-from rosie_cli.tasks.tcn import TaskConceptNetwork
+from rosie_cli.tasks.tcn import JOIN_OF, TaskConceptNetwork
 from rosie_cli.tasks.teach import SlotMapper
 
 
@@ -27,6 +27,20 @@ def insert_after(tcn: TaskConceptNetwork, rules: RuleStore, node: str, new: str)
     for rule in list(rules.get(RuleKind.SELECT_NEXT_GOAL, tcn.handle, tcn.goal_handle(node))):
         if rule.next_goal in gone:
             rules.remove(rule.name)
+
+
+def rejoin_of(tcn: TaskConceptNetwork, node: str) -> str:
+    """Where a conditional step inserted at ``node`` goes: after the join where ``node``, a
+    branch itself, merges back (so the step does not hang on that branch: in the messhall,
+    "store the condiment" is done whether or not there was a plate to move), else after
+    ``node``."""
+    after = tcn.successors(node)
+    if len(after) == 1 and not after[0][1]:
+        target = after[0][0]
+        decision = tcn.graph.nodes[target].get(JOIN_OF) if target in tcn.graph else None
+        if decision is not None and decision != node:
+            return target
+    return node
 
 
 def learn_conditional_step(tcn: TaskConceptNetwork, after: str, op: Op, sub: Op,
