@@ -59,7 +59,4 @@ def _believed(target: Referent, memory: WorkingMemory, ontology: Ontology) -> se
     words = [w for w in target.words if w in ontology]
     if not words:
         return {"person"} if target.name is not None else set(target.words)
-    out: set[str] = set()
-    for word in words:
-        out.update((*ontology.lineage(word), *ontology.affordances(word)))
-    return out
+    return set(ontology.kinds(words))

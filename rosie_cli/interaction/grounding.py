@@ -317,10 +317,7 @@ class Grounder:
         words = list(referent.words)
         if referent.name is not None and not any(w in ontology for w in words):
             words.append("person")
-        expanded: list[str] = []
-        for word in words:
-            expanded += [word, *ontology.lineage(word), *ontology.affordances(word)] \
-                if word in ontology else [word]
+        expanded = [*ontology.kinds(words), *(w for w in words if w not in ontology)]
         person = "person" in expanded
         entity = self.agent.memory.new_entity(
             EntityKind.PERSON if person else EntityKind.OBJECT, Origin.DESCRIBED,

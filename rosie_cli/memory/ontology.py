@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 from enum import StrEnum
 from functools import cache
@@ -94,6 +95,15 @@ class Ontology:
             for affordance in info.affordances if info else ():
                 if affordance not in out:
                     out.append(affordance)
+        return tuple(out)
+
+    def kinds(self, words: Iterable[str]) -> tuple[str, ...]:
+        """What a description's known words say a thing is: each one's lineage and
+        affordances, once each, in order (words it does not know are left out)."""
+        out: dict[str, None] = {}
+        for word in words:
+            if word in self:
+                out.update(dict.fromkeys((*self.lineage(word), *self.affordances(word))))
         return tuple(out)
 
     def is_a(self, word: str, ancestor: str) -> bool:

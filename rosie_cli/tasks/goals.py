@@ -218,14 +218,6 @@ class GoalGraph:
         here = next((f.args[0] for f in self.rt.memory.state().named(CURRENT)), None)
         return (here, self.rt.body.visit) if here is not None else None
 
-    def _kinds(self, words: list[str]) -> list[str]:
-        ontology = self.rt.memory.ontology
-        out: list[str] = []
-        for word in words:
-            if word in ontology:
-                out += [*ontology.lineage(word), *ontology.affordances(word)]
-        return list(dict.fromkeys(out))
-
     def _recollect(self, words: tuple[str, ...]) -> bool:
         """Bring back into mind a thing the description fits that was seen in another room
         (the CO, seen in the CO's office before the robot left it): an implicit argument is
@@ -285,7 +277,7 @@ class GoalGraph:
             if next(match_all(facts, state), None) is not None or self._recollect(slot.default):
                 continue
             words = [w for w in slot.default if not is_quoted(w)]
-            kinds = self._kinds(words)  # its categories, their supercategories, affordances
+            kinds = self.rt.memory.ontology.kinds(words)  # categories, affordances
             kind = EntityKind.MESSAGE if len(words) < len(slot.default) else \
                 EntityKind.PERSON if PERSON in kinds else EntityKind.OBJECT
             entity = self.rt.memory.new_entity(kind, Origin.IMPLICIT, kinds)
