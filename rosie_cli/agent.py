@@ -11,7 +11,7 @@ import random
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, replace
 
-from rosie_cli.events import AgentSaid, EventLog
+from rosie_cli.events import AgentSaid, Anchored, EventLog
 from rosie_cli.grammar.lexicon import Lexicon, WordClass
 from rosie_cli.grammar.parser import SentenceParser
 from rosie_cli.interaction import templates
@@ -21,6 +21,7 @@ from rosie_cli.interaction.interrupts import Aside
 from rosie_cli.interaction.reference import Dialogue, Resolver
 from rosie_cli.interaction.trouble import Words, english_verbs
 from rosie_cli.memory.anchoring import Anchoring
+from rosie_cli.memory.discrepancy import EXACT, NOISY
 from rosie_cli.memory.episodic import EpisodicMemory, Moment
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.matcher import Condition
@@ -76,8 +77,10 @@ class Agent:
         self.episodic = EpisodicMemory()
         self.building = Building(known_map) if known_map is not None else None
         self.rooms = RoomContext(self.memory, self.episodic, self.task_entities)
+        constants = NOISY if sensors.noisy else EXACT
         self.body = Body(robot, sensors, self.memory,
-                         Anchoring(self.memory, ontology, self.rooms))
+                         Anchoring(self.memory, ontology, self.rooms, config.anchoring,
+                                   constants, sensors))
         self.rules = RuleStore()
         self.tcns: dict[str, TaskConceptNetwork] = {}
         self._know_innate_tasks()
@@ -104,6 +107,7 @@ class Agent:
         self.body.perceived = self._record_moment
         self.body.describe = self.describer.sentence
         self.body.describe_short = self.describer.entity
+        self.body.on_repair = lambda r: events.emit(Anchored(r.kind.value, r.text()))
 
     def _know_innate_tasks(self) -> None:
         for task in INNATE_TASKS:
@@ -145,6 +149,13 @@ class Agent:
         # else it asked what the sentence means, or the sentence was an aside to the question
         if not self.discourse.clarifying and not isinstance(commit, Aside):
             self.resume()
+
+    def perform(self, op: Op) -> None:
+        """Do a task given as an operator, as if commanded (the benches' instructor pointing
+        at what it means, where words could not tell like things apart)."""
+        self.body.perceive()
+        self.executor.start(op)
+        self.resume()
 
     def learn_verbs(self, words: Iterable[str]) -> None:
         """Words taught as the verbs of new tasks: the parser knows them from now on."""

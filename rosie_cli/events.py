@@ -67,6 +67,15 @@ class Learned(Event):
 
 
 @dataclass(frozen=True)
+class Anchored(Event):
+    """A discrepancy between perception and belief, repaired (ch. 5.2.4; shown with
+    --verbose)."""
+
+    kind: str
+    text: str
+
+
+@dataclass(frozen=True)
 class Searched(Event):
     """The planner searched for the next subtask (shown with --verbose)."""
 

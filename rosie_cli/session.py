@@ -25,6 +25,7 @@ from rosie_cli.events import AgentSaid, Event, EventLog, ExperimenterDid, Instru
 from rosie_cli.grammar.lexicon import Lexicon
 from rosie_cli.memory.ontology import default_ontology
 from rosie_cli.memory.persistence import Knowledge, check_writable, load_knowledge, save_knowledge
+from rosie_cli.memory.schema import Op
 from rosie_cli.tasks.runtime import AgentConfig
 from rosie_cli.tasks.tcn import TaskConceptNetwork
 from rosie_cli.world.simulation import Simulation
@@ -100,6 +101,13 @@ class Session:
         self._stop.clear()
         self.events.emit(InstructorSaid(text.strip()))
         self._turn(lambda: self.agent.hear(text), f"doing {text.strip()[:80]!r}")
+        return self.events.since_last()
+
+    def perform(self, op: Op) -> list[Event]:
+        """The agent does the task ``op`` as if commanded (a bench pointing at what it means).
+        Raises RosieError if it cannot."""
+        self._stop.clear()
+        self._turn(lambda: self.agent.perform(op), f"doing {op.task}")
         return self.events.since_last()
 
     def _turn(self, act: Callable[[], None], doing: str) -> None:

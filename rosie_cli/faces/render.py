@@ -19,6 +19,7 @@ from rich.theme import Theme
 from rosie_cli.errors import FileProblem, InputError, RosieError
 from rosie_cli.events import (
     AgentSaid,
+    Anchored,
     Event,
     ExperimenterDid,
     ExperimenterFailed,
@@ -108,7 +109,7 @@ def event_style(event: Event) -> StyleName | None:
         return StyleName.EXPERIMENTER
     if isinstance(event, ExperimenterFailed | Rejected):
         return StyleName.ERROR
-    if isinstance(event, Learned | Searched):
+    if isinstance(event, Learned | Searched | Anchored):
         return StyleName.VERBOSE
     return None
 

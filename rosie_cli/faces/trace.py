@@ -11,6 +11,7 @@ from __future__ import annotations
 from rosie_cli.errors import InputError, RosieError
 from rosie_cli.events import (
     AgentSaid,
+    Anchored,
     Event,
     ExperimenterDid,
     ExperimenterFailed,
@@ -47,6 +48,8 @@ def line(event: Event, verbose: bool = False) -> str | None:
         return None
     if isinstance(event, Learned):
         return f"### learned {event.kind} rule {event.name}"
+    if isinstance(event, Anchored):
+        return f"### {event.text}"
     if isinstance(event, Searched):
         plan = f": {', '.join(event.plan)}" if event.plan else ""
         return f"### searched in {event.task}: {event.outcome} after {event.expanded} " \

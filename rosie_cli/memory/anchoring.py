@@ -13,9 +13,19 @@ filters compute them (ch. 5.2.2), never from the simulator's ground truth.
 
 from __future__ import annotations
 
+from collections import Counter
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
+from rosie_cli.memory.discrepancy import (
+    EXACT,
+    AnchorChannel,
+    AnchoringConstants,
+    AnchoringLevel,
+    Discrepancies,
+    Repair,
+    RepairEvent,
+)
 from rosie_cli.memory.facts import SELF, Fact
 from rosie_cli.memory.ontology import Affordance, Ontology
 from rosie_cli.memory.rooms import RoomContext
@@ -33,7 +43,9 @@ from rosie_cli.memory.working import BeliefEntity, EntityKind, Origin, WorkingMe
 from rosie_cli.world import geometry
 from rosie_cli.world.types import Box, Percept, PerceptFrame, RobotState
 
-LINE_OF_SIGHT_MISSING = 0.3
+LINE_OF_SIGHT_MISSING = EXACT.visible_missing
+#: the properties only a measurement reveals (ch. 5.4.1): ``weight(e, "312")``
+MEASURED = ("weight", "temperature")
 
 Sight = Callable[[Box], float]
 InView = Callable[[Box], bool]
@@ -41,23 +53,35 @@ InView = Callable[[Box], bool]
 
 @dataclass
 class AnchorReport:
-    """What one update changed: newly anchored handles, and handles found missing."""
+    """What one update changed: newly anchored handles, handles found missing, and the
+    discrepancies repaired."""
 
     new: list[str] = field(default_factory=list)
     missing: list[str] = field(default_factory=list)
+    repairs: list[RepairEvent] = field(default_factory=list)
 
 
 class Anchoring:
     def __init__(self, memory: WorkingMemory, ontology: Ontology,
-                 rooms: RoomContext | None = None) -> None:
+                 rooms: RoomContext | None = None,
+                 level: AnchoringLevel = AnchoringLevel.SEGMENTATION,
+                 constants: AnchoringConstants = EXACT,
+                 channel: AnchorChannel | None = None) -> None:
         self.memory = memory
         self.ontology = ontology
         self.rooms = rooms
         self.robot: RobotState | None = None
+        self.level = level
+        self.constants = constants
+        self.discrepancies = Discrepancies(memory, level, constants, channel)
+        #: repairs made, by kind (for the benches)
+        self.repairs: Counter[str] = Counter()
 
     def update(self, frame: PerceptFrame, line_of_sight: Sight, in_view: InView) -> AnchorReport:
         report = AnchorReport()
         self.robot = frame.robot
+        reconciled = self.discrepancies.reconcile(frame.time_s, frame.percepts)
+        report.repairs = reconciled.repairs
         if self.rooms is not None:
             self.rooms.enter(frame.robot.waypoint, frame.time_s)
         seen: set[str] = set()
@@ -66,7 +90,7 @@ class Anchoring:
         holding: dict[str, list[Fact]] = {}
         for f in self.memory.state().named("holding"):
             holding.setdefault(f.args[1], []).append(f)
-        for percept in sorted(frame.percepts, key=lambda p: p.id):
+        for percept in sorted(reconciled.percepts, key=lambda p: p.id):
             entity = self._anchor(percept, report)
             before = entity.box
             self._refresh(entity, percept, frame.time_s, holding.get(entity.handle, []))
@@ -76,10 +100,11 @@ class Anchoring:
         self._carry_contents(moved, seen)
         self._parts(frame.percepts)
         for entity in self.memory.physical():
-            if entity.handle not in seen:
+            if entity.handle not in seen and entity.handle not in reconciled.kept:
                 self._unseen(entity, line_of_sight, in_view, report)
         self._proprioception(frame.robot)
         self.recompute_spatial()
+        self.repairs.update(r.kind.value for r in report.repairs)
         return report
 
     # ---- anchors ------------------------------------------------------------------------
@@ -137,6 +162,7 @@ class Anchoring:
         self.memory.set_state(StateWord.CONFIRMED.value, entity.handle)
         self._held_by(entity, percept, held)
         self._contents(entity, percept)
+        self._measures(entity, percept)
 
     def _carry_contents(self, moved: dict[str, tuple[Box, Box]], seen: set[str]) -> None:
         """What is believed in a container that moved moved with it (a drawer slid shut with
@@ -196,7 +222,12 @@ class Anchoring:
             if not self.memory.has(StateWord.CONFIRMED.value, entity.handle):
                 self.memory.set_state(StateWord.NOT_CONFIRMED.value, entity.handle)
             return
-        if not (in_view(entity.box) and line_of_sight(entity.box) >= LINE_OF_SIGHT_MISSING):
+        if self.level < AnchoringLevel.PERMANENCE:
+            self._forget_measures(entity.handle)  # what it knew came with the percept
+        elif not (in_view(entity.box) and
+                  line_of_sight(entity.box) >= self.constants.visible_missing):
+            if self.constants.c_new > 0 and entity.anchor is not None:
+                report.repairs.append(RepairEvent(Repair.KEPT, entity.handle, None))
             return
         entity.box = None
         entity.told = None
@@ -206,6 +237,19 @@ class Anchoring:
             if f.args[1] == entity.handle:
                 self.memory.remove_fact(f)
         report.missing.append(entity.handle)
+
+    def _forget_measures(self, handle: str) -> None:
+        for name in MEASURED:
+            for f in self.memory.state().named_first(name, handle):
+                self.memory.remove_fact(f)
+
+    def _measures(self, entity: BeliefEntity, percept: Percept) -> None:
+        """What a measuring region shows of it: ``weight(e, 312)``, kept until measured
+        again."""
+        for name, value in percept.measures:
+            for f in self.memory.state().named_first(name, entity.handle):
+                self.memory.remove_fact(f)
+            self.memory.add_fact(Fact(name, (entity.handle, value)))
 
     def _proprioception(self, robot: RobotState) -> None:
         held = self.memory.by_anchor(robot.grabbed) if robot.grabbed else None
@@ -271,10 +315,13 @@ class Anchoring:
             if self.memory.has(Affordance.RECEPTACLE.value, b.handle) and \
                     geometry.is_in(a.box, b.box):
                 return Fact(SpatialRelation.IN.value, (a.handle, b.handle))
-        for b in placed:
-            if b is not a and b.box is not None and geometry.is_on(a.box, b.box):
-                return Fact(SpatialRelation.ON.value, (a.handle, b.handle))
-        return None
+        under = [b for b in placed
+                 if b is not a and b.box is not None and geometry.is_on(a.box, b.box)]
+        if not under:
+            return None
+        # the one it rests on directly: the highest top (a pad on the table, not the table)
+        best = max(under, key=lambda b: b.box.top if b.box is not None else 0.0)
+        return Fact(SpatialRelation.ON.value, (a.handle, best.handle))
 
 
 _STATE_WORDS = frozenset(w.value for w in StateWord)

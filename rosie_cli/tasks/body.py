@@ -11,6 +11,7 @@ from collections.abc import Callable
 from typing import Protocol
 
 from rosie_cli.memory.anchoring import LINE_OF_SIGHT_MISSING, Anchoring, AnchorReport
+from rosie_cli.memory.discrepancy import AnchorChannel, AnchoringLevel, Repair, RepairEvent
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.vocabulary import BLOCKS, StateWord
@@ -43,7 +44,16 @@ class Robot(Protocol):
 
 
 class Sensors(Protocol):
+    #: whether perception errs (its tracker's ids, segmentation and tracking errors)
+    noisy: bool
+
     def frame(self) -> PerceptFrame: ...
+
+    def move_anchor(self, percept_id: str, box: Box) -> None: ...
+
+    def change_anchor_id(self, new: str, old: str) -> None: ...
+
+    def merge_anchors(self, keep: str, others: tuple[str, ...]) -> None: ...
 
     def now_s(self) -> float: ...
 
@@ -68,10 +78,20 @@ class Body:
         self.describe_short: Callable[[str], str] | None = None
         #: what the robot last said aloud (taken by whoever reports it)
         self.said: str | None = None
+        #: the perception layer's anchoring operations (ch. 5.2.2), if it has them
+        self.channel: AnchorChannel | None = anchoring.discrepancies.channel
+        #: called with each discrepancy repaired (the agent shows it with :verbose)
+        self.on_repair: Callable[[RepairEvent], None] | None = None
+
+    def repaired(self, repair: RepairEvent) -> None:
+        if self.on_repair is not None:
+            self.on_repair(repair)
 
     def perceive(self) -> AnchorReport:
         frame = self.sensors.frame()
         report = self.anchoring.update(frame, self.sensors.line_of_sight, self.sensors.in_view)
+        for repair in report.repairs:
+            self.repaired(repair)
         if self.perceived is not None:
             self.perceived(frame.time_s)
         return report
@@ -183,13 +203,23 @@ class Body:
 
     def _placed(self, op: Op) -> None:
         """Action knowledge (ch. 5.4, agent A2): what it just put somewhere is there, even if
-        it cannot see it from here (it is confirmed; its exact pose comes with the next look)."""
+        it cannot see it from here (it is confirmed; its exact pose comes with the next look),
+        and perception is told where to expect it (move-anchor)."""
         destination = op.arg("arg2")
-        if destination is None or destination.value not in self.memory:
+        anchoring = self.anchoring
+        if destination is None or destination.value not in self.memory or \
+                anchoring.level < AnchoringLevel.ACTIONS:
             return
         handle = op.args[0].value
-        room = self.memory.entity(destination.value).room
-        self.memory.tell(handle, Fact(destination.relation, (handle, destination.value)), room)
+        placed, dest = self.memory.entity(handle), self.memory.entity(destination.value)
+        if self.channel is not None and placed.anchor is not None and placed.box is not None \
+                and dest.box is not None:
+            b, d = placed.box, dest.box
+            self.channel.move_anchor(placed.anchor, b.moved_to(d.x, d.y, d.top + b.height / 2))
+            self.anchoring.repairs[Repair.PLACED.value] += 1
+            self.repaired(RepairEvent(Repair.PLACED, handle, placed.anchor))
+        self.memory.tell(handle, Fact(destination.relation, (handle, destination.value)),
+                         dest.room)
 
     def _mapped(self, call: MotorCall | str) -> CommandResult:
         if isinstance(call, str):

@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 from typing import Protocol
 
 from rosie_cli.events import EventLog, Learned
+from rosie_cli.memory.discrepancy import AnchoringLevel
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.procedural import Rule, RuleStore
 from rosie_cli.memory.schema import Op
@@ -37,9 +38,18 @@ class AgentConfig:
     max_explanation_steps: int = 12
 
     @property
+    def anchoring(self) -> AnchoringLevel:
+        """What it knows about anchoring (Table 5.4): A1-A3 less than every other agent."""
+        return _ANCHORING.get(self.variant, AnchoringLevel.SEGMENTATION)
+
+    @property
     def procedural_subgoals(self) -> bool:
         """Whether a subtask that cannot be explained becomes a procedural subgoal (8.4.2)."""
         return self.variant is not AgentVariant.NO_SUBGOALS
+
+
+_ANCHORING = {AgentVariant.A1: AnchoringLevel.PERCEPTION, AgentVariant.A2: AnchoringLevel.ACTIONS,
+              AgentVariant.A3: AnchoringLevel.PERMANENCE}
 
 
 @dataclass

@@ -222,3 +222,26 @@ def segment_box_distance(a: Point2, b: Point2, box: Box) -> float:
         return 0.0
     ends = min(footprint_distance(a[0], a[1], box), footprint_distance(b[0], b[1], box))
     return min([ends] + [segment_point_distance(a, b, c) for c in corners])
+
+
+def overlap_fraction(a: Box, b: Box) -> float:
+    """The fraction of ``a``'s volume inside ``b`` (SVS's overlap filter, ch. 5.2.2, Table
+    5.1), from the boxes' axis-aligned bounds."""
+    (ax0, ay0, az0), (ax1, ay1, az1) = a.aabb()
+    (bx0, by0, bz0), (bx1, by1, bz1) = b.aabb()
+    volume = (ax1 - ax0) * (ay1 - ay0) * (az1 - az0)
+    if volume <= 0:
+        return 0.0
+    shared = (max(0.0, min(ax1, bx1) - max(ax0, bx0)) * max(0.0, min(ay1, by1) - max(ay0, by0))
+              * max(0.0, min(az1, bz1) - max(az0, bz0)))
+    return shared / volume
+
+
+def union(a: Box, b: Box) -> Box:
+    """The axis-aligned box around both (how a segmentation that merges two things sees
+    them)."""
+    (ax0, ay0, az0), (ax1, ay1, az1) = a.aabb()
+    (bx0, by0, bz0), (bx1, by1, bz1) = b.aabb()
+    x0, y0, z0 = min(ax0, bx0), min(ay0, by0), min(az0, bz0)
+    x1, y1, z1 = max(ax1, bx1), max(ay1, by1), max(az1, bz1)
+    return Box((x0 + x1) / 2, (y0 + y1) / 2, (z0 + z1) / 2, 0.0, x1 - x0, y1 - y0, z1 - z0)

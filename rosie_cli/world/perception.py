@@ -13,6 +13,7 @@ has no body in the ray world and the held object's body is parked, so neither bl
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 
@@ -20,7 +21,10 @@ from rosie_cli.world.clock import SimClock
 from rosie_cli.world.entities import Entity
 from rosie_cli.world.geometry import contains_point, sample_points
 from rosie_cli.world.liquids import contents, part_of
+from rosie_cli.world.measuring import measures
 from rosie_cli.world.scene import Scene
+from rosie_cli.world.spec import CameraSpec, PerceptionSpec
+from rosie_cli.world.tracking import Tracker
 from rosie_cli.world.types import Box, Percept, PerceptFrame, RobotState, ViewVolume
 
 CAMERA_HEIGHT = 1.25
@@ -76,19 +80,101 @@ def robot_state(scene: Scene) -> RobotState:
     )
 
 
-class Perception:
-    """The robot's camera and the percepts it produces."""
+def fixed_view(camera: CameraSpec) -> ViewVolume:
+    """The view volume of a camera fixed in the world, looking from ``at`` to ``look``."""
+    (x, y, z), (lx, ly, lz) = camera.at, camera.look
+    flat = math.hypot(lx - x, ly - y)
+    return ViewVolume(x, y, z, math.atan2(ly - y, lx - x), CAMERA_HFOV, CAMERA_VFOV,
+                      CAMERA_RANGE, math.atan2(lz - z, flat))
 
-    def __init__(self, scene: Scene, clock: SimClock) -> None:
+
+class Perception:
+    """The robot's camera (or the world's fixed one) and the percepts it produces.
+
+    With noisy perception a :class:`~rosie_cli.world.tracking.Tracker` turns what the camera
+    sees into percepts under ids of its own, with its segmentation and tracking errors; the
+    robot's commands name those ids (:meth:`world_id`). With ``attend`` (domain D3), only the
+    things on one thing of that category are in view at a time: the one the arm last used.
+    """
+
+    def __init__(self, scene: Scene, clock: SimClock, spec: PerceptionSpec | None = None,
+                 tracker: Tracker | None = None) -> None:
         self._scene = scene
         self._clock = clock
+        self.spec = spec or PerceptionSpec()
+        self.tracker = tracker
+        self.noisy = tracker is not None
+        self._fixed = fixed_view(self.spec.camera) if self.spec.camera is not None else None
+        attendable = sorted(i for i, e in scene.entities.items()
+                            if self.spec.attend is not None and e.category == self.spec.attend)
+        #: the one thing of the attended category whose contents are in view
+        self.attended: str | None = attendable[0] if attendable else None
 
     def view(self) -> ViewVolume:
+        if self._fixed is not None:
+            return self._fixed
         robot = self._scene.robot
         return ViewVolume(
             robot.x, robot.y, CAMERA_HEIGHT, robot.yaw,
             CAMERA_HFOV, CAMERA_VFOV, CAMERA_RANGE, CAMERA_PITCH,
         )
+
+    # ---- the perception layer's ids ---------------------------------------------------
+    def world_id(self, percept_id: str | None) -> str | None:
+        """The thing a percept id stands for, as the arm's controller grasps it (itself with
+        exact perception; None for a percept of nothing)."""
+        if self.tracker is None or percept_id is None:
+            return percept_id
+        return self.tracker.world_of(percept_id)
+
+    def percept_id(self, world_id: str | None) -> str | None:
+        """The id perception reports a thing under now (None if it has none)."""
+        if self.tracker is None or world_id is None:
+            return world_id
+        return self.tracker.track_of(world_id)
+
+    def move_anchor(self, percept_id: str, box: Box) -> None:
+        """The agent put that thing there (ch. 5.2.2: move-anchor)."""
+        if self.tracker is not None:
+            self.tracker.move_anchor(percept_id, box)
+
+    def change_anchor_id(self, new: str, old: str) -> None:
+        """That percept is the anchor ``old`` (change-anchor-id)."""
+        if self.tracker is not None:
+            self.tracker.change_anchor_id(new, old)
+
+    def merge_anchors(self, keep: str, others: tuple[str, ...]) -> None:
+        """Those percepts are parts of ``keep`` (merge-anchors)."""
+        if self.tracker is not None:
+            self.tracker.merge_anchors(keep, others)
+
+    def attend_to(self, world_id: str) -> None:
+        """The arm used this thing (or what stands on one): that one of the attended category
+        is the one in view now."""
+        if self.spec.attend is None or world_id not in self._scene.entities:
+            return
+        box = self._scene.entities[world_id].box
+        under = self._attendable_under(box)
+        if self._scene.entities[world_id].category == self.spec.attend:
+            self.attended = world_id
+        elif under is not None:
+            self.attended = under
+
+    def _attendable_under(self, box: Box) -> str | None:
+        """The thing of the attended category whose footprint holds the box's centre."""
+        for i, e in sorted(self._scene.entities.items()):
+            if e.category == self.spec.attend and contains_point(
+                    Box(e.box.x, e.box.y, box.z, e.box.yaw, e.box.length, e.box.width, 10.0),
+                    (box.x, box.y, box.z)) and box.z >= e.box.bottom:
+                return i
+        return None
+
+    def _attended_away(self, entity: Entity) -> bool:
+        """It stands on a thing of the attended category other than the one in view."""
+        if self.spec.attend is None or entity.category == self.spec.attend:
+            return False
+        under = self._attendable_under(entity.box)
+        return under is not None and under != self.attended
 
     def now_s(self) -> float:
         """The simulated time (the robot's own clock, not a percept)."""
@@ -101,17 +187,21 @@ class Perception:
     def frame(self) -> PerceptFrame:
         """One perceptual update: the robot, the view volume and everything visible now."""
         view = self.view()
-        visible = self._visible(self._candidates(view), view)
+        seen = self._visible(self._candidates(view), view)
         held = self._scene.robot.held
         if held is not None:
-            visible.add(held)
-        percepts = tuple(self._percept(self._scene.entities[i]) for i in sorted(visible))
-        return PerceptFrame(self._clock.now_s, robot_state(self._scene), view, percepts)
+            seen[held] = 1.0
+        percepts = tuple(self._percept(self._scene.entities[i]) for i in sorted(seen))
+        robot = robot_state(self._scene)
+        if self.tracker is not None:
+            percepts = self.tracker.update(self._clock.now_s, percepts, seen, held)
+            robot = replace(robot, grabbed=self.percept_id(held))
+        return PerceptFrame(self._clock.now_s, robot, view, percepts)
 
     def visible_ids(self) -> set[str]:
-        """Ids of the entities perception would report now."""
+        """Ids of the entities perception would report now (world ids)."""
         view = self.view()
-        visible = self._visible(self._candidates(view), view)
+        visible = set(self._visible(self._candidates(view), view))
         if self._scene.robot.held is not None:
             visible.add(self._scene.robot.held)
         return visible
@@ -121,7 +211,8 @@ class Perception:
         if entity_id == self._scene.robot.held:
             return True
         entity = self._scene.entities.get(entity_id)
-        if entity is None or self._scene.robot_room() not in self._scene.rooms_of(entity_id):
+        if entity is None or self._scene.robot_room() not in self._scene.rooms_of(entity_id) \
+                or self._attended_away(entity):
             return False
         return entity_id in self._visible([entity], self.view())
 
@@ -140,7 +231,13 @@ class Perception:
         return clear / len(points)
 
     def in_view(self, box: Box) -> bool:
-        """Whether the box centre lies in the view volume (occlusion ignored)."""
+        """Whether the box centre lies in the view volume (occlusion ignored), and not on a
+        thing of the attended category other than the one in view."""
+        if self.spec.attend is not None:
+            under = self._attendable_under(box)
+            if under is not None and under != self.attended and \
+                    box.bottom >= self._scene.entities[under].box.top - 0.005:
+                return False
         return self.view().contains(box.x, box.y, box.z)
 
     # ------------------------------------------------------------------ internals
@@ -152,9 +249,10 @@ class Perception:
         others = [e for i, e in scene.entities.items() if i != scene.robot.held]
         near = may_be_in_view([e.visual_box() for e in others], view)
         return [e for e, kept in zip(others, near, strict=True)
-                if kept and room in scene.rooms_of(e.id)]
+                if kept and room in scene.rooms_of(e.id) and not self._attended_away(e)]
 
-    def _visible(self, candidates: list[Entity], view: ViewVolume) -> set[str]:
+    def _visible(self, candidates: list[Entity], view: ViewVolume) -> dict[str, float]:
+        """What is seen, with the fraction of its rays in view that reach it."""
         camera = (view.x, view.y, view.z)
         ends: list[tuple[float, float, float]] = []
         owners: list[str] = []
@@ -173,7 +271,7 @@ class Perception:
             if hit.entity is None or hit.entity == owner or \
                     self._scene.holder_of(hit.entity) == owner:
                 reached[owner] = reached.get(owner, 0) + 1
-        return {owner for owner, count in reached.items()
+        return {owner: count / cast[owner] for owner, count in reached.items()
                 if count >= max(1, math.ceil(VISIBLE_FRACTION * cast[owner] - 1e-9))}
 
     def _room(self, entity_id: str) -> str | None:
@@ -195,4 +293,5 @@ class Perception:
             held_by=self._scene.holder_of(entity.id),
             contents=contents(entity),
             part_of=part_of(self._scene, entity),
+            measures=measures(self._scene, entity),
         )

@@ -5,9 +5,11 @@ perception, clock and experimenter.
 from __future__ import annotations
 
 import random
+from dataclasses import replace
 from pathlib import Path
 from types import TracebackType
 
+from rosie_cli.world.arm import TrackedRobot
 from rosie_cli.world.building import known_map, with_default_region
 from rosie_cli.world.catalogue import PhysicalKind, default_catalogue
 from rosie_cli.world.clock import SimClock
@@ -19,8 +21,9 @@ from rosie_cli.world.perception import Perception
 from rosie_cli.world.robot import RobotController
 from rosie_cli.world.scene import Scene
 from rosie_cli.world.social import quoted
-from rosie_cli.world.spec import WorldSpec
+from rosie_cli.world.spec import PerceptionModel, WorldSpec
 from rosie_cli.world.timers import start_timers
+from rosie_cli.world.tracking import Tracker
 from rosie_cli.world.types import KnownMap
 
 _RESTING_KINDS = frozenset({PhysicalKind.OBJECT, PhysicalKind.OBSTACLE, PhysicalKind.ACTIVATABLE})
@@ -29,26 +32,36 @@ _RESTING_KINDS = frozenset({PhysicalKind.OBJECT, PhysicalKind.OBSTACLE, Physical
 class Simulation:
     """A loaded world with its robot, perception, clock and experimenter."""
 
-    def __init__(self, spec: WorldSpec, *, seed: int = 0) -> None:
+    def __init__(self, spec: WorldSpec, *, seed: int = 0,
+                 perception: PerceptionModel | None = None) -> None:
         spec = with_default_region(spec)
+        if perception is not None:
+            spec = replace(spec, perception=replace(spec.perception, model=perception))
         self.spec = spec
         self._known_map = known_map(spec)
         self.seed = seed
         self.rng = random.Random(seed)
         self.clock = SimClock()
         self.scene = Scene(spec, default_catalogue())
-        self.perception = Perception(self.scene, self.clock)
-        self.robot = RobotController(self.scene, self.perception, self.clock)
+        noisy = spec.perception.model is PerceptionModel.NOISY
+        #: the noisy perception layer's tracker (its own generator, drawn from the seed)
+        self.tracker = Tracker(random.Random(f"perception:{seed}")) if noisy else None
+        self.perception = Perception(self.scene, self.clock, spec.perception, self.tracker)
+        self.controller = RobotController(self.scene, self.perception, self.clock)
+        self.robot: RobotController | TrackedRobot = self.controller
+        if noisy or spec.perception.attend is not None:
+            self.robot = TrackedRobot(self.controller, self.perception)
         self._experimenter = Experimenter(self.scene, self.clock)
         start_timers(self.clock, self.scene.entities.values())
 
     @classmethod
-    def load(cls, source: str | Path | None = None, *, seed: int = 0) -> Simulation:
+    def load(cls, source: str | Path | None = None, *, seed: int = 0,
+             perception: PerceptionModel | None = None) -> Simulation:
         """None -> the built-in world 'kitchen'; a bare name -> built-in
         ``rosie_cli/world/data/<name>.world``; otherwise a path: ``.info`` -> the original
         Rosie format (with an optional ``.names`` sidecar), anything else -> native format.
         Raises WorldFileError."""
-        return cls(load_world_spec(source), seed=seed)
+        return cls(load_world_spec(source), seed=seed, perception=perception)
 
     def known_map(self) -> KnownMap:
         """The building's map the robot is given (regions and passages; no objects)."""

@@ -133,6 +133,35 @@ class ObjectSpec:
     line: int | None = field(default=None, compare=False)
 
 
+class PerceptionModel(StrEnum):
+    """How perception reports what the camera sees (ch. 5.2): ``exact`` reports each seen
+    thing as itself, under its world id; ``noisy`` runs a bottom-up tracker with seeded
+    segmentation and tracking errors (E1-E5), under ids of its own."""
+
+    EXACT = "exact"
+    NOISY = "noisy"
+
+
+@dataclass(frozen=True)
+class CameraSpec:
+    """A camera fixed in the world (the tabletop's Kinect), looking from ``at`` to ``look``;
+    without one, the camera is the robot's own."""
+
+    at: tuple[float, float, float]
+    look: tuple[float, float, float]
+
+
+@dataclass(frozen=True)
+class PerceptionSpec:
+    """A world's perception: its model, a fixed camera, and ``attend``: a category of which
+    only one thing's contents are in view at a time (the bins of domain D3, ch. 5.4.1)."""
+
+    model: PerceptionModel = PerceptionModel.EXACT
+    camera: CameraSpec | None = None
+    attend: str | None = None
+    line: int | None = field(default=None, compare=False)
+
+
 @dataclass(frozen=True)
 class WorldSpec:
     """A whole world: where it came from, its rooms, connections, walls, robot and objects."""
@@ -144,6 +173,7 @@ class WorldSpec:
     edges: tuple[EdgeSpec, ...] = ()
     walls: tuple[WallSpec, ...] = ()
     objects: tuple[ObjectSpec, ...] = field(default_factory=tuple)
+    perception: PerceptionSpec = field(default_factory=PerceptionSpec)
 
     def room(self, room_id: str) -> RoomSpec | None:
         for room in self.rooms:

@@ -132,7 +132,9 @@ class CommandResult:
 class Percept:
     """One entity as perception reports it now (only entities currently seen are reported).
 
-    ``id`` is the tracker's identifier, stable over time (it is the world id, e.g. ``fork1``).
+    ``id`` is the tracker's identifier: with exact perception the world id (``fork1``), stable
+    over time; with noisy perception the tracker's own (``p12``), which it may lose, swap,
+    merge or split (ch. 5.2).
     ``category`` is the most specific category word (``fork``, ``fridge``, ``chef``...).
     ``states`` holds perceivable state words among: ``open``, ``closed``, ``activated``,
     ``not-activated``. ``modifiers`` holds other adjectives from the world file (``firey``).
@@ -153,6 +155,9 @@ class Percept:
     contents: str | None = None
     #: the tracker id of the thing it is a part of (a water cooler's button: the cooler)
     part_of: str | None = None
+    #: what a measuring region shows of it while it rests there (``("weight", "312")`` on
+    #: the scale, ch. 5.4.1): properties nothing else reveals
+    measures: tuple[tuple[str, str], ...] = ()
 
 
 @dataclass(frozen=True)

@@ -12,13 +12,14 @@ from rosie_cli.tasks.innate import (
     movement,
     perception,
     steering,
+    superlatives,
 )
 from rosie_cli.tasks.innate.base import MOTOR_PREFIX, AgentVariant, InnateTask
 
 INNATE_TASKS: tuple[InnateTask, ...] = (
     *manipulation.TASKS, *movement.TASKS, *steering.TASKS, *perception.TASKS, *finding.TASKS,
     *communication.TASKS, *mental.TASKS, *liquids.TASKS,
-    *locking.TASKS,
+    *locking.TASKS, *superlatives.TASKS,
 )
 
 BY_HANDLE: dict[str, InnateTask] = {t.handle: t for t in INNATE_TASKS}

@@ -44,6 +44,13 @@ class AgentVariant(StrEnum):
     STRICT = "strict"
     BUTTON_MODEL = "button-model"
     NO_SUBGOALS = "no-subgoals"
+    #: the anchoring experiment's agents (ch. 5.4, Table 5.4): the normal agent's innate
+    #: knowledge, with perception only (A1), + action knowledge (A2), + object permanence (A3),
+    #: + segmentation reasoning (A4, what every other agent has)
+    A1 = "A1"
+    A2 = "A2"
+    A3 = "A3"
+    A4 = "A4"
 
 
 @dataclass(frozen=True)

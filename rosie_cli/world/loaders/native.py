@@ -20,10 +20,13 @@ from rosie_cli.world.loaders.toml_text import TableLines, read_toml, shown, with
 from rosie_cli.world.spec import (
     DEFAULT_WALL_HEIGHT,
     DEFAULT_WALL_THICKNESS,
+    CameraSpec,
     EdgeKind,
     EdgeSpec,
     ObjectSpec,
     ObjectState,
+    PerceptionModel,
+    PerceptionSpec,
     RobotSpec,
     RoomSpec,
     WallSpec,
@@ -32,7 +35,9 @@ from rosie_cli.world.spec import (
 from rosie_cli.world.types import Box
 
 FORMAT_VERSION = 1
-_TOP_KEYS = {"format", "name", "robot", "rooms", "edges", "walls", "objects"}
+_TOP_KEYS = {"format", "name", "robot", "rooms", "edges", "walls", "objects", "perception"}
+_PERCEPTION_KEYS = {"model", "camera", "attend"}
+_CAMERA_KEYS = {"at", "look"}
 _ROBOT_KEYS = {"at", "rot"}
 _ROOM_KEYS = {"id", "name", "center", "size"}
 _EDGE_KEYS = {"rooms", "kind", "at", "rot", "width", "open"}
@@ -139,8 +144,36 @@ def parse_native(
                        catalogue or default_catalogue())
     world_name = reader.text(data["name"], "name") if "name" in data else name
     spec = WorldSpec(world_name, path, _robot(reader, data.get("robot")), rooms, edges,
-                     tuple(walls), objects)
+                     tuple(walls), objects, _perception(reader, data.get("perception")))
     return with_lines(spec, reader.lines, data)
+
+
+def _perception(reader: _Reader, value: Any) -> PerceptionSpec:
+    """``[perception]``: its model (exact or noisy), a fixed camera, a category attended one
+    at a time."""
+    if value is None:
+        return PerceptionSpec()
+    table = reader.table(value, "perception", _PERCEPTION_KEYS)
+    model = PerceptionModel.EXACT
+    if "model" in table:
+        word = reader.text(table["model"], "perception.model")
+        if word not in {m.value for m in PerceptionModel}:
+            raise reader.error("perception.model",
+                               f"expected \"exact\" or \"noisy\", got {shown(word)}")
+        model = PerceptionModel(word)
+    camera = None
+    if "camera" in table:
+        cam = reader.table(table["camera"], "perception.camera", _CAMERA_KEYS)
+        if "at" not in cam or "look" not in cam:
+            raise reader.error("perception.camera", "a camera needs both `at` and `look`")
+        at = reader.vector(cam["at"], "perception.camera.at", (3,), "[x, y, z]")
+        look = reader.vector(cam["look"], "perception.camera.look", (3,), "[x, y, z]")
+        if at == look:
+            raise reader.error("perception.camera.look", "the camera must look somewhere "
+                               "other than where it is")
+        camera = CameraSpec((at[0], at[1], at[2]), (look[0], look[1], look[2]))
+    attend = reader.text(table["attend"], "perception.attend") if "attend" in table else None
+    return PerceptionSpec(model, camera, attend, reader.lines.line("perception"))
 
 
 def _unique(reader: _Reader, ids: list[str], where: str) -> None:
