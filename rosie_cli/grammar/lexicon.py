@@ -29,6 +29,8 @@ class WordClass(StrEnum):
     KIND = "kinds"
     COLOR = "colors"
     MODIFIER = "modifiers"
+    #: "the heaviest block" (only after "the"); what each means is :attr:`Lexicon.superlatives`
+    SUPERLATIVE = "superlatives"
     STATE = "states"
     SWITCH_STATE = "switch_states"
     RELATION = "relations"
@@ -66,7 +68,13 @@ class Table(StrEnum):
     #: the nouns of substances and other kinds named without a determiner ("with water",
     #: "contains milk"): a constant in a goal or an argument, not an entity
     MASS_NOUNS = "mass_nouns"
+    #: a superlative's canonical word -> "PROPERTY max" or "PROPERTY min" (see
+    #: :attr:`Lexicon.superlatives`)
+    SUPERLATIVE_MEANINGS = "superlative_meanings"
 
+
+#: the ends of a property a superlative picks: the most of it, the least
+EXTREMES = ("max", "min")
 
 # Word classes that become grammar terminals (pronouns are literal words in the grammar).
 TERMINAL_CLASSES = tuple(c for c in WordClass if c is not WordClass.PRONOUN)
@@ -95,7 +103,11 @@ class Lexicon:
                                               data.get("irregular_plurals", {})),
                                    **data.get("mass_nouns", {})}
         tables = {t: dict(data.get(t.value, {})) for t in Table}
-        return cls.build(classes, tables)
+        lexicon = cls.build(classes, tables)
+        missing = set(classes[WordClass.SUPERLATIVE].values()) - set(lexicon.superlatives)
+        if missing:
+            raise ValueError(f"superlatives with no meaning: {sorted(missing)}")
+        return lexicon
 
     @classmethod
     def build(cls, classes: Mapping[WordClass, Mapping[str, str]],
@@ -108,6 +120,19 @@ class Lexicon:
     @property
     def phrasal_verbs(self) -> Mapping[str, str]:
         return self.tables[Table.PHRASAL]
+
+    @property
+    def superlatives(self) -> Mapping[str, tuple[str, str]]:
+        """What each superlative means, by its canonical word: the property and which end of
+        it (``"max"`` or ``"min"``): ``heaviest`` is ``("weight", "max")``."""
+        out: dict[str, tuple[str, str]] = {}
+        for word, meaning in self.tables[Table.SUPERLATIVE_MEANINGS].items():
+            prop, _, extreme = meaning.partition(" ")
+            if not prop or extreme not in EXTREMES:
+                raise ValueError(f'superlative {word!r}: expected "PROPERTY max" or '
+                                 f'"PROPERTY min", not {meaning!r}')
+            out[word] = (prop, extreme)
+        return MappingProxyType(out)
 
     def with_names(self, names: Mapping[str, str]) -> Lexicon:
         """A lexicon that also knows these proper names (word -> name handle), and their

@@ -47,11 +47,15 @@ class NounPhrase:
     text: str = ""
     #: the owner in ``the storage location of the ketchup`` (an edge of semantic memory)
     of: NounPhrase | None = None
+    #: ``the heaviest block``: the canonical superlative word (``heaviest``), the one the rest
+    #: of the description fits with the most or the least of a property
+    #: (``Lexicon.superlatives`` says which); only with the determiner ``the``
+    superlative: str | None = None
 
     def describe(self) -> str:
-        return self.text or " ".join(
-            w for w in (self.determiner.value, *self.adjectives, self.head or self.name or "") if w
-        )
+        words = (self.determiner.value, self.superlative or "", *self.adjectives,
+                 self.head or self.name or "")
+        return self.text or " ".join(w for w in words if w)
 
 
 @dataclass(frozen=True)

@@ -307,16 +307,29 @@ class MessageBuilder(RepeatBuilder, ModifierBuilder, BlockBuilder):
     # ---- referring expressions ----------------------------------------------------------
     def described_np(self, meta: Meta, children: list[Any]) -> NounPhrase:
         det, *middle = children
+        return self._described(meta, _DETERMINERS[self._word(WordClass.DET, det)], middle)
+
+    def superlative_np(self, meta: Meta, children: list[Any]) -> NounPhrase:
+        """``the heaviest red block``: a description with a superlative (ch. 5.4)."""
+        superlative, *middle = children
+        return self._described(meta, Determiner.THE, middle,
+                               self._word(WordClass.SUPERLATIVE, superlative))
+
+    def _described(self, meta: Meta, determiner: Determiner, middle: list[Any],
+                   superlative: str | None = None) -> NounPhrase:
+        """The noun phrase of a determiner and ``middle``: adjectives, the noun, then the
+        optional restriction and owner."""
         owner = middle.pop() if middle and isinstance(middle[-1], _Of) else None
         restriction = middle.pop() if middle and isinstance(middle[-1], RelationPhrase) else None
         noun = middle.pop()
         return NounPhrase(
-            _DETERMINERS[self._word(WordClass.DET, det)],
+            determiner,
             head=self._word(WordClass.NOUN, noun),
             adjectives=tuple(middle),
             restriction=restriction,
             text=self._text(meta),
             of=owner.np if owner is not None else None,
+            superlative=superlative,
         )
 
     def kind_np(self, meta: Meta, children: list[Any]) -> NounPhrase:
