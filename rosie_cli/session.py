@@ -29,6 +29,7 @@ from rosie_cli.memory.schema import Op
 from rosie_cli.tasks.runtime import AgentConfig
 from rosie_cli.tasks.tcn import TaskConceptNetwork
 from rosie_cli.world.simulation import Simulation
+from rosie_cli.world.spec import PerceptionModel
 
 P = ParamSpec("P")
 T = TypeVar("T")
@@ -68,6 +69,8 @@ class SessionConfig:
     knowledge: Path | None = None
     seed: int = 0
     agent: AgentConfig = field(default_factory=AgentConfig)
+    #: the perception model (None: the world's own)
+    perception: PerceptionModel | None = None
 
 
 class Session:
@@ -78,7 +81,8 @@ class Session:
         self.started = time.perf_counter()
         self.events = EventLog()
         self._stop = threading.Event()
-        self.sim = Simulation.load(self.config.world, seed=self.config.seed)
+        self.sim = Simulation.load(self.config.world, seed=self.config.seed,
+                                   perception=self.config.perception)
         #: the experimenter's changes cued on the agent's tasks, made while it works
         self.cues = Cues(self.sim.experiment, self.events.emit)
         self.events.listeners.append(self.cues.heard)

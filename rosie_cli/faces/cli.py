@@ -33,11 +33,14 @@ SUBCOMMANDS = ("run", "dump", "diff", "bench")
 
 #: The agent variants (``AgentVariant`` of tasks/innate/base.py; tests/faces check they
 #: agree), named here so that ``--help`` needs no import of the agent.
-AGENTS = ("normal", "strict", "button-model", "no-subgoals")
+AGENTS = ("normal", "strict", "button-model", "no-subgoals", "A1", "A2", "A3", "A4")
 AGENT_HELP = ("normal: innate preconditions need things confirmed (ch. 7.5; agent 2 of "
               "ch. 8.4.2); strict: also visible and reachable (ch. 7.5); button-model: also "
               "knows what the water cooler's button does (ch. 8.4.2, agent 1); no-subgoals: a "
-              "subtask it cannot explain is not learned as a procedural subgoal (agent 3)")
+              "subtask it cannot explain is not learned as a procedural subgoal (agent 3); "
+              "A1-A4: the anchoring agents of ch. 5.4 (perception only; + action knowledge; "
+              "+ object "
+              "permanence; + segmentation reasoning = every other agent)")
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -64,15 +67,20 @@ def _session_options(parser: argparse.ArgumentParser) -> None:
                         "saved at the end")
     parser.add_argument("--seed", type=int, default=0, help="seed of every random choice")
     parser.add_argument("--agent", choices=AGENTS, default="normal", help=AGENT_HELP)
+    parser.add_argument("--perception", choices=("exact", "noisy"), default=None,
+                        help="exact: every thing seen as itself; noisy: a tracker with "
+                        "segmentation and tracking errors (ch. 5.2); default: the world's")
 
 
 def _session(ns: argparse.Namespace) -> Session:
     from rosie_cli.session import Session, SessionConfig
     from rosie_cli.tasks.innate.base import AgentVariant
     from rosie_cli.tasks.runtime import AgentConfig
+    from rosie_cli.world.spec import PerceptionModel
 
     config = SessionConfig(ns.world, ns.knowledge, ns.seed,
-                           AgentConfig(variant=AgentVariant(ns.agent)))
+                           AgentConfig(variant=AgentVariant(ns.agent)),
+                           PerceptionModel(ns.perception) if ns.perception else None)
     return Session(config)
 
 
@@ -267,6 +275,13 @@ def _bench_parser() -> argparse.ArgumentParser:
         "learned hierarchy. In progress: the training does not complete yet, and each problem "
         "met is printed.")
     _seed_and_report(guard)
+    anchoring = experiments.add_parser(
+        "anchoring", help="ch. 5.4: agents A1-A4 in the tabletop domains D1-D4 under noisy "
+        "perception (Fig. 5.5; in progress)",
+        description="Two superlative requests with five random moves between, four runs "
+        "per agent and domain; print the moves the second request took (over 30: a failure) "
+        "and the perception time per update.")
+    _seed_and_report(anchoring)
     return parser
 
 
@@ -282,6 +297,10 @@ def _bench(argv: list[str]) -> int:
     from rosie_cli.faces.render import make_console
     from rosie_cli.tasks.innate.base import AgentVariant
 
+    if ns.experiment == "anchoring":
+        from rosie_cli.faces.anchoring_report import bench_anchoring
+        bench_anchoring(ns.seed, ns.report, out=make_console(sys.stdout))
+        return 0
     if ns.experiment == "guard":
         from rosie_cli.faces.guard_report import bench_guard
         return 0 if bench_guard(ns.seed, ns.report, out=make_console(sys.stdout)) else 1

@@ -26,6 +26,7 @@ from rosie_cli.interaction.endings import end_args
 from rosie_cli.interaction.mental_args import recall_args, remember_args
 from rosie_cli.interaction.presence import PRESENT, is_room, nobody_in, present
 from rosie_cli.interaction.reference import Referent
+from rosie_cli.interaction.superlatives import superlative_task
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.ontology import Affordance
 from rosie_cli.memory.schema import Arg, Op
@@ -116,6 +117,8 @@ class Grounder:
         if verb in _NOT_TASKS:
             raise InputError(f'I don\'t know how to "{verb}" something.',
                              hint=f'Did you mean "{_NOT_TASKS[verb]}"?', text=command.text)
+        if command.object is not None and command.object.superlative is not None:
+            return superlative_task(self, command, bound)
         innate = BY_WORD.get(verb)
         handle = innate.handle if innate else f"{verb}1"
         bound.transient = bound.transient or verb in _MENTAL_WORDS

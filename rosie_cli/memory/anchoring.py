@@ -102,6 +102,8 @@ class Anchoring:
         for entity in self.memory.physical():
             if entity.handle not in seen and entity.handle not in reconciled.kept:
                 self._unseen(entity, line_of_sight, in_view, report)
+        if self.level < AnchoringLevel.PERMANENCE:
+            self._forget_lost(report.missing)
         self._proprioception(frame.robot)
         self.recompute_spatial()
         self.repairs.update(r.kind.value for r in report.repairs)
@@ -237,6 +239,16 @@ class Anchoring:
             if f.args[1] == entity.handle:
                 self.memory.remove_fact(f)
         report.missing.append(entity.handle)
+
+    def _forget_lost(self, lost: list[str]) -> None:
+        """Without object permanence (A1, A2) the belief world is what perception reports: what
+        it no longer reports is gone from it, unless a task is using it."""
+        if not lost:
+            return
+        used = self.rooms.keep() if self.rooms is not None else set()
+        for handle in lost:
+            if handle not in used and handle in self.memory:
+                self.memory.remove_entity(handle)
 
     def _forget_measures(self, handle: str) -> None:
         for name in MEASURED:

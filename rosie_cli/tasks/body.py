@@ -7,6 +7,7 @@ world. It never looks at the simulator's ground truth.
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 from typing import Protocol
 
@@ -80,6 +81,9 @@ class Body:
         self.said: str | None = None
         #: the perception layer's anchoring operations (ch. 5.2.2), if it has them
         self.channel: AnchorChannel | None = anchoring.discrepancies.channel
+        #: wall time spent on perceptual updates and anchoring, and how many (for benches)
+        self.perception_s = 0.0
+        self.updates = 0
         #: called with each discrepancy repaired (the agent shows it with :verbose)
         self.on_repair: Callable[[RepairEvent], None] | None = None
 
@@ -88,8 +92,11 @@ class Body:
             self.on_repair(repair)
 
     def perceive(self) -> AnchorReport:
+        started = time.perf_counter()
         frame = self.sensors.frame()
         report = self.anchoring.update(frame, self.sensors.line_of_sight, self.sensors.in_view)
+        self.perception_s += time.perf_counter() - started
+        self.updates += 1
         for repair in report.repairs:
             self.repaired(repair)
         if self.perceived is not None:

@@ -9,6 +9,7 @@ turns the camera to the bin it used, when only one bin is in view at a time (D3)
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import replace
 
 from rosie_cli.world.perception import Perception
@@ -20,6 +21,11 @@ class TrackedRobot:
     def __init__(self, controller: RobotController, perception: Perception) -> None:
         self._controller = controller
         self._perception = perception
+        #: arm moves done (things put down) and tried (grasps and put-downs), for the benches
+        self.moves = 0
+        self.attempts = 0
+        #: called after each grasp or put-down (a bench stops a run that takes too many)
+        self.on_hand: Callable[[], None] | None = None
 
     def state(self) -> RobotState:
         state = self._controller.state()
@@ -38,11 +44,17 @@ class TrackedRobot:
                                  f"nothing is there to reach for ({missing})")
         if command is MotorCommand.PICK_UP and world is not None:
             self._perception.attend_to(world)  # it looks where it reaches
+        elif command is MotorCommand.PUT_DOWN and to is not None:
+            self._perception.attend_to(to)
         result = self._controller.execute(
             command, world, relation=relation, destination=to, degrees=degrees, x=x, y=y,
             distance=distance, box=box, elsewhere=elsewhere, text=text, seconds=seconds)
-        if result.command is MotorCommand.PUT_DOWN and result.ok and to is not None:
-            self._perception.attend_to(to)
+        if result.command is MotorCommand.PUT_DOWN and result.ok:
+            self.moves += 1
+        if result.command in (MotorCommand.PICK_UP, MotorCommand.PUT_DOWN):
+            self.attempts += 1
+            if self.on_hand is not None:
+                self.on_hand()
         if result.blocker is not None:
             result = replace(result, blocker=self._perception.percept_id(result.blocker))
         return result

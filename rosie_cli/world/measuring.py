@@ -26,3 +26,21 @@ def measures(scene: Scene, entity: Entity) -> tuple[tuple[str, str], ...]:
                 is_on(entity.box, region.box):
             out.append((measured, entity.properties[measured]))
     return tuple(sorted(out))
+
+
+#: regions that take a pile: a thing put on one that is taken goes on top of what is there (the
+#: bins, fewer than the blocks, ch. 5.4.1)
+PILE_REGIONS = frozenset({"bin"})
+
+
+def pile_top(scene: Scene, region: Entity) -> Entity:
+    """What is on top of the pile on the region (the region itself if nothing is)."""
+    top, seen = region, {region.id}
+    while True:
+        above = next((e for i, e in sorted(scene.entities.items())
+                      if i not in seen and i != scene.robot.held and is_on(e.box, top.box)),
+                     None)
+        if above is None:
+            return top
+        seen.add(above.id)
+        top = above

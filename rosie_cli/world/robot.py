@@ -40,6 +40,7 @@ from rosie_cli.world.handling import (
     set_open,
     slide_blocker,
 )
+from rosie_cli.world.measuring import PILE_REGIONS, pile_top
 from rosie_cli.world.navigation import Navigator
 from rosie_cli.world.perception import Perception, robot_state
 from rosie_cli.world.scene import Scene
@@ -274,6 +275,10 @@ class RobotController:
                 spot, moved = self._step_to_free_spot(entity, relation, dest, toward, hidden_ok)
             if spot is not None:
                 break
+        if spot is None and relation is Relation.ON and dest.category in PILE_REGIONS:
+            top = pile_top(self._scene, dest)  # a bin that is taken: on top of its pile
+            if top is not dest:
+                return self._put_at(entity, relation, top)
         if spot is None:
             detail = f"no free spot {relation} {dest.id} within reach"
             return failed(command, Failure.NO_ROOM, detail)

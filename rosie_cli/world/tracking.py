@@ -88,11 +88,23 @@ class Tracker:
         self._false: dict[str, tuple[Percept, int]] = {}  # false track -> (percept, updates left)
         self._joined: set[str] = set()  # told they are one: not split again until moved
         self._count = 0
+        self._retired: dict[str, Track] = {}
+        #: where each thing was at the last update (the arm reaches for what is still there)
+        self._boxes: dict[str, Box] = {}
+
+    def _where(self, world: str, box: Box) -> bool:
+        now = self._boxes.get(world)
+        return now is not None and _near(now, box, self.rates.track_distance)
 
     # ---- what the arm's controller and the agent ask --------------------------------
     def world_of(self, track_id: str) -> str | None:
-        track = self._tracks.get(track_id)
-        return track.world if track is not None else None
+        """What a percept id is of: the arm reaching where the track was last seen finds the
+        thing if it is still there."""
+        track = self._tracks.get(track_id) or self._retired.get(track_id)
+        if track is None or track.world is None:
+            return None
+        return track.world if track_id in self._tracks or \
+            self._where(track.world, track.box) else None
 
     def track_of(self, world_id: str | None) -> str | None:
         return self._whole.get(world_id) if world_id is not None else None
@@ -108,6 +120,7 @@ class Tracker:
         track = self._tracks.pop(new, None)
         if track is None:
             return
+        self._retired.pop(old, None)
         stale = self._tracks.pop(old, None)
         if stale is not None and stale.world is not None and self._whole.get(stale.world) == old:
             del self._whole[stale.world]
@@ -137,6 +150,7 @@ class Tracker:
                held: str | None) -> tuple[Percept, ...]:
         """The percepts of one update under the tracker's ids, with its errors."""
         by_id = {p.id: p for p in percepts}
+        self._boxes.update((p.id, p.box) for p in percepts)
         below = self._below(percepts)
         stacked = {i for i, under in below.items() if _block(by_id.get(under))} | \
             {under for under in below.values() if _block(by_id.get(under))}
@@ -270,7 +284,7 @@ class Tracker:
                 self._split.pop(world, None)
         live = set(self._whole.values()) | set(self._split.values()) | set(self._false)
         for track_id in [t for t in self._tracks if t not in live]:
-            del self._tracks[track_id]
+            self._retired[track_id] = self._tracks.pop(track_id)
 
     def _false_percepts(self, percepts: tuple[Percept, ...], stacked: set[str]) -> list[Percept]:
         """E1: a blob near a stack (or anything seen) for one update or two."""

@@ -131,44 +131,31 @@ def _put(handle: str, place: str) -> Op:
     return Op("!put-down", (Arg("arg1", handle), Arg("arg2", place, ON)))
 
 
-def _bin_for(table: _Table, held: str) -> str | None:
-    """Where a block not wanted now goes: the top of the least full bin (itself if empty),
-    not burying a block still to be measured or the one wanted, where it can."""
-    if not table.bins:
-        return None
-    wanted = set(table.unmeasured()) | {table.extreme()} - {None}
+def _bins(table: _Table) -> list[str]:
+    """Where a block not wanted now may go, best first: the least full bin (on a taken one it
+    goes on top of the pile), not burying a block still to be measured or the one wanted."""
+    wanted = set(table.unmeasured()) | ({table.extreme()} - {None})
 
     def buries(place: str) -> bool:
         return bool(wanted & set(table.pile(place)))
 
-    least = min(table.bins, key=lambda b: (buries(b), table.stack_size(b), b))
-    return table.top_of(least)
+    return sorted(table.bins, key=lambda b: (buries(b), table.stack_size(b), b))
 
 
-def _clear(table: _Table, place: str | None) -> Op | None:
-    """Take off what rests on the place (the top of the pile first)."""
-    if place is None:
-        return None
-    up = table.above(place)
-    return _pick(table.top_of(up)) if up is not None else None
+def _first(ops: list[Op], failed: frozenset[Op]) -> Op | Step:
+    """The first that has not failed (too often) yet; failed if all have."""
+    return next((op for op in ops if op not in failed), Step.FAILED)
 
 
-def _holding(table: _Table, held: str) -> Op | Step:
+def _holding(table: _Table, held: str, failed: frozenset[Op]) -> Op | Step:
     best = table.extreme()
+    places: list[str] = []
     if table.value(held) is None and table.region is not None:
-        return _clear_or(table, table.region, _put(held, table.region), held)
-    if best == held and table.destination is not None:
-        return _clear_or(table, table.destination, _put(held, table.destination), held)
-    place = _bin_for(table, held)
-    return _put(held, place) if place is not None else Step.FAILED
-
-
-def _clear_or(table: _Table, place: str, then: Op, held: str) -> Op | Step:
-    """Put the held block there, unless something is there: then put it in a bin first."""
-    if table.above(place) is None:
-        return then
-    bin_top = _bin_for(table, held)
-    return _put(held, bin_top) if bin_top is not None else Step.FAILED
+        places.append(table.region)
+    elif best == held and table.destination is not None:
+        places.append(table.destination)
+    places = [p for p in places if table.above(p) is None]  # occupied: a bin first
+    return _first([_put(held, p) for p in places + _bins(table)], failed)
 
 
 def superlative_step(view: ProcedureView) -> Op | Step | None:
@@ -176,27 +163,25 @@ def superlative_step(view: ProcedureView) -> Op | Step | None:
     if not table.candidates:
         return Step.FAILED
     held = table.held()
-    step: Op | Step | None
     if held is not None:
-        step = _holding(table, held)
-    else:
-        step = _next_pick(table)
-    if isinstance(step, Op) and step in view.failed:
-        return Step.FAILED
-    return step
+        return _holding(table, held, view.failed)
+    return _next_pick(table, view.failed)
 
 
-def _next_pick(table: _Table) -> Op | Step:
+def _next_pick(table: _Table, failed: frozenset[Op]) -> Op | Step:
     best = table.extreme()
     if best is not None:
         if table.destination is None or table.on(best) == table.destination:
             return Step.FINISHED
-        return _clear(table, table.destination) or _pick(table.top_of(best))
-    on_region = table.above(table.region) if table.region is not None else None
-    if on_region is not None and table.value(on_region) is not None:
-        return _pick(table.top_of(on_region))  # measured: off the region, for the next one
-    wanted = min(table.unmeasured(), key=lambda h: (table.stack_size(h), h))
-    return _pick(table.top_of(wanted))
+        on_goal = table.above(table.destination)
+        wanted = [on_goal] if on_goal is not None else [best]
+    else:
+        on_region = table.above(table.region) if table.region is not None else None
+        if on_region is not None and table.value(on_region) is not None:
+            wanted = [on_region]  # measured: off the region, for the next one
+        else:
+            wanted = sorted(table.unmeasured(), key=lambda h: (table.stack_size(h), h))
+    return _first([_pick(table.top_of(h)) for h in wanted], failed)
 
 
 FIND_SUPERLATIVE = InnateTask(
@@ -209,4 +194,31 @@ FIND_SUPERLATIVE = InnateTask(
     modelled=False, procedure=superlative_step,
 )
 
-TASKS = (FIND_SUPERLATIVE,)
+def relocate_op(thing: str, place: str) -> Op:
+    """Put this thing on that place (the anchoring experiment's random moves: its
+    instructor points at both, ch. 5.4.1)."""
+    return Op(f"{RELOCATE}1", (Arg("arg1", thing), Arg("arg2", place, ON)))
+
+
+def relocate_step(view: ProcedureView) -> Op | Step | None:
+    thing, place = _value(view.op, "arg1"), _value(view.op, "arg2")
+    if thing is None or place is None:
+        return Step.FAILED
+    done = [op.task for op in view.executed]
+    if "!put-down" in done:
+        return Step.FINISHED
+    grabbed = bool(view.state.named_first(S.GRABBED.value, thing))
+    step = _put(thing, place) if grabbed else _pick(thing)
+    return Step.FAILED if step in view.failed or (not grabbed and "!pick-up" in done) \
+        else step
+
+
+RELOCATE = "relocate"
+RELOCATE_TASK = InnateTask(
+    RELOCATE, Family.MANIPULATION,
+    (Variant(Op(f"{RELOCATE}1", (Arg("arg1", "?o"), Arg("arg2", "?d", ON))), ()),),
+    (GoalSpec(procedural=True),),
+    modelled=False, procedure=relocate_step,
+)
+
+TASKS = (FIND_SUPERLATIVE, RELOCATE_TASK)
