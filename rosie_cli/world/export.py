@@ -20,6 +20,7 @@ from rosie_cli.world.spec import (
     EdgeKind,
     EdgeSpec,
     ObjectSpec,
+    PerceptionSpec,
     RoomSpec,
     WallSpec,
     WorldSpec,
@@ -39,6 +40,7 @@ def to_native(spec: WorldSpec, *, header: str = "", catalogue: Catalogue | None 
               f"at = {_vector((spec.robot.x, spec.robot.y))}"]
     if spec.robot.yaw != 0.0:
         lines.append(f"rot = {_number(_degrees(spec.robot.yaw))}")
+    lines += _perception(spec)
     for room in spec.rooms:
         lines += ["", *_room(room)]
     for edge in spec.edges:
@@ -47,6 +49,19 @@ def to_native(spec: WorldSpec, *, header: str = "", catalogue: Catalogue | None 
         lines += ["", *_walls(chain)]
     lines += _objects(spec, catalogue)
     return "\n".join(lines) + "\n"
+
+
+def _perception(spec: WorldSpec) -> list[str]:
+    """The ``[perception]`` table, when the world has one that is not the default."""
+    p = spec.perception
+    if p == PerceptionSpec():
+        return []
+    lines = ["", "[perception]", f"model = {_string(p.model.value)}"]
+    if p.camera is not None:
+        lines.append(f"camera = {{ at = {_vector(p.camera.at)}, look = {_vector(p.camera.look)} }}")
+    if p.attend is not None:
+        lines.append(f"attend = {_string(p.attend)}")
+    return lines
 
 
 def _objects(spec: WorldSpec, catalogue: Catalogue) -> list[str]:

@@ -17,7 +17,7 @@ from rosie_cli.world.types import MotorCommand, Passage, RegionKind, Relation
 
 ROOM, HALL = RegionKind.ROOM, RegionKind.HALLWAY
 BUILT_IN = ["barracks", "fill-kitchen", "guide", "kitchen", "modifiers-kitchen", "moves-kitchen",
-            "office"]
+            "office", "tabletop-d1", "tabletop-d2", "tabletop-d3", "tabletop-d4"]
 SHARED_MAPS = sorted(p.name for p in Path(__file__).resolve().parents[3].joinpath(
     "shared", "rosie-maps").glob("*.info"))
 

@@ -263,7 +263,7 @@ def test_the_kitchen_sees_what_it_saw(kitchen: Simulation) -> None:
     for angle in range(0, 360, 30):
         scene.robot.yaw = math.radians(angle)
         view = perception.view()
-        assert perception.visible_ids() == perception._visible(room, view)
+        assert perception.visible_ids() == set(perception._visible(room, view))
         kept = may_be_in_view([e.visual_box() for e in room], view)
         for entity, keep in zip(room, kept, strict=True):
             assert keep or not _brute_force(entity.visual_box(), view), (angle, entity.id)
