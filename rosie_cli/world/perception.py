@@ -19,7 +19,7 @@ import numpy as np
 
 from rosie_cli.world.clock import SimClock
 from rosie_cli.world.entities import Entity
-from rosie_cli.world.geometry import contains_point, sample_points
+from rosie_cli.world.geometry import contains_point, footprint_contains, sample_points
 from rosie_cli.world.liquids import contents, part_of
 from rosie_cli.world.measuring import measures
 from rosie_cli.world.scene import Scene
@@ -163,9 +163,8 @@ class Perception:
     def _attendable_under(self, box: Box) -> str | None:
         """The thing of the attended category whose footprint holds the box's centre."""
         for i, e in sorted(self._scene.entities.items()):
-            if e.category == self.spec.attend and contains_point(
-                    Box(e.box.x, e.box.y, box.z, e.box.yaw, e.box.length, e.box.width, 10.0),
-                    (box.x, box.y, box.z)) and box.z >= e.box.bottom:
+            if e.category == self.spec.attend and box.z >= e.box.bottom and \
+                    footprint_contains(box.x, box.y, e.box):
                 return i
         return None
 

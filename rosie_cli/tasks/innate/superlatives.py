@@ -112,10 +112,7 @@ class _Table:
         return out
 
     def stack_size(self, place: str) -> int:
-        count, handle = 0, place
-        while (up := self.above(handle)) is not None and count < len(self.candidates):
-            count, handle = count + 1, up
-        return count
+        return len(self.pile(place))
 
 
 def _value(op: Op, role: str) -> str | None:
