@@ -66,6 +66,7 @@ def gave_up(task: str, why: str | None = None) -> str:
 #: Why a motor command failed, as the agent says it.
 FAILURE_REASONS: dict[Failure, str] = {
     Failure.UNKNOWN_TARGET: "I don't know where that is",
+    Failure.NOTHING_THERE: "nothing is there",
     Failure.NOT_VISIBLE: "I can't see it",
     Failure.NOT_REACHABLE: "it is out of my reach",
     Failure.HAND_FULL: "my hand is full",

@@ -10,10 +10,11 @@ depends on what it knows (Table 5.4, agents A1-A4):
   (in :class:`~rosie_cli.memory.anchoring.Anchoring`, by ``visible_missing``);
 - E3 (A3+): a new percept overlapping a missing object by more than ``c_overlap``, with no
   conflicting properties, is that object: the perception layer is told (change-anchor-id);
-- E4 (A4): a missing object inside another percept's volume is not missing (merged percepts);
-- E5 (A4): a new percept inside a belief object's volume is part of it: the perception layer is
-  told (merge-anchors); and a belief object does not change size (grown or shrunk percepts
-  keep the belief's volume).
+- E4 (A4): a missing object inside another percept's volume, larger than the one thing that
+  percept should be, is not missing (merged percepts);
+- E5 (A4): a new percept inside a belief object's volume, and smaller than it, is part of it:
+  the perception layer is told (merge-anchors); and a belief object does not change size
+  (grown or shrunk percepts keep the belief's volume).
 
 The constants are the environment's (ch. 5.2.3): an exact perception needs no wait for new
 objects (``c_new`` = 0) and keeps today's line-of-sight test for missing ones.
@@ -117,6 +118,8 @@ class Discrepancies:
         self.constants = constants
         self.channel = channel
         self._first_seen: dict[str, float] = {}
+        #: the size each belief object was last seen to have, as one whole thing
+        self._sizes: dict[str, tuple[float, float, float]] = {}
 
     def reconcile(self, now_s: float, percepts: Iterable[Percept]) -> Reconciled:
         percepts = list(percepts)
@@ -154,7 +157,8 @@ class Discrepancies:
                 continue
             if self.level >= AnchoringLevel.SEGMENTATION:
                 inside = [p for p in percepts if self._compatible(entity, p) and
-                          overlap_fraction(entity.box, p.box) > self.constants.c_overlap]
+                          overlap_fraction(entity.box, p.box) > self.constants.c_overlap
+                          and self._grown(p, entity.box)]
                 if inside:
                     out.kept.add(entity.handle)
                     out.repairs.append(RepairEvent(Repair.MERGED, entity.handle, inside[0].id))
@@ -167,6 +171,7 @@ class Discrepancies:
             whole = [e for e in self.memory.physical()
                      if e.box is not None and e.anchor is not None and
                      self._compatible(e, percept) and
+                     _volume(percept.box) < self.constants.c_shrunk * _volume(e.box) and
                      overlap_fraction(percept.box, e.box) > self.constants.c_overlap]
             if not whole:
                 rest.append(percept)
@@ -178,18 +183,38 @@ class Discrepancies:
             out.repairs.append(RepairEvent(Repair.FRAGMENT, entity.handle, percept.id))
         return rest
 
-    def _same_size(self, percept: Percept, out: Reconciled) -> Percept:
-        """Things do not grow or shrink: a percept much larger or smaller than the belief is a
-        segmentation error, and the belief keeps its volume (where it is seen to be, if its
-        centre is still within it)."""
+    def _grown(self, percept: Percept, inside: Box) -> bool:
+        """Whether the percept is larger than the one thing it should be (its anchor's belief,
+        or the thing inside it): two things segmented as one, not another in the same place."""
         entity = self.memory.by_anchor(percept.id)
-        if entity is None or entity.box is None:
+        own = _dimensions(inside)
+        if entity is not None:
+            own = self._sizes.get(entity.handle) or \
+                (_dimensions(entity.box) if entity.box is not None else own)
+        return _volume(percept.box) > self.constants.c_grown * own[0] * own[1] * own[2]
+
+    def _same_size(self, percept: Percept, out: Reconciled) -> Percept:
+        """Things do not grow or shrink: a percept much larger or smaller than the thing it is
+        the anchor of (as first seen, even when where it is now is not known: just put down)
+        is a segmentation error. The belief keeps its size, where it is seen to be (its top
+        is the top of the percept: a stack seen as one, or a fragment, is seen from above)."""
+        entity = self.memory.by_anchor(percept.id)
+        if entity is None:
             return percept
-        ratio = _volume(percept.box) / max(_volume(entity.box), 1e-12)
+        b = percept.box
+        size = self._sizes.get(entity.handle) or \
+            (_dimensions(entity.box) if entity.box is not None else None)
+        if size is None:
+            self._sizes[entity.handle] = _dimensions(b)
+            return percept
+        ratio = _volume(b) / max(size[0] * size[1] * size[2], 1e-12)
         if self.constants.c_shrunk <= ratio <= self.constants.c_grown:
+            self._sizes[entity.handle] = _dimensions(b)
             return percept
         out.repairs.append(RepairEvent(Repair.SIZE, entity.handle, percept.id))
-        return replace(percept, box=entity.box)
+        length, width, height = size
+        return replace(percept, box=Box(b.x, b.y, b.top - height / 2, b.yaw, length, width,
+                                        height))
 
     # ---- E1: a new object ------------------------------------------------------------
     def _held_back(self, now_s: float, new: list[Percept], out: Reconciled) -> list[Percept]:
@@ -222,3 +247,7 @@ class Discrepancies:
 
 def _volume(box: Box) -> float:
     return box.length * box.width * box.height
+
+
+def _dimensions(box: Box) -> tuple[float, float, float]:
+    return (box.length, box.width, box.height)

@@ -11,7 +11,7 @@ import time
 from collections.abc import Callable
 from typing import Protocol
 
-from rosie_cli.memory.anchoring import LINE_OF_SIGHT_MISSING, Anchoring, AnchorReport
+from rosie_cli.memory.anchoring import Anchoring, AnchorReport
 from rosie_cli.memory.discrepancy import AnchorChannel, AnchoringLevel, Repair, RepairEvent
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Op
@@ -135,6 +135,8 @@ class Body:
             self._obstructed(op.args[0].value, result)
         elif result.command is MotorCommand.GO_TO_XY and not result.ok:
             self._look_at_blocker(result)
+        if result.absent is not None:
+            self._reached_nothing(result.absent)
         if result.ok and result.command is MotorCommand.PUT_DOWN:
             self._placed(op)
         elif result.ok and result.command in (MotorCommand.GIVE, MotorCommand.SAY):
@@ -154,9 +156,19 @@ class Body:
         if any(memory.has(StateWord.CLOSED.value, c) for c in inside):
             return
         box = memory.entity(handle).box
-        if box is not None and self.sensors.line_of_sight(box) < LINE_OF_SIGHT_MISSING:
+        seen = self.anchoring.constants.visible_missing  # the environment's c_occlusion
+        if box is not None and self.sensors.line_of_sight(box) < seen:
             return  # the place is hidden from here: it may well be there
         memory.lose(handle)
+        self.anchoring.recompute_spatial()
+
+    def _reached_nothing(self, percept_id: str) -> None:
+        """Action knowledge (A2+): the arm reached where it believed a thing was and nothing
+        is there, so the thing is not there (a false percept, or a track that moved on)."""
+        handle = self.handle_of(percept_id)
+        if handle is None or self.anchoring.level < AnchoringLevel.ACTIONS:
+            return
+        self.memory.lose(handle)
         self.anchoring.recompute_spatial()
 
     def handle_of(self, world_id: str | None) -> str | None:

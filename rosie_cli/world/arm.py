@@ -4,7 +4,8 @@ The agent names things by the percept ids it anchored them to; the arm's control
 what that percept is of (the perception layer knows which segment it reached for). A percept
 of nothing (a false blob) is no target at all. What the controller reports back (what is in
 the way, what the gripper holds) comes under the percept ids too. Each grasp or put-down
-turns the camera to the bin it used, when only one bin is in view at a time (D3).
+turns the camera to the bin it used, as facing one does, when only one bin is in view at a
+time (D3).
 """
 
 from __future__ import annotations
@@ -40,9 +41,9 @@ class TrackedRobot:
         world, to = self._perception.world_id(target), self._perception.world_id(destination)
         if (target is not None and world is None) or (destination is not None and to is None):
             missing = target if world is None else destination
-            return CommandResult(MotorCommand(command), False, 0.0, Failure.UNKNOWN_TARGET,
-                                 f"nothing is there to reach for ({missing})")
-        if command is MotorCommand.PICK_UP and world is not None:
+            return CommandResult(MotorCommand(command), False, 0.0, Failure.NOTHING_THERE,
+                                 f"nothing is there to reach for ({missing})", absent=missing)
+        if command in (MotorCommand.PICK_UP, MotorCommand.FACE) and world is not None:
             self._perception.attend_to(world)  # it looks where it reaches
         elif command is MotorCommand.PUT_DOWN and to is not None:
             self._perception.attend_to(to)
@@ -51,6 +52,8 @@ class TrackedRobot:
             distance=distance, box=box, elsewhere=elsewhere, text=text, seconds=seconds)
         if result.command is MotorCommand.PUT_DOWN and result.ok:
             self.moves += 1
+        elif result.command is MotorCommand.PICK_UP and result.ok and target is not None:
+            self._perception.grasped(target)
         if result.command in (MotorCommand.PICK_UP, MotorCommand.PUT_DOWN):
             self.attempts += 1
             if self.on_hand is not None:

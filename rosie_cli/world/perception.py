@@ -133,6 +133,11 @@ class Perception:
             return world_id
         return self.tracker.track_of(world_id)
 
+    def grasped(self, percept_id: str) -> None:
+        """The arm grasped what that percept is of (its track goes on in the gripper)."""
+        if self.tracker is not None:
+            self.tracker.grasped(percept_id)
+
     def move_anchor(self, percept_id: str, box: Box) -> None:
         """The agent put that thing there (ch. 5.2.2: move-anchor)."""
         if self.tracker is not None:

@@ -52,6 +52,9 @@ class NoiseRates:
     told_distance: float = 0.08
     #: updates a lost track is kept before it is given up
     retain_updates: int = 1
+    #: a thing is merged or split (E4, E5) only once it has been seen whole this many
+    #: updates (ch. 5.2.4: the agent can correct either only if at one point it was not)
+    settle_updates: int = 3
 
 
 @dataclass
@@ -62,6 +65,8 @@ class Track:
     expected: Box | None = None
     lost: int = 0
     fragment: bool = False
+    #: updates it has been reported whole
+    seen: int = 0
 
 
 @dataclass
@@ -108,6 +113,20 @@ class Tracker:
 
     def track_of(self, world_id: str | None) -> str | None:
         return self._whole.get(world_id) if world_id is not None else None
+
+    def grasped(self, track_id: str) -> None:
+        """The arm grasped the thing that percept is of: what is in the gripper is tracked
+        under that id (a track given up while the thing was out of view is taken up again)."""
+        track = self._tracks.get(track_id) or self._retired.get(track_id)
+        if track is None or track.world is None or track.fragment:
+            return
+        current = self._whole.get(track.world)
+        if current is not None and current != track_id:
+            return
+        self._retired.pop(track_id, None)
+        self._tracks[track_id] = track
+        self._whole[track.world] = track_id
+        track.lost = 0
 
     def move_anchor(self, track_id: str, box: Box) -> None:
         """The agent put that thing there: expect it there."""
@@ -183,7 +202,8 @@ class Tracker:
             under = by_id.get(below.get(p.id, ""))
             if _block(p) and _block(under) and under is not None and p.color == under.color \
                     and held not in (p.id, under.id) and under.id not in merged \
-                    and p.id not in merged and rng.random() < rates.merge:
+                    and p.id not in merged and self._settled(p.id) \
+                    and self._settled(under.id) and rng.random() < rates.merge:
                 merged[under.id] = p.id
                 self.errors["E4"] += 1
         segments: list[_Segment] = []
@@ -200,6 +220,11 @@ class Tracker:
                 segments.append(_Segment(p, p.box, p.id))
         return segments
 
+    def _settled(self, world: str) -> bool:
+        """Whether the thing has been seen whole long enough to be mis-segmented now."""
+        track = self._tracks.get(self._whole.get(world, ""))
+        return track is not None and track.seen >= self.rates.settle_updates
+
     def _dropped(self, p: Percept) -> bool:
         if self.rng.random() < self.rates.drop_partial:
             self.errors["E2"] += 1
@@ -208,7 +233,8 @@ class Tracker:
 
     def _splits(self, p: Percept, held: str | None, stacked: set[str]) -> bool:
         """Whether a block in a stack is split this update (it tends to stay split)."""
-        if not _block(p) or p.id == held or p.id not in stacked or p.id in self._joined:
+        if not _block(p) or p.id == held or p.id not in stacked or p.id in self._joined \
+                or not self._settled(p.id):
             self._split.pop(p.id, None)
             return False
         stays = self.rates.fragment_stays if p.id in self._split else self.rates.fragment
@@ -248,6 +274,7 @@ class Tracker:
             track = self._tracks[self._new(world, segment.box)]
             self._whole[world] = track.id
         track.box, track.expected, track.lost = segment.box, None, 0
+        track.seen += 1
         return self._as(segment, track.id)
 
     def _continues(self, track: Track, box: Box) -> bool:

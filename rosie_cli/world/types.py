@@ -110,6 +110,7 @@ class Failure(StrEnum):
     BAD_DESTINATION = "bad-destination"
     NOT_A_PERSON = "not-a-person"
     NOT_HEARD = "not-heard"
+    NOTHING_THERE = "nothing-there"
     NEVER_HAPPENED = "never-happened"
     ONLY_DESCRIBED = "only-described"
     UNFIT_AMOUNT = "unfit-amount"
@@ -126,6 +127,8 @@ class CommandResult:
     detail: str = ""
     #: the world id of what was in the way, when something was (a wall: None)
     blocker: str | None = None
+    #: the percept id the arm reached for where nothing is (noisy perception)
+    absent: str | None = None
 
 
 @dataclass(frozen=True)

@@ -3,9 +3,11 @@ goal."
 
 Which block is the heaviest is known only once every block has been weighed, and a weight only
 shows while the block rests on the scale (the temperature: on the thermometer). So the task is
-a procedure over the belief world: while some candidate it believes in has no measure, put one
+a procedure over the belief world: it first looks into every bin (where only one is in view at a
+time, that shows what is in each); then, while some candidate it believes in has no measure, put one
 on the measuring region (clearing the region, and the blocks above the one wanted, into the
-bins first; on an occupied bin a block goes on top of the stack); once all are measured, put
+bins first; on an occupied bin a block goes on the top block of its pile, so that the agent
+knows where it put it); once all are measured, put
 the extreme one on the destination (the goal region when none is said). Each step is an
 arm command (pick-up, put-down), done through the execution cycle like any other primitive;
 what perception shows afterwards is what the next step is chosen from. Its
@@ -27,6 +29,8 @@ MEASURED_ON = {"weight": "scale", "temperature": "thermometer"}
 GOAL_REGION = "goal"
 BIN = "bin"
 WORD = "find-superlative"
+#: how long it keeps looking into a bin
+LOOK_TIME = "1 second"
 ON = SpatialRelation.ON.value
 
 
@@ -114,6 +118,14 @@ class _Table:
     def stack_size(self, place: str) -> int:
         return len(self.pile(place))
 
+    def by_depth(self, handles: list[str]) -> list[str]:
+        """The handles, those with the fewest blocks above them first."""
+        return sorted(handles, key=lambda h: (self.stack_size(h), h))
+
+    def next_unmeasured(self, held: str | None = None) -> str | None:
+        """The block to measure next (the least buried), other than the one held."""
+        return next(iter(self.by_depth([h for h in self.unmeasured() if h != held])), None)
+
 
 def _value(op: Op, role: str) -> str | None:
     arg = op.arg(role)
@@ -128,15 +140,18 @@ def _put(handle: str, place: str) -> Op:
     return Op("!put-down", (Arg("arg1", handle), Arg("arg2", place, ON)))
 
 
-def _bins(table: _Table) -> list[str]:
-    """Where a block not wanted now may go, best first: the least full bin (on a taken one it
-    goes on top of the pile), not burying a block still to be measured or the one wanted."""
-    wanted = set(table.unmeasured()) | ({table.extreme()} - {None})
+def _bins(table: _Table, held: str) -> list[str]:
+    """Where a block not wanted now may go, best first: not on the pile the next block to
+    measure is in (it would be buried again), then on the pile that buries the fewest blocks
+    still wanted (to measure, or the one to bring), then the lowest."""
+    wanted = (set(table.unmeasured()) | ({table.extreme()} - {None})) - {held}
+    target = table.next_unmeasured(held)
 
-    def buries(place: str) -> bool:
-        return bool(wanted & set(table.pile(place)))
+    def key(place: str) -> tuple[bool, int, int, str]:
+        pile = table.pile(place)
+        return (target in pile, len(wanted & set(pile)), len(pile), place)
 
-    return sorted(table.bins, key=lambda b: (buries(b), table.stack_size(b), b))
+    return sorted(table.bins, key=key)
 
 
 def _first(ops: list[Op], failed: frozenset[Op]) -> Op | Step:
@@ -152,11 +167,30 @@ def _holding(table: _Table, held: str, failed: frozenset[Op]) -> Op | Step:
     elif best == held and table.destination is not None:
         places.append(table.destination)
     places = [p for p in places if table.above(p) is None]  # occupied: a bin first
-    return _first([_put(held, p) for p in places + _bins(table)], failed)
+    places += [table.top_of(b) for b in _bins(table, held)]
+    return _first([_put(held, p) for p in places if p != held], failed)
+
+
+def _look(handle: str) -> Op:
+    return Op("!face", (Arg("arg1", handle),))
+
+
+def _looking(table: _Table, view: ProcedureView) -> Op | None:
+    """Look into every bin before deciding: face it, and keep looking for a moment (long
+    enough that what is there is believed, not taken for a passing false percept)."""
+    executed = view.executed
+    if executed and executed[-1].task == "!face":
+        return Op("!wait", (Arg("arg1", LOOK_TIME),))
+    looked = {op.args[0].value for op in executed if op.task == "!face" and op.args}
+    unseen = [b for b in table.bins if b not in looked and _look(b) not in view.failed]
+    return _look(unseen[0]) if unseen else None
 
 
 def superlative_step(view: ProcedureView) -> Op | Step | None:
     table = _Table(view)
+    look = _looking(table, view)
+    if look is not None:
+        return look
     if not table.candidates:
         return Step.FAILED
     held = table.held()
@@ -177,7 +211,7 @@ def _next_pick(table: _Table, failed: frozenset[Op]) -> Op | Step:
         if on_region is not None and table.value(on_region) is not None:
             wanted = [on_region]  # measured: off the region, for the next one
         else:
-            wanted = sorted(table.unmeasured(), key=lambda h: (table.stack_size(h), h))
+            wanted = table.by_depth(table.unmeasured())
     return _first([_pick(table.top_of(h)) for h in wanted], failed)
 
 
