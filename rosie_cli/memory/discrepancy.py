@@ -118,7 +118,7 @@ class Discrepancies:
         self.constants = constants
         self.channel = channel
         self._first_seen: dict[str, float] = {}
-        #: the size each belief object was last seen to have, as one whole thing
+        #: the size each anchor's object was last seen to have, as one whole thing
         self._sizes: dict[str, tuple[float, float, float]] = {}
 
     def reconcile(self, now_s: float, percepts: Iterable[Percept]) -> Reconciled:
@@ -128,12 +128,12 @@ class Discrepancies:
         ids = {p.id for p in percepts}
         known = [p for p in percepts if self.memory.by_anchor(p.id) is not None]
         new = [p for p in percepts if self.memory.by_anchor(p.id) is None]
-        missing = [e for e in self.memory.physical()
-                   if e.anchor is not None and e.anchor not in ids and e.box is not None]
+        placed = [e for e in self.memory.physical() if e.anchor is not None and e.box is not None]
+        missing = [e for e in placed if e.anchor not in ids]
         out = Reconciled([])
         new = self._reidentified(missing, new, known, percepts, out)
         if self.level >= AnchoringLevel.SEGMENTATION:
-            new = self._fragments(new, out)
+            new = self._fragments(new, placed, out)
             known = [self._same_size(p, out) for p in known]
         out.percepts = known + self._held_back(now_s, new, out)
         return out
@@ -144,9 +144,9 @@ class Discrepancies:
                       out: Reconciled) -> list[Percept]:
         for entity in missing:
             assert entity.box is not None and entity.anchor is not None
-            fits = [(overlap_fraction(p.box, entity.box), p.id, p) for p in new
-                    if self._compatible(entity, p)]
-            fits = [f for f in fits if f[0] > self.constants.c_overlap]
+            fits = [(overlap_fraction(p.box, entity.box), p.id, p) for p in new]
+            fits = [f for f in fits if f[0] > self.constants.c_overlap and
+                    self._compatible(entity, f[2])]
             if fits:
                 _, _, percept = max(fits)
                 new = [p for p in new if p is not percept]
@@ -156,23 +156,21 @@ class Discrepancies:
                 out.repairs.append(RepairEvent(Repair.REIDENTIFIED, entity.handle, percept.id))
                 continue
             if self.level >= AnchoringLevel.SEGMENTATION:
-                inside = [p for p in percepts if self._compatible(entity, p) and
-                          overlap_fraction(entity.box, p.box) > self.constants.c_overlap
-                          and self._grown(p, entity.box)]
+                inside = [p for p in percepts
+                          if overlap_fraction(entity.box, p.box) > self.constants.c_overlap
+                          and self._grown(p, entity.box) and self._compatible(entity, p)]
                 if inside:
                     out.kept.add(entity.handle)
                     out.repairs.append(RepairEvent(Repair.MERGED, entity.handle, inside[0].id))
         return new
 
     # ---- E5 and size constancy -----------------------------------------------------
-    def _fragments(self, new: list[Percept], out: Reconciled) -> list[Percept]:
+    def _fragments(self, new: list[Percept], placed: list[BeliefEntity],
+                   out: Reconciled) -> list[Percept]:
         rest = []
         for percept in new:
-            whole = [e for e in self.memory.physical()
-                     if e.box is not None and e.anchor is not None and
-                     self._compatible(e, percept) and
-                     _volume(percept.box) < self.constants.c_shrunk * _volume(e.box) and
-                     overlap_fraction(percept.box, e.box) > self.constants.c_overlap]
+            whole = [e for e in placed if e.box is not None and self._part_of(percept, e.box)
+                     and self._compatible(e, percept)]
             if not whole:
                 rest.append(percept)
                 continue
@@ -183,13 +181,19 @@ class Discrepancies:
             out.repairs.append(RepairEvent(Repair.FRAGMENT, entity.handle, percept.id))
         return rest
 
+    def _part_of(self, percept: Percept, whole: Box) -> bool:
+        """Whether the percept is a smaller piece inside the volume."""
+        c = self.constants
+        return _volume(percept.box) < c.c_shrunk * _volume(whole) and \
+            overlap_fraction(percept.box, whole) > c.c_overlap
+
     def _grown(self, percept: Percept, inside: Box) -> bool:
         """Whether the percept is larger than the one thing it should be (its anchor's belief,
         or the thing inside it): two things segmented as one, not another in the same place."""
         entity = self.memory.by_anchor(percept.id)
         own = _dimensions(inside)
         if entity is not None:
-            own = self._sizes.get(entity.handle) or \
+            own = self._sizes.get(percept.id) or \
                 (_dimensions(entity.box) if entity.box is not None else own)
         return _volume(percept.box) > self.constants.c_grown * own[0] * own[1] * own[2]
 
@@ -202,14 +206,14 @@ class Discrepancies:
         if entity is None:
             return percept
         b = percept.box
-        size = self._sizes.get(entity.handle) or \
+        size = self._sizes.get(percept.id) or \
             (_dimensions(entity.box) if entity.box is not None else None)
         if size is None:
-            self._sizes[entity.handle] = _dimensions(b)
+            self._sizes[percept.id] = _dimensions(b)
             return percept
         ratio = _volume(b) / max(size[0] * size[1] * size[2], 1e-12)
         if self.constants.c_shrunk <= ratio <= self.constants.c_grown:
-            self._sizes[entity.handle] = _dimensions(b)
+            self._sizes[percept.id] = _dimensions(b)
             return percept
         out.repairs.append(RepairEvent(Repair.SIZE, entity.handle, percept.id))
         length, width, height = size
@@ -227,6 +231,7 @@ class Discrepancies:
             first = self._first_seen.setdefault(percept.id, now_s)
             if now_s - first >= self.constants.c_new:
                 accepted.append(percept)
+                self._sizes[percept.id] = _dimensions(percept.box)
                 self._first_seen.pop(percept.id, None)
             elif fresh:
                 out.repairs.append(RepairEvent(Repair.HELD_BACK, None, percept.id))

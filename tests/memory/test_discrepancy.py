@@ -141,3 +141,38 @@ def test_a_fragment_inside_a_belief_object_is_merged_into_it() -> None:
     for t in (0.0, 1.0, 2.0, 3.0, 4.0):
         update(b, t, block("p1"), *((block("p5", half),) if t >= 2.0 else ()))
     assert len(handles(b)) == 2  # without segmentation reasoning: a second block
+
+
+def test_another_block_of_the_same_size_in_the_same_place_does_not_hide_a_missing_one() -> None:
+    """E4 needs a percept larger than the one thing it should be: a block of the same size
+    where the missing one was is another block, and the missing one is gone."""
+    a, _ = anchoring(AnchoringLevel.SEGMENTATION)
+    update(a, 0.0, block("p1"))
+    update(a, 1.0, block("p1"))
+    (old,) = handles(a)
+    update(a, 2.0, block("p7", color="blue"))  # not the same (another colour), not grown
+    assert old not in handles(a) and a.repairs["E4"] == 0
+
+
+def test_a_new_percept_as_large_as_a_belief_object_is_not_a_fragment_of_it() -> None:
+    a, channel = anchoring(AnchoringLevel.SEGMENTATION)
+    update(a, 0.0, block("p1"))
+    update(a, 1.0, block("p1"))
+    for t in (2.0, 3.0):
+        update(a, t, block("p1"), block("p5", CUBE.moved_to(0.52, 0.0, 0.43)))
+    assert not any(kind == "merge" for kind, _ in channel.calls)
+
+
+def test_a_thing_keeps_the_size_it_was_seen_with_after_it_was_put_down() -> None:
+    """Just put down, its place is known only by what it was put on; the first percept of it
+    there is a stack seen as one: it keeps its size, at the top of that percept."""
+    a, _ = anchoring(AnchoringLevel.SEGMENTATION)
+    update(a, 0.0, block("p1"))
+    update(a, 1.0, block("p1"))
+    (handle,) = handles(a)
+    a.memory.entity(handle).box = None  # told where it was put: the pose comes with a look
+    update(a, 2.0, block("p1", Box(0.2, 0.3, 0.46, 0.0, 0.06, 0.06, 0.12)))
+    box = a.memory.entity(handle).box
+    assert box is not None and a.repairs["size"] == 1
+    assert (box.x, box.y, box.height) == (0.2, 0.3, 0.06)
+    assert abs(box.top - 0.52) < 1e-9

@@ -7,6 +7,7 @@ from rosie_cli.faces.anchoring import LIMIT, run_once
 from rosie_cli.session import Session, SessionConfig
 from rosie_cli.world.simulation import Simulation
 from rosie_cli.world.spec import PerceptionModel
+from rosie_cli.world.tracking import NoiseRates
 from rosie_cli.world.types import MotorCommand
 
 
@@ -79,3 +80,44 @@ def test_without_action_knowledge_the_second_request_fails_in_d1_and_with_it_suc
     assert run_once("A1", "D1", 0, 0).second > LIMIT
     for agent in ("A2", "A3", "A4"):
         assert run_once(agent, "D1", 0, 0).second <= 3, agent
+
+
+def test_stacks_are_segmented_well_at_first_sight() -> None:
+    """E4 and E5 happen only to things seen whole for a while (ch. 5.2.4: the agent can
+    correct them only if at one point they were not)."""
+    for seed in range(6):
+        with Simulation.load("tabletop-d4", seed=seed) as sim:
+            for _ in range(NoiseRates().settle_updates):
+                sim.perception.frame()
+            assert sim.tracker is not None
+            assert sim.tracker.errors["E4"] == sim.tracker.errors["E5"] == 0
+
+
+def test_a_grasped_thing_keeps_its_id_though_its_track_was_given_up() -> None:
+    with Simulation.load("tabletop-d3") as sim:
+        away = [p for p in sim.scene.entities.values() if p.category == "block"
+                and sim.perception.in_view(p.box) is False]
+        assert away  # on a bin not in view
+        sim.perception.frame()
+        thing = away[0].id
+        sim.perception.attend_to(thing)
+        (pid,) = [p.id for p in sim.perception.frame().percepts
+                  if sim.perception.world_id(p.id) == thing]
+        other = next(e.id for e in sim.scene.entities.values()
+                     if e.category == "bin" and sim.perception._attendable_under(
+                         sim.scene.entities[thing].box) != e.id)
+        sim.perception.attend_to(other)
+        for _ in range(3):
+            sim.perception.frame()  # out of view: its track is given up
+        assert sim.perception.percept_id(thing) is None
+        assert sim.robot.execute(MotorCommand.PICK_UP, pid).ok
+        assert sim.perception.frame().robot.grabbed == pid
+
+
+def test_in_d2_only_object_permanence_satisfies_the_second_request() -> None:
+    """Fig. 5.5 in the domain with three bins (seed 0, first run): A1 and A2 fail; A3 and A4
+    succeed in a few moves."""
+    assert run_once("A1", "D2", 0, 0).second > LIMIT
+    assert run_once("A2", "D2", 0, 0).second > LIMIT
+    for agent in ("A3", "A4"):
+        assert run_once(agent, "D2", 0, 0).second <= 5, agent
