@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 from rosie_cli.memory.schema import Op
-from rosie_cli.memory.vocabulary import AFTER, AT, IMAGINED, ONCE, SAYS, TIMES
+from rosie_cli.memory.vocabulary import AFTER, AT, IMAGINED, MEASURED, ONCE, SAYS, TIMES
 from rosie_cli.memory.working import EntityKind, WorkingMemory
 from rosie_cli.tasks.ends import UNTIL_OBJECT, UNTIL_TIME
 from rosie_cli.tasks.innate.checks import Amount
@@ -160,11 +160,16 @@ class Describer:
         parts = [f"It is {what}"]
         if memory.has("grabbed", handle):
             parts.append("and I am holding it")
-        for f in memory.relations_of(handle):
-            if f.args[0] == handle and f.name in ("on", "in") and f.args[1] in memory:
-                parts.append(f"{f.name} the {self.entity(f.args[1])}")
-                break
-        return " ".join(parts) + "."
+        where = [f for f in memory.relations_of(handle)
+                 if f.args[0] == handle and f.name in ("on", "in") and f.args[1] in memory]
+        # what it rests on or in before the room it is in
+        where.sort(key=lambda f: memory.entity(f.args[1]).kind is EntityKind.LOCATION)
+        if where:
+            parts.append(f"{where[0].name} the {self.entity(where[0].args[1])}")
+        state = memory.state()
+        measured = [f"{f.name} {f.args[1]}" for name in MEASURED
+                    for f in state.named_first(name, handle)]
+        return " ".join(parts) + (f" ({', '.join(measured)})" if measured else "") + "."
 
     def op(self, op: Op) -> str:
         parts = []

@@ -33,6 +33,7 @@ from rosie_cli.memory.vocabulary import (
     BLOCKS,
     CONTAINS,
     IMAGINED,
+    MEASURED,
     MENTAL_MODIFIERS,
     MIND_MARKS,
     PART_OF,
@@ -44,8 +45,6 @@ from rosie_cli.world import geometry
 from rosie_cli.world.types import Box, Percept, PerceptFrame, RobotState
 
 LINE_OF_SIGHT_MISSING = EXACT.visible_missing
-#: the properties only a measurement reveals (ch. 5.4.1): ``weight(e, "312")``
-MEASURED = ("weight", "temperature")
 
 Sight = Callable[[Box], float]
 InView = Callable[[Box], bool]

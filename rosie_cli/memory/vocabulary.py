@@ -107,3 +107,6 @@ TIMES = "times"
 #: The category of what happens rather than is (a meeting): perception cannot see it; what
 #: the instructor tells of it ("The meeting is over.") is what the agent believes.
 EVENT = "event"
+
+#: the properties only a measurement reveals (ch. 5.4.1): ``weight(e, "312")``
+MEASURED = ("weight", "temperature")

@@ -3,6 +3,7 @@ anchoring experiment's agents in the easiest domain."""
 
 from __future__ import annotations
 
+from rosie_cli.faces import trace
 from rosie_cli.faces.anchoring import LIMIT, run_once
 from rosie_cli.session import Session, SessionConfig
 from rosie_cli.world.simulation import Simulation
@@ -68,8 +69,9 @@ def test_superlative_requests_in_words_put_the_extreme_block_on_the_goal() -> No
     config = SessionConfig(world="tabletop-d1", perception=PerceptionModel.EXACT)
     session = Session(config)
     try:
-        session.say("Find the heaviest block.")
+        said = [trace.line(e, False) for e in session.say("Find the heaviest block.")]
         assert "on(block3,goal1)" in session.sim.facts()  # 455, the heaviest
+        assert 'R: "It is a green block on the goal (weight 455)."' in said  # which one
         session.say("Put the coldest block on the goal.")
         assert "on(block6,goal1)" in session.sim.facts()  # 4.3 degrees
     finally:

@@ -8,7 +8,8 @@ time, that shows what is in each); then, while some candidate it believes in has
 on the measuring region (clearing the region, and the blocks above the one wanted, into the
 bins first; on an occupied bin a block goes on the top block of its pile, so that the agent
 knows where it put it); once all are measured, put
-the extreme one on the destination (the goal region when none is said). Each step is an
+the extreme one on the destination (the goal region when none is said), and say which one it
+is (describe: what it is, where, and its measure). Each step is an
 arm command (pick-up, put-down), done through the execution cycle like any other primitive;
 what perception shows afterwards is what the next step is chosen from. Its
 success rests on the belief world: every anchor lost loses a measure, and the block must be
@@ -154,6 +155,13 @@ def _bins(table: _Table, held: str) -> list[str]:
     return sorted(table.bins, key=key)
 
 
+def _told(best: str, view: ProcedureView) -> Op | Step:
+    """Found (and brought): it says which one it is, and then it is done."""
+    describe = Op("!describe", (Arg("arg1", best),))
+    done = describe in view.executed or describe in view.failed
+    return Step.FINISHED if done else describe
+
+
 def _first(ops: list[Op], failed: frozenset[Op]) -> Op | Step:
     """The first that has not failed (too often) yet; failed if all have."""
     return next((op for op in ops if op not in failed), Step.FAILED)
@@ -203,7 +211,7 @@ def _next_pick(table: _Table, failed: frozenset[Op]) -> Op | Step:
     best = table.extreme()
     if best is not None:
         if table.destination is None or table.on(best) == table.destination:
-            return Step.FINISHED
+            return _told(best, table.view)
         on_goal = table.above(table.destination)
         wanted = [on_goal] if on_goal is not None else [best]
     else:
