@@ -40,8 +40,10 @@ FIRST_LIMIT = 90
 class RunRecord:
     first: int
     second: int
+    #: over the whole run (both requests and the random moves)
     updates: int
     perception_s: float
+    moves: int
     repairs: dict[str, int] = field(default_factory=dict)
     errors: dict[str, int] = field(default_factory=dict)
 
@@ -108,7 +110,7 @@ def _random_move(session: Session, rng: random.Random) -> None:
     if not clear or not bins:
         return
     thing, place = rng.choice(clear), rng.choice(bins)
-    on = {f.args[1]: f.args[0] for f in state.named("on") if f.args[0] in blocks}
+    on = {f.args[1]: f.args[0] for f in sorted(state.named("on")) if f.args[0] in blocks}
     seen = {place}
     while place in on and on[place] != thing and on[place] not in seen:
         place = on[place]
@@ -134,11 +136,9 @@ def run_once(agent: str, domain: str, run: int, seed: int) -> RunRecord:
         rng = random.Random(f"anchoring:{seed}:{agent}:{domain}:{run}")
         for _ in range(RANDOM_MOVES):
             _random_move(session, rng)
-        body = session.agent.body
-        updates, spent = body.updates, body.perception_s
         second = _request(session, arm, op)
-        tracker = session.sim.tracker
-        return RunRecord(first, second, body.updates - updates, body.perception_s - spent,
+        body, tracker = session.agent.body, session.sim.tracker
+        return RunRecord(first, second, body.updates, body.perception_s, arm.moves,
                          dict(body.anchoring.repairs),
                          dict(tracker.errors) if tracker is not None else {})
     finally:
@@ -184,7 +184,7 @@ def update_ms(cells: list[CellRecord], agent: str) -> float:
 
 
 def per_move_ms(cells: list[CellRecord], agent: str) -> float:
-    """Perception time per arm move of the second requests, in ms."""
+    """Perception time per arm move (every move of the runs), in ms."""
     runs = [r for c in cells if c.agent == agent for r in c.runs]
-    moves = sum(min(r.second, LIMIT) for r in runs)
+    moves = sum(r.moves for r in runs)
     return 1000 * sum(r.perception_s for r in runs) / moves if moves else 0.0

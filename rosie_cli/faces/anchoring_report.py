@@ -29,7 +29,7 @@ def bench_anchoring(seed: int, report_path: Path | None, out: Console) -> None:
 
 def _table(cells: list[CellRecord], figures: dict[str, object]) -> Table:
     table = Table(title=f"Moves to satisfy the second request (mean of 4 runs; over {LIMIT}: "
-                  "a failure)")
+                  f"a failure, counted as {LIMIT + 1}; (n✗): n runs failed)")
     table.add_column("agent")
     for domain in DOMAINS:
         table.add_column(domain, justify="right")
@@ -42,7 +42,9 @@ def _table(cells: list[CellRecord], figures: dict[str, object]) -> Table:
         row = [agent]
         for domain in DOMAINS:
             cell = next(c for c in cells if c.agent == agent and c.domain == domain)
-            row.append(f">{LIMIT}" if cell.moves > LIMIT else f"{cell.moves:.1f}")
+            failed = sum(r.failed for r in cell.runs)
+            mean = f">{LIMIT}" if cell.moves > LIMIT else f"{cell.moves:.1f}"
+            row.append(mean if failed in (0, len(cell.runs)) else f"{mean} ({failed}✗)")
         row += [f"{update.get(agent, 0.0):.2f}", f"{per_move.get(agent, 0.0):.2f}"]
         table.add_row(*row)
     return table

@@ -160,12 +160,12 @@ class Describer:
         parts = [f"It is {what}"]
         if memory.has("grabbed", handle):
             parts.append("and I am holding it")
-        where = [f for f in memory.relations_of(handle)
-                 if f.args[0] == handle and f.name in ("on", "in") and f.args[1] in memory]
+        support = [f for f in memory.relations_of(handle)
+                   if f.args[0] == handle and f.name in ("on", "in") and f.args[1] in memory]
         # what it rests on or in before the room it is in
-        where.sort(key=lambda f: memory.entity(f.args[1]).kind is EntityKind.LOCATION)
-        if where:
-            parts.append(f"{where[0].name} the {self.entity(where[0].args[1])}")
+        support.sort(key=lambda f: memory.entity(f.args[1]).kind is EntityKind.LOCATION)
+        if support:
+            parts.append(f"{support[0].name} the {self.entity(support[0].args[1])}")
         state = memory.state()
         measured = [f"{f.name} {f.args[1]}" for name in MEASURED
                     for f in state.named_first(name, handle)]

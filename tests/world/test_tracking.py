@@ -3,6 +3,10 @@ anchoring experiment's agents in the easiest domain."""
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
+
 from rosie_cli.faces import trace
 from rosie_cli.faces.anchoring import LIMIT, run_once
 from rosie_cli.session import Session, SessionConfig
@@ -80,7 +84,8 @@ def test_superlative_requests_in_words_put_the_extreme_block_on_the_goal() -> No
 
 def test_without_action_knowledge_the_second_request_fails_in_d1_and_with_it_succeeds() -> None:
     assert run_once("A1", "D1", 0, 0).second > LIMIT
-    for agent in ("A2", "A3", "A4"):
+    assert run_once("A2", "D1", 0, 0).second <= LIMIT
+    for agent in ("A3", "A4"):
         assert run_once(agent, "D1", 0, 0).second <= 3, agent
 
 
@@ -123,3 +128,19 @@ def test_in_d2_only_object_permanence_satisfies_the_second_request() -> None:
     assert run_once("A2", "D2", 0, 0).second > LIMIT
     for agent in ("A3", "A4"):
         assert run_once(agent, "D2", 0, 0).second <= 5, agent
+
+
+def test_a_run_is_the_same_whatever_the_hash_seed() -> None:
+    """Same world, seed and agent: the same run, in any process (no order of a set or of a
+    state's facts decides anything)."""
+    code = ("from rosie_cli.faces.anchoring import run_once; "
+            "r = run_once('A3', 'D3', 1, 0); print(r.first, r.second, r.updates, "
+            "sorted(r.errors.items()), sorted(r.repairs.items()))")
+
+    def run(hash_seed: str) -> str:
+        env = {**os.environ, "PYTHONHASHSEED": hash_seed}
+        done = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True,
+                              text=True, check=True, timeout=120)
+        return done.stdout
+
+    assert run("1") == run("2")

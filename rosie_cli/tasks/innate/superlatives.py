@@ -82,7 +82,7 @@ class _Table:
         return None
 
     def on(self, handle: str) -> str | None:
-        facts = self.state.named_first(ON, handle)
+        facts = sorted(self.state.named_first(ON, handle))
         return facts[0].args[1] if facts else None
 
     def above(self, handle: str) -> str | None:
