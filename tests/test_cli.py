@@ -2,12 +2,16 @@
 
 from __future__ import annotations
 
+import io
 import json
+import re
 from pathlib import Path
 
 import pytest
+from rich.console import Console
 
 from rosie_cli.faces.cli import main
+from rosie_cli.faces.render import THEME, styled_diff
 
 from .conftest import TRANSCRIPTS
 
@@ -40,6 +44,36 @@ def test_check_against_a_wrong_golden_fails_with_a_diff(
     assert "+> move1(gray fork, on1(table))" in captured.out
     assert "differs" in captured.err
     assert main(["run", str(MOVE), "--check", str(MOVE.with_suffix(".trace"))]) == 0
+    lines = [line for line in capsys.readouterr().err.splitlines() if "matches" in line]
+    assert len(lines) == 1 and re.fullmatch(r"rosie: trace matches golden \(\d+ lines\)",
+                                            lines[0])
+
+
+def test_a_diff_on_a_terminal_is_coloured() -> None:
+    out = io.StringIO()
+    console = Console(file=out, width=80, theme=THEME, force_terminal=True,
+                      color_system="standard")  # as on a terminal
+    console.print(styled_diff(["@@ -1 +1 @@", "-> move1(red fork)", "+> move1(gray fork)"]))
+    text = out.getvalue()
+    assert "\x1b[31m-> move1(red fork)" in text and "\x1b[32m+> move1(gray fork)" in text
+
+
+def test_run_piped_into_a_reader_that_stops_early_ends_quietly() -> None:
+    import subprocess
+    import sys
+
+    rosie = Path(sys.executable).parent / "rosie"
+    if not rosie.exists():
+        pytest.skip(f"no rosie command next to {sys.executable} (install the project)")
+    done = subprocess.run(f"'{rosie}' run '{MOVE}' | head -1", shell=True, text=True,
+                          capture_output=True, timeout=120,
+                          executable="/bin/bash")
+    assert done.stdout.startswith("I: ") and done.stdout.count("\n") == 1
+    assert "Traceback" not in done.stderr and "BrokenPipe" not in done.stderr
+    status = subprocess.run(f"'{rosie}' run '{MOVE}' | head -1 >/dev/null; "
+                            "echo ${PIPESTATUS[0]}", shell=True, text=True,
+                            capture_output=True, timeout=120, executable="/bin/bash")
+    assert status.stdout.strip() == "0"
 
 
 def test_report(tmp_path: Path) -> None:

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -58,6 +59,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     except KeyboardInterrupt:
         return 130
+    except BrokenPipeError:
+        # the reader went away (``rosie run ... | head``): a normal end, without the error
+        # Python would report when it flushes stdout at exit
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 0
 
 
 def _session_options(parser: argparse.ArgumentParser) -> None:
@@ -114,7 +121,7 @@ def _run(argv: list[str]) -> int:
                         "(rules learned, searches)")
     ns = parser.parse_args(argv)
     from rosie_cli.faces.interrupt import interruptible
-    from rosie_cli.faces.script import ScriptRunner, check, read_script
+    from rosie_cli.faces.script import ScriptRunner, read_script
 
     scripts = [(path, read_script(path)) for path in ns.scripts]
     session = _session(ns)
@@ -135,14 +142,28 @@ def _run(argv: list[str]) -> int:
                              "kept\n")
             return 130
         if ns.check is not None:
-            differences = check(runner.trace, ns.check)
-            if differences:
-                sys.stdout.write("\n".join(differences) + "\n")
-                sys.stderr.write(f"rosie: the trace differs from {ns.check}\n")
-                return 1
+            return _checked(runner.trace, ns.check)
         return 0
     finally:
         session.close()
+
+
+def _checked(trace_lines: list[str], golden: Path) -> int:
+    """``--check``: the differences (coloured on a terminal) and exit 1, or one line."""
+    from rosie_cli.faces.script import check, significant_count
+
+    differences = check(trace_lines, golden)
+    if not differences:
+        sys.stderr.write(f"rosie: trace matches golden ({significant_count(golden)} lines)\n")
+        return 0
+    if sys.stdout.isatty():
+        from rosie_cli.faces.render import make_console, styled_diff
+
+        make_console().print(styled_diff(differences))
+    else:
+        sys.stdout.write("\n".join(differences) + "\n")
+    sys.stderr.write(f"rosie: the trace differs from {golden}\n")
+    return 1
 
 
 def _print_line(text: str) -> None:

@@ -60,6 +60,9 @@ class StyleName(StrEnum):
     GRAPH_EDGE = "graph.edge"
     GRAPH_CONDITION = "graph.condition"
     GRAPH_MODE = "graph.mode"
+    DIFF_REMOVED = "diff.removed"
+    DIFF_ADDED = "diff.added"
+    DIFF_HUNK = "diff.hunk"
 
 
 THEME = Theme({
@@ -82,6 +85,9 @@ THEME = Theme({
     StyleName.GRAPH_EDGE: "blue",
     StyleName.GRAPH_CONDITION: "yellow",
     StyleName.GRAPH_MODE: "bold green",
+    StyleName.DIFF_REMOVED: "red",
+    StyleName.DIFF_ADDED: "green",
+    StyleName.DIFF_HUNK: "cyan",
 })
 
 
@@ -90,6 +96,18 @@ def make_console(file: IO[str] | None = None, *, width: int | None = None,
     """The one Console the interactive face prints through (styles from :data:`THEME`)."""
     return Console(file=file, width=width, theme=THEME, highlight=False,
                    color_system="auto" if color else None, no_color=not color)
+
+
+def styled_diff(lines: Iterable[str]) -> Text:
+    """A unified diff with what the golden file has and this run has not (and the other way
+    round) in the theme's diff styles."""
+    def styled(line: str) -> Text:
+        style = StyleName.DIFF_HUNK if line.startswith("@@") else \
+            StyleName.DIFF_REMOVED if line.startswith("-") else \
+            StyleName.DIFF_ADDED if line.startswith("+") else ""
+        return Text(line, style=style)
+
+    return Text("\n").join(styled(line) for line in lines)
 
 
 # ---- events ---------------------------------------------------------------------------------

@@ -133,13 +133,21 @@ class ScriptRunner:
                 self.sink(text)
 
 
-def check(actual: list[str], golden_path: Path) -> list[str]:
-    """A readable diff of the significant lines, empty if the trace matches the golden file."""
+def _golden(golden_path: Path) -> list[str]:
     try:
-        golden = golden_path.read_text(encoding="utf-8").splitlines()
+        return golden_path.read_text(encoding="utf-8").splitlines()
     except FileNotFoundError:
         raise ScriptFileError("no such golden file", path=str(golden_path)) from None
-    expected = trace.significant(golden)
+
+
+def significant_count(golden_path: Path) -> int:
+    """How many lines of the golden trace are compared."""
+    return len(trace.significant(_golden(golden_path)))
+
+
+def check(actual: list[str], golden_path: Path) -> list[str]:
+    """A readable diff of the significant lines, empty if the trace matches the golden file."""
+    expected = trace.significant(_golden(golden_path))
     got = trace.significant(actual)
     if expected == got:
         return []
