@@ -40,6 +40,7 @@ from rosie_cli.tasks.mind import Mind
 from rosie_cli.tasks.runtime import AgentConfig, Runtime
 from rosie_cli.tasks.stack import TaskSegment
 from rosie_cli.tasks.tcn import TaskConceptNetwork
+from rosie_cli.tasks.untaught import untaught
 from rosie_cli.world.types import KnownMap
 
 INNATE_HANDLES = frozenset(t.handle for t in INNATE_TASKS)
@@ -69,6 +70,7 @@ class Agent:
         self.config = config
         self.events = events
         self.lexicon = lexicon
+        self._lexicon_base = lexicon
         self.ontology = ontology
         self.parser = SentenceParser(lexicon)
         #: words taught as verbs of new tasks (word -> task word), saved with the knowledge
@@ -160,8 +162,26 @@ class Agent:
     def learn_verbs(self, words: Iterable[str]) -> None:
         """Words taught as the verbs of new tasks: the parser knows them from now on."""
         self.verbs.update({w: w for w in words})
-        self.lexicon = self.lexicon.with_verbs(self.verbs)
+        self._relex()
+
+    def _relex(self) -> None:
+        self.lexicon = self._lexicon_base.with_verbs(self.verbs)
         self.parser = SentenceParser(self.lexicon)
+
+    def forget_tasks(self, handles: Iterable[str]) -> None:
+        """Forget learned tasks (their networks, rules and the verbs taught for them)."""
+        words = set()
+        for handle in handles:
+            tcn = self.tcns.pop(handle, None)
+            if tcn is None:
+                continue
+            words.add(tcn.word)
+            for rule in [r for r in self.rules.learned() if handle in
+                         (r.task, r.op.task if r.op is not None else None)]:
+                self.rules.remove(rule.name)
+        if any(task in words for task in self.verbs.values()):
+            self.verbs = {w: t for w, t in self.verbs.items() if t not in words}
+            self._relex()
 
     def resume(self) -> None:
         pause = self.executor.run()
@@ -338,6 +358,12 @@ class Agent:
     def stop(self) -> None:
         """Stop every task (used when the person interrupts)."""
         if len(self.executor.stack):
+            begun = [segment.task for segment in self.executor.stack]
             self.executor.abandon()
             self.discourse.clear()
+            empty = untaught(begun, self.tcns, self.rules)
+            words = sorted(self.tcns[h].word for h in empty)
+            self.forget_tasks(empty)
             self.events.emit(AgentSaid(templates.STOPPED))
+            if words:
+                self.events.emit(AgentSaid(templates.not_kept(words)))

@@ -58,6 +58,11 @@ NOTED = "Okay."
 STOPPED = "I stopped."
 
 
+def not_kept(words: list[str]) -> str:
+    """Tasks stopped before anything was taught for them are not kept."""
+    return f"Nothing was taught for {' or '.join(words)} yet, so I don't keep it."
+
+
 def gave_up(task: str, why: str | None = None) -> str:
     """Giving up on a task that did not end; ``why``: a loop that did not exit (ch. 9.5)."""
     return f"I gave up on {task_word(task)}: {why or 'it took too many steps'}."

@@ -1,0 +1,36 @@
+"""Tasks begun and abandoned before anything was taught (issue: an abandoned task with nothing
+taught is not kept): a new verb's task whose goal graph is still empty, with no rule learned
+from it and no other task using it as a step, is forgotten when the person stops it."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+from rosie_cli.memory.procedural import RuleStore
+from rosie_cli.tasks.tcn import NodeKind, TaskConceptNetwork
+
+
+def untaught(handles: Iterable[str], tcns: dict[str, TaskConceptNetwork],
+             rules: RuleStore) -> list[str]:
+    """Those of the tasks with nothing taught: learned (not innate), no goal in the graph, no
+    learned rule about them, and not a step of another task."""
+    out = []
+    for handle in dict.fromkeys(handles):
+        tcn = tcns.get(handle)
+        if tcn is None or tcn.innate or next(tcn.nodes_of(NodeKind.GOAL), None) is not None:
+            continue
+        if any(_about(rule_task, rule_op, handle) for rule_task, rule_op in _learned(rules)):
+            continue
+        if any(op.task == handle for other in tcns.values() if other is not tcn
+               for _, op in other.subtasks()):
+            continue
+        out.append(handle)
+    return out
+
+
+def _learned(rules: RuleStore) -> list[tuple[str | None, str | None]]:
+    return [(r.task, r.op.task if r.op is not None else None) for r in rules.learned()]
+
+
+def _about(task: str | None, op_task: str | None, handle: str) -> bool:
+    return handle in (task, op_task)
