@@ -40,7 +40,7 @@ from rosie_cli.tasks.mind import Mind
 from rosie_cli.tasks.runtime import AgentConfig, Runtime
 from rosie_cli.tasks.stack import TaskSegment
 from rosie_cli.tasks.tcn import TaskConceptNetwork
-from rosie_cli.tasks.untaught import untaught
+from rosie_cli.tasks.untaught import taught_tasks, untaught
 from rosie_cli.world.types import KnownMap
 
 INNATE_HANDLES = frozenset(t.handle for t in INNATE_TASKS)
@@ -59,6 +59,20 @@ class Checkpoint:
     parser: SentenceParser
 
 
+#: how many instructions back ``Undo.`` can go
+UNDO_DEPTH = 50
+
+
+def _mark(checkpoint: Checkpoint) -> tuple[object, ...]:
+    """What tells two states of knowledge apart (cheaply: the learned rules by name, the
+    learned tasks' networks, verbs and long-term edges)."""
+    learned = frozenset(r.name for r in checkpoint.rules.learned())
+    tcns = tuple(sorted((h, repr(t.to_data()))
+                       for h, t in taught_tasks(checkpoint.tcns).items()))
+    return (learned, tcns, tuple(sorted(checkpoint.verbs.items())),
+            tuple(sorted(checkpoint.edges.items())))
+
+
 #: how the agent knows of a thing it has not perceived
 UNSEEN = frozenset({Origin.IMPLICIT, Origin.DESCRIBED})
 
@@ -75,6 +89,9 @@ class Agent:
         self.parser = SentenceParser(lexicon)
         #: words taught as verbs of new tasks (word -> task word), saved with the knowledge
         self.verbs: dict[str, str] = {}
+        #: the instructions that taught something, each with what was known before it
+        self.taught: list[tuple[str, Checkpoint]] = []
+        self.undid = False
         self.memory = WorkingMemory(ontology)
         self.episodic = EpisodicMemory()
         self.building = Building(known_map) if known_map is not None else None
@@ -168,6 +185,21 @@ class Agent:
         self.lexicon = self._lexicon_base.with_verbs(self.verbs)
         self.parser = SentenceParser(self.lexicon)
 
+    def rules_about(self, handle: str) -> list[Rule]:
+        """The learned rules of a task (in it, or proposing it)."""
+        return [r for r in self.rules.learned()
+                if handle in (r.task, r.op.task if r.op is not None else None)]
+
+    def remember_turn(self, said: str, before: Checkpoint) -> None:
+        """After an instruction: if it taught something, what was known before it (for
+        ``Undo.``; an undo itself is not remembered)."""
+        if self.undid:
+            self.undid = False
+            return
+        if _mark(before) != _mark(self.checkpoint()):
+            self.taught.append((said, before))
+            del self.taught[:-UNDO_DEPTH]
+
     def forget_tasks(self, handles: Iterable[str]) -> None:
         """Forget learned tasks (their networks, rules and the verbs taught for them)."""
         words = set()
@@ -176,8 +208,7 @@ class Agent:
             if tcn is None:
                 continue
             words.add(tcn.word)
-            for rule in [r for r in self.rules.learned() if handle in
-                         (r.task, r.op.task if r.op is not None else None)]:
+            for rule in self.rules_about(handle):
                 self.rules.remove(rule.name)
         if any(task in words for task in self.verbs.values()):
             self.verbs = {w: t for w, t in self.verbs.items() if t not in words}

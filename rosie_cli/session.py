@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import ParamSpec, TypeVar
 
 from rosie_cli import views
-from rosie_cli.agent import Agent
+from rosie_cli.agent import Agent, Checkpoint
 from rosie_cli.cues import Cues, parse_cue
 from rosie_cli.errors import InternalError, RosieError, UsageError
 from rosie_cli.events import AgentSaid, Event, EventLog, ExperimenterDid, InstructorSaid
@@ -104,7 +104,8 @@ class Session:
         take it in; the events up to then (the instructor's line) are in ``pending()``."""
         self._stop.clear()
         self.events.emit(InstructorSaid(text.strip()))
-        self._turn(lambda: self.agent.hear(text), f"doing {text.strip()[:80]!r}")
+        before = self._turn(lambda: self.agent.hear(text), f"doing {text.strip()[:80]!r}")
+        self.agent.remember_turn(text.strip(), before)
         return self.events.since_last()
 
     def perform(self, op: Op) -> list[Event]:
@@ -114,12 +115,13 @@ class Session:
         self._turn(lambda: self.agent.perform(op), f"doing {op.task}")
         return self.events.since_last()
 
-    def _turn(self, act: Callable[[], None], doing: str) -> None:
+    def _turn(self, act: Callable[[], None], doing: str) -> Checkpoint:
         """The agent's turn, at the boundary: a bug met in it is one InternalError, and the
-        knowledge is put back as it was before the turn."""
+        knowledge is put back as it was before the turn (returned: what was known before)."""
         checkpoint = self.agent.checkpoint()
         try:
             act()
+            return checkpoint
         except (RosieError, KeyboardInterrupt):
             raise
         except Exception as error:  # the boundary: a bug met doing the instruction

@@ -63,8 +63,8 @@ class GoalGraph:
         width = options.max_width
         yield from _heading(self.tcn, console, width)
         if not dump.has_goals(self.tcn):
-            yield Text(f"{self.tcn.handle} has {dump.NO_GOALS}: it was left before its first "
-                       "goal or step was taught.", style=StyleName.NOTE)
+            yield Text(f"{self.tcn.handle} has {dump.NO_GOALS}: its first goal or step has not "
+                       "been taught.", style=StyleName.NOTE)
             return
         for line in _Drawing(self.tcn, console, options).draw(width):
             line.no_wrap = True

@@ -344,6 +344,25 @@ class TaskControl:
     text: str = ""
 
 
+@dataclass(frozen=True)
+class Forget:
+    """``Forget move.``: forget a learned task and every rule learned from it (once the
+    instructor confirms)."""
+
+    verb: str
+    text: str = ""
+    #: the instructor said yes when asked
+    confirmed: bool = False
+
+
+@dataclass(frozen=True)
+class Undo:
+    """``Undo.``: know again what was known before the last instruction that taught
+    something."""
+
+    text: str = ""
+
+
 class RepeatKind(StrEnum):
     """How a repeat block ends (ch. 9.5): after so many times, when its clause comes to hold,
     or as soon as its clause stops holding."""
@@ -390,4 +409,4 @@ class ForEach:
 Message = (Command | Conditional | GoalDescription | Statement | Done | YesNo | Unknown
            | Answer | Placement | NewVerb | ListStart | ListEnd | Opportunistic
            | ConditionalGoal | ConditionalEnd | Otherwise | TaskControl
-           | RepeatStart | RepeatEnd | ForEach | BlockStart | BlockEnd)
+           | RepeatStart | RepeatEnd | ForEach | BlockStart | BlockEnd | Forget | Undo)

@@ -19,6 +19,7 @@ from rosie_cli.grammar.messages import (
     Control,
     Determiner,
     Done,
+    Forget,
     GoalPredicate,
     ListEnd,
     ListStart,
@@ -30,6 +31,7 @@ from rosie_cli.grammar.messages import (
     Start,
     Statement,
     TaskControl,
+    Undo,
     Unknown,
     YesNo,
 )
@@ -300,6 +302,13 @@ class MessageBuilder(RepeatBuilder, ModifierBuilder, BlockBuilder):
         word, verb, *particle = children
         control = Control.INTERRUPT if str(word).lower() == "interrupt" else Control.CONTINUE
         return TaskControl(control, self._verb(verb, *particle), text=self.sentence)
+
+    def forget(self, meta: Meta, children: list[Any]) -> Forget:
+        _, verb, *particle = children
+        return Forget(self._verb(verb, *particle), text=self.sentence)
+
+    def undo(self, meta: Meta, children: list[Any]) -> Undo:
+        return Undo(text=self.sentence)
 
     def yes_no(self, meta: Meta, children: list[Any]) -> YesNo:
         return YesNo(children[0].type == "YES", text=self.sentence)

@@ -22,6 +22,7 @@ from rosie_cli.grammar.messages import (
     Command,
     Conditional,
     Determiner,
+    Forget,
     Message,
     NewVerb,
     Placement,
@@ -43,6 +44,8 @@ class Doubt(StrEnum):
     RELATION = "relation"
     PERMANENCE = "permanence"
     NEW_VERB = "new-verb"
+    #: a yes-or-no confirmation before something that cannot be taken back by asking
+    CONFIRM = "confirm"
 
 
 class Unclear(Exception):  # noqa: N818 (a signal within the interaction layer, not an error)
@@ -104,6 +107,8 @@ class Clarifier:
             return self._dropped(stop=True)
         if clarification.doubt is Doubt.NEW_VERB:
             return self._new_verb_answer(message, clarification)
+        if clarification.doubt is Doubt.CONFIRM:
+            return self._confirm_answer(message, clarification)
         completed = settle(clarification, message)
         inner = self._interpret(completed, self.agent.discourse.beneath())
 
@@ -126,6 +131,21 @@ class Clarifier:
             self.agent.learn_verbs([said.word])
             self._hear_again(said.text)
         return learn
+
+    def _confirm_answer(self, message: Message, clarification: Clarification) -> Commit:
+        if not isinstance(message, YesNo):
+            raise DialogueError(clarification.question, text=getattr(message, "text", ""),
+                                examples=("Yes.", "No."))
+        if not message.value:
+            return self._dropped()
+        said = clarification.message
+        assert isinstance(said, Forget)  # the one message asked to confirm
+        inner = self._interpret(replace(said, confirmed=True), self.agent.discourse.beneath())
+
+        def confirmed() -> None:
+            self.agent.discourse.pop()
+            inner()
+        return confirmed
 
     def _hear_again(self, text: str) -> None:
         """The sentence with the word it taught, heard again as a new sentence: what it

@@ -37,6 +37,7 @@ from rosie_cli.interaction.avoid import avoid_pattern, is_negative
 from rosie_cli.interaction.blocks import TEACHING, Blocks
 from rosie_cli.interaction.branches import holds
 from rosie_cli.interaction.clarify import Clarifier, Unclear
+from rosie_cli.interaction.corrections import Corrections
 from rosie_cli.interaction.discourse import Purpose, Satisfaction, Segment
 from rosie_cli.interaction.formulations import Formulations
 from rosie_cli.interaction.grounding import Bound, Grounder
@@ -70,6 +71,7 @@ class Interpreter:
         self.formulations = Formulations(agent, self.g, self._statement, self._subtask_op)
         self.branches = Blocks(agent, self.g, self._goal_facts, self._kinds, self._subtask_op)
         self.interrupts = Interrupts(agent, self.g, self._next_goal, self._subtask_op)
+        self.corrections = Corrections(agent, self.clarifier)
 
     # ---- entry --------------------------------------------------------------------------
     def interpret(self, readings: list[Message]) -> Commit:
@@ -91,6 +93,8 @@ class Interpreter:
             return self.clarifier.answer(message, waiting)
         if isinstance(message, NewVerb):
             return self._new_verb(message, waiting)
+        if self.corrections.takes(message):
+            return self.corrections.interpret(message, waiting)
         if waiting is not None and isinstance(message, Command) and message.verb == "stop" \
                 and message.object is None:
             return self.agent.stop

@@ -58,6 +58,23 @@ NOTED = "Okay."
 STOPPED = "I stopped."
 
 
+def _rules(n: int) -> str:
+    return f"{n} rule" if n == 1 else f"{n} rules"
+
+
+def forget_question(word: str, rules: int) -> str:
+    return f"Should I forget {word}, and the {_rules(rules)} I learned for it?"
+
+
+def forgot(word: str, rules: int) -> str:
+    return f"I forgot {word} ({_rules(rules)})."
+
+
+def undone(what: str, stopped: bool) -> str:
+    also = " The task I was doing stopped." if stopped else ""
+    return f"I undid what I learned last: {what}.{also}"
+
+
 def not_kept(words: list[str]) -> str:
     """Tasks stopped before anything was taught for them are not kept."""
     return f"Nothing was taught for {' or '.join(words)} yet, so I don't keep it."

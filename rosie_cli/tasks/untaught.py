@@ -34,3 +34,10 @@ def _learned(rules: RuleStore) -> list[tuple[str | None, str | None]]:
 
 def _about(task: str | None, op_task: str | None, handle: str) -> bool:
     return handle in (task, op_task)
+
+
+def taught_tasks(tcns: dict[str, TaskConceptNetwork]) -> dict[str, TaskConceptNetwork]:
+    """The learned tasks something was taught for (a new task's empty network is not yet
+    knowledge: stopped, it is not kept)."""
+    return {h: t for h, t in tcns.items()
+            if not t.innate and next(t.nodes_of(NodeKind.GOAL), None) is not None}

@@ -93,9 +93,8 @@ def test_a_taught_edge_condition_and_subtask_condition() -> None:
     assert "  subtask3: remember1($3, $2) if yes($4)  (of goal1)" in serve
 
 
-def test_a_task_left_before_its_goal(session: Session) -> None:
+def test_a_task_waiting_for_its_first_goal(session: Session) -> None:
     session.say("Move the fork onto the table.")
-    session.say("Stop.")
     lines = tcn_text(session.tcn("move"))
     assert lines[-2:] == ["  start", "  no goals yet"]
 

@@ -133,11 +133,10 @@ def test_a_narrow_console_still_fits(new_recorder: type[Recorder]) -> None:
 
 
 def test_an_empty_goal_graph(session: Session, recorder: Recorder) -> None:
-    session.say("Move the fork onto the table.")
-    session.say("Stop.")
+    session.say("Move the fork onto the table.")  # waiting for its first goal
     lines = drawn(recorder, session.tcn("move"))
-    assert lines[-1] == ("move1 has no goals yet: it was left before its first goal or step "
-                         "was taught.")
+    assert lines[-1] == ("move1 has no goals yet: its first goal or step has not been "
+                         "taught.")
     assert not any("╔" in line for line in lines)
 
 

@@ -132,8 +132,8 @@ def test_graph_draws_the_goal_graph(drive: Drive, recorder: Recorder) -> None:
 
 
 def test_graph_misuse_and_a_task_with_no_goals(drive: Drive, recorder: Recorder) -> None:
-    drive(":graph", ":graph nosuch", ":graph move extra", MOVE, "Stop.", ":graph move",
-          ":graph put-down")
+    drive(":graph", ":graph nosuch", ":graph move extra", MOVE, ":graph move",
+          ":graph put-down")  # move is waiting for its first goal
     text = recorder.text
     assert text.count("usage: :graph TASK") == 2
     assert "I know no task called 'nosuch'." in text and "Tasks: " in text

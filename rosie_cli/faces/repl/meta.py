@@ -61,6 +61,10 @@ def help_rows() -> list[tuple[str, str]]:
         ("anything else", "said to the agent (e.g. Move the fork onto the table.)"),
         ("Stop.", "said to the agent: give up the task it is doing, even while it asks what "
                   "to do next"),
+        ("Forget move.", "said to the agent: forget a task it was taught, and its rules "
+                         "(it asks first)"),
+        ("Undo.", "said to the agent: know again what it knew before the last instruction "
+                  "that taught it something"),
         ("Ctrl-C", "clear the line; while the agent works: ask it to stop"),
         ("Ctrl-D", "quit (on an empty line)"),
         ("F2", "toggle verbose (same as :verbose)"),
