@@ -31,11 +31,12 @@ Drive = Callable[..., int]
 
 @pytest.fixture
 def drive(session: Session, recorder: Recorder, tmp_path: Path) -> Drive:
-    """Type ``lines`` (each ended by Enter) and then Ctrl-D into ``run_repl``."""
+    """Type ``lines`` (each ended by Enter) and then Ctrl-D into ``run_repl`` (twice: the
+    second answers the question whether to save what was learned, if it is asked)."""
 
     def _drive(*lines: str, knowledge: Path | None = None, history: Path | None = None,
                raw: str = "") -> int:
-        keys = "".join(line + ENTER for line in lines) + raw + CTRL_D
+        keys = "".join(line + ENTER for line in lines) + raw + CTRL_D + CTRL_D
         with create_pipe_input() as pipe:
             pipe.send_text(keys)
             return run_repl(session, recorder.console, knowledge=knowledge,
@@ -51,7 +52,51 @@ def test_banner_then_teaching_a_task(drive: Drive, recorder: Recorder) -> None:
     assert lines[0].startswith("rosie_cli") and "kitchen" in lines[0] and ":help" in lines[0]
     assert f'I: "{MOVE}"' in lines
     assert 'R: "What is the next goal or subtask of move?"' in lines
-    assert lines[-1] == 'R: "I\'m ready for a new task."'
+    ready = lines.index('R: "I\'m ready for a new task."')
+    assert "not saved" in lines[ready + 1]  # Ctrl-D with what was learned not saved
+
+
+def test_quitting_with_learning_not_saved_asks_where_to_save_it(
+        session: Session, recorder: Recorder, tmp_path: Path) -> None:
+    target = tmp_path / "taught.json"
+    keys = MOVE + ENTER + MOVE_GOAL + ENTER + CTRL_D + str(target) + ENTER
+    with create_pipe_input() as pipe:
+        pipe.send_text(keys)
+        assert run_repl(session, recorder.console, knowledge=None,
+                        history_path=tmp_path / "history", input=pipe,
+                        output=DummyOutput()) == 0
+    assert "move" in target.read_text(encoding="utf-8")
+    assert f"Saved what the agent learned to {target}." in recorder.text
+
+
+def test_quitting_with_nothing_new_or_with_enter_saves_nothing(
+        drive: Drive, recorder: Recorder, tmp_path: Path) -> None:
+    assert drive(":world") == 0
+    assert "not saved" not in recorder.text  # nothing was learned: no question
+    assert drive(MOVE, MOVE_GOAL, raw=CTRL_D + ENTER) == 0  # asked; Enter: quit as it is
+    assert "not saved" in recorder.text and "Saved what" not in recorder.text
+    assert list(tmp_path.glob("*.json")) == []
+
+
+def test_starting_with_a_knowledge_file_says_what_it_loaded(
+        recorder: Recorder, tmp_path: Path) -> None:
+    path = tmp_path / "k.json"
+    first = Session(SessionConfig(knowledge=path))
+    try:
+        first.say(MOVE)
+        first.say(MOVE_GOAL)
+        first.save(path)
+    finally:
+        first.close()
+    again = Session(SessionConfig(knowledge=path))
+    try:
+        with create_pipe_input() as pipe:
+            pipe.send_text(CTRL_D)
+            run_repl(again, recorder.console, knowledge=path,
+                     history_path=tmp_path / "history", input=pipe, output=DummyOutput())
+    finally:
+        again.close()
+    assert "Loaded 1 task and" in recorder.text and str(path) in recorder.text
 
 
 def test_bad_input_is_shown_and_the_session_goes_on(drive: Drive, recorder: Recorder) -> None:

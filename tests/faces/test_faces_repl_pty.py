@@ -64,8 +64,14 @@ def test_a_person_teaches_a_task_then_quits(rosie: Terminal, tmp_path: Path) -> 
     rosie.expect("move1")
     rosie.expect(PROMPT)
     rosie.child.sendcontrol("d")
+    rosie.expect("not saved")  # what was taught would be lost: it asks where to save it
+    rosie.expect("Save to file")
+    saved = tmp_path / "taught.json"
+    rosie.type(str(saved))
+    rosie.expect("Saved what the agent learned")
     rosie.expect(pexpect.EOF)
     rosie.child.close()
     assert rosie.child.exitstatus == 0
+    assert '"word": "move"' in saved.read_text(encoding="utf-8")
     history = tmp_path / ".local" / "share" / "rosie_cli" / "history"
     assert "+Move the fork onto the table." in history.read_text(encoding="utf-8")

@@ -83,6 +83,35 @@ def _prompt_message(state: ReplState) -> StyleAndTextTuples:
     return [(style.PROMPT_WAITING if waiting else style.PROMPT, PROMPT)]
 
 
+def loaded_note(session: Session, path: Path) -> str:
+    known = session.knowledge()
+    tasks, rules = len(known.tasks), len(known.rules)
+    return (f"Loaded {tasks} task{'s' * (tasks != 1)} and {rules} rule{'s' * (rules != 1)} "
+            f"from {path}; quitting saves to it.")
+
+
+def _may_quit(state: ReplState, prompt: PromptSession[str]) -> bool:
+    """Quitting with learning not saved anywhere asks where to save it (Enter: nowhere;
+    Ctrl-C: go on teaching)."""
+    if state.knowledge is not None or not state.unsaved():
+        return True
+    render_note(state.console, "What the agent learned is not saved (:save FILE saves it).")
+    while True:
+        try:
+            answer = prompt.prompt("Save to file (Enter: quit without saving): ").strip()
+        except KeyboardInterrupt:
+            return False
+        except EOFError:
+            return True
+        if not answer:
+            return True
+        try:
+            meta.save_to(state, Path(answer).expanduser())
+            return True
+        except RosieError as error:
+            render_error(state.console, error)
+
+
 def _finish(state: ReplState) -> int:
     """On quitting: save to the knowledge file if one was given. The exit status."""
     if state.knowledge is None:
@@ -101,7 +130,10 @@ def run_repl(session: Session, console: Console, *, knowledge: Path | None,
              output: Output | None = None) -> int:
     """Run the interactive loop until Ctrl-D or ``:quit``; the exit status (0: fine)."""
     state = ReplState(session, console, knowledge)
+    state.mark_saved()
     console.print(banner(session))
+    if knowledge is not None and knowledge.exists():
+        render_note(console, loaded_note(session, knowledge))
     render_events(console, session.pending(), state.verbose)
     prompt: PromptSession[str] = PromptSession(
         lambda: _prompt_message(state), multiline=False, history=open_history(history_path, state),
@@ -114,9 +146,12 @@ def run_repl(session: Session, console: Console, *, knowledge: Path | None,
         except KeyboardInterrupt:
             continue
         except EOFError:
-            break
+            if _may_quit(state, prompt):
+                break
+            continue
         try:
-            if line and handle_line(state, line) is meta.Outcome.QUIT:
+            if line and handle_line(state, line) is meta.Outcome.QUIT and \
+                    _may_quit(state, prompt):
                 break
         except KeyboardInterrupt:  # Ctrl-C outside the agent's work (e.g. while printing)
             render_note(console, "Interrupted.")

@@ -111,9 +111,15 @@ def _stack(state: ReplState, args: list[str]) -> Outcome:
 
 
 def _save(state: ReplState, args: list[str]) -> Outcome:
-    target = state.session.save(Path(args[0]).expanduser() if args else None)
-    render_note(state.console, f"Saved what the agent learned to {target}.")
+    save_to(state, Path(args[0]).expanduser() if args else None)
     return Outcome.CONTINUE
+
+
+def save_to(state: ReplState, path: Path | None) -> None:
+    """Save the knowledge (to the session's knowledge file if ``path`` is None)."""
+    target = state.session.save(path)
+    state.mark_saved()
+    render_note(state.console, f"Saved what the agent learned to {target}.")
 
 
 def _verbose(state: ReplState, args: list[str]) -> Outcome:

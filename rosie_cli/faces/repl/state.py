@@ -16,3 +16,11 @@ class ReplState:
     console: Console
     knowledge: Path | None = None
     verbose: bool = False
+    #: the knowledge as last loaded or saved (to tell whether quitting loses any)
+    saved: str = ""
+
+    def mark_saved(self) -> None:
+        self.saved = self.session.knowledge().to_json()
+
+    def unsaved(self) -> bool:
+        return self.session.knowledge().to_json() != self.saved
