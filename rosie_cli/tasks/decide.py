@@ -8,6 +8,7 @@ fails too, there is no choice and the agent must ask.
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from enum import StrEnum
@@ -20,7 +21,7 @@ from rosie_cli.memory.vocabulary import IMAGINED, OUTCOMES, is_context
 from rosie_cli.tasks.ends import clause_entities
 from rosie_cli.tasks.goaltest import description_words, goal_entities, goal_holds, goal_test
 from rosie_cli.tasks.innate import BY_HANDLE
-from rosie_cli.tasks.innate.base import Family, executed_fact
+from rosie_cli.tasks.innate.base import EXECUTED, Family, executed_fact
 from rosie_cli.tasks.operators import OperatorSpace, Proposed, project, relevant_entities
 from rosie_cli.tasks.planner import SEARCHES, Outcome, Problem
 from rosie_cli.tasks.reachable import could_reach
@@ -55,11 +56,18 @@ class Decider:
                              (*segment.outer, segment.op))
 
     def choose(self, segment: TaskSegment) -> Choice | None:
+        began = time.perf_counter()
+        try:
+            return self._choose(segment)
+        finally:
+            self.rt.decision_stats.record(time.perf_counter() - began)
+
+    def _choose(self, segment: TaskSegment) -> Choice | None:
         state = self.rt.state_with(segment.context())
         space = self.space(segment)
         limit = self.rt.config.max_failures
         circle = segment.done_from.get(self.rt.memory.state(), set())
-        candidates = [c for c in space.proposals(state)
+        candidates = [c for c in space.proposals(state, _deciding(segment, space))
                       if segment.failures.get(c.op, 0) < limit and c.op not in circle]
         instructed = segment.instructed
         step = _step(segment, state, candidates)
@@ -78,7 +86,7 @@ class Decider:
         if segment.plan and segment.plan[0] in ops:
             return Choice(segment.plan.pop(0), How.PLAN)
         segment.plan.clear()
-        plan = self.search(segment, space, state, candidates)
+        plan = self.search(segment, space, state)
         if plan:
             segment.plan = list(plan[1:])
             return Choice(plan[0], How.SEARCH)
@@ -112,8 +120,7 @@ class Decider:
                     return False
         return True
 
-    def search(self, segment: TaskSegment, space: OperatorSpace, state: State,
-               candidates: list[Proposed]) -> tuple[Op, ...]:
+    def search(self, segment: TaskSegment, space: OperatorSpace, state: State) -> tuple[Op, ...]:
         """A plan from here; if there is none with what is in mind, one with what was seen
         elsewhere that could be an imagined argument (the drinks in the kitchen, for the
         desired drink), which is brought back to mind for it (and put out of mind if there
@@ -163,6 +170,21 @@ class Decider:
         self.rt.events.emit(Searched(segment.task, result.outcome.value, result.expanded,
                                      result.elapsed_s, plan))
         return (result.plan if result.outcome is Outcome.FOUND else ()), result.outcome
+
+
+def _deciding(segment: TaskSegment, space: OperatorSpace) -> frozenset[str]:
+    """The tasks whose proposals can make the decision without a search: those a policy of
+    the goal prefers, the steps the goal is to have done, the task instructed, the plan's
+    next step. A search matches every proposal in its own states, so the decision needs no
+    other proposal in this one (a learned task proposed for every pair of things, in every
+    context, is matched only where it can be chosen)."""
+    tasks = set(space.policy_tasks())
+    tasks.update(d.args[0] for d in segment.desired if d.name == EXECUTED and d.args)
+    if segment.instructed is not None:
+        tasks.add(segment.instructed.task)
+    if segment.plan:
+        tasks.add(segment.plan[0].task)
+    return frozenset(tasks)
 
 
 def _expansion(space: OperatorSpace, start: State, failed: set[Op], circle: set[Op]) -> tuple[

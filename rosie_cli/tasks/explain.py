@@ -11,7 +11,7 @@ The support is all a learned rule needs to test, which is why learned rules tran
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Collection, Sequence
 from dataclasses import dataclass, field
 
 from rosie_cli.memory.facts import Fact, State, is_var
@@ -46,9 +46,11 @@ class Explanation:
 
 def simulate(space: OperatorSpace, start: State, first: Op, goal: Sequence[Fact],
              choose: Chooser, max_steps: int, include_first_proposal: bool = False,
-             holds: Callable[[State], bool] | None = None) -> list[Step] | None:
+             holds: Callable[[State], bool] | None = None,
+             tasks: Collection[str] | None = None) -> list[Step] | None:
     """Steps from ``start`` beginning with ``first`` until ``goal`` holds (or ``holds`` says
-    it does), or None."""
+    it does), or None. ``tasks``: the tasks ``choose`` can choose subtasks of (None: any),
+    the only ones whose proposals are matched."""
     if holds is None:
         def holds(state: State) -> bool:
             return all(g in state for g in goal)
@@ -65,7 +67,7 @@ def simulate(space: OperatorSpace, start: State, first: Op, goal: Sequence[Fact]
     while not holds(state):
         if len(steps) >= max_steps:
             return None
-        candidates = [p for p in space.proposals(state) if space.has_model(p.op)]
+        candidates = [p for p in space.proposals(state, tasks) if space.has_model(p.op)]
         chosen = choose(state, candidates, len(steps))
         if chosen is None:
             return None
@@ -78,7 +80,7 @@ def simulate(space: OperatorSpace, start: State, first: Op, goal: Sequence[Fact]
 
 
 def _proposal_of(space: OperatorSpace, state: State, op: Op) -> Proposed | None:
-    return next((p for p in space.proposals(state) if p.op == op), None)
+    return next((p for p in space.proposals(state, (op.task,)) if p.op == op), None)
 
 
 def backtrace(start: State, steps: list[Step], goal: Sequence[Fact],

@@ -5,7 +5,7 @@ nothing believed."""
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Collection, Iterable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -138,7 +138,8 @@ def _fitting(state: State, handle: str) -> str:
 
 
 def unseen_evidence(segment: TaskSegment, state: State,
-                    proposals: Callable[[State], Iterable[Proposed]]) -> Op | None:
+                    proposals: Callable[[State, Collection[str]], Iterable[Proposed]]
+                    ) -> Op | None:
     """A goal that holds as soon as it is chosen, on the strength of beliefs about things
     that can be moved and are out of sight, is checked once: the agent looks at them (view)
     first, since someone may have moved them (``state``: with the task's context)."""
@@ -153,7 +154,7 @@ def unseen_evidence(segment: TaskSegment, state: State,
                 look in {*segment.outer, segment.op}:
             continue
         if offered is None:
-            offered = {p.op for p in proposals(state)}
+            offered = {p.op for p in proposals(state, (look.task,))}
         if look in offered:
             return look
     return None

@@ -104,7 +104,7 @@ def explain_subtask(space: OperatorSpace, episode: Episode, goal: Sequence[Fact]
     holds = test.holds if test is not None else None
     steps = simulate(space, episode.state, episode.op, goal,
                      _chooser(space, later, view, holds or _holding(goal)), max_steps,
-                     holds=holds)
+                     holds=holds, tasks=_choosable(space, later))
     if steps is None:
         return None
     return _trace(episode.state, steps, goal, test)
@@ -157,7 +157,8 @@ def explain_task(space: OperatorSpace, start: State, goal: Sequence[Fact],
         return None
     steps = simulate(space, start, executed[0], goal, _chooser(space, executed[1:]),
                      max_steps, include_first_proposal=True,
-                     holds=test.holds if test is not None else None)
+                     holds=test.holds if test is not None else None,
+                     tasks=_choosable(space, executed[1:]))
     if steps is None:
         return None
     return _trace(start, steps, goal, test)
@@ -228,6 +229,11 @@ def _chooser(space: OperatorSpace, later: Sequence[Op],
         return found
     chosen: list[Op] = []
     return choose
+
+
+def _choosable(space: OperatorSpace, later: Sequence[Op]) -> frozenset[str]:
+    """The tasks :func:`_chooser` chooses subtasks of: what a policy prefers, what was done."""
+    return space.policy_tasks() | {op.task for op in later}
 
 
 def _reaches(space: OperatorSpace, state: State, op: Op, holds: Callable[[State], bool]) -> bool:

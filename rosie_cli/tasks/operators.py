@@ -4,8 +4,9 @@ all decide through this one place, so they can never disagree about what is poss
 
 from __future__ import annotations
 
-from collections.abc import Iterable
-from dataclasses import dataclass, replace
+from collections.abc import Collection, Iterable, Mapping
+from dataclasses import dataclass, field, replace
+from functools import cached_property
 
 from rosie_cli.memory.facts import SELF, Fact, State
 from rosie_cli.memory.procedural import Rule, RuleKind, RuleStore
@@ -17,11 +18,16 @@ from rosie_cli.tasks.innate.base import executed_fact
 
 @dataclass(frozen=True)
 class Proposed:
-    """A proposed subtask, the rule that proposed it and what that rule matched."""
+    """A proposed subtask, the rule that proposed it and what that rule matched (``why``,
+    made when asked for: most proposals are never explained)."""
 
     op: Op
     rule: Rule
-    why: Why
+    bindings: Mapping[str, str] = field(compare=False, repr=False)
+
+    @cached_property
+    def why(self) -> Why:
+        return why_of(self.rule.condition, self.bindings)
 
 
 @dataclass(frozen=True)
@@ -47,9 +53,11 @@ class OperatorSpace:
         self.task = task
         self.goal = goal
         self.exclude = frozenset(exclude)
-        self._proposal_rules = [
-            r for r in rules.get(RuleKind.SUBTASK_PROPOSAL, task)
-        ] + rules.of_kind(RuleKind.TASK_PROPOSAL)
+
+    @cached_property
+    def _proposal_rules(self) -> list[Rule]:
+        return self.rules.get(RuleKind.SUBTASK_PROPOSAL, self.task) + \
+            self.rules.of_kind(RuleKind.TASK_PROPOSAL)
 
     def proposal_rules(self) -> list[Rule]:
         return self._proposal_rules
@@ -57,17 +65,37 @@ class OperatorSpace:
     def models(self, task: str) -> list[Rule]:
         return _models_for(self.rules, task)
 
-    def proposals(self, state: State) -> list[Proposed]:
-        """Every proposed subtask in ``state``, deduplicated, in a deterministic order."""
+    def proposals(self, state: State, tasks: Collection[str] | None = None) -> list[Proposed]:
+        """Every proposed subtask in ``state``, deduplicated, in a deterministic order; with
+        ``tasks``, only the subtasks of those tasks (the same ones, in the same order, as
+        those of the whole list: only a rule proposing a task proposes its subtasks, so no
+        other rule is matched)."""
         found: dict[Op, Proposed] = {}
-        for rule in self._proposal_rules:
+        for rule in self._proposing(tasks):
             assert rule.op is not None
             for bindings in rule.matches(state):
                 op = rule.op.substitute(bindings)
-                if op.variables() or op in found or op in self.exclude:
+                if op in found or op in self.exclude or op.variables():
                     continue
-                found[op] = Proposed(op, rule, why_of(rule.condition, bindings))
+                found[op] = Proposed(op, rule, bindings)
         return [found[op] for op in sorted(found)]
+
+    def _proposing(self, tasks: Collection[str] | None) -> Iterable[Rule]:
+        """The proposal rules of subtasks of ``tasks`` (None: of every task), in order."""
+        if tasks is None:
+            return self._proposal_rules
+        own = [r for r in self.rules.get(RuleKind.SUBTASK_PROPOSAL, self.task)
+               if r.op is not None and r.op.task in tasks]
+        return own + [r for task in sorted(tasks)
+                      for r in self.rules.get(RuleKind.TASK_PROPOSAL, task)]
+
+    def policy_tasks(self) -> frozenset[str]:
+        """The tasks some policy rule of this context prefers subtasks of: only their
+        proposals can be preferred."""
+        if self.goal is None:
+            return frozenset()
+        return frozenset(r.op.task for r in self.rules.get(RuleKind.POLICY, self.task, self.goal)
+                         if r.op is not None)
 
     def preferred(self, state: State, candidates: list[Proposed]) -> list[tuple[Proposed, Rule]]:
         """Candidates some policy rule of this context prefers, with the rule."""

@@ -66,6 +66,18 @@ class SearchStats:
         self.longest_s = max(self.longest_s, elapsed_s)
 
 
+@dataclass
+class DecisionStats:
+    """Wall time of choosing subtasks (Algorithm 1, line 14): what matching rules costs."""
+
+    decisions: int = 0
+    total_s: float = 0.0
+
+    def record(self, elapsed_s: float) -> None:
+        self.decisions += 1
+        self.total_s += elapsed_s
+
+
 class Voice(Protocol):
     """The agent's words for what happens while it works (the interaction layer gives them)."""
 
@@ -90,6 +102,7 @@ class Runtime:
     rng: random.Random
     building: Building | None = None
     search_stats: SearchStats = field(default_factory=SearchStats)
+    decision_stats: DecisionStats = field(default_factory=DecisionStats)
     mind: Mind | None = None
     #: the lexicon's modifier words (what makes a description specific)
     modifiers: frozenset[str] = frozenset()
