@@ -14,6 +14,7 @@ known: :func:`decision_ms` times its decisions against the number of learned rul
 from __future__ import annotations
 
 import itertools
+import math
 import re
 import time
 from collections.abc import Sequence
@@ -192,3 +193,36 @@ def decision_ms(counts: Sequence[int] = COUNTS, world: str | None = None,
         out.append({"n": runs[0].rules,
                     "decision_ms": round(min(r.decision_ms for r in runs), 3)})
     return out
+
+
+#: The kitchen made longer to the east, where the things added stand on the floor.
+_LENGTH = 11.0
+_GRID = (6.4, 10.6, 0.4, 5.6)  # x from, x to, y from, y to
+_COLORS = ("red", "green", "blue", "yellow", "white", "black")
+
+
+def kitchen_with(extra: int) -> str:
+    """The kitchen's world file, its room longer to the east, with ``extra`` small blocks on
+    the floor there, on a grid with a fixed jitter (so none hides another behind it): a
+    bigger belief state, nothing the activity names, nothing in its way."""
+    from importlib import resources
+
+    text = resources.files("rosie_cli.world.data").joinpath("kitchen.world").read_text("utf-8")
+    text = text.replace('name = "kitchen"', f'name = "kitchen-{extra}"', 1)
+    text = text.replace("center = [3.0, 3.0]\nsize = [6.0, 6.0]",
+                        f"center = [{_LENGTH / 2}, 3.0]\nsize = [{_LENGTH}, 6.0]", 1)
+    text = text.replace("chain = [[0.0, 0.0], [0.0, 6.0], [6.0, 6.0], [6.0, 0.0], [0.0, 0.0]]",
+                        f"chain = [[0.0, 0.0], [0.0, 6.0], [{_LENGTH}, 6.0], [{_LENGTH}, 0.0], "
+                        "[0.0, 0.0]]", 1)
+    x0, x1, y0, y1 = _GRID
+    side = max(1, math.ceil(math.sqrt(extra)))
+    dx, dy = (x1 - x0) / side, (y1 - y0) / side
+    lines = [text]
+    for index in range(extra):
+        i, j = divmod(index, side)
+        jitter = ((index * 37) % 11 - 5) / 10 * dx * 0.4, ((index * 53) % 13 - 6) / 12 * dy * 0.4
+        x, y = x0 + dx * (i + 0.5) + jitter[0], y0 + dy * (j + 0.5) + jitter[1]
+        lines += ["", "[[objects]]", f'id = "block{index + 1}"', 'category = "block"',
+                  f'color = "{_COLORS[index % len(_COLORS)]}"', f"at = [{x:.3f}, {y:.3f}, 0.0]",
+                  "size = [0.08, 0.08, 0.08]"]
+    return "\n".join(lines) + "\n"

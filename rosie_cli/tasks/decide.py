@@ -53,7 +53,7 @@ class Decider:
 
     def space(self, segment: TaskSegment) -> OperatorSpace:
         return OperatorSpace(self.rt.rules, segment.task, segment.goal_handle,
-                             (*segment.outer, segment.op))
+                             (*segment.outer, segment.op), self.rt.config.match_every_proposal)
 
     def choose(self, segment: TaskSegment) -> Choice | None:
         began = time.perf_counter()

@@ -48,11 +48,13 @@ class OperatorSpace:
     """
 
     def __init__(self, rules: RuleStore, task: str, goal: str | None,
-                 exclude: Iterable[Op] = ()) -> None:
+                 exclude: Iterable[Op] = (), every: bool = False) -> None:
         self.rules = rules
         self.task = task
         self.goal = goal
         self.exclude = frozenset(exclude)
+        #: whether ``proposals`` matches every rule whatever tasks it is asked for
+        self.every = every
 
     @cached_property
     def _proposal_rules(self) -> list[Rule]:
@@ -71,7 +73,7 @@ class OperatorSpace:
         those of the whole list: only a rule proposing a task proposes its subtasks, so no
         other rule is matched)."""
         found: dict[Op, Proposed] = {}
-        for rule in self._proposing(tasks):
+        for rule in self._proposing(None if self.every else tasks):
             assert rule.op is not None
             for bindings in rule.matches(state):
                 op = rule.op.substitute(bindings)

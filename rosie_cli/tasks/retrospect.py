@@ -79,7 +79,8 @@ class Retrospection:
             target = self._subgoal(segment, target, index) or target
 
     def _space(self, segment: TaskSegment, handle: str) -> OperatorSpace:
-        return OperatorSpace(self.rt.rules, segment.task, handle, (*segment.outer, segment.op))
+        return OperatorSpace(self.rt.rules, segment.task, handle, (*segment.outer, segment.op),
+                             self.rt.config.match_every_proposal)
 
     def _explain_for(self, target: _Target, space: OperatorSpace, segment: TaskSegment,
                      episode: Episode, later: Sequence[Op]) -> Explanation | None:

@@ -36,6 +36,10 @@ class AgentConfig:
     max_repeats: int = 3
     #: Steps an explanation may simulate.
     max_explanation_steps: int = 12
+    #: Match every proposal rule at every decision and step of an explanation, not only
+    #: those of the tasks that can be chosen there (the plain full match, for comparison:
+    #: the same choices, slower with every task learned).
+    match_every_proposal: bool = False
 
     @property
     def anchoring(self) -> AnchoringLevel:
