@@ -350,7 +350,7 @@ class Agent:
         taught with no alarm seen yet: the step's own task found it)."""
         state = self.memory.state()
         best: tuple[int, Rule, Condition] | None = None
-        for rule in self.rules.of_kind(RuleKind.TASK_PROPOSAL):
+        for rule in self.rules.get(RuleKind.TASK_PROPOSAL, ground.task):  # only they unify
             bindings = unify_op(rule.op, ground) if rule.op is not None else None
             if bindings is None:
                 continue

@@ -16,10 +16,12 @@ from __future__ import annotations
 import itertools
 import math
 import re
+import tempfile
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import cache
+from pathlib import Path
 
 from rosie_cli.grammar.lexicon import Lexicon
 from rosie_cli.memory.persistence import Knowledge, parse_knowledge
@@ -182,16 +184,23 @@ def run_activity(generated: Generated, world: str | None = None,
         session.sim.close()
 
 
-def decision_ms(counts: Sequence[int] = COUNTS, world: str | None = None,
+def decision_ms(counts: Sequence[int] = COUNTS, objects: int = 0,
                 repeats: int = 1) -> list[dict[str, float]]:
     """``[{"n", "decision_ms"}]``: learned rules against a decision's mean wall time over the
-    activity (the least of ``repeats`` runs)."""
+    activity (the least of ``repeats`` runs), in the kitchen (with ``objects`` blocks more:
+    :func:`kitchen_with`)."""
     out: list[dict[str, float]] = []
-    for count in counts:
-        generated = generate(count)
-        runs = [run_activity(generated, world) for _ in range(max(1, repeats))]
-        out.append({"n": runs[0].rules,
-                    "decision_ms": round(min(r.decision_ms for r in runs), 3)})
+    with tempfile.TemporaryDirectory() as folder:
+        world = None
+        if objects:
+            path = Path(folder) / f"kitchen-{objects}.world"
+            path.write_text(kitchen_with(objects), encoding="utf-8")
+            world = str(path)
+        for count in counts:
+            generated = generate(count)
+            runs = [run_activity(generated, world) for _ in range(max(1, repeats))]
+            out.append({"n": runs[0].rules,
+                        "decision_ms": round(min(r.decision_ms for r in runs), 3)})
     return out
 
 

@@ -98,6 +98,12 @@ class State:
                                          lambda f: (f.name, f.args[0]) if f.args else None)
         return child
 
+    def indexed(self) -> State:
+        """This state, its index built (states changed from it are indexed from it)."""
+        if self._by_name is None:
+            self._index()
+        return self
+
     def named(self, name: str) -> tuple[Fact, ...]:
         if self._by_name is None:
             self._index()

@@ -118,10 +118,11 @@ class Runtime:
     interrupts: set[str] = field(default_factory=set)
 
     def state_with(self, context: Iterable[Fact]) -> State:
-        """The belief state plus a task context."""
+        """The belief state plus a task context (indexed from the belief state's index, kept
+        while the beliefs stay the same: decisions follow each other in one world)."""
         base = self.memory.state()
         extra = tuple(context)
-        return State(base.facts.union(extra)) if extra else base
+        return base.indexed().changed(add=extra) if extra else base
 
     def learn(self, rule: Rule) -> Rule | None:
         """Add a learned rule (unless an equal one exists) and report it."""
