@@ -4,13 +4,14 @@ full match, with many learned tasks; and the same decisions, searches and learni
 from __future__ import annotations
 
 import dataclasses
+from pathlib import Path
 
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from rosie_cli.events import Event, Searched
-from rosie_cli.faces.rules_scale import ACTIVITY, Generated, generate, verbs
+from rosie_cli.faces.rules_scale import ACTIVITY, Generated, generate, kitchen_with, verbs
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.persistence import Knowledge
 from rosie_cli.memory.procedural import RuleKind
@@ -95,3 +96,12 @@ def test_same_decisions_searches_and_learning_as_the_full_match(generated: Gener
         session.sim.close()
     assert any(isinstance(e, Searched) for e in runs[0][0])
     assert runs[0] == runs[1]
+
+
+def test_a_longer_kitchen_holds_the_blocks_added(tmp_path: Path) -> None:
+    path = tmp_path / "kitchen-30.world"
+    path.write_text(kitchen_with(30), encoding="utf-8")
+    session = Session(SessionConfig(world=str(path)))
+    seen = {f.args[0] for f in session.agent.memory.state().named("block")}
+    session.sim.close()
+    assert 10 < len(seen) <= 30
