@@ -98,6 +98,9 @@ class State:
                                          lambda f: (f.name, f.args[0]) if f.args else None)
         return child
 
+    def is_indexed(self) -> bool:
+        return self._by_name is not None
+
     def indexed(self) -> State:
         """This state, its index built (states changed from it are indexed from it)."""
         if self._by_name is None:

@@ -63,6 +63,8 @@ class WorkingMemory:
         self._by_anchor: dict[str, str] = {}
         self._counter = 0
         self._state: State | None = None
+        #: the last state made, whose index the next one is made from
+        self._last: State | None = None
         self._entities[SELF] = BeliefEntity(SELF, EntityKind.SELF, Origin.PERCEIVED)
         self.add_fact(Fact(StateWord.NOT_HOLDING_OBJECT.value, (SELF,)))
 
@@ -165,8 +167,20 @@ class WorkingMemory:
 
     def state(self) -> State:
         if self._state is None:
-            self._state = State(self._facts)
+            self._state = self._from_last(frozenset(self._facts))
+            self._last = self._state
         return self._state
+
+    def _from_last(self, facts: frozenset[Fact]) -> State:
+        """The state of ``facts``, indexed from the last state's index when that one was
+        indexed (beliefs change a few facts at a time; reindexing them all is what costs)."""
+        last = self._last
+        if last is None or not last.is_indexed():
+            return State(facts)
+        new, gone = facts - last.facts, last.facts - facts
+        if len(new) + len(gone) > len(facts) // 4:  # most of it changed: index it afresh
+            return State(facts)
+        return last.changed(add=new, delete=gone)
 
     # ---- descriptions -------------------------------------------------------------------
     def category(self, handle: str) -> str | None:
