@@ -2,9 +2,11 @@
 
 Each lesson below is taught for real, once, in a fresh kitchen, under a stand-in verb
 (``zorp``); the knowledge it leaves (the task's network, its rules, its verb) is then copied
-under new verbs (``bakof``, ``dimul``, ...), one copy per task, round the lessons in turn, until
-the learned rules reach the count asked for. Each copy is the knowledge the lesson teaches
-under that verb; rules about innate tasks (the policies of pick-up) are shared and counted once.
+under new verbs (``babab``, ``dukuf``, ...), one copy per task, round the lessons in turn, until
+the learned rules reach the count asked for. Each copy is the knowledge the lesson teaches a
+fresh agent under that verb (taught after the others, its search could use one of them
+instead); rules about innate tasks (the policies of pick-up) are shared and counted once.
+``Generated.merged()`` is it as one knowledge file (3.7 MB at 5,000 rules).
 
 ``move`` itself is taught for real first (ch. 7.5: onto the table, then into the drawer), so
 a short activity (``Move the mug into the fridge.``) runs on policies alone whatever else is
@@ -19,7 +21,7 @@ import re
 import tempfile
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import cache
 from pathlib import Path
 
@@ -113,22 +115,22 @@ class Generated:
     tasks: int = 0
 
     def install(self, session: Session) -> None:
+        """Into the session's agent, the verbs last (one parser for them all)."""
         verbs_taught: dict[str, str] = {}
         for part in self.parts:
             verbs_taught.update(part.verbs)
-            part.verbs = {}
-            part.install(session.agent)
+            replace(part, verbs={}).install(session.agent)
         session.agent.learn_verbs(sorted(verbs_taught))
 
     def merged(self) -> Knowledge:
         """One knowledge value of it all (what ``--knowledge`` would load)."""
         out = Knowledge()
-        seen: set[str] = set()
+        store = RuleStore()  # named as installing them names them
         for part in self.parts:
             out.tasks.update(part.tasks)
-            out.rules += [r for r in part.rules if r.name not in seen]
-            seen.update(r.name for r in part.rules)
+            store.extend(part.rules)
             out.verbs.update(part.verbs)
+        out.rules = list(store)
         return out
 
 
