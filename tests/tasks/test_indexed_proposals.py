@@ -12,12 +12,15 @@ from hypothesis import strategies as st
 
 from rosie_cli.events import Event, Searched
 from rosie_cli.faces.rules_scale import ACTIVITY, Generated, generate, kitchen_with, verbs
+from rosie_cli.faces.script import ScriptRunner, check, read_script
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.persistence import Knowledge
 from rosie_cli.memory.procedural import RuleKind
 from rosie_cli.session import Session, SessionConfig
 from rosie_cli.tasks.operators import OperatorSpace
 from rosie_cli.tasks.runtime import AgentConfig
+
+from ..conftest import TRANSCRIPTS
 
 
 @pytest.fixture(scope="module")
@@ -72,6 +75,27 @@ def test_proposals_of_some_tasks_are_those_of_the_full_match(
     every = _proposed(space, state, None)
     assert _proposed(space, state, tasks) == [p for p in every
                                               if p[0].split("(")[0] in tasks]
+
+
+#: Transcripts of every kind of learning: goals, negative goals, implicit arguments, branches,
+#: loops, procedural subgoals
+FULL_MATCH_SCRIPTS = ("move", "discard", "clear-table", "store-branches", "squaredance",
+                      "fill-kitchen/fill", "modifiers-kitchen/for-each")
+
+
+@pytest.mark.parametrize("name", FULL_MATCH_SCRIPTS)
+def test_the_full_match_gives_the_golden_trace_too(name: str) -> None:
+    """The golden traces are those of the indexed match (tests/test_transcripts.py); the
+    plain full match gives them as well."""
+    script = TRANSCRIPTS / f"{name}.script"
+    world = None if script.parent == TRANSCRIPTS else script.parent.name
+    config = SessionConfig(world=world, agent=AgentConfig(match_every_proposal=True))
+    session = Session(config)
+    try:
+        trace = ScriptRunner(session).run(read_script(script))
+    finally:
+        session.close()
+    assert check(trace, script.with_suffix(".trace")) == []
 
 
 def _events(events: list[Event]) -> list[Event]:
