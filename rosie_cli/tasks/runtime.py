@@ -36,6 +36,10 @@ class AgentConfig:
     max_repeats: int = 3
     #: Steps an explanation may simulate.
     max_explanation_steps: int = 12
+    #: Match every proposal rule at every decision and step of an explanation, not only
+    #: those of the tasks that can be chosen there (the plain full match, for comparison:
+    #: the same choices, slower with every task learned).
+    match_every_proposal: bool = False
 
     @property
     def anchoring(self) -> AnchoringLevel:
@@ -66,6 +70,18 @@ class SearchStats:
         self.longest_s = max(self.longest_s, elapsed_s)
 
 
+@dataclass
+class DecisionStats:
+    """Wall time of choosing subtasks (Algorithm 1, line 14): what matching rules costs."""
+
+    decisions: int = 0
+    total_s: float = 0.0
+
+    def record(self, elapsed_s: float) -> None:
+        self.decisions += 1
+        self.total_s += elapsed_s
+
+
 class Voice(Protocol):
     """The agent's words for what happens while it works (the interaction layer gives them)."""
 
@@ -90,6 +106,7 @@ class Runtime:
     rng: random.Random
     building: Building | None = None
     search_stats: SearchStats = field(default_factory=SearchStats)
+    decision_stats: DecisionStats = field(default_factory=DecisionStats)
     mind: Mind | None = None
     #: the lexicon's modifier words (what makes a description specific)
     modifiers: frozenset[str] = frozenset()
@@ -101,10 +118,11 @@ class Runtime:
     interrupts: set[str] = field(default_factory=set)
 
     def state_with(self, context: Iterable[Fact]) -> State:
-        """The belief state plus a task context."""
+        """The belief state plus a task context (indexed from the belief state's index, kept
+        while the beliefs stay the same: decisions follow each other in one world)."""
         base = self.memory.state()
         extra = tuple(context)
-        return State(base.facts.union(extra)) if extra else base
+        return base.indexed().changed(add=extra) if extra else base
 
     def learn(self, rule: Rule) -> Rule | None:
         """Add a learned rule (unless an equal one exists) and report it."""
