@@ -41,7 +41,7 @@ from rosie_cli.memory.vocabulary import (
     StateWord,
 )
 from rosie_cli.memory.working import BeliefEntity, EntityKind, Origin, WorkingMemory
-from rosie_cli.world import geometry
+from rosie_cli.world import broadphase, geometry
 from rosie_cli.world.types import Box, Percept, PerceptFrame, RobotState
 
 LINE_OF_SIGHT_MISSING = EXACT.visible_missing
@@ -75,6 +75,8 @@ class Anchoring:
         self.discrepancies = Discrepancies(memory, level, constants, channel)
         #: repairs made, by kind (for the benches)
         self.repairs: Counter[str] = Counter()
+        #: what each thing was last found in or on, and the boxes that decided it
+        self._support_cache: dict[str, tuple[_SupportKey, Fact | None]] = {}
 
     def update(self, frame: PerceptFrame, line_of_sight: Sight, in_view: InView) -> AnchorReport:
         report = AnchorReport()
@@ -276,14 +278,7 @@ class Anchoring:
         """Relations and reachability from believed boxes (SVS-style filters)."""
         placed = [e for e in self.memory.physical() if e.box is not None]
         held = {e.handle for e in placed if self.memory.has(StateWord.GRABBED.value, e.handle)}
-        relations: list[Fact] = []
-        under = geometry.centres_over([e.box for e in placed if e.box is not None])
-        for a, indices in zip(placed, under, strict=True):
-            if a.handle in held or a.kind is EntityKind.PERSON:
-                continue
-            relation = self._support(a, [placed[i] for i in indices])
-            if relation is not None:
-                relations.append(relation)
+        relations = self._supports(placed, held)
         relations += [e.told for e in self.memory.physical() if e.box is None and e.told]
         relations += [Fact(SpatialRelation.ON.value, f.args)  # a part is on its whole
                       for f in self.memory.state().named(PART_OF)]
@@ -316,6 +311,30 @@ class Anchoring:
                 out.append(Fact(SpatialRelation.IN.value, (e.handle, where)))
         return out
 
+    def _supports(self, placed: list[BeliefEntity], held: set[str]) -> list[Fact]:
+        """What each placed thing is in or on (in the order of ``placed``): the broad phase
+        gives the few it may be over; the narrow tests are made again only for a thing whose
+        box, or the box, kind or receptacle affordance of one of those, changed."""
+        relations: list[Fact] = []
+        cache: dict[str, tuple[_SupportKey, Fact | None]] = {}
+        under = broadphase.centres_over([e.box for e in placed if e.box is not None])
+        for a, indices in zip(placed, under, strict=True):
+            if a.handle in held or a.kind is EntityKind.PERSON:
+                continue
+            over = [placed[i] for i in indices]
+            key = (a.box, tuple((b.handle, b.box, b.kind, self._receptacle(b)) for b in over))
+            known = self._support_cache.get(a.handle)
+            relation = known[1] if known is not None and known[0] == key \
+                else self._support(a, over)
+            cache[a.handle] = (key, relation)
+            if relation is not None:
+                relations.append(relation)
+        self._support_cache = cache
+        return relations
+
+    def _receptacle(self, entity: BeliefEntity) -> bool:
+        return self.memory.has(Affordance.RECEPTACLE.value, entity.handle)
+
     def _support(self, a: BeliefEntity, placed: list[BeliefEntity]) -> Fact | None:
         """``in`` or ``on`` the first of ``placed`` (those its centre may be over, in order)
         that holds it, if any."""
@@ -323,8 +342,7 @@ class Anchoring:
         for b in placed:
             if b is a or b.box is None or b.kind is EntityKind.PERSON:
                 continue
-            if self.memory.has(Affordance.RECEPTACLE.value, b.handle) and \
-                    geometry.is_in(a.box, b.box):
+            if self._receptacle(b) and geometry.is_in(a.box, b.box):
                 return Fact(SpatialRelation.IN.value, (a.handle, b.handle))
         under = [b for b in placed
                  if b is not a and b.box is not None and geometry.is_on(a.box, b.box)]
@@ -336,3 +354,7 @@ class Anchoring:
 
 
 _STATE_WORDS = frozenset(w.value for w in StateWord)
+
+#: what decides what a thing is in or on: its box, and the handle, box, kind and receptacle
+#: affordance of each thing its centre is over
+_SupportKey = tuple[Box | None, tuple[tuple[str, Box | None, EntityKind, bool], ...]]

@@ -28,6 +28,7 @@ from enum import IntEnum, StrEnum
 from typing import Protocol
 
 from rosie_cli.memory.working import BeliefEntity, WorkingMemory
+from rosie_cli.world.broadphase import aabbs_meeting
 from rosie_cli.world.geometry import overlap_fraction
 from rosie_cli.world.types import Box, Percept
 
@@ -142,9 +143,12 @@ class Discrepancies:
     def _reidentified(self, missing: list[BeliefEntity], new: list[Percept],
                       known: list[Percept], percepts: list[Percept],
                       out: Reconciled) -> list[Percept]:
-        for entity in missing:
+        near = self._meeting(missing, percepts)
+        for entity, close in zip(missing, near, strict=True):
             assert entity.box is not None and entity.anchor is not None
-            fits = [(overlap_fraction(p.box, entity.box), p.id, p) for p in new]
+            nearby = {id(p) for p in close}
+            fits = [(overlap_fraction(p.box, entity.box), p.id, p) for p in new
+                    if id(p) in nearby]
             fits = [f for f in fits if f[0] > self.constants.c_overlap and
                     self._compatible(entity, f[2])]
             if fits:
@@ -156,13 +160,23 @@ class Discrepancies:
                 out.repairs.append(RepairEvent(Repair.REIDENTIFIED, entity.handle, percept.id))
                 continue
             if self.level >= AnchoringLevel.SEGMENTATION:
-                inside = [p for p in percepts
+                inside = [p for p in close
                           if overlap_fraction(entity.box, p.box) > self.constants.c_overlap
                           and self._grown(p, entity.box) and self._compatible(entity, p)]
                 if inside:
                     out.kept.add(entity.handle)
                     out.repairs.append(RepairEvent(Repair.MERGED, entity.handle, inside[0].id))
         return new
+
+    def _meeting(self, missing: list[BeliefEntity],
+                 percepts: list[Percept]) -> list[list[Percept]]:
+        """For each missing object, the percepts (in order) that may overlap it by more than
+        ``c_overlap``: those whose bounds meet its own (all of them, for a negative one)."""
+        if self.constants.c_overlap < 0:
+            return [percepts for _ in missing]
+        boxes = [e.box for e in missing if e.box is not None]
+        return [[percepts[j] for j in js]
+                for js in aabbs_meeting(boxes, [p.box for p in percepts])]
 
     # ---- E5 and size constancy -----------------------------------------------------
     def _fragments(self, new: list[Percept], placed: list[BeliefEntity],

@@ -63,6 +63,8 @@ class WorkingMemory:
         self._by_anchor: dict[str, str] = {}
         self._counter = 0
         self._state: State | None = None
+        self._order: list[BeliefEntity] | None = None
+        self._physical: list[BeliefEntity] = []
         self._entities[SELF] = BeliefEntity(SELF, EntityKind.SELF, Origin.PERCEIVED)
         self.add_fact(Fact(StateWord.NOT_HOLDING_OBJECT.value, (SELF,)))
 
@@ -72,6 +74,7 @@ class WorkingMemory:
         self._counter += 1
         entity = BeliefEntity(f"e{self._counter}", kind, origin, anchor=anchor)
         self._entities[entity.handle] = entity
+        self._order = None
         if anchor is not None:
             self._by_anchor[anchor] = entity.handle
         for word in words:
@@ -83,6 +86,7 @@ class WorkingMemory:
         """Bring back an entity remembered from an episode, under its old handle."""
         entity = BeliefEntity(handle, kind, origin, anchor=anchor, box=box, room=room)
         self._entities[handle] = entity
+        self._order = None
         if anchor is not None:
             self._by_anchor[anchor] = handle
         self._state = None
@@ -113,13 +117,23 @@ class WorkingMemory:
         return handle in self._entities
 
     def entities(self) -> Iterator[BeliefEntity]:
-        return iter(sorted(self._entities.values(), key=lambda e: _handle_key(e.handle)))
+        return iter(self._ordered())
 
     def physical(self) -> list[BeliefEntity]:
-        return [e for e in self.entities() if e.physical]
+        self._ordered()
+        return list(self._physical)
+
+    def _ordered(self) -> list[BeliefEntity]:
+        """The entities in handle order, and the physical ones (kept until one comes or goes;
+        an entity's kind never changes)."""
+        if self._order is None or len(self._order) != len(self._entities):
+            self._order = sorted(self._entities.values(), key=lambda e: _handle_key(e.handle))
+            self._physical = [e for e in self._order if e.physical]
+        return self._order
 
     def remove_entity(self, handle: str) -> None:
         entity = self._entities.pop(handle)
+        self._order = None
         if entity.anchor:
             self._by_anchor.pop(entity.anchor, None)
         self._facts = {f for f in self._facts if handle not in f.args}

@@ -9,8 +9,6 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
 from rosie_cli.world.types import Box, RobotState
 
 ON_TOLERANCE = 0.04
@@ -103,23 +101,6 @@ def is_in(a: Box, container: Box) -> bool:
     if not a.bottom < container.top - IN_MARGIN or not a.z > container.bottom + IN_MARGIN:
         return False
     return footprint_contains(a.x, a.y, container, IN_MARGIN)
-
-
-def centres_over(boxes: list[Box]) -> list[list[int]]:
-    """For each box, the indices (in order) of the boxes it might be on or in: those whose
-    footprint's bounding rectangle holds its centre (with a hair to spare).
-
-    ``is_on`` and ``is_in`` both need the centre over the footprint, so no other box can
-    support it: a broad phase for all pairs at once, with numpy.
-    """
-    if not boxes:
-        return []
-    bounds = np.array([(b.x, b.y, *b.half_extents_xy()) for b in boxes])
-    x, y, hx, hy = (bounds[:, k] for k in range(4))
-    slack = 10 * _EPS
-    over = (np.abs(x[:, None] - x[None, :]) <= hx[None, :] + slack) & \
-        (np.abs(y[:, None] - y[None, :]) <= hy[None, :] + slack)
-    return [np.flatnonzero(row).tolist() for row in over]
 
 
 def is_reachable(robot: RobotState, b: Box) -> bool:

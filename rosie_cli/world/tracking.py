@@ -26,6 +26,7 @@ import random
 from collections import Counter
 from dataclasses import dataclass, field, replace
 
+from rosie_cli.world.broadphase import centres_over
 from rosie_cli.world.geometry import is_on, union
 from rosie_cli.world.types import Box, Percept
 
@@ -184,8 +185,9 @@ class Tracker:
     def _below(self, percepts: tuple[Percept, ...]) -> dict[str, str]:
         """For each percept, the one it rests on (if any)."""
         out: dict[str, str] = {}
-        for a in percepts:
-            for b in percepts:
+        under = centres_over([p.box for p in percepts])  # is_on needs the centre over it
+        for a, indices in zip(percepts, under, strict=True):
+            for b in (percepts[i] for i in indices):
                 if a is not b and is_on(a.box, b.box):
                     out[a.id] = b.id
                     break

@@ -7,10 +7,10 @@ import random
 
 import pytest
 
+from rosie_cli.world.broadphase import centres_over
 from rosie_cli.world.geometry import (
     ON_TOLERANCE,
     angle_between,
-    centres_over,
     footprint_distance,
     is_in,
     is_on,

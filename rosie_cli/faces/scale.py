@@ -1,0 +1,80 @@
+"""Perception at scale (issue 14): a perceptual update, and a short script, against the number
+of objects in a generated kitchen (``rosie_cli.world.generate``).
+
+``perception_scale()`` gives ``[{"n", "perception_ms", "believed", "script_s"}]``: for each
+size, the median wall time (ms) of a perceptual update (the camera's frame and anchoring, as
+``Body.perceive`` does it) after the robot has looked once around, how many things it then
+believes in, and the wall time (s) of ``SCRIPT``: move taught once, then six moves.
+"""
+
+from __future__ import annotations
+
+import statistics
+import tempfile
+import time
+from pathlib import Path
+
+from rosie_cli.faces.script import ScriptRunner, parse_script
+from rosie_cli.session import Session, SessionConfig
+from rosie_cli.world.generate import SIZES, kitchen_world
+
+UPDATES = 20
+"""Perceptual updates timed per size."""
+
+SCRIPT = """\
+Move the fork onto the table.
+The only goal is that the fork is on the table.
+Move the mug onto the table.
+Move the apple onto the counter.
+Move the soda into the sink.
+Move the fork into the garbage.
+Move the mug into the fridge.
+Move the apple into the pantry.
+"""
+
+
+def perception_ms(world: Path, seed: int = 0, updates: int = UPDATES) -> tuple[float, int]:
+    """(median ms of a perceptual update, things believed) in that world, after one look
+    around."""
+    session = Session(SessionConfig(world=str(world), seed=seed))
+    try:
+        body = session.agent.body
+        body.look_around()
+        times = []
+        for _ in range(updates):
+            began = time.perf_counter()
+            body.perceive()
+            times.append(time.perf_counter() - began)
+        believed = sum(1 for e in session.agent.memory.physical() if e.box is not None)
+        return statistics.median(times) * 1000, believed
+    finally:
+        session.close()
+
+
+def script_s(world: Path, seed: int = 0) -> tuple[float, list[str]]:
+    """Wall time (s) of ``SCRIPT`` in that world, from loading it, and the trace."""
+    began = time.perf_counter()
+    session = Session(SessionConfig(world=str(world), seed=seed))
+    try:
+        trace = ScriptRunner(session).run(parse_script(SCRIPT))
+        return time.perf_counter() - began, trace
+    finally:
+        session.close()
+
+
+def perception_scale(sizes: tuple[int, ...] = SIZES, seed: int = 0,
+                     with_script: bool = True) -> list[dict[str, float | int]]:
+    """One row per size: ``n``, ``perception_ms``, ``believed`` and (``with_script``)
+    ``script_s``."""
+    rows: list[dict[str, float | int]] = []
+    with tempfile.TemporaryDirectory() as folder:
+        for n in sizes:
+            world = Path(folder) / f"kitchen-{n}.world"
+            world.write_text(kitchen_world(n, seed), encoding="utf-8")
+            ms, believed = perception_ms(world, seed)
+            row: dict[str, float | int] = {"n": n, "perception_ms": round(ms, 2),
+                                           "believed": believed}
+            if with_script:
+                row["script_s"] = round(script_s(world, seed)[0], 2)
+            rows.append(row)
+    return rows
