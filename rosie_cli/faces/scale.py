@@ -3,7 +3,8 @@ of objects in a generated kitchen (``rosie_cli.world.generate``).
 
 ``perception_scale()`` gives ``[{"n", "perception_ms", "believed", "script_s"}]``: for each
 size, the median wall time (ms) of a perceptual update (the camera's frame and anchoring, as
-``Body.perceive`` does it) after the robot has looked once around, how many things it then
+``Body.perceive`` counts it) after the robot has looked once around, each update made after a
+turn of ``TURN_DEG``, how many things it then
 believes in, and the wall time (s) of ``SCRIPT``: move taught once, then six moves.
 """
 
@@ -17,9 +18,13 @@ from pathlib import Path
 from rosie_cli.faces.script import ScriptRunner, parse_script
 from rosie_cli.session import Session, SessionConfig
 from rosie_cli.world.generate import SIZES, kitchen_world
+from rosie_cli.world.types import MotorCommand
 
-UPDATES = 20
+UPDATES = 24
 """Perceptual updates timed per size."""
+
+TURN_DEG = 45.0
+"""How far the robot turns before each timed update."""
 
 SCRIPT = """\
 Move the fork onto the table.
@@ -41,10 +46,11 @@ def perception_ms(world: Path, seed: int = 0, updates: int = UPDATES) -> tuple[f
         body = session.agent.body
         body.look_around()
         times = []
-        for _ in range(updates):
-            began = time.perf_counter()
+        for _ in range(updates):  # each from another heading: what is in view changes
+            session.sim.robot.execute(MotorCommand.TURN, degrees=TURN_DEG)
+            spent = body.perception_s
             body.perceive()
-            times.append(time.perf_counter() - began)
+            times.append(body.perception_s - spent)
         believed = sum(1 for e in session.agent.memory.physical() if e.box is not None)
         return statistics.median(times) * 1000, believed
     finally:

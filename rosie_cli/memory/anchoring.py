@@ -89,7 +89,7 @@ class Anchoring:
         moved: dict[str, tuple[Box, Box]] = {}
         # who holds what, read once: each percept changes only the facts about its own thing
         holding: dict[str, list[Fact]] = {}
-        for f in self.memory.state().named("holding"):
+        for f in self.memory.named("holding"):
             holding.setdefault(f.args[1], []).append(f)
         for percept in sorted(reconciled.percepts, key=lambda p: p.id):
             entity = self._anchor(percept, report)
@@ -171,7 +171,7 @@ class Anchoring:
         """What is believed in a container that moved moved with it (a drawer slid shut with
         the fork in it): unless seen elsewhere now, it is believed where the container took
         it."""
-        for f in self.memory.state().named(SpatialRelation.IN.value):
+        for f in self.memory.named(SpatialRelation.IN.value):
             thing, holder = f.args
             if holder not in moved or thing in seen or thing not in self.memory:
                 continue
@@ -186,8 +186,8 @@ class Anchoring:
     def _contents(self, entity: BeliefEntity, percept: Percept) -> None:
         """What a container is seen to hold: ``contains(e, water)``, the substance a constant;
         seen empty, it contains nothing."""
-        for f in self.memory.state().named(CONTAINS):
-            if f.args[0] == entity.handle and f.args[1] != percept.contents:
+        for f in self.memory.named_first(CONTAINS, entity.handle):
+            if f.args[1] != percept.contents:
                 self.memory.remove_fact(f)
         if percept.contents is not None:
             self.memory.add_fact(Fact(CONTAINS, (entity.handle, percept.contents)))
@@ -202,7 +202,7 @@ class Anchoring:
 
     def _moved(self, handle: str) -> None:
         """It is not where it was: what was known to be in the way there is not any more."""
-        for f in self.memory.state().named(BLOCKS):
+        for f in self.memory.named(BLOCKS):
             if handle in f.args:
                 self.memory.remove_fact(f)
 
@@ -236,7 +236,7 @@ class Anchoring:
         entity.told = None
         entity.room = None
         self.memory.set_state(StateWord.NOT_CONFIRMED.value, entity.handle)
-        for f in self.memory.state().named("holding"):  # not in their hands any more either
+        for f in self.memory.named("holding"):  # not in their hands any more either
             if f.args[1] == entity.handle:
                 self.memory.remove_fact(f)
         report.missing.append(entity.handle)
@@ -253,14 +253,14 @@ class Anchoring:
 
     def _forget_measures(self, handle: str) -> None:
         for name in MEASURED:
-            for f in self.memory.state().named_first(name, handle):
+            for f in self.memory.named_first(name, handle):
                 self.memory.remove_fact(f)
 
     def _measures(self, entity: BeliefEntity, percept: Percept) -> None:
         """What a measuring region shows of it: ``weight(e, 312)``, kept until measured
         again."""
         for name, value in percept.measures:
-            for f in self.memory.state().named_first(name, entity.handle):
+            for f in self.memory.named_first(name, entity.handle):
                 self.memory.remove_fact(f)
             self.memory.add_fact(Fact(name, (entity.handle, value)))
 
@@ -281,7 +281,7 @@ class Anchoring:
         relations = self._supports(placed, held)
         relations += [e.told for e in self.memory.physical() if e.box is None and e.told]
         relations += [Fact(SpatialRelation.ON.value, f.args)  # a part is on its whole
-                      for f in self.memory.state().named(PART_OF)]
+                      for f in self.memory.named(PART_OF)]
         relations += self._room_relations()
         self.memory.set_relations(relations)
 

@@ -60,6 +60,9 @@ class WorkingMemory:
         self.ontology = ontology
         self._entities: dict[str, BeliefEntity] = {}
         self._facts: set[Fact] = set()
+        #: the facts by name, and by name and first argument (kept as facts come and go)
+        self._by_name: dict[str, set[Fact]] = {}
+        self._by_first: dict[tuple[str, str], set[Fact]] = {}
         self._by_anchor: dict[str, str] = {}
         self._counter = 0
         self._state: State | None = None
@@ -136,19 +139,34 @@ class WorkingMemory:
         self._order = None
         if entity.anchor:
             self._by_anchor.pop(entity.anchor, None)
-        self._facts = {f for f in self._facts if handle not in f.args}
+        for f in [f for f in self._facts if handle in f.args]:
+            self.remove_fact(f)
         self._state = None
 
     # ---- facts --------------------------------------------------------------------------
     def add_fact(self, f: Fact) -> None:
         if f not in self._facts:
             self._facts.add(f)
+            self._by_name.setdefault(f.name, set()).add(f)
+            if f.args:
+                self._by_first.setdefault((f.name, f.args[0]), set()).add(f)
             self._state = None
 
     def remove_fact(self, f: Fact) -> None:
         if f in self._facts:
             self._facts.discard(f)
+            self._by_name[f.name].discard(f)
+            if f.args:
+                self._by_first[(f.name, f.args[0])].discard(f)
             self._state = None
+
+    def named(self, name: str) -> list[Fact]:
+        """The facts of that name believed now (sorted), without building a state."""
+        return sorted(self._by_name.get(name, ()))
+
+    def named_first(self, name: str, first: str) -> list[Fact]:
+        """The facts of that name whose first argument is ``first`` (sorted)."""
+        return sorted(self._by_first.get((name, first), ()))
 
     def set_state(self, word: str, handle: str) -> None:
         """Believe ``word(handle)`` and not its complement."""
@@ -164,11 +182,12 @@ class WorkingMemory:
     def set_relations(self, relations: Iterable[Fact]) -> None:
         """Replace every spatial relation fact with ``relations``."""
         spatial = {r.value for r in SpatialRelation}
-        kept = {f for f in self._facts if f.name not in spatial}
-        new = kept | set(relations)
-        if new != self._facts:
-            self._facts = new
-            self._state = None
+        new = set(relations)
+        old = {f for name in spatial for f in self._by_name.get(name, ())}
+        for f in old - new:
+            self.remove_fact(f)
+        for f in new - old:
+            self.add_fact(f)
 
     def relations_of(self, handle: str) -> list[Fact]:
         spatial = {r.value for r in SpatialRelation}

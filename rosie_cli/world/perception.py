@@ -6,7 +6,10 @@ of the rays from the camera to its sample points in view reach it before anythin
 reach the point unobstructed: the inside of a hollow thing). Before any sample point or ray,
 a broad phase over every entity at once (numpy, :func:`may_be_in_view`) leaves out what lies
 wholly outside the view volume, so a frame costs what is in view, not what is in the world.
-The rays of one frame are cast together (in batches of at most what pybullet takes). The robot
+The rays of one frame are cast together (in batches of at most what pybullet takes); exact
+perception, which needs only what is seen and not how much of it, casts first as many of each
+thing's rays as it needs to be seen and the others only for a thing one of those did not
+reach (each ray's hit is the same whichever batch it is in, so what is seen is too). The robot
 has no body in the ray world and the held object's body is parked, so neither blocks a ray.
 """
 
@@ -38,6 +41,11 @@ PLACE_MARGIN = 0.01
 _ENOUGH_IN_VIEW = math.ceil(VISIBLE_FRACTION * SAMPLE_COUNT)
 #: Slack of the broad phase (m and radians), so that rounding never leaves out a candidate.
 _SLACK = 1e-6
+
+
+def _needed(cast: int) -> int:
+    """How many of the rays cast to a thing must reach it for it to be seen."""
+    return max(1, math.ceil(VISIBLE_FRACTION * cast - 1e-9))
 
 
 def may_be_in_view(boxes: list[Box], view: ViewVolume) -> np.ndarray:
@@ -191,7 +199,11 @@ class Perception:
     def frame(self) -> PerceptFrame:
         """One perceptual update: the robot, the view volume and everything visible now."""
         view = self.view()
-        seen = self._visible(self._candidates(view), view)
+        candidates = self._candidates(view)
+        # what is seen, with the fraction of it seen (the tracker's; exact perception needs
+        # only what is seen)
+        seen = self._visible(candidates, view) if self.noisy else \
+            dict.fromkeys(sorted(self._sighted(candidates, view)), 1.0)
         held = self._scene.robot.held
         if held is not None:
             seen[held] = 1.0
@@ -205,7 +217,7 @@ class Perception:
     def visible_ids(self) -> set[str]:
         """Ids of the entities perception would report now (world ids)."""
         view = self.view()
-        visible = set(self._visible(self._candidates(view), view))
+        visible = self._sighted(self._candidates(view), view)
         if self._scene.robot.held is not None:
             visible.add(self._scene.robot.held)
         return visible
@@ -218,7 +230,7 @@ class Perception:
         if entity is None or self._scene.robot_room() not in self._scene.rooms_of(entity_id) \
                 or self._attended_away(entity):
             return False
-        return entity_id in self._visible([entity], self.view())
+        return entity_id in self._sighted([entity], self.view())
 
     def line_of_sight(self, box: Box) -> float:
         """Fraction of rays from the camera to the place's sample points that get there.
@@ -257,26 +269,52 @@ class Perception:
 
     def _visible(self, candidates: list[Entity], view: ViewVolume) -> dict[str, float]:
         """What is seen, with the fraction of its rays in view that reach it."""
-        camera = (view.x, view.y, view.z)
-        ends: list[tuple[float, float, float]] = []
-        owners: list[str] = []
-        cast: dict[str, int] = {}
+        rays = self._rays(candidates, view)
+        reached = self._reaching(view, rays)
+        return {owner: count / len(points) for (owner, points), count in zip(rays, reached,
+                                                                             strict=True)
+                if count >= _needed(len(points))}
+
+    def _sighted(self, candidates: list[Entity], view: ViewVolume) -> set[str]:
+        """What is seen (the keys of :meth:`_visible`), casting fewer rays: first as many of
+        each thing's as it needs; the rest only for a thing some of those did not reach."""
+        rays = self._rays(candidates, view)
+        first = [(owner, points[:_needed(len(points))]) for owner, points in rays]
+        reached = self._reaching(view, first)
+        seen = {owner for (owner, points), count in zip(first, reached, strict=True)
+                if count == len(points)}
+        again = [(owner, points, count) for (owner, points), count in zip(rays, reached,
+                                                                          strict=True)
+                 if owner not in seen]
+        more = self._reaching(view, [(o, p[_needed(len(p)):]) for o, p, _ in again])
+        return seen | {owner for (owner, points, count), extra in zip(again, more, strict=True)
+                       if count + extra >= _needed(len(points))}
+
+    def _rays(self, candidates: list[Entity],
+              view: ViewVolume) -> list[tuple[str, list[tuple[float, float, float]]]]:
+        """Each candidate enough of which is in view, with its sample points in view (its
+        centre, if in view, first)."""
+        out = []
         for entity in candidates:
             samples = sample_points(entity.visual_box())
             points = [p for p in samples if view.contains(*p)]
             if view.contains(*samples[0]) or len(points) >= _ENOUGH_IN_VIEW:
-                ends.extend(points)
-                owners.extend([entity.id] * len(points))
-                cast[entity.id] = len(points)
-        hits = self._scene.cast([camera] * len(ends), ends)
-        reached: dict[str, int] = {}
-        for owner, hit in zip(owners, hits, strict=True):
-            # what someone holds is part of how they look: it does not hide them
-            if hit.entity is None or hit.entity == owner or \
-                    self._scene.holder_of(hit.entity) == owner:
-                reached[owner] = reached.get(owner, 0) + 1
-        return {owner: count / cast[owner] for owner, count in reached.items()
-                if count >= max(1, math.ceil(VISIBLE_FRACTION * cast[owner] - 1e-9))}
+                out.append((entity.id, points))
+        return out
+
+    def _reaching(self, view: ViewVolume,
+                  rays: list[tuple[str, list[tuple[float, float, float]]]]) -> list[int]:
+        """For each owner, how many of the rays from the camera to its points reach it (or
+        reach the point unobstructed; what someone holds does not hide them)."""
+        camera = (view.x, view.y, view.z)
+        ends = [p for _, points in rays for p in points]
+        hits = iter(self._scene.cast([camera] * len(ends), ends))
+        counts = []
+        for owner, points in rays:
+            counts.append(sum(1 for _, hit in zip(points, hits, strict=False)
+                              if hit.entity is None or hit.entity == owner
+                              or self._scene.holder_of(hit.entity) == owner))
+        return counts
 
     def _room(self, entity_id: str) -> str | None:
         """The region the entity is seen in: the robot's, for a door between it and another."""

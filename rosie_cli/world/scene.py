@@ -17,8 +17,7 @@ import os
 import sys
 from collections.abc import Iterator
 from contextlib import contextmanager
-from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 from rosie_cli.errors import WorldFileError
 from rosie_cli.world.catalogue import Catalogue, PhysicalKind
@@ -68,8 +67,7 @@ def _quiet_import() -> Any:
     return pybullet
 
 
-@dataclass(frozen=True)
-class RayHit:
+class RayHit(NamedTuple):
     """First thing a ray hit: an entity id, ``WALL_ID``, or ``None`` (nothing before the end)."""
 
     entity: str | None
@@ -378,13 +376,14 @@ class Scene:
 
     def cast(self, starts: list[_Vec], ends: list[_Vec]) -> list[RayHit]:
         """Cast rays (in batches pybullet takes); report the first thing each one hits."""
-        hits = []
+        hits: list[RayHit] = []
+        owners = self._owner
         for begin in range(0, len(starts), RAY_BATCH):
             results = self._call("rayTestBatch", starts[begin:begin + RAY_BATCH],
                                  ends[begin:begin + RAY_BATCH], numThreads=1)
-            for body, _link, fraction, position, _normal in results:
-                owner = self._owner.get(body) if body >= 0 else None
-                hits.append(RayHit(owner, float(fraction), tuple(position)))
+            hits += [RayHit(owners.get(body) if body >= 0 else None, float(fraction),
+                            tuple(position))
+                     for body, _link, fraction, position, _normal in results]
         return hits
 
     def close(self) -> None:
