@@ -115,3 +115,8 @@ class InternalError(RosieError):
     agent and put its knowledge back as it was before the instruction; the session goes on."""
 
     kind: str = ""
+
+
+@dataclass
+class ExportError(RosieError):
+    """A planning problem that cannot be written as PDDL (or none to write yet)."""

@@ -20,12 +20,13 @@ from typing import ParamSpec, TypeVar
 from rosie_cli import views
 from rosie_cli.agent import Agent
 from rosie_cli.cues import Cues, parse_cue
-from rosie_cli.errors import InternalError, RosieError, UsageError
+from rosie_cli.errors import ExportError, InternalError, RosieError, UsageError
 from rosie_cli.events import AgentSaid, Event, EventLog, ExperimenterDid, InstructorSaid
 from rosie_cli.grammar.lexicon import Lexicon
 from rosie_cli.memory.ontology import default_ontology
 from rosie_cli.memory.persistence import Knowledge, check_writable, load_knowledge, save_knowledge
 from rosie_cli.memory.schema import Op
+from rosie_cli.tasks.planner.pddl import Pddl, export, searched_depth
 from rosie_cli.tasks.runtime import AgentConfig
 from rosie_cli.tasks.tcn import TaskConceptNetwork
 from rosie_cli.world.simulation import Simulation
@@ -195,6 +196,19 @@ class Session:
     @guarded('listing what was remembered')
     def edges(self) -> list[views.EdgeRow]:
         return views.edges(self.agent)
+
+    @guarded('writing the planning problem as PDDL')
+    def pddl(self) -> Pddl:
+        """The last planning problem the agent searched, as PDDL (``tasks/planner/pddl.py``),
+        grounded within the depth its search went to."""
+        last = self.agent.runtime.last_search
+        if last is None:
+            raise ExportError("there is no planning problem yet: the agent has not searched",
+                              hint="give it a task it has to plan for (one it was taught), "
+                                   "then export")
+        task, problem, result = last
+        name = f"{task}-search-{self.agent.runtime.search_stats.searches}"
+        return export(problem, name, searched_depth(result, problem))
 
     def outcome(self) -> dict[str, object]:
         """Outcome figures for reports: questions, world, learned knowledge, time."""

@@ -4,6 +4,7 @@
     rosie run SCRIPT... [--world W] [--knowledge FILE] [--report FILE.json] [--check GOLDEN]
     rosie dump [FILE | --knowledge FILE] [--format text|json | --graph TASK]
     rosie diff A B
+    rosie export pddl SCRIPT... [--world W] [--dir DIR] [--domain FILE] [--problem FILE]
     rosie bench moves [--n 100] [--seed S] [--agent normal|strict|both] [--report FILE.json]
     rosie bench fill [--seed S] [--agent 1|2|3|all] [--report FILE.json]
     rosie bench modifiers [--seed S] [--report FILE.json]
@@ -28,7 +29,7 @@ if TYPE_CHECKING:
     from rosie_cli.memory.persistence import Knowledge
     from rosie_cli.session import Session
 
-SUBCOMMANDS = ("run", "dump", "diff", "bench")
+SUBCOMMANDS = ("run", "dump", "diff", "export", "bench")
 
 
 #: The agent variants (``AgentVariant`` of tasks/innate/base.py; tests/faces check they
@@ -88,7 +89,7 @@ def _repl(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(
         prog="rosie", description="Teach a simulated robot new tasks in restricted English.",
         epilog="Subcommands: rosie run SCRIPT..., rosie dump, rosie diff A B, "
-               "rosie bench moves (rosie SUBCOMMAND --help).")
+               "rosie export pddl SCRIPT..., rosie bench moves (rosie SUBCOMMAND --help).")
     _session_options(parser)
     parser.add_argument("--version", action="version", version=f"rosie_cli {__version__}")
     ns = parser.parse_args(argv)
@@ -233,6 +234,29 @@ def _diff(argv: list[str]) -> int:
     return 1
 
 
+def _export(argv: list[str]) -> int:
+    """``rosie export pddl SCRIPT...``: run the scripts, write the last planning problem."""
+    from rosie_cli.faces.export import export_parser, summary, write_pddl
+
+    common = argparse.ArgumentParser(add_help=False)
+    _session_options(common)
+    ns = export_parser(common).parse_args(argv)
+    from rosie_cli.faces.script import ScriptRunner, read_script
+
+    scripts = [read_script(path) for path in ns.scripts]
+    session = _session(ns)
+    try:
+        runner = ScriptRunner(session, errors=_print_error)
+        for lines in scripts:
+            runner.run(lines)
+        pddl = session.pddl()
+        written = write_pddl(pddl, ns.dir, ns.domain, ns.problem)
+        sys.stdout.write(summary(pddl, written) + "\n")
+        return 0
+    finally:
+        session.close()
+
+
 def _bench_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="rosie bench", description="Run an experiment of "
                                      "the dissertation and print its figures.")
@@ -327,4 +351,5 @@ def _at_least_one(text: str) -> int:
     return value
 
 
-_COMMANDS = {"run": _run, "dump": _dump, "diff": _diff, "bench": _bench}
+_COMMANDS = {"run": _run, "dump": _dump, "diff": _diff, "export": _export,
+             "bench": _bench}

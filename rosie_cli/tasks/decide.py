@@ -22,7 +22,7 @@ from rosie_cli.tasks.goaltest import description_words, goal_entities, goal_hold
 from rosie_cli.tasks.innate import BY_HANDLE
 from rosie_cli.tasks.innate.base import Family, executed_fact
 from rosie_cli.tasks.operators import OperatorSpace, Proposed, project, relevant_entities
-from rosie_cli.tasks.planner import SEARCHES, Outcome, Problem
+from rosie_cli.tasks.planner import SEARCHES, Grounding, Outcome, Problem, Step
 from rosie_cli.tasks.reachable import could_reach
 from rosie_cli.tasks.runtime import Runtime
 from rosie_cli.tasks.stack import TaskSegment
@@ -147,14 +147,18 @@ class Decider:
         start = project(state, focus, handles)
         failed = {op for op, n in segment.failures.items() if n >= self.rt.config.max_failures}
         circle = segment.done_from.get(self.rt.memory.state(), set())
-        successors, prefer = _expansion(space, start, failed, circle)
-        holds = goal_test(segment.desired, start, segment.mode).progress(start)
+        successors, prefer, steps = _expansion(space, start, failed, circle)
+        test = goal_test(segment.desired, start, segment.mode)
+        holds = test.progress(start)
         if not could_reach(space, start, holds, self.rt.config.limits.max_depth,
                            deleting=segment.mode is GoalMode.AVOID):
             return (), Outcome.EXHAUSTED  # no plan can do it: no search needed to know
+        grounding = Grounding(steps, test.mode.value, test.pattern,
+                              self.rt.config.limits.max_depth)
         problem = Problem(start, segment.desired, successors, prefer, holds, _think_first,
-                          self.rt.interrupted)
+                          self.rt.interrupted, grounding)
         result = SEARCHES[self.rt.config.search](problem, self.rt.config.limits)
+        self.rt.last_search = (segment.task, problem, result)
         self.rt.search_stats.record(result.expanded, result.elapsed_s)
         if result.outcome is Outcome.TIMEOUT and self.rt.voice is not None:
             self.rt.events.emit(AgentSaid(self.rt.voice.searched_too_long(result.elapsed_s,
@@ -166,10 +170,12 @@ class Decider:
 
 
 def _expansion(space: OperatorSpace, start: State, failed: set[Op], circle: set[Op]) -> tuple[
-        Callable[[State], list[tuple[Op, State]]], Callable[[State, list[Op]], set[Op]]]:
+        Callable[[State], list[tuple[Op, State]]], Callable[[State, list[Op]], set[Op]],
+        Callable[[State], list[Step]]]:
     """A search's successor function (modelled proposals, not the ops that failed too often,
-    nor at the start one that would go round in a circle) and its policy preference; each
-    state's proposals are matched once for both."""
+    nor at the start one that would go round in a circle), its policy preference, and the
+    same successors with what each matched (for export); each state's proposals are matched
+    once for all."""
     proposed_in: dict[State, list[Proposed]] = {}
 
     def proposals(s: State) -> list[Proposed]:
@@ -193,7 +199,20 @@ def _expansion(space: OperatorSpace, start: State, failed: set[Op], circle: set[
         return {p.op for p, _ in space.preferred(s, [p for p in proposals(s)
                                                      if p.op in wanted])}
 
-    return successors, prefer
+    def steps(s: State) -> list[Step]:
+        out = []
+        for p in proposals(s):
+            if p.op in failed or (s is start and p.op in circle):
+                continue
+            modelled, effects = space.model(s, p.op), space.effects(s, p.op)
+            if modelled is None or effects is None:
+                continue
+            why = p.why + modelled.why
+            out.append(Step(p.op, modelled.application.state, why.present,
+                            why.absent + effects.conditions, effects.add, effects.delete))
+        return out
+
+    return successors, prefer, steps
 
 
 def _fitting_imagined(state: State, seeds: set[str]) -> set[str]:

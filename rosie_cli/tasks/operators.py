@@ -8,6 +8,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass, replace
 
 from rosie_cli.memory.facts import SELF, Fact, State
+from rosie_cli.memory.matcher import match
 from rosie_cli.memory.procedural import Rule, RuleKind, RuleStore
 from rosie_cli.memory.schema import Application, Op, Why, apply_effects, why_of
 from rosie_cli.memory.vocabulary import BLOCKS, PART_OF, SpatialRelation, is_context
@@ -92,6 +93,17 @@ class OperatorSpace:
                 return _modelled(state, op, rule, bindings, clause)
         return _modelled(state, op, *clause, None) if clause is not None else None
 
+    def effects(self, state: State, op: Op) -> Effects | None:
+        """For export: what the model :meth:`model` uses does in ``state``, every fact it
+        adds or deletes (whether or not it holds already), and the conditions its effects
+        were matched with (ground as far as the op goes)."""
+        clause = clause_model(op)
+        parts = [clause] if clause is not None else []
+        for rule in _models_for(self.rules, op.task):
+            for bindings in rule.matches(state, plain(op)):
+                return _effects(state, op, [(rule, bindings), *parts])
+        return _effects(state, op, parts) if parts else None
+
     def has_model(self, op: Op) -> bool:
         return bool(_models_for(self.rules, op.task)) or until_fact(op) is not None
 
@@ -108,6 +120,33 @@ def _modelled(state: State, op: Op, rule: Rule, bindings: dict[str, str],
     application.state = application.state.changed(add=(done,))
     application.added.setdefault(done, Why())
     return Modelled(rule, application, why_of(rule.condition, bindings))
+
+
+@dataclass(frozen=True)
+class Effects:
+    add: tuple[Fact, ...]
+    delete: tuple[Fact, ...]
+    conditions: tuple[tuple[Fact, ...], ...]
+
+
+def _effects(state: State, op: Op, parts: list[tuple[Rule, dict[str, str]]]) -> Effects:
+    adds: dict[Fact, None] = {}
+    deletes: dict[Fact, None] = {}
+    conditions: list[tuple[Fact, ...]] = []
+    for rule, bindings in parts:
+        for effect in rule.effects:
+            found: list[dict[str, str]] = [dict(bindings)]
+            if effect.when is not None:
+                when = effect.when.substitute(bindings)
+                conditions += [when.positive, *when.negated]
+                found = list(match(effect.when, state, bindings))
+            for instance in found:
+                adds.update((f, None) for f in (t.substitute(instance) for t in effect.add)
+                            if f.is_ground())
+                deletes.update((t.substitute(instance), None) for t in effect.delete)
+    adds[executed_fact(op)] = None
+    return Effects(tuple(adds), tuple(f for f in deletes if f not in adds and f.is_ground()),
+                   tuple(c for c in conditions if c))
 
 
 def _models_for(rules: RuleStore, task: str) -> list[Rule]:

@@ -17,7 +17,7 @@ from rosie_cli.memory.working import WorkingMemory
 from rosie_cli.tasks.body import Body
 from rosie_cli.tasks.innate.base import AgentVariant
 from rosie_cli.tasks.mind import Mind
-from rosie_cli.tasks.planner import Limits
+from rosie_cli.tasks.planner import Limits, Problem, Result
 from rosie_cli.tasks.tcn import TaskConceptNetwork
 
 
@@ -99,6 +99,9 @@ class Runtime:
     #: learned tasks to stop at their next decision point, asking for steps to insert there
     #: ("Interrupt check.", ch. 9.4.5), until "Continue check."
     interrupts: set[str] = field(default_factory=set)
+    #: the last planning problem searched (the task's handle, the problem, what the search
+    #: found), for export
+    last_search: tuple[str, Problem, Result] | None = None
 
     def state_with(self, context: Iterable[Fact]) -> State:
         """The belief state plus a task context."""

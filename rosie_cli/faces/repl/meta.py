@@ -119,6 +119,15 @@ def _verbose(state: ReplState, args: list[str]) -> Outcome:
     return Outcome.CONTINUE
 
 
+def _pddl(state: ReplState, args: list[str]) -> Outcome:
+    from rosie_cli.faces.export import summary, write_pddl
+
+    pddl = state.session.pddl()
+    written = write_pddl(pddl, Path(args[0]).expanduser() if args else None)
+    render_note(state.console, summary(pddl, written))
+    return Outcome.CONTINUE
+
+
 def _quit(state: ReplState, args: list[str]) -> Outcome:
     return Outcome.QUIT
 
@@ -135,6 +144,8 @@ COMMANDS: dict[str, MetaCommand] = {c.name: c for c in (
     MetaCommand("stack", ":stack", "the task stack now", _stack),
     MetaCommand("save", ":save [FILE]", "save what was learned (to FILE or --knowledge)",
                 _save, 0, 1),
+    MetaCommand("pddl", ":pddl [DIR]", "write the last planning problem as PDDL "
+                "(domain.pddl and problem.pddl, in DIR or here)", _pddl, 0, 1),
     MetaCommand("verbose", ":verbose", "toggle the ### learning and search lines", _verbose),
     MetaCommand("quit", ":quit", "quit (saving to --knowledge if given)", _quit),
 )}

@@ -5,10 +5,10 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from rosie_cli.tasks.planner import iddfs
-from rosie_cli.tasks.planner.problem import Limits, Outcome, Problem, Result
+from rosie_cli.tasks.planner.problem import Grounding, Limits, Outcome, Problem, Result, Step
 
 SEARCHES: dict[str, Callable[[Problem, Limits], Result]] = {
     "iddfs": iddfs.search,
 }
 
-__all__ = ["Limits", "Outcome", "Problem", "Result", "SEARCHES"]
+__all__ = ["Grounding", "Limits", "Outcome", "Problem", "Result", "SEARCHES", "Step"]

@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 from enum import StrEnum
 
 from rosie_cli.memory.facts import Fact, State
+from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.schema import Op
 
 
@@ -24,6 +25,36 @@ class Limits:
     max_depth: int = 10
     max_nodes: int = 1000
     time_s: float = 120.0
+
+
+@dataclass(frozen=True)
+class Step:
+    """One op applicable in a state, as the action models ground it there (for export, not
+    for search): the state it leads to, the facts its proposal and model matched, the
+    conjunctions the outcome depends on (partly ground: the rest of their variables are
+    local), and what it adds and deletes."""
+
+    op: Op
+    child: State
+    needs: tuple[Fact, ...] = ()
+    #: conjunctions whose every instance keeps the truth it has here (tested absent by a
+    #: proposal or model; the conditions of effects for every match)
+    absent: tuple[tuple[Fact, ...], ...] = ()
+    #: every fact the model adds and deletes here, whether or not it holds already
+    add: tuple[Fact, ...] = ()
+    delete: tuple[Fact, ...] = ()
+
+
+@dataclass(frozen=True)
+class Grounding:
+    """What a problem is made of beyond its callbacks, so that it can be written down (as
+    PDDL, ``planner/pddl.py``): every step from a state, and how the goal holds (``mode``, a
+    ``GoalMode`` value; ``pattern``: any match of it, for a goal with imagined arguments)."""
+
+    steps: Callable[[State], list[Step]]
+    mode: str = "achieve"
+    pattern: Condition | None = None
+    max_depth: int = 10
 
 
 @dataclass(frozen=True)
@@ -45,6 +76,8 @@ class Problem:
     rank: Callable[[Op], int] = field(default=lambda op: 0)
     #: whether the person asked to stop (Ctrl-C): checked at every expanded state
     interrupted: Callable[[], bool] = field(default=lambda: False)
+    #: the problem as data, for export (None: a problem made without one)
+    grounding: Grounding | None = None
 
     def satisfied(self, state: State) -> bool:
         if self.test is not None:
