@@ -40,9 +40,10 @@ def write_pddl(pddl: Pddl, directory: Path | None = None, domain: Path | None = 
 def summary(pddl: Pddl, written: tuple[Path, Path]) -> str:
     """What was written, in a line."""
     ground = pddl.ground
-    bound = "" if ground.complete else f" (cut at {ground.depth} steps)"
-    return (f"Wrote the last planning problem ({len(ground.actions)} actions over "
-            f"{ground.states} reachable states{bound}) to {written[0]} and {written[1]}.")
+    more = "" if ground.complete else ", more past that"
+    return (f"Wrote the last planning problem to {written[0]} and {written[1]}: "
+            f"{len(ground.actions)} actions, {ground.states} states reachable within "
+            f"{ground.depth} steps{more}.")
 
 
 def export_parser(session_options: argparse.ArgumentParser) -> argparse.ArgumentParser:

@@ -144,8 +144,8 @@ COMMANDS: dict[str, MetaCommand] = {c.name: c for c in (
     MetaCommand("stack", ":stack", "the task stack now", _stack),
     MetaCommand("save", ":save [FILE]", "save what was learned (to FILE or --knowledge)",
                 _save, 0, 1),
-    MetaCommand("pddl", ":pddl [DIR]", "write the last planning problem as PDDL "
-                "(domain.pddl and problem.pddl, in DIR or here)", _pddl, 0, 1),
+    MetaCommand("pddl", ":pddl [DIR]", "write the last planning problem as PDDL (DIR or here)",
+                _pddl, 0, 1),
     MetaCommand("verbose", ":verbose", "toggle the ### learning and search lines", _verbose),
     MetaCommand("quit", ":quit", "quit (saving to --knowledge if given)", _quit),
 )}
