@@ -40,7 +40,7 @@ def write_pddl(pddl: Pddl, directory: Path | None = None, domain: Path | None = 
 def summary(pddl: Pddl, written: tuple[Path, Path]) -> str:
     """What was written, in a line."""
     ground = pddl.ground
-    more = "" if ground.complete else ", more past that"
+    more = "" if ground.complete else " (not expanded past that)"
     return (f"Wrote the last planning problem to {written[0]} and {written[1]}: "
             f"{len(ground.actions)} actions, {ground.states} states reachable within "
             f"{ground.depth} steps{more}.")

@@ -121,6 +121,9 @@ def searched_in(script: Path) -> list[Searched]:
 def compare(scripts: tuple[str, ...] = SCRIPTS) -> list[dict[str, object]]:
     """For each problem the agent searched in ``scripts``: its states and µs per state, and
     pyperplan's on the exported problem, with both plan lengths (None: no plan)."""
+    if not ROOT.is_dir():
+        raise UsageError(f"the golden transcripts are not at {ROOT}", hint="run it from a "
+                         "source checkout of rosie_cli")
     rows: list[dict[str, object]] = []
     for script in scripts:
         stem = script.removesuffix(".script")

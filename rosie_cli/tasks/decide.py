@@ -153,7 +153,7 @@ class Decider:
         if not could_reach(space, start, holds, self.rt.config.limits.max_depth,
                            deleting=segment.mode is GoalMode.AVOID):
             return (), Outcome.EXHAUSTED  # no plan can do it: no search needed to know
-        grounding = Grounding(steps, test.mode.value, test.pattern,
+        grounding = Grounding(steps, test.mode, test.pattern,
                               self.rt.config.limits.max_depth)
         problem = Problem(start, segment.desired, successors, prefer, holds, _think_first,
                           self.rt.interrupted, grounding)

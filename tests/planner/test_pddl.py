@@ -22,6 +22,7 @@ from rosie_cli.faces.scale_planner import ROOT, SCRIPTS, compare, searched_in, s
 from rosie_cli.session import Session, SessionConfig
 from rosie_cli.tasks.planner import Outcome
 from rosie_cli.tasks.planner.pddl import export, searched_depth
+from rosie_cli.tasks.tcn import GoalMode
 
 CHECKED = (*SCRIPTS, "barracks/fetch.script")
 NAME = re.compile(r"[a-z][a-z0-9-]*")
@@ -64,7 +65,8 @@ def test_export_is_deterministic_and_names_are_pddl() -> None:
 
 def test_negative_goals_are_refused_with_a_reason() -> None:
     avoid = [s for s in searched_in(ROOT / "clear-table.script")
-             if s.problem.grounding is not None and s.problem.grounding.mode == "avoid"]
+             if s.problem.grounding is not None
+             and s.problem.grounding.mode is GoalMode.AVOID]
     assert avoid
     with pytest.raises(ExportError, match="negative goal"):
         export(avoid[0].problem, "clear")

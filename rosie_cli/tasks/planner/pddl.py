@@ -29,6 +29,7 @@ from rosie_cli.errors import ExportError
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.matcher import Condition, match
 from rosie_cli.tasks.planner.problem import Grounding, Outcome, Problem, Result, Step
+from rosie_cli.tasks.tcn import GoalMode
 
 #: Reachable states past which a problem is too large to write down.
 MAX_STATES = 20_000
@@ -62,7 +63,7 @@ class Ground:
     goals: tuple[tuple[Fact, ...], ...]
     states: int
     depth: int
-    #: whether no state was left unexpanded at the depth bound
+    #: whether no state was left unexpanded at the depth bound (else there may be more)
     complete: bool
 
 
@@ -96,7 +97,7 @@ def ground(problem: Problem, depth: int | None = None, max_states: int = MAX_STA
     if grounding is None:
         raise ExportError("this planning problem was made without what it takes to write it "
                           "down")
-    if grounding.mode == "avoid":
+    if grounding.mode is GoalMode.AVOID:
         raise ExportError("the last planning problem has a negative goal (something must not "
                           "hold), which PDDL's STRIPS goals cannot say")
     bound = grounding.max_depth if depth is None else depth
@@ -119,11 +120,10 @@ def _explore(problem: Problem, grounding: Grounding, bound: int, max_states: int
         state, depth = frontier.popleft()
         if problem.satisfied(state):
             continue
-        steps = [s for s in grounding.steps(state) if s.child != state]
         if depth >= bound:
-            complete = complete and not steps
+            complete = False
             continue
-        for step in steps:
+        for step in (s for s in grounding.steps(state) if s.child != state):
             observed.append((state, step))
             if step.child not in seen:
                 seen.add(step.child)
@@ -196,7 +196,7 @@ def render(ground: Ground, name: str) -> Pddl:
 def _domain(name: str, names: _Names, actions: list[str], ground: Ground) -> str:
     header = [f"; the agent's planning problem {name}, grounded with its action models: "
               f"{ground.states} states reachable within {ground.depth} steps"
-              + ("" if ground.complete else " (more past that bound)"),
+              + ("" if ground.complete else " (not expanded past that bound)"),
               f"; {len(ground.actions)} actions; goal: "
               + ("all of its facts" if len(ground.goals) == 1
                  else f"any of {len(ground.goals)} ways (a last step, reach-goal-N)")]

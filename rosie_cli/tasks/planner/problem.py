@@ -10,6 +10,7 @@ from enum import StrEnum
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.schema import Op
+from rosie_cli.tasks.tcn import GoalMode
 
 
 @dataclass(frozen=True)
@@ -48,11 +49,11 @@ class Step:
 @dataclass(frozen=True)
 class Grounding:
     """What a problem is made of beyond its callbacks, so that it can be written down (as
-    PDDL, ``planner/pddl.py``): every step from a state, and how the goal holds (``mode``, a
-    ``GoalMode`` value; ``pattern``: any match of it, for a goal with imagined arguments)."""
+    PDDL, ``planner/pddl.py``): every step from a state, and how the goal holds (its mode;
+    ``pattern``: any match of it, for a goal with imagined arguments)."""
 
     steps: Callable[[State], list[Step]]
-    mode: str = "achieve"
+    mode: GoalMode = GoalMode.ACHIEVE
     pattern: Condition | None = None
     max_depth: int = 10
 
