@@ -243,12 +243,14 @@ def _export(argv: list[str]) -> int:
     ns = export_parser(common).parse_args(argv)
     from rosie_cli.faces.script import ScriptRunner, read_script
 
-    scripts = [read_script(path) for path in ns.scripts]
+    scripts = [(path, read_script(path)) for path in ns.scripts]
     session = _session(ns)
     try:
         runner = ScriptRunner(session, errors=_print_error)
-        for lines in scripts:
-            runner.run(lines)
+        for path, lines in scripts:
+            runner.run(lines, source=str(path))
+        if ns.knowledge is not None:
+            session.save(ns.knowledge)
         pddl = session.pddl()
         written = write_pddl(pddl, ns.dir, ns.domain, ns.problem)
         sys.stdout.write(summary(pddl, written) + "\n")

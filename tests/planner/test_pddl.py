@@ -19,8 +19,11 @@ import pytest
 from rosie_cli.errors import ExportError
 from rosie_cli.faces.cli import main
 from rosie_cli.faces.scale_planner import ROOT, SCRIPTS, compare, searched_in, solve
+from rosie_cli.memory.facts import Fact, State
+from rosie_cli.memory.matcher import Condition, match
+from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.session import Session, SessionConfig
-from rosie_cli.tasks.planner import Outcome
+from rosie_cli.tasks.planner import Grounding, Outcome, Problem, Step
 from rosie_cli.tasks.planner.pddl import export, searched_depth
 from rosie_cli.tasks.tcn import GoalMode
 
@@ -107,3 +110,39 @@ def test_compare_gives_the_figures_rosie_bench_scale_reports() -> None:
             "plan_length", "pyperplan_plan_length"}
     assert rows and all(keys <= set(r) for r in rows)
     assert all(r["plan_length"] == r["pyperplan_plan_length"] for r in rows)
+
+
+def _fact(text: str) -> Fact:
+    name, _, rest = text.partition("(")
+    return Fact(name, tuple(a.strip() for a in rest.rstrip(")").split(",") if a.strip()))
+
+
+def test_a_goal_with_an_imagined_argument_holds_for_any_thing_that_fits() -> None:
+    """Give Alice any drink (the one she will want): holding one of two drinks is the goal,
+    one step away for the soda, two for the juice (fetch it, then give it). pyperplan's plan
+    is the agent's one step plus the step that says the goal holds."""
+    start = State([_fact("drink(soda)"), _fact("drink(juice)"), _fact("here(soda)")])
+
+    def steps(state: State) -> list[Step]:
+        out = []
+        for thing in ("soda", "juice"):
+            here, holds = _fact(f"here({thing})"), _fact(f"holds({thing})")
+            op = Op("give1" if here in state else "fetch1", (Arg("arg1", thing),))
+            if here in state:  # give it: it was here, now she holds it
+                child = state.changed(add=(holds,), delete=(here,))
+                out.append(Step(op, child, (here,), (), (holds,), (here,)))
+            elif holds not in state:  # fetch it: neither here nor held yet
+                child = state.changed(add=(here,))
+                out.append(Step(op, child, (), ((here,), (holds,)), (here,), ()))
+        return out
+
+    pattern = Condition((_fact("holds(?g1)"), _fact("drink(?g1)")))
+    problem = Problem(start, (_fact("holds(?g1)"),),
+                      lambda s: [(x.op, x.child) for x in steps(s)],
+                      test=lambda s: any(True for _ in match(pattern, s)),
+                      grounding=Grounding(steps, GoalMode.ACHIEVE, pattern, 3))
+    pddl = export(problem, "give")
+    assert pddl.goal_steps == 1 and len(pddl.ground.goals) == 2
+    solved = solve(pddl)
+    assert solved.plan is not None
+    assert [pddl.ops.get(n, n) for n in solved.plan] == ["give1(soda)", "reach-goal-2"]

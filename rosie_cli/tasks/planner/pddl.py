@@ -197,9 +197,7 @@ def _domain(name: str, names: _Names, actions: list[str], ground: Ground) -> str
     header = [f"; the agent's planning problem {name}, grounded with its action models: "
               f"{ground.states} states reachable within {ground.depth} steps"
               + ("" if ground.complete else " (not expanded past that bound)"),
-              f"; {len(ground.actions)} actions; goal: "
-              + ("all of its facts" if len(ground.goals) == 1
-                 else f"any of {len(ground.goals)} ways (a last step, reach-goal-N)")]
+              f"; {len(ground.actions)} actions; goal: " + _goal_note(len(ground.goals))]
     lines = [*header, f"(define (domain {name})",
              f"  (:requirements {Requirement.STRIPS.value})"]
     if names.constants:
@@ -207,6 +205,14 @@ def _domain(name: str, names: _Names, actions: list[str], ground: Ground) -> str
     lines += ["  (:predicates", *(f"    {p}" for p in names.declarations()), "  )"]
     lines += [*actions, ")", ""]
     return "\n".join(lines)
+
+
+def _goal_note(ways: int) -> str:
+    if ways == 1:
+        return "all of its facts"
+    if ways == 0:
+        return "nothing reachable fits it (goal-reached: no action makes it hold)"
+    return f"any of {ways} ways it can hold (a last step, reach-goal-N)"
 
 
 def _render_action(name: str, action: Action, names: _Names) -> str:
