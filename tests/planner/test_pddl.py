@@ -4,9 +4,10 @@ pyperplan (a test dependency): its breadth-first plans are as long as the agent'
 The problems are the ones the agent actually searches while running golden transcripts,
 caught at the search registry (``faces/scale_planner.capture``). A representative subset
 (``SCRIPTS``: the kitchen's move and store, store by recall, branches, fill, the loop over
-plates, deliver in the office, the barracks' fetch and guard) keeps this under a minute; all
-the transcripts' problems agree too, except negative goals (clear the table), which are
-refused, and searches over budget, which are not compared.
+plates, deliver in the office, the barracks' fetch and guard) keeps this under a minute. Run
+over every transcript (``bench/planner_vs_pyperplan.py --all``), every problem exported agrees
+as well; not exported are the negative goals of clear-table (refused), and the searches over
+budget and the largest of serve and office/words (past 3,000 states within their depth).
 """
 
 from __future__ import annotations
