@@ -147,6 +147,7 @@ def _row(name: str, found: Searched) -> dict[str, object]:
         row["error"] = error.message
         return row
     solved = solve(pddl)
+    row["pddl_differing_states"] = pddl.ground.differing
     row["pyperplan_states"] = solved.states
     row["pyperplan_per_state_us"] = round(solved.seconds / solved.states * 1e6, 1)
     if solved.plan is not None:

@@ -39,6 +39,7 @@ def test_pyperplan_finds_plans_as_long_as_the_agents(script: str) -> None:
     for number, searched in enumerate(found, start=1):
         problem, result = searched.problem, searched.result
         pddl = export(problem, f"p{number}", searched_depth(result, problem))
+        assert pddl.ground.differing == 0  # the agent's own transitions, state by state
         solved = solve(pddl)
         assert solved.plan is not None, pddl.problem
         steps = [pddl.ops[name] for name in solved.plan if name in pddl.ops]

@@ -65,6 +65,8 @@ class Ground:
     depth: int
     #: whether no state was left unexpanded at the depth bound (else there may be more)
     complete: bool
+    #: expanded states where the actions do otherwise than the agent's models (should be 0)
+    differing: int = 0
 
 
 @dataclass(frozen=True)
@@ -101,20 +103,22 @@ def ground(problem: Problem, depth: int | None = None, max_states: int = MAX_STA
         raise ExportError("the last planning problem has a negative goal (something must not "
                           "hold), which PDDL's STRIPS goals cannot say")
     bound = grounding.max_depth if depth is None else depth
-    seen, observed, complete = _explore(problem, grounding, bound, max_states)
+    seen, expanded, complete = _explore(problem, grounding, bound, max_states)
     universe = State(f for s in seen for f in s.facts)
     instances: dict[tuple[Fact, ...], list[tuple[Fact, ...]]] = {}
-    actions = sorted({_action(s, step, universe, instances) for s, step in observed})
+    actions = sorted({_action(s, step, universe, instances)
+                      for s, steps in expanded.items() for step in steps})
     return Ground(problem.start.facts, tuple(actions), _goals(problem, grounding, universe),
-                  len(seen), bound, complete)
+                  len(seen), bound, complete, _differing(expanded, actions))
 
 
 def _explore(problem: Problem, grounding: Grounding, bound: int, max_states: int) -> tuple[
-        set[State], list[tuple[State, Step]], bool]:
-    """Breadth-first, every state reachable within the depth bound, and every step seen."""
+        set[State], dict[State, list[Step]], bool]:
+    """Breadth-first, every state reachable within the depth bound, and the steps of every
+    state expanded (not a goal, nor at the bound)."""
     seen = {problem.start}
     frontier: deque[tuple[State, int]] = deque([(problem.start, 0)])
-    observed: list[tuple[State, Step]] = []
+    expanded: dict[State, list[Step]] = {}
     complete = True
     while frontier:
         state, depth = frontier.popleft()
@@ -123,15 +127,28 @@ def _explore(problem: Problem, grounding: Grounding, bound: int, max_states: int
         if depth >= bound:
             complete = False
             continue
-        for step in (s for s in grounding.steps(state) if s.child != state):
-            observed.append((state, step))
+        expanded[state] = [s for s in grounding.steps(state) if s.child != state]
+        for step in expanded[state]:
             if step.child not in seen:
                 seen.add(step.child)
                 frontier.append((step.child, depth + 1))
                 if len(seen) > max_states:
                     raise ExportError(f"the last planning problem reaches more than "
                                       f"{max_states} states: too large to write down")
-    return seen, observed, complete
+    return seen, expanded, complete
+
+
+def _differing(expanded: dict[State, list[Step]], actions: list[Action]) -> int:
+    """In how many expanded states the actions that apply lead elsewhere than the agent's
+    steps do (0: the export is the agent's own transitions on every state it enumerated)."""
+    out = 0
+    for state, steps in expanded.items():
+        facts = state.facts
+        mine = {(facts - frozenset(a.delete)) | frozenset(a.add) for a in actions
+                if all(f in facts for f in a.pre) and not any(f in facts for f in a.neg)}
+        if mine - {facts} != {step.child.facts for step in steps}:
+            out += 1
+    return out
 
 
 def _action(state: State, step: Step, universe: State,
@@ -197,7 +214,10 @@ def _domain(name: str, names: _Names, actions: list[str], ground: Ground) -> str
     header = [f"; the agent's planning problem {name}, grounded with its action models: "
               f"{ground.states} states reachable within {ground.depth} steps"
               + ("" if ground.complete else " (not expanded past that bound)"),
-              f"; {len(ground.actions)} actions; goal: " + _goal_note(len(ground.goals))]
+              f"; {len(ground.actions)} actions; goal: " + _goal_note(len(ground.goals)),
+              "; in every state expanded the actions lead where the agent's models do"
+              if not ground.differing else f"; in {ground.differing} states expanded the "
+              "actions lead elsewhere than the agent's models"]
     lines = [*header, f"(define (domain {name})",
              f"  (:requirements {Requirement.STRIPS.value})"]
     if names.constants:
