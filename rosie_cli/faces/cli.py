@@ -9,6 +9,8 @@
     rosie bench fill [--seed S] [--agent 1|2|3|all] [--report FILE.json]
     rosie bench modifiers [--seed S] [--report FILE.json]
     rosie bench guard [--seed S] [--report FILE.json]
+    rosie bench anchoring [--seed S] [--report FILE.json]
+    rosie bench scale [--quick] [--seed S] [--report FILE.json]
 
 Only this module (and the REPL) catch rosie_cli's errors; they print the message and exit 2.
 """
@@ -324,11 +326,21 @@ def _bench_parser() -> argparse.ArgumentParser:
     _seed_and_report(guard)
     anchoring = experiments.add_parser(
         "anchoring", help="ch. 5.4: agents A1-A4 in the tabletop domains D1-D4 under noisy "
-        "perception (Fig. 5.5; in progress)",
+        "perception (Fig. 5.5)",
         description="Two superlative requests with five random moves between, four runs "
         "per agent and domain; print the moves the second request took (over 30: a failure) "
         "and the perception time per update.")
     _seed_and_report(anchoring)
+    scale = experiments.add_parser(
+        "scale", help="decision time against learned rules, perception and a script against "
+        "objects, the agent's search against pyperplan's",
+        description="Generate many learned rules and large kitchens; print a decision's "
+        "time against the rules, a perceptual update, a decision and a short script against "
+        "the objects, and the agent's search against pyperplan's on the exported problems of "
+        "the golden transcripts (from a source checkout).")
+    _seed_and_report(scale)
+    scale.add_argument("--quick", action="store_true", help="fewer sizes (rules 250 and "
+                       "1,000; objects 10, 50, 100)")
     return parser
 
 
@@ -344,6 +356,10 @@ def _bench(argv: list[str]) -> int:
     from rosie_cli.faces.render import make_console
     from rosie_cli.tasks.innate.base import AgentVariant
 
+    if ns.experiment == "scale":
+        from rosie_cli.faces.scale_report import bench_scale
+        bench_scale(ns.seed, ns.report, out=make_console(sys.stdout), quick=ns.quick)
+        return 0
     if ns.experiment == "anchoring":
         from rosie_cli.faces.anchoring_report import bench_anchoring
         bench_anchoring(ns.seed, ns.report, out=make_console(sys.stdout))

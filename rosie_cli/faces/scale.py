@@ -1,11 +1,13 @@
 """Perception at scale (issue 14): a perceptual update, and a short script, against the number
 of objects in a generated kitchen (``rosie_cli.world.generate``).
 
-``perception_scale()`` gives ``[{"n", "perception_ms", "believed", "script_s"}]``: for each
+``perception_scale()`` gives ``[{"n", "perception_ms", "believed", "script_s",
+"decision_ms"}]``: for each
 size, the median wall time (ms) of a perceptual update (the camera's frame and anchoring, as
 ``Body.perceive`` counts it) after the robot has looked once around, each update made after a
 turn of ``TURN_DEG``, how many things it then
-believes in, and the wall time (s) of ``SCRIPT``: move taught once, then six moves.
+believes in, and the wall time (s) of ``SCRIPT`` (move taught once, then six moves) with the
+mean time (ms) of one of its decisions.
 """
 
 from __future__ import annotations
@@ -59,11 +61,20 @@ def perception_ms(world: Path, seed: int = 0, updates: int = UPDATES) -> tuple[f
 
 def script_s(world: Path, seed: int = 0) -> tuple[float, list[str]]:
     """Wall time (s) of ``SCRIPT`` in that world, from loading it, and the trace."""
+    elapsed, trace, _ = scripted(world, seed)
+    return elapsed, trace
+
+
+def scripted(world: Path, seed: int = 0) -> tuple[float, list[str], float]:
+    """``SCRIPT`` in that world: wall time (s) from loading it, the trace, and the mean wall
+    time (ms) of a decision (choosing subtasks) in it."""
     began = time.perf_counter()
     session = Session(SessionConfig(world=str(world), seed=seed))
     try:
         trace = ScriptRunner(session).run(parse_script(SCRIPT))
-        return time.perf_counter() - began, trace
+        stats = session.agent.runtime.decision_stats
+        mean = stats.total_s / stats.decisions * 1000 if stats.decisions else 0.0
+        return time.perf_counter() - began, trace, mean
     finally:
         session.close()
 
@@ -81,6 +92,8 @@ def perception_scale(sizes: tuple[int, ...] = SIZES, seed: int = 0,
             row: dict[str, float | int] = {"n": n, "perception_ms": round(ms, 2),
                                            "believed": believed}
             if with_script:
-                row["script_s"] = round(script_s(world, seed)[0], 2)
+                elapsed, _, decision = scripted(world, seed)
+                row["script_s"] = round(elapsed, 2)
+                row["decision_ms"] = round(decision, 3)
             rows.append(row)
     return rows

@@ -1,0 +1,119 @@
+"""``rosie bench scale`` (issue 14): what learning many rules, seeing many objects and
+searching cost, as tables side by side, with a progress bar.
+
+- rules: a decision's mean wall time in the kitchen against learned rules (generated:
+  ``faces/rules_scale.py``);
+- objects: a perceptual update, a decision and a teach-and-six-moves script against the
+  objects of a generated kitchen (``faces/scale.py``);
+- planner: the agent's search against pyperplan's breadth-first search on the exported PDDL of
+  the golden transcripts' problems (``faces/scale_planner.py``; from a source checkout).
+
+``--report FILE.json`` writes ``{"rules": [{"n", "decision_ms"}], "objects": [{"n",
+"perception_ms", "decision_ms", "script_s"}], "planner": [{"problem", "states",
+"per_state_us", "pyperplan_states", "pyperplan_per_state_us", "plan_length",
+"pyperplan_plan_length"}]}``.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+from rich.console import Console
+from rich.progress import Progress, TaskID
+from rich.table import Table
+
+from rosie_cli.errors import UsageError
+
+RULES = (250, 1000, 2500, 5000)
+OBJECTS = (10, 50, 100, 200, 400)
+QUICK_RULES = (250, 1000)
+QUICK_OBJECTS = (10, 50, 100)
+PLANNER_KEYS = ("problem", "states", "per_state_us", "pyperplan_states",
+                "pyperplan_per_state_us", "plan_length", "pyperplan_plan_length")
+
+
+def bench_scale(seed: int, report_path: Path | None, out: Console, quick: bool = False,
+                sizes: tuple[Sequence[int], Sequence[int]] | None = None,
+                planner: bool = True) -> dict[str, list[dict[str, object]]]:
+    """Run it, print the tables (and write the report); the figures. ``sizes``: the rule
+    counts and object counts instead of the default (or ``quick``) ones."""
+    rules, objects = sizes or ((QUICK_RULES, QUICK_OBJECTS) if quick else (RULES, OBJECTS))
+    figures: dict[str, list[dict[str, object]]] = {"rules": [], "objects": [], "planner": []}
+    note = "planner comparison not asked for"
+    with Progress(console=out, transient=True) as progress:
+        step = progress.add_task("scale", total=len(rules) + len(objects) + 1)
+        figures["rules"] = _each(rules, _rules_row, progress, step, "rules")
+        figures["objects"] = _each(objects, lambda n: _objects_row(n, seed), progress, step,
+                                   "objects")
+        progress.update(step, description="planner vs pyperplan")
+        if planner:
+            figures["planner"], note = _planner()
+        progress.advance(step)
+    out.print(_table("Learned rules (kitchen)", ("rules", "decision ms"), figures["rules"],
+                     ("n", "decision_ms")))
+    out.print(_table("Objects (generated kitchen)",
+                     ("objects", "believed", "perception ms", "decision ms", "script s"),
+                     figures["objects"],
+                     ("n", "believed", "perception_ms", "decision_ms", "script_s")))
+    if note:
+        out.print(note)
+    else:
+        out.print(_table("Search: the agent and pyperplan on the same exported problems",
+                         ("problem", "states", "µs/state", "pyperplan states",
+                          "pyperplan µs/state", "plan", "pyperplan plan"),
+                         figures["planner"], PLANNER_KEYS))
+    if report_path is not None:
+        try:
+            report_path.write_text(json.dumps(figures, indent=1, sort_keys=True) + "\n",
+                                   encoding="utf-8")
+        except OSError as error:
+            raise UsageError(f"cannot write the report {report_path}: "
+                             f"{error.strerror}") from None
+    return figures
+
+
+def _each(sizes: Sequence[int], row: Callable[[int], dict[str, object]], progress: Progress,
+          step: TaskID, what: str) -> list[dict[str, object]]:
+    rows = []
+    for n in sizes:
+        progress.update(step, description=f"{what}: {n}")
+        rows.append(row(n))
+        progress.advance(step)
+    return rows
+
+
+def _rules_row(n: int) -> dict[str, object]:
+    from rosie_cli.faces.rules_scale import decision_ms
+
+    return dict(decision_ms((n,))[0])
+
+
+def _objects_row(n: int, seed: int) -> dict[str, object]:
+    from rosie_cli.faces.scale import perception_scale
+
+    return dict(perception_scale((n,), seed)[0])
+
+
+def _planner() -> tuple[list[dict[str, object]], str]:
+    from rosie_cli.faces.scale_planner import compare
+
+    try:
+        rows = compare()
+    except UsageError as error:
+        return [], f"planner comparison skipped: {error.message}"
+    except ImportError:
+        return [], "planner comparison skipped: pyperplan is not installed " \
+                   "(pip install pyperplan)"
+    return [{k: r.get(k) for k in PLANNER_KEYS} for r in rows], ""
+
+
+def _table(title: str, headers: Sequence[str], rows: Sequence[dict[str, object]],
+           keys: Sequence[str]) -> Table:
+    table = Table(title=title)
+    for i, header in enumerate(headers):
+        table.add_column(header, justify="left" if i == 0 and keys[0] == "problem" else "right")
+    for row in rows:
+        table.add_row(*("–" if row.get(k) is None else str(row.get(k)) for k in keys))
+    return table

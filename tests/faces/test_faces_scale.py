@@ -1,0 +1,27 @@
+"""``rosie bench scale`` on the smallest sizes: every section's figures, the tables, the
+report's shape."""
+
+from __future__ import annotations
+
+import io
+import json
+from pathlib import Path
+
+from rosie_cli.faces.render import make_console
+from rosie_cli.faces.scale_report import bench_scale
+
+
+def test_the_smallest_scale_bench_reports_every_section(tmp_path: Path) -> None:
+    out = io.StringIO()
+    report = tmp_path / "scale.json"
+    figures = bench_scale(0, report, make_console(out, width=100), sizes=((0,), (10,)),
+                          planner=False)
+    (rules,) = figures["rules"]
+    assert rules["n"] > 0 and 0 < float(rules["decision_ms"]) < 1000  # move's rules
+    (objects,) = figures["objects"]
+    assert objects["n"] == 10 and objects["believed"] > 0
+    assert float(objects["perception_ms"]) > 0 and float(objects["script_s"]) > 0
+    assert float(objects["decision_ms"]) > 0
+    text = out.getvalue()
+    assert "Learned rules" in text and "Objects" in text and "not asked for" in text
+    assert json.loads(report.read_text(encoding="utf-8")) == json.loads(json.dumps(figures))
