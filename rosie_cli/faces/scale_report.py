@@ -17,6 +17,7 @@ searching cost, as tables side by side, with a progress bar.
 from __future__ import annotations
 
 import json
+import statistics
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
@@ -64,6 +65,7 @@ def bench_scale(seed: int, report_path: Path | None, out: Console, quick: bool =
                          ("problem", "states", "µs/state", "pyperplan states",
                           "pyperplan µs/state", "plan", "pyperplan plan"),
                          figures["planner"], PLANNER_KEYS))
+        out.print(planner_summary(figures["planner"]))
     if report_path is not None:
         try:
             report_path.write_text(json.dumps(figures, indent=1, sort_keys=True) + "\n",
@@ -109,11 +111,27 @@ def _planner() -> tuple[list[dict[str, object]], str]:
     return [{k: r.get(k) for k in PLANNER_KEYS} for r in rows], ""
 
 
+def planner_summary(rows: Sequence[dict[str, object]]) -> str:
+    """The medians of µs per state, their ratio, and how often the agent expanded more states
+    than pyperplan's breadth-first search for a plan of the same length."""
+    solved = [r for r in rows if r.get("per_state_us") and r.get("pyperplan_per_state_us")]
+    if not solved:
+        return "no problem was solved by both"
+    ours = statistics.median(float(str(r["per_state_us"])) for r in solved)
+    theirs = statistics.median(float(str(r["pyperplan_per_state_us"])) for r in solved)
+    more = sum(1 for r in solved if r.get("plan_length") == r.get("pyperplan_plan_length")
+               and int(str(r["states"])) > int(str(r["pyperplan_states"])))
+    return (f"{len(solved)} problems: median {ours:.0f} µs per state against pyperplan's "
+            f"{theirs:.1f} ({ours / theirs:.0f}x); more states than pyperplan's breadth-first "
+            f"search for a plan of the same length in {more}")
+
+
 def _table(title: str, headers: Sequence[str], rows: Sequence[dict[str, object]],
            keys: Sequence[str]) -> Table:
     table = Table(title=title)
     for i, header in enumerate(headers):
-        table.add_column(header, justify="left" if i == 0 and keys[0] == "problem" else "right")
+        first = i == 0 and keys[0] == "problem"
+        table.add_column(header, justify="left" if first else "right", no_wrap=first)
     for row in rows:
         table.add_row(*("–" if row.get(k) is None else str(row.get(k)) for k in keys))
     return table
