@@ -40,7 +40,7 @@ from rosie_cli.tasks.mind import Mind
 from rosie_cli.tasks.runtime import AgentConfig, Runtime
 from rosie_cli.tasks.stack import TaskSegment
 from rosie_cli.tasks.tcn import TaskConceptNetwork
-from rosie_cli.tasks.untaught import taught_tasks, untaught
+from rosie_cli.tasks.untaught import rules_about, taught_tasks, untaught
 from rosie_cli.world.types import KnownMap
 
 INNATE_HANDLES = frozenset(t.handle for t in INNATE_TASKS)
@@ -63,14 +63,13 @@ class Checkpoint:
 UNDO_DEPTH = 50
 
 
-def _mark(checkpoint: Checkpoint) -> tuple[object, ...]:
+def _mark(tcns: dict[str, TaskConceptNetwork], rules: RuleStore, verbs: dict[str, str],
+          edges: dict[tuple[str, str], str]) -> tuple[object, ...]:
     """What tells two states of knowledge apart (cheaply: the learned rules by name, the
     learned tasks' networks, verbs and long-term edges)."""
-    learned = frozenset(r.name for r in checkpoint.rules.learned())
-    tcns = tuple(sorted((h, repr(t.to_data()))
-                       for h, t in taught_tasks(checkpoint.tcns).items()))
-    return (learned, tcns, tuple(sorted(checkpoint.verbs.items())),
-            tuple(sorted(checkpoint.edges.items())))
+    learned = frozenset(r.name for r in rules.learned())
+    taught = tuple(sorted((h, repr(t.to_data())) for h, t in taught_tasks(tcns).items()))
+    return (learned, taught, tuple(sorted(verbs.items())), tuple(sorted(edges.items())))
 
 
 #: how the agent knows of a thing it has not perceived
@@ -187,8 +186,7 @@ class Agent:
 
     def rules_about(self, handle: str) -> list[Rule]:
         """The learned rules of a task (in it, or proposing it)."""
-        return [r for r in self.rules.learned()
-                if handle in (r.task, r.op.task if r.op is not None else None)]
+        return rules_about(self.rules, handle)
 
     def remember_turn(self, said: str, before: Checkpoint) -> None:
         """After an instruction: if it taught something, what was known before it (for
@@ -196,7 +194,8 @@ class Agent:
         if self.undid:
             self.undid = False
             return
-        if _mark(before) != _mark(self.checkpoint()):
+        then = _mark(before.tcns, before.rules, before.verbs, before.edges)
+        if then != _mark(self.tcns, self.rules, self.verbs, self.edges.snapshot()):
             self.taught.append((said, before))
             del self.taught[:-UNDO_DEPTH]
 

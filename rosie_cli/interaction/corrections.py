@@ -19,7 +19,7 @@ from rosie_cli.interaction import templates
 from rosie_cli.interaction.clarify import Clarifier, Doubt, Unclear
 from rosie_cli.interaction.discourse import Segment
 from rosie_cli.tasks.innate import BY_WORD
-from rosie_cli.tasks.untaught import taught_tasks, untaught
+from rosie_cli.tasks.untaught import rules_about, taught_tasks, untaught
 
 if TYPE_CHECKING:
     from rosie_cli.agent import Agent, Checkpoint
@@ -97,21 +97,13 @@ class Corrections:
 def changes(before: Checkpoint, now: Checkpoint) -> str:
     """What going back to ``before`` changes, in words: "store is known again (8 rules)"."""
     old, new = taught_tasks(before.tcns), taught_tasks(now.tcns)
-    parts = [f"{old[h].word} is known again ({_rules(_rules_of(before, h))})"
+    count = templates.rule_count
+    parts = [f"{old[h].word} is known again ({count(len(rules_about(before.rules, h)))})"
              for h in sorted(old.keys() - new.keys())]
     parts += [f"I no longer know {new[h].word}" for h in sorted(new.keys() - old.keys())]
     parts += [f"{old[h].word} is as it was" for h in sorted(old.keys() & new.keys())
               if repr(old[h].to_data()) != repr(new[h].to_data())]
     delta = len(now.rules.learned()) - len(before.rules.learned())
     if delta and not parts:
-        parts.append(f"{_rules(abs(delta))} {'forgotten' if delta > 0 else 'known again'}")
+        parts.append(f"{count(abs(delta))} {'forgotten' if delta > 0 else 'known again'}")
     return "; ".join(parts) or "what I knew is as it was"
-
-
-def _rules_of(checkpoint: Checkpoint, handle: str) -> int:
-    return sum(1 for r in checkpoint.rules.learned()
-               if handle in (r.task, r.op.task if r.op is not None else None))
-
-
-def _rules(n: int) -> str:
-    return f"{n} rule" if n == 1 else f"{n} rules"

@@ -58,16 +58,17 @@ NOTED = "Okay."
 STOPPED = "I stopped."
 
 
-def _rules(n: int) -> str:
+def rule_count(n: int) -> str:
+    """"1 rule", "8 rules"."""
     return f"{n} rule" if n == 1 else f"{n} rules"
 
 
 def forget_question(word: str, rules: int) -> str:
-    return f"Should I forget {word}, and the {_rules(rules)} I learned for it?"
+    return f"Should I forget {word}, and the {rule_count(rules)} I learned for it?"
 
 
 def forgot(word: str, rules: int) -> str:
-    return f"I forgot {word} ({_rules(rules)})."
+    return f"I forgot {word} ({rule_count(rules)})."
 
 
 def undone(what: str, stopped: bool) -> str:

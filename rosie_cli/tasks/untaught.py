@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-from rosie_cli.memory.procedural import RuleStore
+from rosie_cli.memory.procedural import Rule, RuleStore
 from rosie_cli.tasks.tcn import NodeKind, TaskConceptNetwork
 
 
@@ -19,7 +19,7 @@ def untaught(handles: Iterable[str], tcns: dict[str, TaskConceptNetwork],
         tcn = tcns.get(handle)
         if tcn is None or tcn.innate or next(tcn.nodes_of(NodeKind.GOAL), None) is not None:
             continue
-        if any(_about(rule_task, rule_op, handle) for rule_task, rule_op in _learned(rules)):
+        if rules_about(rules, handle):
             continue
         if any(op.task == handle for other in tcns.values() if other is not tcn
                for _, op in other.subtasks()):
@@ -28,12 +28,10 @@ def untaught(handles: Iterable[str], tcns: dict[str, TaskConceptNetwork],
     return out
 
 
-def _learned(rules: RuleStore) -> list[tuple[str | None, str | None]]:
-    return [(r.task, r.op.task if r.op is not None else None) for r in rules.learned()]
-
-
-def _about(task: str | None, op_task: str | None, handle: str) -> bool:
-    return handle in (task, op_task)
+def rules_about(rules: RuleStore, handle: str) -> list[Rule]:
+    """The learned rules of a task (in it, or proposing it)."""
+    return [r for r in rules.learned()
+            if handle in (r.task, r.op.task if r.op is not None else None)]
 
 
 def taught_tasks(tcns: dict[str, TaskConceptNetwork]) -> dict[str, TaskConceptNetwork]:
