@@ -44,8 +44,6 @@ from rosie_cli.memory.working import BeliefEntity, EntityKind, Origin, WorkingMe
 from rosie_cli.world import broadphase, geometry
 from rosie_cli.world.types import Box, Percept, PerceptFrame, RobotState
 
-LINE_OF_SIGHT_MISSING = EXACT.visible_missing
-
 Sight = Callable[[Box], float]
 InView = Callable[[Box], bool]
 
