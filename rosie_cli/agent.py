@@ -33,12 +33,13 @@ from rosie_cli.memory.semantic import NAME_KEY, Building, Edge, SemanticEdges
 from rosie_cli.memory.working import Origin, WorkingMemory
 from rosie_cli.tasks.body import Body, Robot, Sensors
 from rosie_cli.tasks.compile import subtask_rule
+from rosie_cli.tasks.decisions import DecisionLog
 from rosie_cli.tasks.executor import Executor, Pause, PauseKind
 from rosie_cli.tasks.innate import BY_HANDLE, INNATE_TASKS
 from rosie_cli.tasks.innate.base import Family, build_rules, build_tcn, executed_fact
 from rosie_cli.tasks.mind import Mind
 from rosie_cli.tasks.runtime import AgentConfig, Runtime
-from rosie_cli.tasks.stack import TaskSegment
+from rosie_cli.tasks.stack import TaskSegment, TaskStack
 from rosie_cli.tasks.tcn import TaskConceptNetwork
 from rosie_cli.tasks.untaught import rules_about, taught_tasks, untaught
 from rosie_cli.world.types import KnownMap
@@ -90,6 +91,8 @@ class Agent:
         self.verbs: dict[str, str] = {}
         #: the instructions that taught something, each with what was known before it
         self.taught: list[tuple[str, Checkpoint]] = []
+        #: the instruction each learned rule was learned in (this session's rules)
+        self.learned_in: dict[str, str] = {}
         self.undid = False
         self.memory = WorkingMemory(ontology)
         self.episodic = EpisodicMemory()
@@ -195,9 +198,14 @@ class Agent:
             self.undid = False
             return
         then = _mark(before.tcns, before.rules, before.verbs, before.edges)
-        if then != _mark(self.tcns, self.rules, self.verbs, self.edges.snapshot()):
+        now = _mark(self.tcns, self.rules, self.verbs, self.edges.snapshot())
+        if then != now:
             self.taught.append((said, before))
             del self.taught[:-UNDO_DEPTH]
+            old = {r.name for r in before.rules.learned()}
+            for rule in self.rules.learned():
+                if rule.name not in old:
+                    self.learned_in.setdefault(rule.name, said)
 
     def forget_tasks(self, handles: Iterable[str]) -> None:
         """Forget learned tasks (their networks, rules and the verbs taught for them)."""
@@ -366,6 +374,21 @@ class Agent:
         """Whether a fact is about a thing the agent has not perceived (only described)."""
         return any(a in self.memory and self.memory.entity(a).origin in UNSEEN
                    for a in f.args)
+
+    # ---- what answering a question reads (interaction/answers.py) ----------------------
+    @property
+    def decisions(self) -> DecisionLog:
+        return self.executor.decisions
+
+    @property
+    def stack(self) -> TaskStack:
+        return self.executor.stack
+
+    def now_s(self) -> float:
+        return self.body.now_s
+
+    def waiting_for_instructor(self) -> bool:
+        return self.discourse.waiting is not None
 
     def checkpoint(self) -> Checkpoint:
         return Checkpoint({h: t.copy() for h, t in self.tcns.items()}, self.rules.snapshot(),

@@ -42,6 +42,9 @@ class WordClass(StrEnum):
     NUMBER = "numbers"
     UNIT = "units"
     VERB = "verbs"
+    #: "going", "picking" -> the verb (go, pick): "Why are you going to the kitchen?"
+    #: (generated from the verbs)
+    GERUND = "gerunds"
     NAME = "names"
     #: a proper name's possessive, ``mary's`` -> mary (generated from the names)
     OWNER = "owners"
@@ -102,6 +105,7 @@ class Lexicon:
         classes[WordClass.KIND] = {**_plurals(classes[WordClass.NOUN],
                                               data.get("irregular_plurals", {})),
                                    **data.get("mass_nouns", {})}
+        classes[WordClass.GERUND] = gerunds(classes[WordClass.VERB])
         tables = {t: dict(data.get(t.value, {})) for t in Table}
         lexicon = cls.build(classes, tables)
         missing = set(classes[WordClass.SUPERLATIVE].values()) - set(lexicon.superlatives)
@@ -150,6 +154,7 @@ class Lexicon:
         classes = dict(self.classes)
         classes[WordClass.VERB] = {**classes[WordClass.VERB],
                                    **{_normal(w): t for w, t in verbs.items()}}
+        classes[WordClass.GERUND] = gerunds(classes[WordClass.VERB])
         return Lexicon.build(classes, self.tables)
 
     def meaning(self, word_class: WordClass, word: str) -> str:
@@ -234,6 +239,28 @@ def _plural(word: str) -> str:
     if word.endswith("y") and word[-2:-1] not in "aeiou":
         return word[:-1] + "ies"
     return word + "s"
+
+
+def gerunds(verbs: Mapping[str, str]) -> dict[str, str]:
+    """The -ing form of every one-word verb -> the verb ("storing" -> store), unless it is a
+    verb itself."""
+    return {gerund(v): v for v in verbs if " " not in v and gerund(v) not in verbs}
+
+
+def gerund(verb: str) -> str:
+    """``go`` -> going, ``store`` -> storing, ``tie`` -> tying, ``put`` -> putting (one short
+    vowel before a final consonant doubles it), ``open`` -> opening."""
+    if verb.endswith("ie"):
+        return verb[:-2] + "ying"
+    if verb.endswith("e") and not verb.endswith(("ee", "ye", "oe")) and len(verb) > 2:
+        return verb[:-1] + "ing"
+    vowels = "aeiou"
+    groups = sum(1 for i, c in enumerate(verb) if c in vowels and (i == 0 or verb[i - 1]
+                                                                  not in vowels))
+    if groups == 1 and len(verb) >= 3 and verb[-1] not in vowels + "wxy" and \
+            verb[-2] in vowels and verb[-3] not in vowels:
+        return verb + verb[-1] + "ing"
+    return verb + "ing"
 
 
 def _normal(word: str) -> str:

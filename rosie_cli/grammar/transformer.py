@@ -19,7 +19,6 @@ from rosie_cli.grammar.messages import (
     Control,
     Determiner,
     Done,
-    Forget,
     GoalPredicate,
     ListEnd,
     ListStart,
@@ -31,11 +30,11 @@ from rosie_cli.grammar.messages import (
     Start,
     Statement,
     TaskControl,
-    Undo,
     Unknown,
     YesNo,
 )
 from rosie_cli.grammar.modifiers import ModifierBuilder
+from rosie_cli.grammar.questions import QuestionBuilder
 from rosie_cli.grammar.repeats import RepeatBuilder
 
 _DETERMINERS = {"the": Determiner.THE, "a": Determiner.A, "this": Determiner.THIS}
@@ -57,7 +56,7 @@ class _Of:
 
 
 @v_args(meta=True)
-class MessageBuilder(RepeatBuilder, ModifierBuilder, BlockBuilder):
+class MessageBuilder(RepeatBuilder, ModifierBuilder, BlockBuilder, QuestionBuilder):
     """Builds the message of one sentence; ``sentence`` is the original text (for spans)."""
 
     def __init__(self, lexicon: Lexicon, sentence: str) -> None:
@@ -302,13 +301,6 @@ class MessageBuilder(RepeatBuilder, ModifierBuilder, BlockBuilder):
         word, verb, *particle = children
         control = Control.INTERRUPT if str(word).lower() == "interrupt" else Control.CONTINUE
         return TaskControl(control, self._verb(verb, *particle), text=self.sentence)
-
-    def forget(self, meta: Meta, children: list[Any]) -> Forget:
-        _, verb, *particle = children
-        return Forget(self._verb(verb, *particle), text=self.sentence)
-
-    def undo(self, meta: Meta, children: list[Any]) -> Undo:
-        return Undo(text=self.sentence)
 
     def yes_no(self, meta: Meta, children: list[Any]) -> YesNo:
         return YesNo(children[0].type == "YES", text=self.sentence)

@@ -18,13 +18,16 @@ from rosie_cli.grammar.messages import (
     Command,
     Conditional,
     Done,
+    DropStep,
     ForEach,
+    GoalCorrection,
     GoalDescription,
     ListEnd,
     ListStart,
     Message,
     NewVerb,
     Opportunistic,
+    Question,
     RepeatEnd,
     RepeatStart,
     Statement,
@@ -33,6 +36,7 @@ from rosie_cli.grammar.messages import (
 )
 from rosie_cli.grammar.parser import unknown_word_error
 from rosie_cli.interaction import templates
+from rosie_cli.interaction.answers import Answers
 from rosie_cli.interaction.avoid import avoid_pattern, is_negative
 from rosie_cli.interaction.blocks import TEACHING, Blocks
 from rosie_cli.interaction.branches import holds
@@ -40,8 +44,9 @@ from rosie_cli.interaction.clarify import Clarifier, Unclear
 from rosie_cli.interaction.corrections import Corrections
 from rosie_cli.interaction.discourse import Purpose, Satisfaction, Segment
 from rosie_cli.interaction.formulations import Formulations
+from rosie_cli.interaction.goal_corrections import GoalCorrections
 from rosie_cli.interaction.grounding import Bound, Grounder
-from rosie_cli.interaction.interrupts import Interrupts
+from rosie_cli.interaction.interrupts import Aside, Interrupts
 from rosie_cli.interaction.loops import Loops
 from rosie_cli.interaction.opportunities import standing
 from rosie_cli.interaction.reference import Referent
@@ -72,6 +77,8 @@ class Interpreter:
         self.branches = Blocks(agent, self.g, self._goal_facts, self._kinds, self._subtask_op)
         self.interrupts = Interrupts(agent, self.g, self._next_goal, self._subtask_op)
         self.corrections = Corrections(agent, self.clarifier)
+        self.answers = Answers(agent)
+        self.goal_corrections = GoalCorrections(agent, self.answers.verb)
 
     # ---- entry --------------------------------------------------------------------------
     def interpret(self, readings: list[Message]) -> Commit:
@@ -89,10 +96,15 @@ class Interpreter:
         raise errors[0]
 
     def _interpret(self, message: Message, waiting: Segment | None) -> Commit:
+        if isinstance(message, Question):  # changes nothing; a question waited on stays open
+            answer = self.answers.interpret(message)
+            return Aside(answer) if waiting is not None else answer
         if waiting is not None and waiting.purpose is Purpose.CLARIFY:
             return self.clarifier.answer(message, waiting)
         if isinstance(message, NewVerb):
             return self._new_verb(message, waiting)
+        if isinstance(message, GoalCorrection | DropStep):
+            return self.goal_corrections.interpret(message)
         if self.corrections.takes(message):
             return self.corrections.interpret(message, waiting)
         if waiting is not None and isinstance(message, Command) and message.verb == "stop" \

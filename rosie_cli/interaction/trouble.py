@@ -44,7 +44,7 @@ class Words:
 
     def obstructed(self, blocker: str, target: str) -> str:
         return f"The open {self.describer.entity(blocker)} is in the way of " \
-               f"{self._the(target)}."
+               f"{self.the(target)}."
 
     def searched_too_long(self, seconds: float, states: int) -> str:
         return f"I stopped looking for a plan after {seconds:.0f} seconds ({states} states " \
@@ -61,7 +61,7 @@ class Words:
         fridge open.``; a time of day not reached yet: ``I finished before 20:20.``"""
         if clause.role == UNTIL_TIME:
             return f"I finished before {clause.value}."
-        what = self._the(clause.value)
+        what = self.the(clause.value)
         state = "" if clause.relation == StateWord.VISIBLE.value else f" {clause.relation}"
         return f"I did not see {what}{state}."
 
@@ -78,8 +78,8 @@ class Words:
         blocker = problem.blocker
         if blocker is not None and blocker in memory:
             if memory.has(StateWord.CLOSED.value, blocker) and memory.has("door", blocker):
-                return f"{self._the(blocker)} is closed"
-            return f"{self._the(blocker)} is in the way"
+                return f"{self.the(blocker)} is closed"
+            return f"{self.the(blocker)} is in the way"
         if problem.failure is Failure.NO_PATH and not problem.obstructed and \
                 problem.op.task.startswith("go-to"):
             return "there is no way there"
@@ -89,7 +89,9 @@ class Words:
         """The task in words: ``go to the kitchen``, ``pick up the red apple``, ``drive 2
         meters``."""
         word = task_word(op.task)
-        parts = [self.verbs.get(word, word.replace("-", " "))]
+        tcn = self.tcns.get(op.task)
+        learned = tcn is not None and not tcn.innate  # said as it was taught
+        parts = [word if learned else self.verbs.get(word, word.replace("-", " "))]
         memory = self.describer.memory
         # the one asked comes first ("ask Bob the preferred drink")
         ordered = sorted(op.args, key=lambda a: 0 if a.role == "arg2" and not a.relation else 1)
@@ -102,7 +104,7 @@ class Words:
                 continue
             if arg.relation:
                 parts.append(_RELATION_WORDS.get(arg.relation, arg.relation))
-            parts.append(self._the(arg.value))
+            parts.append(self.the(arg.value))
         return " ".join(parts)
 
     def waiting_to_begin(self, begin: Op | None) -> str:
@@ -110,13 +112,13 @@ class Words:
         clause = begin.args[0] if begin is not None and begin.args else None
         if clause is None or clause.value not in self.describer.memory:
             return "I'll begin when it happens."
-        return f"I'll begin when {self._the(clause.value)} is {clause.relation}."
+        return f"I'll begin when {self.the(clause.value)} is {clause.relation}."
 
     def keeping(self, op: Op) -> str:
         """That the goal being kept holds, and until when the agent keeps it (ch. 8.1.2)."""
         until, duration = op.arg("until"), op.arg(FOR)
         if until is not None and until.value in self.describer.memory:
-            return f"I'll keep it so until {self._the(until.value)} is {until.relation}."
+            return f"I'll keep it so until {self.the(until.value)} is {until.relation}."
         if duration is not None:
             return f"I'll keep it so for {duration.value}."
         clock = op.arg(UNTIL_TIME)
@@ -124,7 +126,7 @@ class Words:
             return f"I'll keep it so until {clock.value}."
         return 'I\'ll keep it so until you say "You are done."'
 
-    def _the(self, handle: str) -> str:
+    def the(self, handle: str) -> str:
         memory = self.describer.memory
         name = memory.name_of(handle)
         if name is not None:

@@ -45,6 +45,8 @@ class How(StrEnum):
 class Choice:
     op: Op
     how: How
+    #: the policy that preferred it (an innate strategy or one learned)
+    rule: str | None = None
 
 
 class Decider:
@@ -81,7 +83,7 @@ class Decider:
                 pr[1].innate, pr[1].priority, self._finishes(segment, space, state, pr[0].op),
                 -segment.executed.count(pr[0].op)))
             self.rt.rules.note_fired(rule)
-            return Choice(chosen.op, How.INNATE if rule.innate else How.POLICY)
+            return Choice(chosen.op, How.INNATE if rule.innate else How.POLICY, rule.name)
         ops = {c.op for c in candidates}
         if segment.plan and segment.plan[0] in ops:
             return Choice(segment.plan.pop(0), How.PLAN)

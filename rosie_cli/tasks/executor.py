@@ -20,6 +20,7 @@ from rosie_cli.memory.vocabulary import BLOCKS, EVENT
 from rosie_cli.tasks import ends
 from rosie_cli.tasks.begin import begin_of, not_yet, repetitions
 from rosie_cli.tasks.decide import Choice, Decider, How
+from rosie_cli.tasks.decisions import DecisionLog
 from rosie_cli.tasks.goals import GoalGraph
 from rosie_cli.tasks.goaltest import goal_holds, goal_test, unseen_evidence
 from rosie_cli.tasks.innate import BY_HANDLE, BY_PRIMITIVE, is_primitive
@@ -75,6 +76,7 @@ class Executor:
         self.stack = TaskStack()
         self.goals = GoalGraph(runtime)
         self.decider = Decider(runtime)
+        self.decisions = DecisionLog()
         self.retro = Retrospection(runtime, self.decider)
         self.procedures = Procedures(runtime)
         self.interrupted = interrupted
@@ -305,6 +307,7 @@ class Executor:
         segment.keeping = False  # it acts: when its goal holds again, it says it keeps it
         chosen_by_rule = choice.how in (How.INNATE, How.POLICY, How.PROCEDURE, How.STEP)
         segment.episodes.append(Episode(state, choice.op, chosen_by_rule))
+        self.decisions.record(segment, choice)
         segment.deciding = (self.rt.memory.state(), choice.op)
         if is_primitive(choice.op.task):
             return self._primitive(segment, choice.op, counted=choice.how is not How.PROCEDURE)

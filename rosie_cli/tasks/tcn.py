@@ -171,7 +171,7 @@ class TaskConceptNetwork:
         """A goal node after ``after``: predicates to hold (as ``mode`` says), or subtasks to
         do (``steps``: a procedural node; ``composite``: a to-do list, done in any order,
         8.2.1)."""
-        number = 1 + sum(1 for _ in self.nodes_of(NodeKind.GOAL))
+        number = self._next_number(NodeKind.GOAL)
         node = f"goal{number}"
         self.graph.add_node(node, kind=NodeKind.GOAL.value,
                             predicates=[[p.name, list(p.args)] for p in predicates],
@@ -189,7 +189,7 @@ class TaskConceptNetwork:
         into ``goal`` changed."""
         before = [(u, d) for u, _, d in self.graph.in_edges(goal, data=True)
                   if d.get("kind") == "next"]
-        number = 1 + sum(1 for _ in self.nodes_of(NodeKind.GOAL))
+        number = self._next_number(NodeKind.GOAL)
         node = f"goal{number}"
         self.graph.add_node(node, kind=NodeKind.GOAL.value, predicates=[], steps=list(steps))
         for source, data in before:
@@ -220,6 +220,39 @@ class TaskConceptNetwork:
             if not self.graph.has_edge(new, target):
                 self.graph.add_edge(new, target, **data)
         return [] if branch else [target for target, _ in after]
+
+    def _next_number(self, kind: NodeKind) -> int:
+        """The number of the next node of a kind: one past the highest (a node may have
+        been removed, so not their count)."""
+        return 1 + max((_node_key(n)[2] for n in self.nodes_of(kind)), default=0)
+
+    def remove_goal(self, goal: str) -> None:
+        """Take a goal node out of the graph (a correction, "Do not close the fridge."): what
+        led to it leads to what followed it, with the same conditions; its subtasks that no
+        other goal has go too. A decision point (several ways on) is not removed."""
+        after = self.successors(goal)
+        if len(after) != 1:
+            raise ValueError(f"{goal} is a decision point")
+        target = after[0][0]
+        for source, _, data in list(self.graph.in_edges(goal, data=True)):
+            if data.get("kind") == "next" and not self.graph.has_edge(source, target):
+                self.graph.add_edge(source, target, **data)
+        owned = [v for _, v, d in self.graph.out_edges(goal, data=True)
+                 if d.get("kind") == "subtask"]
+        self.graph.remove_node(goal)
+        for node in owned:
+            if not any(d.get("kind") == "subtask" for _, _, d in
+                       self.graph.in_edges(node, data=True)):
+                self.graph.remove_node(node)
+
+    def set_predicates(self, goal: str, predicates: tuple[Fact, ...],
+                       mode: GoalMode = GoalMode.ACHIEVE) -> None:
+        """What a goal node asks, replaced (a correction of the goal)."""
+        data = self.graph.nodes[goal]
+        data["predicates"] = [[p.name, list(p.args)] for p in predicates]
+        data.pop("mode", None)
+        if mode is not GoalMode.ACHIEVE:
+            data["mode"] = mode.value
 
     def mode(self, goal: str) -> GoalMode:
         return GoalMode(self.graph.nodes[goal].get("mode", GoalMode.ACHIEVE.value))
@@ -281,7 +314,7 @@ class TaskConceptNetwork:
                 if not self.graph.has_edge(owner, node):
                     self.graph.add_edge(owner, node, kind="subtask")
                 return node
-        number = 1 + sum(1 for _ in self.nodes_of(NodeKind.SUBTASK))
+        number = self._next_number(NodeKind.SUBTASK)
         node = f"subtask{number}"
         self.graph.add_node(node, kind=NodeKind.SUBTASK.value, task=template.task,
                             args=[[a.role, a.relation, a.value] for a in template.args])
