@@ -39,13 +39,26 @@ class InputError(RosieError):
 
     text: str = ""
     span: Span | None = None
+    #: every part of the input the error is about, in order, when there are several (two
+    #: unknown words, two nouns without a determiner); ``span`` is the first of them
+    others: tuple[Span, ...] = field(default_factory=tuple)
+    #: the input corrected ("Move the fork onto the table."): shown every time, unlike the
+    #: examples, which say what can be said at all
+    corrections: tuple[str, ...] = field(default_factory=tuple)
+
+    def spans(self) -> tuple[Span, ...]:
+        """Every marked part of the input, in order."""
+        return (self.span, *self.others) if self.span is not None else ()
 
     def marked(self) -> str:
-        """The input with the offending part marked by ``^`` on the line below."""
+        """The input with each offending part marked by ``^`` under its whole word(s)."""
         if self.span is None or not self.text:
             return self.text
-        width = max(1, self.span.end - self.span.start)
-        return f"{self.text}\n{' ' * self.span.start}{'^' * width}"
+        carets = [" "] * max(span.end for span in self.spans())
+        for span in self.spans():
+            carets[span.start:span.start + max(1, span.end - span.start)] = \
+                "^" * max(1, span.end - span.start)
+        return f"{self.text}\n{''.join(carets).rstrip()}"
 
 
 @dataclass

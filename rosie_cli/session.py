@@ -21,7 +21,14 @@ from rosie_cli import views
 from rosie_cli.agent import Agent, Checkpoint
 from rosie_cli.cues import Cues, parse_cue
 from rosie_cli.errors import ExportError, InternalError, RosieError, UsageError
-from rosie_cli.events import AgentSaid, Event, EventLog, ExperimenterDid, InstructorSaid
+from rosie_cli.events import (
+    AgentSaid,
+    Event,
+    EventLog,
+    ExperimenterDid,
+    InstructorSaid,
+    QuestionKind,
+)
 from rosie_cli.grammar.lexicon import Lexicon
 from rosie_cli.memory.ontology import default_ontology
 from rosie_cli.memory.persistence import Knowledge, check_writable, load_knowledge, save_knowledge
@@ -194,6 +201,17 @@ class Session:
     @guarded('showing the task stack')
     def stack(self) -> list[views.StackRow]:
         return views.stack(self.agent)
+
+    @guarded('listing what the agent knows by name')
+    def known_words(self) -> views.KnownWords:
+        """The believed objects by what they afford, the believed people, the known rooms."""
+        return views.known_words(self.agent)
+
+    @property
+    def question(self) -> QuestionKind | None:
+        """What the agent waits to be told (None: no question, or none of the instructor's)."""
+        waiting = self.agent.discourse.waiting
+        return waiting.question if waiting is not None else None
 
     @guarded('listing what was remembered')
     def edges(self) -> list[views.EdgeRow]:

@@ -126,3 +126,41 @@ def learned_counts(agent: Agent) -> dict[str, int]:
         out[f"rules.{rule.kind.value}"] += 1
     out["rules"] = len(agent.rules.learned())
     return out
+
+
+@dataclass(frozen=True)
+class KnownWords:
+    """What the agent believes and knows, by what a person would call it: for completion and
+    for example sentences that fit the world (never the simulator's truth)."""
+
+    #: descriptions of the believed objects ("gray fork"), by what they afford
+    grabbable: tuple[str, ...]
+    surfaces: tuple[str, ...]
+    receptacles: tuple[str, ...]
+    openable: tuple[str, ...]
+    #: the names of the people the agent believes in, and of the rooms of its map
+    people: tuple[str, ...]
+    rooms: tuple[str, ...]
+
+    def things(self) -> tuple[str, ...]:
+        """Every believed object's description, each once."""
+        return tuple(dict.fromkeys(self.grabbable + self.surfaces + self.receptacles
+                                   + self.openable))
+
+
+def known_words(agent: Agent) -> KnownWords:
+    by: dict[str, list[str]] = {k: [] for k in ("grabbable", "surface", "receptacle",
+                                                "openable", "person")}
+    for entity in agent.memory.entities():
+        if entity.handle == "robot":
+            continue
+        properties = agent.memory.properties(entity.handle)
+        for kind, found in by.items():
+            if kind in properties:
+                found.append(agent.describer.entity(entity.handle))
+    rooms = sorted({p.name for p in agent.building.places.values() if p.name}) \
+        if agent.building is not None else []
+    once = {kind: tuple(dict.fromkeys(found)) for kind, found in by.items()}
+    return KnownWords(grabbable=once["grabbable"], surfaces=once["surface"],
+                      receptacles=once["receptacle"], openable=once["openable"],
+                      people=once["person"], rooms=tuple(rooms))

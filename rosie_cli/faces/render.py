@@ -10,6 +10,7 @@ from collections.abc import Iterable, Sequence
 from enum import StrEnum
 from typing import IO
 
+from rich import box
 from rich.console import Console, Group, RenderableType
 from rich.padding import Padding
 from rich.table import Table
@@ -32,6 +33,7 @@ from rosie_cli.events import (
     TaskStarted,
 )
 from rosie_cli.faces import dump, trace
+from rosie_cli.memory.ontology import Affordance, default_ontology
 from rosie_cli.tasks.tcn import START, NodeKind, Slot, SlotType, TaskConceptNetwork
 from rosie_cli.views import BeliefRow, EdgeRow, StackRow, TaskRow
 
@@ -63,6 +65,17 @@ class StyleName(StrEnum):
     DIFF_REMOVED = "diff.removed"
     DIFF_ADDED = "diff.added"
     DIFF_HUNK = "diff.hunk"
+    #: the words of the input line, by kind (``grammar/words.py``: ``WordKind``)
+    WORD_VERB = "word.verb"
+    WORD_NOUN = "word.noun"
+    WORD_ADJECTIVE = "word.adjective"
+    WORD_NAME = "word.name"
+    WORD_RELATION = "word.relation"
+    WORD_NUMBER = "word.number"
+    WORD_CLOSED = "word.closed"
+    WORD_QUOTE = "word.quote"
+    WORD_UNKNOWN = "word.unknown"
+    WORD_META = "word.meta"
 
 
 THEME = Theme({
@@ -88,6 +101,16 @@ THEME = Theme({
     StyleName.DIFF_REMOVED: "red",
     StyleName.DIFF_ADDED: "green",
     StyleName.DIFF_HUNK: "cyan",
+    StyleName.WORD_VERB: "bold blue",
+    StyleName.WORD_NOUN: "green",
+    StyleName.WORD_ADJECTIVE: "yellow",
+    StyleName.WORD_NAME: "magenta",
+    StyleName.WORD_RELATION: "cyan",
+    StyleName.WORD_NUMBER: "bright_blue",
+    StyleName.WORD_CLOSED: "default",
+    StyleName.WORD_QUOTE: "italic green",
+    StyleName.WORD_UNKNOWN: "bold red underline",
+    StyleName.WORD_META: "bold cyan",
 })
 
 
@@ -160,8 +183,10 @@ def render_note(console: Console, text: str) -> None:
 
 
 # ---- errors ---------------------------------------------------------------------------------
-def error_text(error: RosieError) -> Text:
-    """The message, the input with the offending part marked, the hint and a few examples."""
+def error_text(error: RosieError, examples: tuple[str, ...] | None = None) -> Text:
+    """The message, the input with the offending part(s) marked, the hint, the input
+    corrected (if the error has it) and a few examples (``examples``: instead of the
+    error's own, e.g. fitted to the world; ``()``: none)."""
     message = error.located() if isinstance(error, FileProblem) else error.message
     out = Text()
     out.append(message, style=StyleName.ERROR)
@@ -171,28 +196,36 @@ def error_text(error: RosieError) -> Text:
     if error.hint:
         out.append("\n")
         out.append(error.hint, style=StyleName.HINT)
-    examples = error.examples[:MAX_EXAMPLES]
-    if examples:
-        out.append("\nYou could say, for example:", style=StyleName.HINT)
-        for example in examples:
-            out.append("\n  ")
-            out.append(example, style=StyleName.EXAMPLE)
+    corrections = error.corrections if isinstance(error, InputError) else ()
+    _examples(out, "You could say:", corrections)
+    shown = error.examples if examples is None else examples
+    _examples(out, "You could say, for example:", shown[:MAX_EXAMPLES])
     return out
+
+
+def _examples(out: Text, title: str, examples: Sequence[str]) -> None:
+    if not examples:
+        return
+    out.append(f"\n{title}", style=StyleName.HINT)
+    for example in examples:
+        out.append("\n  ")
+        out.append(example, style=StyleName.EXAMPLE)
 
 
 def _marked_input(error: InputError) -> Text:
     """``error.marked()`` with the marked span also underlined in the input line."""
     first, _, carets = error.marked().partition("\n")
     text = Text("  " + first)
-    if error.span is not None:
-        text.stylize(StyleName.ERROR_MARK, 2 + error.span.start, 2 + error.span.end)
+    for span in error.spans():
+        text.stylize(StyleName.ERROR_MARK, 2 + span.start, 2 + span.end)
     if carets:
         text.append("\n  " + carets, style=StyleName.ERROR_MARK)
     return text
 
 
-def render_error(console: Console, error: RosieError) -> None:
-    console.print(error_text(error))
+def render_error(console: Console, error: RosieError,
+                 examples: tuple[str, ...] | None = None) -> None:
+    console.print(error_text(error, examples))
 
 
 # ---- tables ---------------------------------------------------------------------------------
@@ -206,11 +239,19 @@ def _table(title: str, columns: Sequence[str]) -> Table:
 
 
 def beliefs_table(rows: Iterable[BeliefRow]) -> Table:
-    """``:world``: what the agent believes about each entity."""
-    table = _table("Beliefs", ("handle", "description", "anchor", "properties", "relations"))
+    """``:world``: what the agent believes about each entity, compact enough for 80 columns:
+    the handle and the object it is anchored to in one column, and of its properties only
+    its states (not its categories, affordances, or what its description says)."""
+    taxonomy = set(default_ontology().words()) | {a.value for a in Affordance} | {"confirmed"}
+    table = Table(title=Text("Beliefs", style=StyleName.META_TITLE), title_justify="left",
+                  box=box.SIMPLE_HEAD, pad_edge=False, padding=(0, 1))
+    for column in ("entity", "description", "where", "state"):
+        table.add_column(Text(column, style=StyleName.META_KEY), overflow="fold")
     for row in rows:
-        table.add_row(row.handle, row.description, row.anchor, ", ".join(row.properties),
-                      ", ".join(row.relations))
+        handle = f"{row.handle} {row.anchor}" if row.anchor else row.handle
+        said = set(row.description.split())
+        states = [p for p in row.properties if p not in taxonomy and p not in said]
+        table.add_row(handle, row.description, ", ".join(row.relations), ", ".join(states))
     return table
 
 

@@ -20,9 +20,10 @@ from dataclasses import dataclass
 from enum import StrEnum
 from pathlib import Path
 
-from rosie_cli.errors import InputError, RosieError, ScriptFileError
+from rosie_cli.errors import InputError, RosieError, ScriptFileError, UnknownWordError
 from rosie_cli.events import AgentSaid, Event, ExperimenterDid, ExperimenterFailed, Note, Rejected
 from rosie_cli.faces import trace
+from rosie_cli.faces.worlds import worlds_knowing
 from rosie_cli.session import Session
 from rosie_cli.world.harness import CMD_WORD
 
@@ -102,9 +103,25 @@ class ScriptRunner:
             events = self.session.say(line.text)
         except InputError as error:
             events = [*self.session.pending(), trace.rejected(error, line.text)]
+            self._other_world(line, error)
         except RosieError as error:  # a bug the session caught: in the trace, and go on
             events = [*self.session.pending(), Rejected(line.text, error.message)]
         self._emit(events)
+
+    def _other_world(self, line: ScriptLine, error: InputError) -> None:
+        """Tell whoever runs the script when its unknown words are names of another built-in
+        world's (the script was written for that world)."""
+        if self.errors is None or not isinstance(error, UnknownWordError):
+            return
+        words = [error.text[s.start:s.end] for s in error.spans()]
+        current = self.session.sim.spec.name
+        worlds = worlds_knowing(words, current)
+        if worlds:
+            said = ", ".join(f'"{w}"' for w in words)
+            others = f" (or {', '.join(worlds[1:])})" if worlds[1:] else ""
+            self.errors(f"{self._source}:{line.number}: {said} is a name in the built-in "
+                        f"world {worlds[0]}{others}, not in {current}: try --world "
+                        f"{worlds[0]}")
 
     def _experiment(self, line: ScriptLine) -> None:
         if line.text == SKIP:

@@ -29,6 +29,10 @@ ALL_EXAMPLES = (*COMMAND_EXAMPLES, *GOAL_EXAMPLES, "You are done.")
 #: the longest sentence taken (the dissertation's longest instruction has 146 characters);
 #: under it, no sentence takes more than a few tens of milliseconds to parse
 MAX_CHARACTERS = 200
+#: the nouns without a determiner one error names at most (the parse is tried again with
+#: "the" before each); "the " shifts what follows by this many characters
+MAX_MISSING_DETERMINERS = 4
+DETERMINER_SHIFT = len("the ")
 
 
 def _grammar_text() -> str:
@@ -82,6 +86,11 @@ class SentenceParser:
         self._lark, self._known = _build(lexicon)
         self._stand_ins = _stand_ins(lexicon)
 
+    @property
+    def grammar(self) -> Lark:
+        """The Lark parser itself (read-only use: what the faces complete and colour)."""
+        return self._lark
+
     def parse(self, text: str) -> Message:
         """The preferred reading of the sentence."""
         return self.readings(text)[0]
@@ -107,7 +116,7 @@ class SentenceParser:
         try:
             tree = self._lark.parse(lowered)
         except UnexpectedInput as error:
-            raise self._grammar_error(sentence, error) from None
+            raise self._grammar_error(sentence, lowered, error) from None
         messages: list[Message] = []
         problems: list[InputError] = []
         for reading in ranked(tree):
@@ -139,21 +148,45 @@ class SentenceParser:
                 )
 
     def _unknown_word(self, sentence: str, lowered: str) -> UnknownWordError | None:
-        """The error for the first word no entry knows (with the known words it is close to),
-        or None."""
-        for match in WORD.finditer(lowered):
-            word = match.group()
-            if word in self._known or NUMBER.fullmatch(word) or _contracted(word, self._known):
-                continue
-            close = self._close(word)
-            hint = f"Did you mean {_or_list(close)}?" if close else ""
-            large = self.lexicon.table(Table.LARGE_NUMBERS, word)
-            if large is not None:
-                hint = f"I read number words up to ninety-nine; write larger numbers in " \
-                       f"digits, e.g. {large}."
-            return unknown_word_error(sentence, Span(match.start(), match.end()), word, hint,
-                                      _examples_for(lowered, self.lexicon))
-        return None
+        """The error for the words no entry knows, every one of them (each with the known
+        words it is close to), or None."""
+        found = [m for m in WORD.finditer(lowered) if not self._is_known(m.group())]
+        if not found:
+            return None
+        examples = _examples_for(lowered, self.lexicon)
+        spans = [Span(m.start(), m.end()) for m in found]
+        if len(found) == 1:
+            return unknown_word_error(sentence, spans[0], found[0].group(),
+                                      self._unknown_hint(found[0].group()), examples)
+        shown = [sentence[span.start:span.end] for span in spans]
+        return UnknownWordError(f"I don't know the words {_and_list(shown)}.",
+                                hint=self._unknown_hints(shown), text=sentence, span=spans[0],
+                                others=tuple(spans[1:]), word=found[0].group(),
+                                examples=examples)
+
+    def _is_known(self, word: str) -> bool:
+        return word in self._known or NUMBER.fullmatch(word) is not None \
+            or _contracted(word, self._known)
+
+    def _unknown_hint(self, word: str) -> str:
+        """What to say of one unknown word: the known words it may be a typo of, or how to
+        write a number too large for number words."""
+        large = self.lexicon.table(Table.LARGE_NUMBERS, word)
+        if large is not None:
+            return f"I read number words up to ninety-nine; write larger numbers in " \
+                   f"digits, e.g. {large}."
+        close = self._close(word)
+        return f"Did you mean {_or_list(close)}?" if close else ""
+
+    def _unknown_hints(self, shown: list[str]) -> str:
+        """The hint for several unknown words: each one's likely typo, by the word."""
+        guesses = [f'{_or_list(close)} for "{word}"' for word in shown
+                   if (close := self._close(word.lower()))]
+        hint = f"Did you mean {', '.join(guesses)}?" if guesses else ""
+        if any(self.lexicon.table(Table.LARGE_NUMBERS, w) is not None for w in shown):
+            hint = f"{hint} I read number words up to ninety-nine; write larger numbers " \
+                   f"in digits.".strip()
+        return hint
 
     def _close(self, word: str) -> list[str]:
         """The known words an unknown word may be a typo of."""
@@ -195,7 +228,8 @@ class SentenceParser:
             return None
         return NewVerb(unknown.word, span.start, span.end, text=sentence)
 
-    def _grammar_error(self, sentence: str, error: UnexpectedInput) -> ParseError:
+    def _grammar_error(self, sentence: str, lowered: str, error: UnexpectedInput
+                       ) -> ParseError:
         examples = _examples_for(sentence.lower(), self.lexicon)
         if isinstance(error, UnexpectedEOF) or _at_end(sentence, error):
             end = len(sentence)
@@ -205,11 +239,63 @@ class SentenceParser:
             )
         start = getattr(error, "pos_in_stream", None)
         span = _word_span(sentence, int(start) if start is not None and start >= 0 else 0)
+        missing = self._missing_determiners(sentence, lowered, span)
+        if missing is not None:
+            return missing
         word = sentence[span.start:span.end]
         return ParseError(
             f'I don\'t understand the sentence from "{word}" on.',
             text=sentence, span=span, examples=examples,
         )
+
+    def _missing_determiners(self, sentence: str, lowered: str, span: Span
+                             ) -> ParseError | None:
+        """Nouns said without a determiner ("Move fork onto table."): the error names every
+        one the parse stops at, with "the" put before each, and the sentence so corrected
+        if it then reads; None if the word the parse stopped at is no such noun."""
+        spans: list[Span] = []
+        fixed, at = lowered, span
+        for _ in range(MAX_MISSING_DETERMINERS):
+            if not self._bare_noun(fixed[at.start:at.end]) or \
+                    (spans and at.start - DETERMINER_SHIFT * len(spans) <= spans[-1].start):
+                break
+            shift = DETERMINER_SHIFT * len(spans)
+            spans.append(Span(at.start - shift, at.end - shift))
+            fixed = fixed[:at.start] + "the " + fixed[at.start:]
+            try:
+                self._lark.parse(fixed)
+            except UnexpectedInput as again:
+                pos = getattr(again, "pos_in_stream", None)
+                if isinstance(again, UnexpectedEOF) or pos is None or _at_end(fixed, again):
+                    break
+                at = _word_span(fixed, int(pos))
+                continue
+            return _determiner_error(sentence, spans, corrected=True)
+        return _determiner_error(sentence, spans, corrected=False) if spans else None
+
+    def _bare_noun(self, word: str) -> bool:
+        """A noun that needs a determiner (the first word of a noun entry, not a kind)."""
+        kinds = self.lexicon.classes[WordClass.KIND]
+        return word not in kinds and any(
+            entry.split()[0] == word for entry in self.lexicon.classes[WordClass.NOUN])
+
+
+def _determiner_error(sentence: str, spans: list[Span], corrected: bool) -> ParseError:
+    """``A determiner is missing before "fork".``, each noun marked; with the sentence
+    corrected when it reads so."""
+    words = [sentence[s.start:s.end] for s in spans]
+    fixed = sentence
+    for span in reversed(spans):
+        the = "The " if span.start == 0 else "the "
+        noun = fixed[span.start:span.end]
+        fixed = fixed[:span.start] + the + (noun.lower() if span.start == 0 else noun) + \
+            fixed[span.end:]
+    phrases = [f'"the {w.lower() if s.start == 0 else w}"' for w, s in zip(words, spans)]
+    return ParseError(
+        f"A determiner is missing before {_and_list(words)}.",
+        hint=f"Did you mean {' and '.join(phrases)}?", text=sentence, span=spans[0],
+        others=tuple(spans[1:]), corrections=(fixed,) if corrected else (),
+        examples=COMMAND_EXAMPLES)
 
 
 def _check_length(sentence: str) -> None:
@@ -281,9 +367,13 @@ def _at_end(sentence: str, error: UnexpectedInput) -> bool:
 
 
 def _word_span(sentence: str, pos: int) -> Span:
+    """The whole word at ``pos`` (the parser may stop inside one: "fork" read as "for")."""
     pos = min(max(pos, 0), max(len(sentence) - 1, 0))
     while pos < len(sentence) and sentence[pos].isspace():
         pos += 1
+    inside = pos < len(sentence) and _in_word(sentence[pos])
+    while inside and pos > 0 and _in_word(sentence[pos - 1]):
+        pos -= 1
     end = pos
     while end < len(sentence) and not sentence[end].isspace() and sentence[end] not in ".,!?":
         end += 1
@@ -297,6 +387,16 @@ def _examples_for(lowered: str, lexicon: Lexicon) -> tuple[str, ...]:
     if first in lexicon.classes[WordClass.VERB]:
         return COMMAND_EXAMPLES
     return ALL_EXAMPLES
+
+
+def _in_word(ch: str) -> bool:
+    return not ch.isspace() and ch not in '.,!?"'
+
+
+def _and_list(words: list[str]) -> str:
+    """``"fork" and "table"``, ``"a", "b" and "c"``."""
+    quoted = [f'"{w}"' for w in words]
+    return quoted[0] if len(quoted) == 1 else ", ".join(quoted[:-1]) + " and " + quoted[-1]
 
 
 def _or_list(words: list[str]) -> str:

@@ -126,9 +126,20 @@ def _plain(renderable: RenderableType) -> str:
 
 def test_beliefs_table(session: Session) -> None:
     out = _plain(beliefs_table(session.beliefs()))
-    for column in ("handle", "description", "anchor", "properties", "relations"):
+    for column in ("entity", "description", "where", "state"):
         assert column in out
-    assert "gray fork" in out and "fork1" in out and "on(table)" in out
+    assert "gray fork" in out and "e5 fork1" in out and "on(table)" in out
+
+
+def test_beliefs_table_fits_80_columns_and_shows_states_not_categories(
+        session: Session) -> None:
+    out = _plain(beliefs_table(session.beliefs()))
+    lines = out.splitlines()
+    assert max(len(line.rstrip()) for line in lines) <= 80
+    assert "not-grabbed" in out and "utensil" not in out and "grabbable" not in out
+    # a row takes at most three lines (the states wrap at word boundaries, never mid-word)
+    assert len(lines) <= 4 + 3 * len(session.beliefs())
+    assert "not-reach\n" not in out
 
 
 def test_tasks_table_shows_learned_tasks(session: Session) -> None:

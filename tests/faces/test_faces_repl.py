@@ -103,8 +103,8 @@ def test_bad_input_is_shown_and_the_session_goes_on(drive: Drive, recorder: Reco
     assert drive("Blorp the zig.", MOVE) == 0
     lines = recorder.lines()
     said = lines.index('I: "Blorp the zig."')
-    assert lines[said + 1] == 'I don\'t know the word "Blorp".'
-    assert lines[said + 3] == "  ^^^^^"
+    assert lines[said + 1] == 'I don\'t know the words "Blorp" and "zig".'  # every one
+    assert lines[said + 3] == "  ^^^^^     ^^^"
     assert 'R: "What is the next goal or subtask of move?"' in lines
 
 

@@ -14,7 +14,7 @@ from rosie_cli.faces.repl.completer import make_completer
 from rosie_cli.faces.repl.keys import make_key_bindings
 from rosie_cli.faces.repl.state import ReplState
 from rosie_cli.faces.repl.style import make_style
-from rosie_cli.faces.repl.toolbar import sim_time, toolbar_parts
+from rosie_cli.faces.repl.toolbar import sim_time, toolbar_items, toolbar_parts
 from rosie_cli.session import Session, SessionConfig
 
 if TYPE_CHECKING:
@@ -44,7 +44,8 @@ def test_completes_task_names_after_tcn_and_graph(session: Session) -> None:
 def test_completes_known_words_keeping_a_capital(session: Session) -> None:
     assert "fridge" in completions(session, "Open the fr")
     assert "Move" in completions(session, "Mo")
-    assert completions(session, "Open the ") == []
+    after_the = completions(session, "Open the ")  # what fits after a determiner
+    assert "fridge" in after_the and "move" not in after_the and "the" not in after_the
     assert all(w in session.agent.lexicon.words() for w in completions(session, "the c"))
 
 
@@ -54,16 +55,35 @@ def test_completes_experimenter_verbs_and_ids(session: Session) -> None:
     assert completions(session, "!place fork1 o") == ["on"]
 
 
+WIDE = 160
+
+
+def test_toolbar_drops_whole_items_to_fit_the_width(session: Session,
+                                                    recorder: Recorder) -> None:
+    state = ReplState(session, recorder.console)
+    session.say("Move the fork onto the table.")
+    items = ["".join(p[1] for p in item).strip() for _, item in toolbar_items(state)]
+    assert toolbar_parts(state, 10) == []  # too narrow for any item: none, not a piece
+    for width in range(30, 130, 7):
+        text = "".join(part[1] for part in toolbar_parts(state, width))
+        assert len(text) <= width
+        shown = [item for item in items if item in text]
+        # what is shown is whole items only, and always the agent's state
+        assert "".join(text.split()) == "".join("".join(shown).split())
+        assert "waiting for your answer" in text
+    assert all(item in "".join(p[1] for p in toolbar_parts(state, WIDE)) for item in items)
+
+
 def test_toolbar_tells_the_state(session: Session, recorder: Recorder) -> None:
     state = ReplState(session, recorder.console)
-    text = "".join(part[1] for part in toolbar_parts(state))
+    text = "".join(part[1] for part in toolbar_parts(state, WIDE))
     assert "kitchen" in text and "normal" in text and "ready" in text
     assert "0 tasks, 0 rules" in text
     session.say("Move the fork onto the table.")
-    assert "waiting for your answer" in "".join(p[1] for p in toolbar_parts(state))
+    assert "waiting for your answer" in "".join(p[1] for p in toolbar_parts(state, WIDE))
     session.say("The only goal is that the fork is on the table.")
     state.verbose = True
-    text = "".join(part[1] for part in toolbar_parts(state))
+    text = "".join(part[1] for part in toolbar_parts(state, WIDE))
     assert "1 task," in text and "ready" in text and "verbose" in text
 
 

@@ -57,7 +57,7 @@ def test_a_person_teaches_a_task_then_quits(rosie: Terminal, tmp_path: Path) -> 
     rosie.expect("I'm ready for a new task.")
     rosie.expect(PROMPT)
     rosie.type("Blorp the zig.")
-    rosie.expect('I don\'t know the word "Blorp".')
+    rosie.expect('I don\'t know the words "Blorp" and "zig".')
     rosie.expect(PROMPT)
     rosie.child.sendcontrol("c")  # at an empty prompt: the session goes on
     rosie.type(":tasks")

@@ -14,12 +14,14 @@ from prompt_toolkit.output import Output
 from rich.console import Console
 from rich.text import Text
 
-from rosie_cli.errors import RosieError
+from rosie_cli.errors import InputError, RosieError
 from rosie_cli.faces.interrupt import interruptible
 from rosie_cli.faces.render import StyleName, render_error, render_events, render_note
 from rosie_cli.faces.repl import meta, style
 from rosie_cli.faces.repl.completer import EXPERIMENT_PREFIX, make_completer
+from rosie_cli.faces.repl.examples import fitted_examples
 from rosie_cli.faces.repl.keys import make_key_bindings
+from rosie_cli.faces.repl.lexer import SentenceLexer
 from rosie_cli.faces.repl.state import ReplState
 from rosie_cli.faces.repl.toolbar import make_toolbar
 from rosie_cli.session import Session
@@ -66,16 +68,37 @@ def handle_line(state: ReplState, line: str) -> meta.Outcome:
         if line.startswith(EXPERIMENT_PREFIX):
             events = session.experiment(line[len(EXPERIMENT_PREFIX):])
         else:
-            with interruptible(session):
+            with interruptible(session) as pressed:
                 events = session.say(line)
+            if pressed.is_set():
+                _clean_line(state)
         render_events(state.console, events, state.verbose)
     except RosieError as error:
         render_events(state.console, session.pending(), state.verbose)
-        render_error(state.console, error)
+        render_error(state.console, error, _examples(state, error))
     except Exception as error:  # a bug of the REPL's own (the session reports its own)
         render_note(state.console, f"Internal error in the REPL ({type(error).__name__}: "
                                    f"{error}); this is a bug in rosie_cli. The session goes on.")
     return meta.Outcome.CONTINUE
+
+
+def _clean_line(state: ReplState) -> None:
+    """After Ctrl-C while the agent worked: the terminal echoed ``^C`` where the next line
+    starts; go back to the line's start and erase it."""
+    if state.console.is_terminal:
+        state.console.file.write("\r\x1b[K")
+
+
+def _examples(state: ReplState, error: RosieError) -> tuple[str, ...] | None:
+    """The examples to show after an error in what was said: fitted to the world and the
+    question, and only the first time (None: the error's own, for other errors)."""
+    if not isinstance(error, InputError):
+        return None
+    if state.examples_shown:
+        return ()
+    examples = fitted_examples(state.session) or error.examples
+    state.examples_shown = bool(examples)
+    return examples
 
 
 def _prompt_message(state: ReplState) -> StyleAndTextTuples:
@@ -138,6 +161,7 @@ def run_repl(session: Session, console: Console, *, knowledge: Path | None,
     prompt: PromptSession[str] = PromptSession(
         lambda: _prompt_message(state), multiline=False, history=open_history(history_path, state),
         completer=make_completer(session), complete_while_typing=False,
+        lexer=SentenceLexer(session),
         key_bindings=make_key_bindings(state), bottom_toolbar=make_toolbar(state),
         style=style.make_style(), input=input, output=output)
     while True:

@@ -1,4 +1,6 @@
-"""Key bindings: Ctrl-C clears the line (the session goes on), F2 toggles verbose output.
+"""Key bindings: Ctrl-C gives up the line (the session goes on): what was typed stays on the
+screen, as in IPython and pgcli, and the next prompt starts on a clean line below; F2
+toggles verbose output.
 
 Ctrl-D on an empty line is prompt_toolkit's own: it ends the prompt with EOF, which quits.
 """
@@ -14,8 +16,11 @@ def make_key_bindings(state: ReplState) -> KeyBindings:
     bindings = KeyBindings()
 
     @bindings.add("c-c")
-    def _clear_line(event: KeyPressEvent) -> None:
-        event.app.current_buffer.reset()
+    def _give_up_line(event: KeyPressEvent) -> None:
+        if event.app.current_buffer.text:
+            event.app.exit(exception=KeyboardInterrupt, style="class:aborting")
+        else:
+            event.app.current_buffer.reset()
 
     @bindings.add("f2")
     def _toggle_verbose(event: KeyPressEvent) -> None:

@@ -22,6 +22,8 @@ from rosie_cli.faces.render import StyleName, render_note
 from rosie_cli.faces.repl.state import ReplState
 
 PREFIX = ":"
+#: the lines a table has besides its rows (title, header, rules)
+PAGER_MARGIN = 5
 
 
 class Outcome(Enum):
@@ -72,7 +74,15 @@ def help_rows() -> list[tuple[str, str]]:
 
 
 def _world(state: ReplState, args: list[str]) -> Outcome:
-    state.console.print(render.beliefs_table(state.session.beliefs()))
+    """The beliefs in a compact table; through the pager when longer than the terminal."""
+    rows = state.session.beliefs()
+    table = render.beliefs_table(rows)
+    console = state.console
+    if console.is_terminal and len(rows) + PAGER_MARGIN > console.height:
+        with console.pager(styles=True):
+            console.print(table)
+    else:
+        console.print(table)
     return Outcome.CONTINUE
 
 
@@ -138,6 +148,15 @@ def _pddl(state: ReplState, args: list[str]) -> Outcome:
     return Outcome.CONTINUE
 
 
+def _snapshot(state: ReplState, args: list[str]) -> Outcome:
+    from rosie_cli.faces.snapshot import save_snapshot
+
+    written = save_snapshot(state.session, Path(args[0]).expanduser() if args else None)
+    render_note(state.console, f"Saved a picture of the scene to {written} (left: what the "
+                               f"robot looks at; right: the world from above).")
+    return Outcome.CONTINUE
+
+
 def _quit(state: ReplState, args: list[str]) -> Outcome:
     return Outcome.QUIT
 
@@ -156,6 +175,9 @@ COMMANDS: dict[str, MetaCommand] = {c.name: c for c in (
                 _save, 0, 1),
     MetaCommand("pddl", ":pddl [DIR]", "write the last planning problem as PDDL (DIR or here)",
                 _pddl, 0, 1),
+    MetaCommand("snapshot", ":snapshot [FILE.png]", "a PNG of the robot's view and the "
+                "world from above", _snapshot,
+                0, 1),
     MetaCommand("verbose", ":verbose", "toggle the ### learning and search lines", _verbose),
     MetaCommand("quit", ":quit", "quit (saving to --knowledge if given)", _quit),
 )}

@@ -18,6 +18,8 @@ class ReplState:
     verbose: bool = False
     #: the knowledge as last loaded or saved (to tell whether quitting loses any)
     saved: str = ""
+    #: whether example sentences were shown after an error (they are, once a session)
+    examples_shown: bool = False
 
     def mark_saved(self) -> None:
         self.saved = self.session.knowledge().to_json()
