@@ -75,3 +75,29 @@ def test_a_person_teaches_a_task_then_quits(rosie: Terminal, tmp_path: Path) -> 
     assert '"word": "move"' in saved.read_text(encoding="utf-8")
     history = tmp_path / ".local" / "share" / "rosie_cli" / "history"
     assert "+Move the fork onto the table." in history.read_text(encoding="utf-8")
+
+
+def test_tab_completes_goal_after_the_only(rosie: Terminal) -> None:
+    rosie.expect(PROMPT, timeout=STARTUP_S)
+    rosie.child.send("The only g")
+    rosie.child.send("\t")
+    rosie.expect("goal")
+    rosie.child.send(" is that the fork is on the table.\r")
+    rosie.expect("I'm not learning a task right now")  # the completed sentence was read
+    rosie.expect(PROMPT)
+    rosie.child.sendcontrol("d")
+    rosie.expect(pexpect.EOF)
+
+
+def test_snapshot_writes_a_png(rosie: Terminal, tmp_path: Path) -> None:
+    rosie.expect(PROMPT, timeout=STARTUP_S)
+    target = tmp_path / "scene.png"
+    rosie.type(f":snapshot {target}")
+    rosie.expect("Saved a picture of the scene")
+    rosie.expect(PROMPT)
+    rosie.child.sendcontrol("d")
+    rosie.expect(pexpect.EOF)
+    data = target.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    assert data[16:24] == (800).to_bytes(4, "big") + (300).to_bytes(4, "big")
+    assert len(set(data[100:4000])) > 20  # compressed pixels of a picture, not one colour
