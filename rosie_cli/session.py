@@ -213,6 +213,11 @@ class Session:
         waiting = self.agent.discourse.waiting
         return waiting.question if waiting is not None else None
 
+    @guarded('explaining the last decision')
+    def why(self) -> str:
+        """Why the agent chose the last subtask it did, in the words of "Why did you ...?"."""
+        return self.agent.interpreter.answers.last_decision()
+
     @guarded('listing what was remembered')
     def edges(self) -> list[views.EdgeRow]:
         return views.edges(self.agent)

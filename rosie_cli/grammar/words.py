@@ -37,7 +37,7 @@ class WordKind(StrEnum):
 
 
 KIND_OF_CLASS: Mapping[WordClass, WordKind] = {
-    WordClass.VERB: WordKind.VERB,
+    WordClass.VERB: WordKind.VERB, WordClass.GERUND: WordKind.VERB,
     WordClass.NOUN: WordKind.NOUN, WordClass.KIND: WordKind.NOUN,
     WordClass.COLOR: WordKind.ADJECTIVE, WordClass.MODIFIER: WordKind.ADJECTIVE,
     WordClass.SUPERLATIVE: WordKind.ADJECTIVE, WordClass.STATE: WordKind.ADJECTIVE,

@@ -118,7 +118,8 @@ class Answers:
 
     def last_decision(self) -> str:
         """What ``:why`` says: why the last subtask was chosen."""
-        last = next(self.agent.decisions.latest(), None)
+        last = next((d for d in self.agent.decisions.latest() if not is_primitive(d.op.task)),
+                    None)
         return self.why(last) if last is not None else "I have not decided anything yet."
 
     def _how(self, decision: Decision) -> str:

@@ -287,3 +287,10 @@ def test_sigint_while_the_agent_works_stops_it(session: Session) -> None:
         session.agent.hear("Move the apple onto the counter.")
     assert signal.getsignal(signal.SIGINT) is before
     assert [e.text for e in session.pending() if hasattr(e, "text")][-1] == "I stopped."
+
+
+def test_why_says_why_the_last_subtask_was_chosen(drive: Drive, recorder: Recorder) -> None:
+    drive(":why", MOVE, MOVE_GOAL, ":why")
+    text = " ".join(recorder.text.split())
+    assert "I have not decided anything yet." in text
+    assert "I chose to approach the table to put down the gray fork onto the table" in text, text

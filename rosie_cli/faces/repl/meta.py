@@ -67,6 +67,17 @@ def help_rows() -> list[tuple[str, str]]:
                          "(it asks first)"),
         ("Undo.", "said to the agent: know again what it knew before the last instruction "
                   "that taught it something"),
+        ("What is the goal...?", "asked of the agent: a task's goal graph in words (What is "
+                                  "the goal of store?, What are the steps of store?, How do "
+                                  "you store a soda?)"),
+        ("Why did you ...?", "asked of the agent: the goal it served and how it chose (Why "
+                             "did you open the fridge?, Why are you going to the kitchen?, "
+                             "What are you doing?)"),
+        ("Where is the fork?", "asked of the agent: what it believes and when it saw it last "
+                               "(also: What do you know about Mary?)"),
+        ("The goal of X is not", "said to the agent: correct a goal (The goal of store is not "
+                                 "that ..., Replace the goal of store with ..., Do not close "
+                                 "the fridge.)"),
         ("Ctrl-C", "clear the line; while the agent works: ask it to stop"),
         ("Ctrl-D", "quit (on an empty line)"),
         ("F2", "toggle verbose (same as :verbose)"),
@@ -132,6 +143,11 @@ def save_to(state: ReplState, path: Path | None) -> None:
     render_note(state.console, f"Saved what the agent learned to {target}.")
 
 
+def _why(state: ReplState, args: list[str]) -> Outcome:
+    render_note(state.console, state.session.why())
+    return Outcome.CONTINUE
+
+
 def _verbose(state: ReplState, args: list[str]) -> Outcome:
     state.verbose = not state.verbose
     word = "on" if state.verbose else "off"
@@ -178,6 +194,7 @@ COMMANDS: dict[str, MetaCommand] = {c.name: c for c in (
     MetaCommand("snapshot", ":snapshot [FILE.png]", "a PNG of the robot's view and the "
                 "world from above", _snapshot,
                 0, 1),
+    MetaCommand("why", ":why", "why the agent chose what it did last", _why),
     MetaCommand("verbose", ":verbose", "toggle the ### learning and search lines", _verbose),
     MetaCommand("quit", ":quit", "quit (saving to --knowledge if given)", _quit),
 )}
