@@ -10,10 +10,10 @@ from __future__ import annotations
 import random
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING
 
 from rosie_cli.events import AgentSaid, Anchored, EventLog
 from rosie_cli.grammar.lexicon import Lexicon, WordClass
-from rosie_cli.grammar.parser import SentenceParser
 from rosie_cli.interaction import templates
 from rosie_cli.interaction.discourse import DiscourseStack, Purpose, Satisfaction, Segment
 from rosie_cli.interaction.interpret import Interpreter
@@ -42,6 +42,9 @@ from rosie_cli.tasks.stack import TaskSegment
 from rosie_cli.tasks.tcn import TaskConceptNetwork
 from rosie_cli.tasks.untaught import rules_about, taught_tasks, untaught
 from rosie_cli.world.types import KnownMap
+
+if TYPE_CHECKING:
+    from rosie_cli.grammar.parser import SentenceParser
 
 INNATE_HANDLES = frozenset(t.handle for t in INNATE_TASKS)
 
@@ -85,7 +88,7 @@ class Agent:
         self.lexicon = lexicon
         self._lexicon_base = lexicon
         self.ontology = ontology
-        self.parser = SentenceParser(lexicon)
+        self._parser: SentenceParser | None = None  # made when first needed (lark)
         #: words taught as verbs of new tasks (word -> task word), saved with the knowledge
         self.verbs: dict[str, str] = {}
         #: the instructions that taught something, each with what was known before it
@@ -126,6 +129,16 @@ class Agent:
         self.body.describe = self.describer.sentence
         self.body.describe_short = self.describer.entity
         self.body.on_repair = lambda r: events.emit(Anchored(r.kind.value, r.text()))
+
+    @property
+    def parser(self) -> SentenceParser:
+        """The parser of the current lexicon (made, and lark imported, when first needed:
+        not at start-up)."""
+        if self._parser is None:
+            from rosie_cli.grammar.parser import SentenceParser
+
+            self._parser = SentenceParser(self.lexicon)
+        return self._parser
 
     def _know_innate_tasks(self) -> None:
         for task in INNATE_TASKS:
@@ -182,7 +195,7 @@ class Agent:
 
     def _relex(self) -> None:
         self.lexicon = self._lexicon_base.with_verbs(self.verbs)
-        self.parser = SentenceParser(self.lexicon)
+        self._parser = None
 
     def rules_about(self, handle: str) -> list[Rule]:
         """The learned rules of a task (in it, or proposing it)."""
@@ -383,7 +396,7 @@ class Agent:
         self.rules.restore(checkpoint.rules)
         self.edges.restore(checkpoint.edges)
         self.verbs = dict(checkpoint.verbs)
-        self.lexicon, self.parser = checkpoint.lexicon, checkpoint.parser
+        self.lexicon, self._parser = checkpoint.lexicon, checkpoint.parser
 
     def stop(self) -> None:
         """Stop every task (used when the person interrupts)."""

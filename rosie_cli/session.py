@@ -15,7 +15,7 @@ import traceback
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import ParamSpec, TypeVar
+from typing import TYPE_CHECKING, ParamSpec, TypeVar
 
 from rosie_cli import views
 from rosie_cli.agent import Agent, Checkpoint
@@ -26,11 +26,13 @@ from rosie_cli.grammar.lexicon import Lexicon
 from rosie_cli.memory.ontology import default_ontology
 from rosie_cli.memory.persistence import Knowledge, check_writable, load_knowledge, save_knowledge
 from rosie_cli.memory.schema import Op
-from rosie_cli.tasks.planner.pddl import Pddl, export, searched_depth
 from rosie_cli.tasks.runtime import AgentConfig
 from rosie_cli.tasks.tcn import TaskConceptNetwork
 from rosie_cli.world.simulation import Simulation
 from rosie_cli.world.spec import PerceptionModel
+
+if TYPE_CHECKING:
+    from rosie_cli.tasks.planner.pddl import Pddl
 
 P = ParamSpec("P")
 T = TypeVar("T")
@@ -98,6 +100,12 @@ class Session:
             load_knowledge(self.config.knowledge).install(self.agent)
         self.agent.wake()
         self.events.since_last()
+
+    def build_grammar_in_background(self) -> None:
+        """Start building the agent's parser in a background thread (the REPL, once its
+        prompt is about to show: the first sentence waits for what is left of it).
+        Otherwise the first sentence builds it."""
+        self.agent.parser.build_in_background()
 
     # ---- talking to the agent -----------------------------------------------------------
     def say(self, text: str) -> list[Event]:
@@ -203,6 +211,7 @@ class Session:
     def pddl(self) -> Pddl:
         """The last planning problem the agent searched, as PDDL (``tasks/planner/pddl.py``),
         grounded within the depth its search went to."""
+        from rosie_cli.tasks.planner.pddl import export, searched_depth  # only when asked
         last = self.agent.runtime.last_search
         if last is None:
             raise ExportError("there is no planning problem yet: the agent has not searched",

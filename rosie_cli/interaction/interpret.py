@@ -31,7 +31,6 @@ from rosie_cli.grammar.messages import (
     Unknown,
     YesNo,
 )
-from rosie_cli.grammar.parser import unknown_word_error
 from rosie_cli.interaction import templates
 from rosie_cli.interaction.avoid import avoid_pattern, is_negative
 from rosie_cli.interaction.blocks import TEACHING, Blocks
@@ -128,6 +127,8 @@ class Interpreter:
         agent is ready for a new task; while it waits for an answer, an unknown word."""
         if waiting is None:
             return self.clarifier.new_verb(message, waiting)
+        from rosie_cli.grammar.parser import unknown_word_error  # lark, not at start-up
+
         raise unknown_word_error(message.text, Span(message.start, message.end), message.word)
 
     # ---- the answer to a question the ask task asked (Table B.4) ------------------------

@@ -75,3 +75,18 @@ def test_a_person_teaches_a_task_then_quits(rosie: Terminal, tmp_path: Path) -> 
     assert '"word": "move"' in saved.read_text(encoding="utf-8")
     history = tmp_path / ".local" / "share" / "rosie_cli" / "history"
     assert "+Move the fork onto the table." in history.read_text(encoding="utf-8")
+
+
+def test_the_first_sentence_typed_at_once_is_understood(rosie: Terminal) -> None:
+    # typed before the prompt shows, while the grammar may still be building: the first
+    # parse waits for it (issue 14)
+    rosie.type("Move the fork onto the table.")
+    rosie.expect(PROMPT, timeout=STARTUP_S)
+    rosie.expect("What is the next goal or subtask of move\\?")
+    rosie.type("The only goal is that the fork is on the table.")
+    rosie.expect("I'm ready for a new task.")
+    rosie.expect(PROMPT)
+    rosie.child.sendcontrol("d")
+    rosie.expect("Save to file")
+    rosie.type("")
+    rosie.expect(pexpect.EOF)

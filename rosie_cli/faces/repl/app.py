@@ -140,6 +140,7 @@ def run_repl(session: Session, console: Console, *, knowledge: Path | None,
         completer=make_completer(session), complete_while_typing=False,
         key_bindings=make_key_bindings(state), bottom_toolbar=make_toolbar(state),
         style=style.make_style(), input=input, output=output)
+    session.build_grammar_in_background()
     while True:
         try:
             line = prompt.prompt().strip()
