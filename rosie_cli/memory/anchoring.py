@@ -75,6 +75,9 @@ class Anchoring:
         self.repairs: Counter[str] = Counter()
         #: what each thing was last found in or on, and the boxes that decided it
         self._support_cache: dict[str, tuple[_SupportKey, Fact | None]] = {}
+        #: the last ``_supports``: what decided it (every placed thing's handle, box, kind
+        #: and receptacle affordance, and what is held), and what it found
+        self._supports_memo: tuple[object, list[Fact]] = ((), [])
 
     def update(self, frame: PerceptFrame, line_of_sight: Sight, in_view: InView) -> AnchorReport:
         report = AnchorReport()
@@ -313,6 +316,9 @@ class Anchoring:
         """What each placed thing is in or on (in the order of ``placed``): the broad phase
         gives the few it may be over; the narrow tests are made again only for a thing whose
         box, or the box, kind or receptacle affordance of one of those, changed."""
+        decided = ([(e.handle, e.box, e.kind, self._receptacle(e)) for e in placed], held)
+        if decided == self._supports_memo[0]:  # nothing that decides it changed
+            return list(self._supports_memo[1])
         relations: list[Fact] = []
         cache: dict[str, tuple[_SupportKey, Fact | None]] = {}
         under = broadphase.centres_over([e.box for e in placed if e.box is not None])
@@ -328,6 +334,7 @@ class Anchoring:
             if relation is not None:
                 relations.append(relation)
         self._support_cache = cache
+        self._supports_memo = (decided, list(relations))
         return relations
 
     def _receptacle(self, entity: BeliefEntity) -> bool:

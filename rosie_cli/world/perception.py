@@ -22,7 +22,8 @@ import numpy as np
 
 from rosie_cli.world.clock import SimClock
 from rosie_cli.world.entities import Entity
-from rosie_cli.world.geometry import contains_point, footprint_contains, sample_points
+from rosie_cli.world.geometry import Point3, contains_point, footprint_contains, sample_points
+from rosie_cli.world.inview import contained
 from rosie_cli.world.liquids import contents, part_of
 from rosie_cli.world.measuring import measures
 from rosie_cli.world.scene import Scene
@@ -57,7 +58,15 @@ def may_be_in_view(boxes: list[Box], view: ViewVolume) -> np.ndarray:
     """
     if not boxes:
         return np.zeros(0, dtype=bool)
-    shape = np.array([(b.x, b.y, b.z, b.length, b.width, b.height) for b in boxes])
+    return _spheres_in_view(_shapes(boxes), view)
+
+
+def _shapes(boxes: list[Box]) -> np.ndarray:
+    return np.array([(b.x, b.y, b.z, b.length, b.width, b.height) for b in boxes])
+
+
+def _spheres_in_view(shape: np.ndarray, view: ViewVolume) -> np.ndarray:
+    """:func:`may_be_in_view` of boxes given as rows of (x, y, z, length, width, height)."""
     dx, dy, dz = shape[:, 0] - view.x, shape[:, 1] - view.y, shape[:, 2] - view.z
     radius = 0.5 * np.sqrt((shape[:, 3:] ** 2).sum(axis=1)) + _SLACK
     flat = np.hypot(dx, dy)
@@ -117,6 +126,10 @@ class Perception:
                             if self.spec.attend is not None and e.category == self.spec.attend)
         #: the one thing of the attended category whose contents are in view
         self.attended: str | None = attendable[0] if attendable else None
+        #: the boxes of the last frame's broad phase, and their rows
+        self._shape: tuple[list[Box], np.ndarray] = ([], np.zeros((0, 6)))
+        #: each thing's sample points, with the box they are of
+        self._samples: dict[str, tuple[Box, list[Point3]]] = {}
 
     def view(self) -> ViewVolume:
         if self._fixed is not None:
@@ -263,7 +276,12 @@ class Perception:
         scene = self._scene
         room = scene.robot_room()
         others = [e for i, e in scene.entities.items() if i != scene.robot.held]
-        near = may_be_in_view([e.visual_box() for e in others], view)
+        boxes = [e.visual_box() for e in others]
+        if not boxes:
+            return []
+        if boxes != self._shape[0]:  # something moved, or came or went: rows again
+            self._shape = (boxes, _shapes(boxes))
+        near: list[bool] = _spheres_in_view(self._shape[1], view).tolist()
         return [e for e, kept in zip(others, near, strict=True)
                 if kept and room in scene.rooms_of(e.id) and not self._attended_away(e)]
 
@@ -295,12 +313,22 @@ class Perception:
         """Each candidate enough of which is in view, with its sample points in view (its
         centre, if in view, first)."""
         out = []
-        for entity in candidates:
-            samples = sample_points(entity.visual_box())
-            points = [p for p in samples if view.contains(*p)]
-            if view.contains(*samples[0]) or len(points) >= _ENOUGH_IN_VIEW:
-                out.append((entity.id, points))
+        samples = [self._sample_points(entity) for entity in candidates]
+        inside = iter(contained(view, [p for points in samples for p in points]))
+        for entity, points in zip(candidates, samples, strict=True):
+            mask = [next(inside) for _ in points]
+            kept = [p for p, m in zip(points, mask, strict=True) if m]
+            if mask[0] or len(kept) >= _ENOUGH_IN_VIEW:
+                out.append((entity.id, kept))
         return out
+
+    def _sample_points(self, entity: Entity) -> list[Point3]:
+        """``sample_points`` of the thing's visual box (made again only when it moved)."""
+        box = entity.visual_box()
+        known = self._samples.get(entity.id)
+        if known is None or known[0] != box:
+            known = self._samples[entity.id] = (box, sample_points(box))
+        return known[1]
 
     def _reaching(self, view: ViewVolume,
                   rays: list[tuple[str, list[tuple[float, float, float]]]]) -> list[int]:

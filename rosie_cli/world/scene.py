@@ -17,11 +17,12 @@ import os
 import sys
 from collections.abc import Iterator
 from contextlib import contextmanager
-from typing import Any, NamedTuple
+from typing import Any
 
 from rosie_cli.errors import WorldFileError
 from rosie_cli.world.catalogue import Catalogue, PhysicalKind
 from rosie_cli.world.entities import Entity, RobotBody, hand_layout, make_entity
+from rosie_cli.world.rays import RayHit, RayMemo
 from rosie_cli.world.spec import WorldSpec
 from rosie_cli.world.types import Box
 
@@ -37,6 +38,8 @@ MIN_HALF = 0.001
 RAY_BATCH = 8192
 _Vec = tuple[float, float, float]
 _Panel = tuple[_Vec, _Vec]  # (half extents, local centre)
+#: the pybullet calls that change nothing in the ray world
+_QUERIES = frozenset({"rayTestBatch", "getClosestPoints"})
 
 _PYBULLET: Any = None
 
@@ -65,14 +68,6 @@ def _quiet_import() -> Any:
         os.dup2(saved, 2)
         os.close(saved)
     return pybullet
-
-
-class RayHit(NamedTuple):
-    """First thing a ray hit: an entity id, ``WALL_ID``, or ``None`` (nothing before the end)."""
-
-    entity: str | None
-    fraction: float
-    position: _Vec
 
 
 def _quaternion(yaw: float) -> tuple[float, float, float, float]:
@@ -132,6 +127,8 @@ class Scene:
         self.wall_boxes: list[Box] = [wall.box() for wall in spec.walls]
         self._walls: list[tuple[int, Box]] = []
         self._probe = -1
+        #: the hits of rays cast since a body last moved (``world/rays.py``)
+        self.rays = RayMemo()
         self._closed = self._cid < 0
         if self._closed:
             raise WorldFileError("cannot start the physics engine (pybullet)", path=spec.source)
@@ -158,6 +155,8 @@ class Scene:
                                      basePosition=(0.0, 0.0, PARK_Z)))
 
     def _call(self, name: str, *args: Any, **kwargs: Any) -> Any:
+        if name not in _QUERIES:  # a body created or moved: the rays' hits may change
+            self.rays.forget()
         return getattr(self._p, name)(*args, physicsClientId=self._cid, **kwargs)
 
     def _box_shape(self, half: _Vec) -> int:
@@ -375,6 +374,10 @@ class Scene:
             self._reset(self._probe, (0.0, 0.0, PARK_Z), 0.0)
 
     def cast(self, starts: list[_Vec], ends: list[_Vec]) -> list[RayHit]:
+        """The first thing each ray hits (rays cast since nothing moved are not cast again)."""
+        return self.rays.cast(starts, ends, self._cast)
+
+    def _cast(self, starts: list[_Vec], ends: list[_Vec]) -> list[RayHit]:
         """Cast rays (in batches pybullet takes); report the first thing each one hits."""
         hits: list[RayHit] = []
         owners = self._owner
