@@ -43,7 +43,7 @@ def centres_over(boxes: list[Box]) -> list[list[int]]:
     bounds = np.array([(b.x, b.y, *b.half_extents_xy()) for b in boxes])
     x, y = bounds[:, 0], bounds[:, 1]
     hx, hy = bounds[:, 2] + SLACK, bounds[:, 3] + SLACK
-    cell = max(float(np.median(np.maximum(bounds[:, 2], bounds[:, 3]))) * 2, 0.05)
+    cell = max(_median(np.maximum(bounds[:, 2], bounds[:, 3])) * 2, 0.05)
     i0, i1 = _span(x, hx, cell)
     j0, j1 = _span(y, hy, cell)
     count = (i1 - i0 + 1) * (j1 - j0 + 1)
@@ -70,6 +70,16 @@ def centres_over(boxes: list[Box]) -> list[list[int]]:
     cuts = np.searchsorted(a, np.arange(len(boxes) + 1))
     flat = b.tolist()
     return [flat[cuts[k]:cuts[k + 1]] for k in range(len(boxes))]
+
+
+def _median(values: np.ndarray) -> float:
+    """``np.median`` of a non-empty 1-D array of finite numbers, the same float, without
+    the import of ``numpy.ma`` its NaN check costs (40 ms, at start-up)."""
+    ordered = np.sort(values)
+    half = len(ordered) // 2
+    if len(ordered) % 2:
+        return float(ordered[half])
+    return float((ordered[half - 1] + ordered[half]) / 2)
 
 
 def _span(centre: np.ndarray, half: np.ndarray, cell: float) -> tuple[np.ndarray, np.ndarray]:

@@ -115,3 +115,12 @@ def test_the_memo_forgets_when_a_body_moves() -> None:
         assert len(scene.rays) == 0
         assert scene.cast(*ray) == scene._cast(*ray)
         assert scene.cast(*ray)[0].entity != "fork1"
+
+
+@given(st.lists(st.floats(0, 50, allow_nan=False), min_size=1, max_size=40))
+def test_the_broad_phase_median_is_numpys(values: list[float]) -> None:
+    import numpy as np
+
+    from rosie_cli.world.broadphase import _median
+
+    assert _median(np.array(values)) == float(np.median(np.array(values)))
