@@ -16,7 +16,7 @@ _Vec = tuple[float, float, float]
 
 #: The most hits kept; past it the memo starts again (a robot driving among still things
 #: would otherwise keep every camera position's rays).
-LIMIT = 1 << 16
+LIMIT = 1 << 15
 
 
 class RayHit(NamedTuple):
