@@ -132,11 +132,9 @@ class Agent:
 
     @property
     def parser(self) -> SentenceParser:
-        """The parser of the current lexicon (made, and lark imported, when first needed:
-        not at start-up)."""
+        """The current lexicon's parser, made (and lark imported) on first use."""
         if self._parser is None:
             from rosie_cli.grammar.parser import SentenceParser
-
             self._parser = SentenceParser(self.lexicon)
         return self._parser
 
