@@ -101,3 +101,18 @@ def test_snapshot_writes_a_png(rosie: Terminal, tmp_path: Path) -> None:
     assert data[:8] == b"\x89PNG\r\n\x1a\n"
     assert data[16:24] == (800).to_bytes(4, "big") + (300).to_bytes(4, "big")
     assert len(set(data[100:4000])) > 20  # compressed pixels of a picture, not one colour
+
+
+def test_the_first_sentence_typed_at_once_is_understood(rosie: Terminal) -> None:
+    # typed before the prompt shows, while the grammar may still be building: the first
+    # parse waits for it (issue 14)
+    rosie.type("Move the fork onto the table.")
+    rosie.expect(PROMPT, timeout=STARTUP_S)
+    rosie.expect("What is the next goal or subtask of move\\?")
+    rosie.type("The only goal is that the fork is on the table.")
+    rosie.expect("I'm ready for a new task.")
+    rosie.expect(PROMPT)
+    rosie.child.sendcontrol("d")
+    rosie.expect("Save to file")
+    rosie.type("")
+    rosie.expect(pexpect.EOF)

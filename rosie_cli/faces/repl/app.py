@@ -164,6 +164,7 @@ def run_repl(session: Session, console: Console, *, knowledge: Path | None,
         lexer=SentenceLexer(session),
         key_bindings=make_key_bindings(state), bottom_toolbar=make_toolbar(state),
         style=style.make_style(), input=input, output=output)
+    session.build_grammar_in_background()
     while True:
         try:
             line = prompt.prompt().strip()
