@@ -15,7 +15,9 @@ from typing import TYPE_CHECKING
 from rosie_cli.events import AgentSaid, Anchored, EventLog
 from rosie_cli.grammar.lexicon import Lexicon, WordClass
 from rosie_cli.interaction import templates
+from rosie_cli.interaction.corrections import remember_turn
 from rosie_cli.interaction.discourse import DiscourseStack, Purpose, Satisfaction, Segment
+from rosie_cli.interaction.goal_words import GraphWords, untaught_otherwise
 from rosie_cli.interaction.interpret import Interpreter
 from rosie_cli.interaction.interrupts import Aside
 from rosie_cli.interaction.reference import Dialogue, Resolver
@@ -41,7 +43,7 @@ from rosie_cli.tasks.mind import Mind
 from rosie_cli.tasks.runtime import AgentConfig, Runtime
 from rosie_cli.tasks.stack import TaskSegment, TaskStack
 from rosie_cli.tasks.tcn import TaskConceptNetwork
-from rosie_cli.tasks.untaught import rules_about, taught_tasks, untaught
+from rosie_cli.tasks.untaught import rules_about, untaught
 from rosie_cli.world.types import KnownMap
 
 if TYPE_CHECKING:
@@ -61,19 +63,6 @@ class Checkpoint:
     verbs: dict[str, str]
     lexicon: Lexicon
     parser: SentenceParser
-
-
-#: how many instructions back ``Undo.`` can go
-UNDO_DEPTH = 50
-
-
-def _mark(tcns: dict[str, TaskConceptNetwork], rules: RuleStore, verbs: dict[str, str],
-          edges: dict[tuple[str, str], str]) -> tuple[object, ...]:
-    """What tells two states of knowledge apart (cheaply: the learned rules by name, the
-    learned tasks' networks, verbs and long-term edges)."""
-    learned = frozenset(r.name for r in rules.learned())
-    taught = tuple(sorted((h, repr(t.to_data())) for h, t in taught_tasks(tcns).items()))
-    return (learned, taught, tuple(sorted(verbs.items())), tuple(sorted(edges.items())))
 
 
 #: how the agent knows of a thing it has not perceived
@@ -204,19 +193,8 @@ class Agent:
 
     def remember_turn(self, said: str, before: Checkpoint) -> None:
         """After an instruction: if it taught something, what was known before it (for
-        ``Undo.``; an undo itself is not remembered)."""
-        if self.undid:
-            self.undid = False
-            return
-        then = _mark(before.tcns, before.rules, before.verbs, before.edges)
-        now = _mark(self.tcns, self.rules, self.verbs, self.edges.snapshot())
-        if then != now:
-            self.taught.append((said, before))
-            del self.taught[:-UNDO_DEPTH]
-            old = {r.name for r in before.rules.learned()}
-            for rule in self.rules.learned():
-                if rule.name not in old:
-                    self.learned_in.setdefault(rule.name, said)
+        ``Undo.``; an undo itself is not remembered), and which rules it taught."""
+        remember_turn(self, said, before)
 
     def forget_tasks(self, handles: Iterable[str]) -> None:
         """Forget learned tasks (their networks, rules and the verbs taught for them)."""
@@ -271,7 +249,7 @@ class Agent:
         if pause.kind is PauseKind.ASK_LIST_ITEM:
             purpose, text = Purpose.LEARN_LIST_ITEM, templates.LIST_ITEM_QUESTION
         elif pause.kind is PauseKind.ASK_NEXT_GOAL:
-            purpose, text = Purpose.LEARN_NEXT_GOAL, templates.next_goal_question(segment.task)
+            purpose, text = Purpose.LEARN_NEXT_GOAL, self._next_goal_question(segment)
         else:
             purpose, text = Purpose.LEARN_NEXT_SUBTASK, self._next_subtask_question(segment)
         question = Segment(purpose, Satisfaction.LEARNING_EVENT, segment.op, segment.depth)
@@ -309,6 +287,20 @@ class Agent:
         self.discourse.pop()
         self.body.perceive()
         self.resume()
+
+    def _next_goal_question(self, segment: TaskSegment) -> str:
+        """What comes next; at an if with no else where nothing taught holds, what to do
+        otherwise (naming what it was taught for)."""
+        tcn = self.tcns.get(segment.task)
+        if tcn is not None and not tcn.innate and not segment.blocks:  # not inside a block
+            things = {slot: self.words.the(h) for slot, h in tcn.bind(segment.op).items()
+                      if h in self.memory}
+            kinds = frozenset(self.lexicon.classes[WordClass.NOUN].values())
+            graph = GraphWords(tcn, things, templates.task_word, kinds)
+            taught = untaught_otherwise(graph, segment.goal)
+            if taught:
+                return templates.otherwise_question(segment.task, taught)
+        return templates.next_goal_question(segment.task)
 
     def _next_subtask_question(self, segment: TaskSegment) -> str:
         """What to do next; after a failure, why it cannot go on and that it can stop."""

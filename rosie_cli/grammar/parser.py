@@ -4,14 +4,13 @@ from __future__ import annotations
 
 import difflib
 import re
-import threading
-from importlib import resources
 
 from lark import Lark, UnexpectedEOF, UnexpectedInput
 from lark.exceptions import VisitError
 
 from rosie_cli.errors import InputError, ParseError, Span, UnknownWordError
-from rosie_cli.grammar.lexicon import TERMINAL_CLASSES, Lexicon, Table, WordClass
+from rosie_cli.grammar.building import parser_of
+from rosie_cli.grammar.lexicon import Lexicon, Table, WordClass
 from rosie_cli.grammar.messages import Command, Message, NewVerb
 from rosie_cli.grammar.readings import ranked
 from rosie_cli.grammar.transformer import MessageBuilder
@@ -36,15 +35,6 @@ MAX_MISSING_DETERMINERS = 4
 DETERMINER_SHIFT = len("the ")
 
 
-def _grammar_text() -> str:
-    return resources.files("rosie_cli.grammar").joinpath("rosie.lark").read_text("utf-8")
-
-
-def _terminal_block(lexicon: Lexicon) -> str:
-    lines = [f"{c.terminal}: /{lexicon.terminal_regex(c)}/" for c in TERMINAL_CLASSES]
-    return "\n".join(lines) + "\n"
-
-
 def _stand_ins(lexicon: Lexicon) -> list[str]:
     """Verbs that can stand in for an unknown word to see whether it is in a verb's place:
     single words of no other class, first word of no multi-word entry, each the only word of
@@ -58,77 +48,12 @@ def _stand_ins(lexicon: Lexicon) -> list[str]:
                   and w not in firsts and meanings.count(m) == 1)
 
 
-class _Build:
-    """The Lark parser of one lexicon. An Earley parser cannot be saved and loaded, and
-    building one takes a few tenths of a second, so it is built when first needed, or
-    before in a background thread (:meth:`start`: the REPL's prompt shows while it builds,
-    and the first parse waits for it). A build that failed raises its error at the parse
-    that needed it."""
-
-    def __init__(self, text: str) -> None:
-        self._text = text
-        self._starting = threading.Lock()
-        self._building = threading.Lock()
-        self._thread: threading.Thread | None = None
-        self._lark: Lark | None = None
-        self._error: Exception | None = None
-
-    def start(self) -> None:
-        """Build in a background thread (if not built or building already)."""
-        with self._starting:
-            if self._thread is None:
-                self._thread = threading.Thread(target=self._run, name="rosie-grammar",
-                                                daemon=True)
-                self._thread.start()
-
-    def _run(self) -> None:
-        with self._building:
-            if self._lark is not None or self._error is not None:
-                return
-            try:
-                self._lark = Lark(self._text, parser="earley", lexer="dynamic",
-                                  ambiguity="explicit", propagate_positions=True)
-            except Exception as error:  # kept for the parse that needs it
-                self._error = error
-
-    def failed(self) -> bool:
-        return self._error is not None
-
-    def result(self) -> Lark:
-        """The parser, built here if no thread builds it, else when the thread is done."""
-        self._run()
-        if self._lark is None:
-            assert self._error is not None
-            raise self._error
-        return self._lark
-
-
-#: the parser of each distinct lexicon in this process (by fingerprint), built or building,
-#: with the words it knows
-_PARSERS: dict[str, tuple[_Build, frozenset[str]]] = {}
-_PARSERS_LOCK = threading.Lock()
-
-
-def _build(lexicon: Lexicon) -> tuple[_Build, frozenset[str]]:
-    """The Lark parser for this lexicon (built once per distinct lexicon in a process; a
-    build that failed is tried again by the next parser of the lexicon)."""
-    with _PARSERS_LOCK:
-        cached = _PARSERS.get(lexicon.fingerprint)
-        if cached is None or cached[0].failed():
-            grammar = _grammar_text()
-            literals = frozenset(re.findall(r'"([a-z\']+)"', grammar))
-            cached = (_Build(grammar + "\n" + _terminal_block(lexicon)),
-                      literals | lexicon.words())
-            _PARSERS[lexicon.fingerprint] = cached
-        return cached
-
-
 class SentenceParser:
     """Turns one instructor sentence into a :data:`Message`, or raises an :class:`InputError`."""
 
     def __init__(self, lexicon: Lexicon) -> None:
         self.lexicon = lexicon
-        self._build, self._known = _build(lexicon)
+        self._build, self._known = parser_of(lexicon)
         self._stand_ins = _stand_ins(lexicon)
 
     @property

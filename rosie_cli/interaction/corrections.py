@@ -18,7 +18,9 @@ from rosie_cli.grammar.messages import Forget, Message, Undo
 from rosie_cli.interaction import templates
 from rosie_cli.interaction.clarify import Clarifier, Doubt, Unclear
 from rosie_cli.interaction.discourse import Segment
+from rosie_cli.memory.procedural import RuleStore
 from rosie_cli.tasks.innate import BY_WORD
+from rosie_cli.tasks.tcn import TaskConceptNetwork
 from rosie_cli.tasks.untaught import rules_about, taught_tasks, untaught
 
 if TYPE_CHECKING:
@@ -107,3 +109,33 @@ def changes(before: Checkpoint, now: Checkpoint) -> str:
     if delta and not parts:
         parts.append(f"{count(abs(delta))} {'forgotten' if delta > 0 else 'known again'}")
     return "; ".join(parts) or "what I knew is as it was"
+
+
+#: how many instructions back ``Undo.`` can go
+UNDO_DEPTH = 50
+
+
+def _mark(tcns: dict[str, TaskConceptNetwork], rules: RuleStore, verbs: dict[str, str],
+          edges: dict[tuple[str, str], str]) -> tuple[object, ...]:
+    """What tells two states of knowledge apart (cheaply: the learned rules by name, the
+    learned tasks' networks, verbs and long-term edges)."""
+    learned = frozenset(r.name for r in rules.learned())
+    taught = tuple(sorted((h, repr(t.to_data())) for h, t in taught_tasks(tcns).items()))
+    return (learned, taught, tuple(sorted(verbs.items())), tuple(sorted(edges.items())))
+
+
+def remember_turn(agent: Agent, said: str, before: Checkpoint) -> None:
+    """After an instruction: if it taught something, keep what was known before it (for
+    ``Undo.``; an undo itself is not kept) and the instruction each new rule was learned in."""
+    if agent.undid:
+        agent.undid = False
+        return
+    then = _mark(before.tcns, before.rules, before.verbs, before.edges)
+    if then == _mark(agent.tcns, agent.rules, agent.verbs, agent.edges.snapshot()):
+        return
+    agent.taught.append((said, before))
+    del agent.taught[:-UNDO_DEPTH]
+    old = {r.name for r in before.rules.learned()}
+    for rule in agent.rules.learned():
+        if rule.name not in old:
+            agent.learned_in.setdefault(rule.name, said)

@@ -254,6 +254,17 @@ class GraphWords:
         return "To " + self.step(Op(self.tcn.handle, tuple(args)))
 
 
+def untaught_otherwise(words: GraphWords, node: str) -> list[str]:
+    """The conditions of the branches leaving ``node`` when every one has a condition (an
+    if with no else): what the agent was taught for; [] when there is a way on anyway."""
+    if node not in words.tcn.graph or loops.role(words.tcn, node) is not None:
+        return []  # a loop's way out is taught with it
+    successors = words.tcn.successors(node)
+    if not successors or any(not condition for _, condition in successors):
+        return []
+    return [words.condition(condition) for _, condition in successors]
+
+
 def _slot_words(tcn: TaskConceptNetwork, slot_id: str) -> str:
     """How a slot is said when the question names nothing for it: an implicit one by its
     default ("the fridge", a name, a quoted sentence), an argument by its role."""
@@ -287,7 +298,9 @@ def _join(tcn: TaskConceptNetwork, decision: str) -> str | None:
 
 
 def _a(noun: str) -> str:
-    return f"an {noun}" if noun[:1] in "aeiou" else f"a {noun}"
+    """``a fork``, ``an apple``, ``a utensil`` (a "u" said "you")."""
+    you = noun[:1] == "u" and len(noun) > 2 and noun[1] not in "aeiou" and noun[2] in "aeiou"
+    return f"an {noun}" if noun[:1] in "aeiou" and not you else f"a {noun}"
 
 
 def _name(term: str) -> str:

@@ -31,6 +31,14 @@ def next_goal_question(task: str) -> str:
     return f"What is the next goal or subtask of {task_word(task)}?"
 
 
+def otherwise_question(task: str, taught: list[str]) -> str:
+    """At a decision point with a branch for each condition taught and no else, none of
+    them holding: ``I know what to do for store if the blue soda is a utensil. What should I
+    do otherwise?``"""
+    return f"I know what to do for {task_word(task)} if {' or if '.join(taught)}. What " \
+           "should I do otherwise?"
+
+
 LIST_ITEM_QUESTION = 'Give me another task or say "You are done."'
 
 

@@ -12,7 +12,7 @@ from contextlib import contextmanager
 import pytest
 
 from rosie_cli.errors import InternalError
-from rosie_cli.grammar import parser as parser_module
+from rosie_cli.grammar import building as parser_module
 from rosie_cli.grammar.lexicon import Lexicon
 from rosie_cli.grammar.messages import Command
 from rosie_cli.grammar.parser import SentenceParser

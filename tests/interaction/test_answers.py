@@ -124,3 +124,22 @@ def test_where_says_the_support_and_when_it_was_seen(annex: Session) -> None:
     assert answer.startswith("The red apple is in the drawer in the kitchen") or \
         answer.startswith("The red apple is on the counter")
     assert "I can see it now" in answer or "I last saw it" in answer
+
+
+def test_an_if_with_no_else_asks_what_to_do_otherwise() -> None:
+    """None of the branches taught holds: the agent names them and asks for the else."""
+    s = Session(SessionConfig(world=str(ANNEX), seed=0))
+    try:
+        for line in ("Go to the kitchen.", "Tidy the fork.",
+                     "If the fork is a utensil, then the only goal is that the fork is in the "
+                     "drawer."):
+            s.say(line)
+        assert said(s, "Tidy the apple.").endswith(
+            "I know what to do for tidy if the red apple is a utensil. What should I do "
+            "otherwise?")
+        s.say("The only goal is that the apple is on the counter.")  # the else branch
+        assert not s.waiting
+        assert "otherwise I make sure that the object is on the counter" in said(
+            s, "What is the goal of tidy?")
+    finally:
+        s.close()
