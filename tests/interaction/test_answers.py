@@ -143,3 +143,21 @@ def test_an_if_with_no_else_asks_what_to_do_otherwise() -> None:
             s, "What is the goal of tidy?")
     finally:
         s.close()
+
+
+def test_why_now_names_the_tasks_a_waiting_step_serves() -> None:
+    """A step that waits for help (find) inside a task being taught (fetch)."""
+    s = Session(SessionConfig(world=str(ANNEX), seed=0))
+    try:
+        s.say("Fetch the stapler.")
+        s.say("Find the stapler.")  # nothing of the kind here: it asks for help
+        assert s.waiting
+        assert said(s, "Why are you finding the stapler?") == (
+            "I am looking for the stapler to fetch the stapler. You told me to.")
+        assert said(s, "Why are you fetching the stapler?") == (
+            "I am fetching the stapler: you asked me to.")
+        assert said(s, "Why are you opening the drawer?").startswith(
+            "I am not opening the drawer now. I am looking for the stapler")
+        assert s.waiting
+    finally:
+        s.close()
