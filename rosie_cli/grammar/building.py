@@ -55,6 +55,9 @@ class GrammarBuild:
             except Exception as error:  # kept for the parse that needs it
                 self._error = error
 
+    def built(self) -> bool:
+        return self._lark is not None
+
     def failed(self) -> bool:
         return self._error is not None
 

@@ -62,6 +62,11 @@ class SentenceParser:
         for the build)."""
         return self._lark
 
+    @property
+    def ready(self) -> bool:
+        """Whether the Lark parser is built (using it now does not wait)."""
+        return self._build.built()
+
     def build_in_background(self) -> None:
         """Start building the Lark parser in a background thread, so that the first
         sentence finds it built (or waits for less)."""

@@ -13,11 +13,12 @@ import re._parser as sre  # the regular expressions of lark's terminals, read as
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from enum import StrEnum
-from typing import Any
-
-from lark import Lark, UnexpectedCharacters, UnexpectedEOF, UnexpectedInput
+from typing import TYPE_CHECKING, Any
 
 from rosie_cli.grammar.lexicon import TERMINAL_CLASSES, Lexicon, WordClass
+
+if TYPE_CHECKING:
+    from lark import Lark
 
 
 class WordKind(StrEnum):
@@ -152,6 +153,8 @@ def _letter(code: int) -> bool:
 def expected_terminals(lark: Lark, prefix: str) -> frozenset[str] | None:
     """The terminals the grammar takes after ``prefix`` (lower case: the parser's text); None
     if the prefix does not begin any sentence."""
+    from lark import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput  # not at start-up
+
     try:
         lark.parse(prefix + _STOP)
     except UnexpectedCharacters as error:

@@ -211,3 +211,20 @@ def test_a_script_for_another_world_names_it(session: Session) -> None:
     assert len(said) == 1
     assert said[0].startswith('s.script:1: "conference" is a name in the built-in world ')
     assert "try --world office" in said[0] or "try --world guide" in said[0]
+
+
+def test_the_empty_prompt_is_coloured_without_waiting_for_the_grammar() -> None:
+    """The first prompt is drawn while the grammar may still be building (issue 14)."""
+    s = Session(SessionConfig(world="office", seed=3))
+    try:
+        s.agent.learn_verbs(["empty-prompt-verb"])  # a lexicon no parser was built for yet
+        lines = SentenceLexer(s).lex_document(Document(""))
+        assert lines(0) == [("", "")]
+        assert not s.agent.parser.ready
+        plain = SentenceLexer(s).lex_document(Document("Open the door."))(0)
+        assert plain == [("", "Open the door.")] and not s.agent.parser.ready  # no wait
+        assert s.agent.parser.grammar is not None  # built (the first parse would wait)
+        styled = SentenceLexer(s).lex_document(Document("Open the door."))(0)
+        assert any(style for style, _ in styled)
+    finally:
+        s.close()

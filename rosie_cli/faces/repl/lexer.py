@@ -52,8 +52,10 @@ class SentenceLexer(Lexer):
 
     def lex_document(self, document: Document) -> Callable[[int], StyleAndTextTuples]:
         agent = self.session.agent
-        words = vocabulary(agent.parser.grammar, agent.lexicon)
         lines = document.lines
+        if not document.text.strip() or not agent.parser.ready:  # the prompt does not wait
+            return lambda number: [("", lines[number])] if number < len(lines) else []
+        words = vocabulary(agent.parser.grammar, agent.lexicon)
 
         def line(number: int) -> StyleAndTextTuples:
             return styled_words(words, lines[number]) if number < len(lines) else []
