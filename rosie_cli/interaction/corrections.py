@@ -18,7 +18,6 @@ from rosie_cli.grammar.messages import Forget, Message, Undo
 from rosie_cli.interaction import templates
 from rosie_cli.interaction.clarify import Clarifier, Doubt, Unclear
 from rosie_cli.interaction.discourse import Segment
-from rosie_cli.memory.procedural import RuleStore
 from rosie_cli.tasks.innate import BY_WORD
 from rosie_cli.tasks.tcn import TaskConceptNetwork
 from rosie_cli.tasks.untaught import rules_about, taught_tasks, untaught
@@ -115,13 +114,24 @@ def changes(before: Checkpoint, now: Checkpoint) -> str:
 UNDO_DEPTH = 50
 
 
-def _mark(tcns: dict[str, TaskConceptNetwork], rules: RuleStore, verbs: dict[str, str],
-          edges: dict[tuple[str, str], str]) -> tuple[object, ...]:
-    """What tells two states of knowledge apart (cheaply: the learned rules by name, the
-    learned tasks' networks, verbs and long-term edges)."""
-    learned = frozenset(r.name for r in rules.learned())
-    taught = tuple(sorted((h, repr(t.to_data())) for h, t in taught_tasks(tcns).items()))
-    return (learned, taught, tuple(sorted(verbs.items())), tuple(sorted(edges.items())))
+def _changed(before: Checkpoint, agent: Agent) -> bool:
+    """Whether what the agent knows differs from ``before`` (the learned rules by name, the
+    verbs and long-term edges, then the taught tasks' graphs, node by node and edge by edge,
+    which is cheaper than writing them out)."""
+    if frozenset(r.name for r in before.rules.learned()) != \
+            frozenset(r.name for r in agent.rules.learned()):
+        return True
+    if before.verbs != agent.verbs or before.edges != agent.edges.snapshot():
+        return True
+    old, new = taught_tasks(before.tcns), taught_tasks(agent.tcns)
+    return old.keys() != new.keys() or any(not _same(old[h], new[h]) for h in old)
+
+
+def _same(a: TaskConceptNetwork, b: TaskConceptNetwork) -> bool:
+    ga, gb = a.graph, b.graph
+    return dict(ga.nodes(data=True)) == dict(gb.nodes(data=True)) and \
+        {(u, v): d for u, v, d in ga.edges(data=True)} == \
+        {(u, v): d for u, v, d in gb.edges(data=True)}
 
 
 def remember_turn(agent: Agent, said: str, before: Checkpoint) -> None:
@@ -130,8 +140,7 @@ def remember_turn(agent: Agent, said: str, before: Checkpoint) -> None:
     if agent.undid:
         agent.undid = False
         return
-    then = _mark(before.tcns, before.rules, before.verbs, before.edges)
-    if then == _mark(agent.tcns, agent.rules, agent.verbs, agent.edges.snapshot()):
+    if not _changed(before, agent):
         return
     agent.taught.append((said, before))
     del agent.taught[:-UNDO_DEPTH]

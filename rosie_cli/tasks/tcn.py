@@ -301,6 +301,10 @@ class TaskConceptNetwork:
             if self.graph.nodes[node]["kind"] == kind.value:
                 yield node
 
+    def has_goal(self) -> bool:
+        """Whether any goal node was taught (unsorted: cheaper than :meth:`nodes_of`)."""
+        return any(d["kind"] == NodeKind.GOAL.value for _, d in self.graph.nodes(data=True))
+
     def goal_handle(self, node: str) -> str:
         return f"{self.handle}{node}"
 

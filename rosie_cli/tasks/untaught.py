@@ -38,4 +38,4 @@ def taught_tasks(tcns: dict[str, TaskConceptNetwork]) -> dict[str, TaskConceptNe
     """The learned tasks something was taught for (a new task's empty network is not yet
     knowledge: stopped, it is not kept)."""
     return {h: t for h, t in tcns.items()
-            if not t.innate and next(t.nodes_of(NodeKind.GOAL), None) is not None}
+            if not t.innate and t.has_goal()}
