@@ -156,6 +156,24 @@ def apply_effects(state: State, effects: Iterable[Effect], bindings: Bindings) -
     return Application(new_state, added, deletes)
 
 
+def applied(state: State, effects: Iterable[Effect], bindings: Bindings) -> State:
+    """The state :func:`apply_effects` makes, without the dependency records (what a search
+    needs of a model: the records are built for the plan found, when it is explained)."""
+    adds: dict[Fact, None] = {}
+    deletes: list[Fact] = []
+    for effect in effects:
+        instances = (bindings,) if effect.when is None else match(effect.when, state, bindings)
+        for found in instances:
+            for f in effect.add:
+                ground = f.substitute(found)
+                if ground.is_ground():
+                    adds[ground] = None
+            deletes.extend(g for g in (f.substitute(found) for f in effect.delete)
+                           if g in state)
+    return state.changed(add=[f for f in adds if f not in state],
+                         delete=[f for f in deletes if f not in adds])
+
+
 def _instances(effect: Effect, state: State,
                bindings: Bindings) -> Iterable[tuple[dict[str, str], Why]]:
     if effect.when is None:

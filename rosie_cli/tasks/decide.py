@@ -9,7 +9,6 @@ fails too, there is no choice and the agent must ask.
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
 from dataclasses import dataclass
 from enum import StrEnum
 
@@ -19,12 +18,14 @@ from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.vocabulary import IMAGINED, OUTCOMES, is_context
 from rosie_cli.tasks.ends import clause_entities
+from rosie_cli.tasks.expansion import Expansion, context_rules, history_tested
 from rosie_cli.tasks.goaltest import description_words, goal_entities, goal_holds, goal_test
 from rosie_cli.tasks.innate import BY_HANDLE
 from rosie_cli.tasks.innate.base import EXECUTED, Family, executed_fact
 from rosie_cli.tasks.operators import OperatorSpace, Proposed, project, relevant_entities
-from rosie_cli.tasks.planner import SEARCHES, Grounding, Outcome, Problem, Step
-from rosie_cli.tasks.reachable import could_reach
+from rosie_cli.tasks.planner import SEARCHES, Grounding, Outcome, Problem
+from rosie_cli.tasks.reachable import could_reach, relaxed_steps
+from rosie_cli.tasks.relevance import relevant_names
 from rosie_cli.tasks.runtime import Runtime
 from rosie_cli.tasks.stack import TaskSegment
 from rosie_cli.tasks.tcn import GoalMode
@@ -154,16 +155,20 @@ class Decider:
         start = project(state, focus, handles)
         failed = {op for op, n in segment.failures.items() if n >= self.rt.config.max_failures}
         circle = segment.done_from.get(self.rt.memory.state(), set())
-        successors, prefer, steps = _expansion(space, start, failed, circle)
         test = goal_test(segment.desired, start, segment.mode)
+        goal = (*segment.desired, *(test.pattern.positive if test.pattern else ()))
+        history = history_tested(context_rules(space), goal)
+        expansion = Expansion(space, start, failed, circle, history,
+                              relevant_names(space, goal, history))
         holds = test.progress(start)
-        if not could_reach(space, start, holds, self.rt.config.limits.max_depth,
-                           deleting=segment.mode is GoalMode.AVOID):
+        depth, deleting = self.rt.config.limits.max_depth, segment.mode is GoalMode.AVOID
+        if not could_reach(space, start, holds, depth, deleting=deleting):
             return (), Outcome.EXHAUSTED  # no plan can do it: no search needed to know
-        grounding = Grounding(steps, test.mode, test.pattern,
-                              self.rt.config.limits.max_depth)
-        problem = Problem(start, segment.desired, successors, prefer, holds, _think_first,
-                          self.rt.interrupted, grounding)
+        grounding = Grounding(expansion.steps, test.mode, test.pattern, depth)
+        problem = Problem(start, segment.desired, expansion.successors, expansion.prefer, holds,
+                          _think_first, self.rt.interrupted, grounding, expansion.key,
+                          expansion.alike,
+                          lambda s: relaxed_steps(space, s, holds, depth, deleting=deleting))
         result = SEARCHES[self.rt.config.search](problem, self.rt.config.limits)
         self.rt.last_search = (segment.task, problem, result)
         self.rt.search_stats.record(result.expanded, result.elapsed_s)
@@ -189,52 +194,6 @@ def _deciding(segment: TaskSegment, space: OperatorSpace) -> frozenset[str]:
     if segment.plan:
         tasks.add(segment.plan[0].task)
     return frozenset(tasks)
-
-
-def _expansion(space: OperatorSpace, start: State, failed: set[Op], circle: set[Op]) -> tuple[
-        Callable[[State], list[tuple[Op, State]]], Callable[[State, list[Op]], set[Op]],
-        Callable[[State], list[Step]]]:
-    """A search's successor function (modelled proposals, not the ops that failed too often,
-    nor at the start one that would go round in a circle), its policy preference, and the
-    same successors with what each matched (for export); each state's proposals are matched
-    once for all."""
-    proposed_in: dict[State, list[Proposed]] = {}
-
-    def proposals(s: State) -> list[Proposed]:
-        found = proposed_in.get(s)
-        if found is None:
-            found = proposed_in[s] = space.proposals(s)
-        return found
-
-    def successors(s: State) -> list[tuple[Op, State]]:
-        out = []
-        for p in proposals(s):
-            if p.op in failed or (s is start and p.op in circle):
-                continue
-            modelled = space.model(s, p.op)
-            if modelled is not None:
-                out.append((p.op, modelled.application.state))
-        return out
-
-    def prefer(s: State, ops: list[Op]) -> set[Op]:
-        wanted = set(ops)
-        return {p.op for p, _ in space.preferred(s, [p for p in proposals(s)
-                                                     if p.op in wanted])}
-
-    def steps(s: State) -> list[Step]:
-        out = []
-        for p in proposals(s):
-            if p.op in failed or (s is start and p.op in circle):
-                continue
-            modelled, effects = space.model(s, p.op), space.effects(s, p.op)
-            if modelled is None or effects is None:
-                continue
-            why = p.why + modelled.why
-            out.append(Step(p.op, modelled.application.state, why.present,
-                            why.absent + effects.conditions, effects.add, effects.delete))
-        return out
-
-    return successors, prefer, steps
 
 
 def _fitting_imagined(state: State, seeds: set[str]) -> set[str]:

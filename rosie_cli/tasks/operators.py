@@ -11,7 +11,7 @@ from functools import cached_property
 from rosie_cli.memory.facts import SELF, Fact, State
 from rosie_cli.memory.matcher import match
 from rosie_cli.memory.procedural import Rule, RuleKind, RuleStore
-from rosie_cli.memory.schema import Application, Op, Why, apply_effects, why_of
+from rosie_cli.memory.schema import Application, Op, Why, applied, apply_effects, why_of
 from rosie_cli.memory.vocabulary import BLOCKS, PART_OF, SpatialRelation, is_context
 from rosie_cli.tasks.ends import clause_model, plain, until_fact
 from rosie_cli.tasks.innate.base import executed_fact
@@ -73,10 +73,17 @@ class OperatorSpace:
         ``tasks``, only the subtasks of those tasks (the same ones, in the same order, as
         those of the whole list: only a rule proposing a task proposes its subtasks, so no
         other rule is matched)."""
+        return self.collect((rule, rule.matches(state))
+                            for rule in self._proposing(None if self.every else tasks))
+
+    def collect(self, matched: Iterable[tuple[Rule, Iterable[dict[str, str]]]]
+                ) -> list[Proposed]:
+        """The proposals of rules matched (in rule order, each with its matches): the first
+        rule and match of each op, ops not excluded, in op order."""
         found: dict[Op, Proposed] = {}
-        for rule in self._proposing(None if self.every else tasks):
+        for rule, matches in matched:
             assert rule.op is not None
-            for bindings in rule.matches(state):
+            for bindings in matches:
                 op = rule.op.substitute(bindings)
                 if op in found or op in self.exclude or op.variables():
                     continue
@@ -123,6 +130,16 @@ class OperatorSpace:
                 return _modelled(state, op, rule, bindings, clause)
         return _modelled(state, op, *clause, None) if clause is not None else None
 
+    def predict(self, state: State, op: Op) -> State | None:
+        """The state :meth:`model` predicts (``model(state, op).application.state``), without
+        its dependency records: what a search needs of each step."""
+        clause = clause_model(op)
+        for rule in _models_for(self.rules, op.task):
+            for bindings in rule.matches(state, plain(op)):
+                after = applied(state, rule.effects, bindings)
+                return _done(after, op, clause)
+        return _done(state, op, clause) if clause is not None else None
+
     def effects(self, state: State, op: Op) -> Effects | None:
         """For export: what the model :meth:`model` uses does in ``state``, every fact it
         adds or deletes (whether or not it holds already), and the conditions its effects
@@ -150,6 +167,13 @@ def _modelled(state: State, op: Op, rule: Rule, bindings: dict[str, str],
     application.state = application.state.changed(add=(done,))
     application.added.setdefault(done, Why())
     return Modelled(rule, application, why_of(rule.condition, bindings))
+
+
+def _done(state: State, op: Op, clause: tuple[Rule, dict[str, str]] | None) -> State:
+    """``state`` after the end clause's predicate (if any), with ``op`` done."""
+    if clause is not None:
+        state = applied(state, clause[0].effects, clause[1])
+    return state.changed(add=(executed_fact(op),))
 
 
 @dataclass(frozen=True)

@@ -26,11 +26,19 @@ def could_reach(space: OperatorSpace, start: State, holds: Callable[[State], boo
     """False only when no plan of at most ``rounds`` steps can make ``holds`` true. With
     ``deleting`` (a goal reached by taking facts away: "no objects are on the table"), the
     goal is also tested with every fact some reachable step could delete taken away."""
+    return relaxed_steps(space, start, holds, rounds, deleting) is not None
+
+
+def relaxed_steps(space: OperatorSpace, start: State, holds: Callable[[State], bool],
+                  rounds: int, deleting: bool = False) -> int | None:
+    """The rounds of the relaxed look-ahead from ``start`` before ``holds`` is true: no plan
+    is shorter (a heuristic that never over-estimates, for a heuristic search); ``rounds``
+    when not decided within them; None when no plan can make it true."""
     state = start
     deleted: set[Fact] = set()
-    for _ in range(rounds):
+    for done in range(rounds):
         if holds(state) or (deleting and holds(State(state.facts - deleted))):
-            return True
+            return done
         added: set[Fact] = set()
         removed: set[Fact] = set()
         for op in _proposed(space, state, start):
@@ -39,10 +47,10 @@ def could_reach(space: OperatorSpace, start: State, holds: Callable[[State], boo
             removed |= deletes
         new, gone = added - state.facts, (removed - deleted) if deleting else set()
         if not new and not gone:
-            return False
+            return None
         deleted |= gone
         state = State(state.facts | new)
-    return True  # not decided within the bound: the search will tell
+    return rounds  # not decided within the bound: the search will tell
 
 
 def _proposed(space: OperatorSpace, state: State, start: State) -> Iterator[Op]:
@@ -110,4 +118,4 @@ def _done_already(condition: Condition, bindings: dict[str, str], start: State) 
                for conj in condition.negated)
 
 
-__all__ = ["could_reach"]
+__all__ = ["could_reach", "relaxed_steps"]

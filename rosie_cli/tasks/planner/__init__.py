@@ -4,11 +4,12 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from rosie_cli.tasks.planner import iddfs
+from rosie_cli.tasks.planner import astar, iddfs
 from rosie_cli.tasks.planner.problem import Grounding, Limits, Outcome, Problem, Result, Step
 
 SEARCHES: dict[str, Callable[[Problem, Limits], Result]] = {
     "iddfs": iddfs.search,
+    "astar": astar.search,
 }
 
 __all__ = ["Grounding", "Limits", "Outcome", "Problem", "Result", "SEARCHES", "Step"]

@@ -3,7 +3,7 @@ this package, named in the registry of ``rosie_cli.tasks.planner``)."""
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Hashable
 from dataclasses import dataclass, field
 from enum import StrEnum
 
@@ -79,6 +79,15 @@ class Problem:
     interrupted: Callable[[], bool] = field(default=lambda: False)
     #: the problem as data, for export (None: a problem made without one)
     grounding: Grounding | None = None
+    #: what a state is known by: states with one key have the same successors (by op, in
+    #: the same order), preference and goal test (the facts without untested history)
+    key: Callable[[State], Hashable] = field(default=lambda s: s)
+    #: what a state is alike others in: alike states have the same shortest plan to the goal
+    #: (their facts that can matter to it), so a search prunes one reached no shallower
+    alike: Callable[[State], Hashable] = field(default=lambda s: s)
+    #: steps at least left to the goal (a heuristic that never over-estimates), for a
+    #: heuristic search; None: unreachable
+    estimate: Callable[[State], int | None] = field(default=lambda s: 0)
 
     def satisfied(self, state: State) -> bool:
         if self.test is not None:

@@ -1,0 +1,178 @@
+"""What a search expands: the successors of a state, the ops a policy prefers there, the same
+successors with what each matched (for export), and the key a state is known by.
+
+A state's proposals are matched once, and a state made by a step from another is matched
+again only by the rules a fact the step changed can concern (by name, or by name and first
+argument where a rule's pattern names its first argument): the others match as they did in the
+state it came from. A step's next state is the model's prediction without dependency records
+(:meth:`OperatorSpace.predict`); the records are built for the plan found, when it is explained.
+
+States are known by the facts that matter: a history fact (``^executed``) of a task that no
+proposal, policy, model or the goal tests is left out of a state's key, so two orders of the
+same steps are one state; when some pattern tests the history of a task it does not name, the
+whole history is kept.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Hashable, Iterable
+from dataclasses import dataclass, field
+
+from rosie_cli.memory.facts import Fact, State, is_var
+from rosie_cli.memory.matcher import Condition
+from rosie_cli.memory.procedural import Rule, RuleKind
+from rosie_cli.memory.schema import Op
+from rosie_cli.tasks.innate.base import EXECUTED
+from rosie_cli.tasks.operators import OperatorSpace, Proposed
+from rosie_cli.tasks.planner import Step
+
+#: A rule's dependencies: predicate names, and (name, first argument) pairs; None: any change.
+Dependencies = tuple[frozenset[str], frozenset[tuple[str, str]]] | None
+
+
+@dataclass
+class Expansion:
+    """The expansion of one search from ``start``: not the ops that failed too often, nor at
+    the start one that would go round in a circle."""
+
+    space: OperatorSpace
+    start: State
+    failed: set[Op]
+    circle: set[Op]
+    #: tasks whose history facts are tested (None: every task's)
+    history: frozenset[str] | None = frozenset()
+    #: the predicates that can matter to reaching the goal (None: all)
+    relevant: frozenset[str] | None = None
+    _matches: dict[State, list[list[dict[str, str]]]] = field(default_factory=dict)
+    _proposed: dict[State, list[Proposed]] = field(default_factory=dict)
+    _origin: dict[State, State] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        self._rules = self.space.proposal_rules()
+        self._depends = [_dependencies(r.condition) for r in self._rules]
+
+    def successors(self, s: State) -> list[tuple[Op, State]]:
+        out = []
+        for p in self.proposals(s):
+            if self._skipped(s, p.op):
+                continue
+            child = self.space.predict(s, p.op)
+            if child is not None:
+                out.append((p.op, child))
+                self._origin.setdefault(child, s)
+        return out
+
+    def prefer(self, s: State, ops: list[Op]) -> set[Op]:
+        wanted = set(ops)
+        return {p.op for p, _ in self.space.preferred(s, [p for p in self.proposals(s)
+                                                          if p.op in wanted])}
+
+    def steps(self, s: State) -> list[Step]:
+        """The successors with what each matched, their dependency records (for export)."""
+        out = []
+        for p in self.space.proposals(s):
+            if self._skipped(s, p.op):
+                continue
+            modelled, effects = self.space.model(s, p.op), self.space.effects(s, p.op)
+            if modelled is None or effects is None:
+                continue
+            why = p.why + modelled.why
+            out.append(Step(p.op, modelled.application.state, why.present,
+                            why.absent + effects.conditions, effects.add, effects.delete))
+        return out
+
+    def key(self, s: State) -> Hashable:
+        """What ``s`` is known by: its facts without the history no condition tests."""
+        if self.history is None:
+            return s.facts
+        untested = [f for f in s.named(EXECUTED) if f.args and f.args[0] not in self.history]
+        return s.facts.difference(untested) if untested else s.facts
+
+    def alike(self, s: State) -> Hashable:
+        """What ``s`` is alike other states in (the same shortest plan to the goal): its
+        relevant facts; the start is alike no other when an op is barred there."""
+        if self.relevant is None:
+            return self.key(s)
+        if s is self.start and self.circle:
+            return (s.facts,)
+        key = self.key(s)
+        assert isinstance(key, frozenset)
+        return frozenset(f for f in key if f.name in self.relevant)
+
+    def proposals(self, s: State) -> list[Proposed]:
+        """The same proposals as ``space.proposals(s)``, matched incrementally."""
+        found = self._proposed.get(s)
+        if found is None:
+            found = self._proposed[s] = self.space.collect(
+                zip(self._rules, self._rule_matches(s), strict=True))
+        return found
+
+    def _skipped(self, s: State, op: Op) -> bool:
+        return op in self.failed or (s is self.start and op in self.circle)
+
+    def _rule_matches(self, s: State) -> list[list[dict[str, str]]]:
+        parent = self._origin.get(s)
+        before = self._matches.get(parent) if parent is not None else None
+        if before is None:
+            found = [list(r.matches(s)) for r in self._rules]
+        else:
+            assert parent is not None
+            names, pairs = _changed(parent, s)
+            found = [old if _untouched(deps, names, pairs) else list(rule.matches(s))
+                     for rule, deps, old in zip(self._rules, self._depends, before,
+                                                strict=True)]
+        self._matches[s] = found
+        return found
+
+
+def history_tested(rules: Iterable[Rule], goal: Iterable[Fact]) -> frozenset[str] | None:
+    """The tasks whose history facts some rule or goal fact tests (None: a pattern tests the
+    history of any task, or a fact of any name)."""
+    out: set[str] = set()
+    patterns = [*goal, *(p for r in rules for p in _patterns(r))]
+    for p in patterns:
+        if is_var(p.name) or (p.name == EXECUTED and (not p.args or is_var(p.args[0]))):
+            return None
+        if p.name == EXECUTED:
+            out.add(p.args[0])
+    return frozenset(out)
+
+
+def context_rules(space: OperatorSpace) -> list[Rule]:
+    """Every rule a search in ``space`` tests states with: proposals, policies, models."""
+    rules = space.rules
+    policies = rules.get(RuleKind.POLICY, space.task, space.goal) if space.goal else []
+    return [*space.proposal_rules(), *policies, *rules.of_kind(RuleKind.ACTION_MODEL)]
+
+
+def _patterns(rule: Rule) -> Iterable[Fact]:
+    conditions = [rule.condition, *(e.when for e in rule.effects if e.when is not None)]
+    for c in conditions:
+        yield from c.positive
+        for conj in c.negated:
+            yield from conj
+
+
+def _dependencies(condition: Condition) -> Dependencies:
+    names: set[str] = set()
+    pairs: set[tuple[str, str]] = set()
+    for p in (*condition.positive, *(f for conj in condition.negated for f in conj)):
+        if is_var(p.name):
+            return None
+        if p.args and not is_var(p.args[0]):
+            pairs.add((p.name, p.args[0]))
+        else:
+            names.add(p.name)
+    return frozenset(names), frozenset(pairs)
+
+
+def _changed(parent: State, child: State) -> tuple[set[str], set[tuple[str, str]]]:
+    diff = parent.facts ^ child.facts
+    return {f.name for f in diff}, {(f.name, f.args[0]) for f in diff if f.args}
+
+
+def _untouched(deps: Dependencies, names: set[str], pairs: set[tuple[str, str]]) -> bool:
+    if deps is None:
+        return False
+    own_names, own_pairs = deps
+    return own_names.isdisjoint(names) and own_pairs.isdisjoint(pairs)

@@ -1,0 +1,70 @@
+"""Which facts can matter to reaching a goal (a classical planner's relevance analysis, over
+the action models as written, by predicate name).
+
+The goal's predicates are relevant; so, for every task some model of which adds or deletes a
+relevant predicate (every task whose history is tested: each step adds its ``^executed`` fact), are
+the predicates its models and proposals test. A step of any other task changes only what
+cannot matter, so two states alike in their relevant facts have the same shortest plan to the
+goal (a plan from one, its irrelevant steps left out, is a plan from the other): a search may
+prune one reached no shallower than the other. Proposals are matched as written, so an op
+whose end clause names its own predicate (``until``), or a pattern over any predicate
+(``?r(...)``), makes every fact relevant (None).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+from rosie_cli.memory.facts import Fact, is_var
+from rosie_cli.memory.matcher import Condition
+from rosie_cli.memory.procedural import Rule
+from rosie_cli.tasks.ends import UNTIL
+from rosie_cli.tasks.innate.base import EXECUTED
+from rosie_cli.tasks.operators import OperatorSpace
+
+
+def relevant_names(space: OperatorSpace, goal: Iterable[Fact],
+                   history: frozenset[str] | None = None) -> frozenset[str] | None:
+    """The predicates that can matter to reaching ``goal`` in ``space`` (None: all);
+    ``history``: the tasks whose history facts are tested (None: every task's)."""
+    proposing: dict[str, list[Rule]] = {}
+    for rule in space.proposal_rules():
+        assert rule.op is not None
+        if any(a.role == UNTIL for a in rule.op.args):
+            return None
+        proposing.setdefault(rule.op.task, []).append(rule)
+    names = {f.name for f in goal}
+    relevant: set[str] = set()
+    grew = True
+    while grew:
+        grew = False
+        for task in sorted(proposing):
+            models = space.models(task)
+            tested_history = EXECUTED in names and (history is None or task in history)
+            if task in relevant or not (tested_history or _changes(models, names)):
+                continue
+            tested = _tested([*models, *proposing[task]])
+            if tested is None:
+                return None
+            relevant.add(task)
+            names |= tested
+            grew = True
+    return None if any(is_var(n) for n in names) else frozenset(names)
+
+
+def _changes(models: list[Rule], names: set[str]) -> bool:
+    return any(is_var(f.name) or f.name in names
+               for m in models for e in m.effects for f in (*e.add, *e.delete))
+
+
+def _tested(rules: list[Rule]) -> set[str] | None:
+    out: set[str] = set()
+    for rule in rules:
+        conditions: list[Condition] = [rule.condition,
+                                       *(e.when for e in rule.effects if e.when is not None)]
+        for c in conditions:
+            for p in (*c.positive, *(f for conj in c.negated for f in conj)):
+                if is_var(p.name):
+                    return None
+                out.add(p.name)
+    return out

@@ -1,0 +1,125 @@
+"""The searches of ``tasks/planner`` on the problems the agent searches in golden transcripts:
+IDDFS's transposition table and state keys keep its plans and expand no more states than
+pyperplan's breadth-first search when plans are as long; A* finds valid shortest plans; the
+expansion's incremental proposals and predictions without dependency records are those of the
+operator space."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from functools import cache
+
+import pytest
+
+from rosie_cli.faces.scale_planner import ROOT, Searched, capture, compare, searched_in, world_of
+from rosie_cli.faces.script import ScriptRunner, read_script
+from rosie_cli.memory.facts import State
+from rosie_cli.memory.schema import Op
+from rosie_cli.session import Session, SessionConfig
+from rosie_cli.tasks.expansion import Expansion
+from rosie_cli.tasks.planner import SEARCHES, Limits, Outcome, Problem
+from rosie_cli.tasks.runtime import AgentConfig
+
+SCRIPTS = ("move.script", "store.script", "office/deliver.script",
+           "barracks/guard-first.script")
+
+
+@cache
+def _searched(script: str) -> tuple[Searched, ...]:
+    return tuple(searched_in(ROOT / script))
+
+
+def _expansion(problem: Problem) -> Expansion:
+    owner = getattr(problem.successors, "__self__", None)
+    assert isinstance(owner, Expansion)
+    return owner
+
+
+def _replayed(problem: Problem, plan: tuple[Op, ...]) -> State:
+    """The state ``plan`` leads to, each op one of the successors of the state before."""
+    state = problem.start
+    for op in plan:
+        children = dict(problem.successors(state))
+        assert op in children, f"{op} is not a step from here"
+        state = children[op]
+    return state
+
+
+@pytest.mark.parametrize("script", SCRIPTS)
+def test_no_more_states_than_breadth_first_search_for_plans_as_long(script: str) -> None:
+    rows = [r for r in compare((script,)) if r["pyperplan_plan_length"] is not None]
+    assert rows
+    for r in rows:
+        if r["plan_length"] == r["pyperplan_plan_length"]:
+            assert int(str(r["states"])) <= int(str(r["pyperplan_states"])), r["problem"]
+
+
+@pytest.mark.parametrize("script", SCRIPTS)
+def test_keys_and_the_transposition_table_keep_the_plan(script: str) -> None:
+    for found in _searched(script):
+        plain = replace(found.problem, key=lambda s: s, alike=lambda s: s)
+        before = SEARCHES["iddfs"](plain, Limits())
+        now = SEARCHES["iddfs"](found.problem, Limits())
+        assert before.outcome is now.outcome is found.result.outcome
+        assert before.plan == now.plan == found.result.plan
+        assert now.expanded <= before.expanded
+
+
+@pytest.mark.parametrize("script", SCRIPTS)
+def test_astar_finds_valid_shortest_plans(script: str) -> None:
+    for found in _searched(script):
+        if found.result.outcome is not Outcome.FOUND:
+            continue
+        result = SEARCHES["astar"](found.problem, Limits())
+        assert result.outcome is Outcome.FOUND
+        assert found.problem.satisfied(_replayed(found.problem, result.plan))
+        assert len(result.plan) == len(found.result.plan)
+
+
+@pytest.mark.parametrize("script", SCRIPTS[:2])
+def test_incremental_proposals_and_predictions_are_the_spaces(script: str) -> None:
+    for found in _searched(script):
+        problem = found.problem
+        expansion = _expansion(problem)
+        space = expansion.space
+        state = problem.start
+        for op in found.result.plan:
+            assert [p.op for p in expansion.proposals(state)] == \
+                [p.op for p in space.proposals(state)]
+            steps = {s.op: s for s in expansion.steps(state)}
+            for child_op, child in problem.successors(state):
+                modelled = space.model(state, child_op)
+                assert modelled is not None
+                assert child == modelled.application.state == steps[child_op].child
+            state = dict(problem.successors(state))[op]
+
+
+@pytest.mark.parametrize("script", SCRIPTS[:2])
+def test_dependency_records_of_the_plan_found(script: str) -> None:
+    """The records are built for the plan found, after the search, as the explanation
+    builds them: the model's, for each step in the state before it."""
+    for found in _searched(script):
+        problem, space = found.problem, _expansion(found.problem).space
+        state = problem.start
+        for op in found.result.plan:
+            modelled = space.model(state, op)
+            assert modelled is not None
+            assert space.predict(state, op) == modelled.application.state
+            records = [modelled.why, *modelled.application.added.values(),
+                       *modelled.application.deleted.values()]
+            assert all(f in state for why in records for f in why.present)
+            state = modelled.application.state
+        assert problem.satisfied(state)
+
+
+def test_astar_is_chosen_by_configuration() -> None:
+    script = ROOT / "store.script"
+    session = Session(SessionConfig(world=world_of(script),
+                                    agent=AgentConfig(search="astar")))
+    try:
+        with capture("astar") as caught, capture("iddfs") as other:
+            ScriptRunner(session).run(read_script(script))
+    finally:
+        session.close()
+    assert caught and not other
+    assert all(c.result.outcome is Outcome.FOUND for c in caught)
