@@ -61,13 +61,15 @@ def parse_fact(text: str) -> Fact:
 class State:
     """An immutable set of facts, indexed by predicate name and by (name, first argument)."""
 
-    __slots__ = ("facts", "_by_name", "_by_first", "_hash")
+    __slots__ = ("facts", "_by_name", "_by_first", "_hash", "_from")
 
     def __init__(self, facts: Iterable[Fact] = ()) -> None:
         self.facts: frozenset[Fact] = frozenset(facts)
         self._by_name: dict[str, tuple[Fact, ...]] | None = None
         self._by_first: dict[tuple[str, str], tuple[Fact, ...]] | None = None
         self._hash: int | None = None
+        #: the state this one was changed from, and how, while its index is not yet built
+        self._from: tuple[State, frozenset[Fact], frozenset[Fact]] | None = None
 
     def __contains__(self, item: object) -> bool:
         return item in self.facts
@@ -88,18 +90,20 @@ class State:
 
     def changed(self, add: Iterable[Fact] = (), delete: Iterable[Fact] = ()) -> State:
         """A new state: this one minus ``delete`` plus ``add`` (indexed from this one's index,
-        if it has one: search makes many states that differ from their parent in a few facts)."""
+        if it has one, when its index is first asked for: search makes many states that differ
+        from their parent in a few facts, and looks into few of them)."""
         gone = frozenset(delete) & self.facts
         new = frozenset(add) - self.facts
         child = State((self.facts - gone) | new)
-        if self._by_name is not None and self._by_first is not None:
-            child._by_name = _reindexed(self._by_name, gone, new, lambda f: f.name)
-            child._by_first = _reindexed(self._by_first, gone, new,
-                                         lambda f: (f.name, f.args[0]) if f.args else None)
+        if self._from is not None:  # one change at most waits for its parent's index
+            self._index()
+        if self._by_name is not None:
+            child._from = (self, gone, new)
         return child
 
     def is_indexed(self) -> bool:
-        return self._by_name is not None
+        """Whether it has an index, or will have one from the state it was changed from."""
+        return self._by_name is not None or self._from is not None
 
     def indexed(self) -> State:
         """This state, its index built (states changed from it are indexed from it)."""
@@ -125,10 +129,23 @@ class State:
         assert self._by_name is not None
         return self._by_name.keys()
 
+    def _reindex(self) -> None:
+        """The index of the state this one was changed from, with the change."""
+        assert self._from is not None
+        parent, gone, new = self._from
+        assert parent._by_name is not None and parent._by_first is not None
+        self._from = None
+        self._by_name = _reindexed(parent._by_name, gone, new, lambda f: f.name)
+        self._by_first = _reindexed(parent._by_first, gone, new,
+                                    lambda f: (f.name, f.args[0]) if f.args else None)
+
     def sorted(self) -> list[Fact]:
         return sorted(self.facts)
 
     def _index(self) -> None:
+        if self._from is not None:
+            self._reindex()
+            return
         by_name: dict[str, list[Fact]] = {}
         by_first: dict[tuple[str, str], list[Fact]] = {}
         for f in self.facts:

@@ -156,11 +156,14 @@ def apply_effects(state: State, effects: Iterable[Effect], bindings: Bindings) -
     return Application(new_state, added, deletes)
 
 
-def applied(state: State, effects: Iterable[Effect], bindings: Bindings) -> State:
-    """The state :func:`apply_effects` makes, without the dependency records (what a search
-    needs of a model: the records are built for the plan found, when it is explained)."""
-    adds: dict[Fact, None] = {}
-    deletes: list[Fact] = []
+def changes(state: State, effects: Iterable[Effect], bindings: Bindings,
+            also: Iterable[Fact] = ()) -> tuple[frozenset[Fact], frozenset[Fact]]:
+    """What effects do in ``state``, without dependency records: every ground fact they add
+    (and ``also``), every one they delete and do not add; ``state.changed(*changes(...))``
+    is the state :func:`apply_effects` makes (what a search needs of a model: the records are
+    built for the plan found, when it is explained)."""
+    adds: dict[Fact, None] = dict.fromkeys(also)
+    deletes: dict[Fact, None] = {}
     for effect in effects:
         instances = (bindings,) if effect.when is None else match(effect.when, state, bindings)
         for found in instances:
@@ -168,10 +171,16 @@ def applied(state: State, effects: Iterable[Effect], bindings: Bindings) -> Stat
                 ground = f.substitute(found)
                 if ground.is_ground():
                     adds[ground] = None
-            deletes.extend(g for g in (f.substitute(found) for f in effect.delete)
-                           if g in state)
-    return state.changed(add=[f for f in adds if f not in state],
-                         delete=[f for f in deletes if f not in adds])
+            for f in effect.delete:
+                deletes[f.substitute(found)] = None
+    return frozenset(adds), frozenset(f for f in deletes if f not in adds)
+
+
+def applied(state: State, effects: Iterable[Effect], bindings: Bindings,
+            also: Iterable[Fact] = ()) -> State:
+    """The state :func:`apply_effects` makes, without the dependency records."""
+    add, delete = changes(state, effects, bindings, also)
+    return state.changed(add=add, delete=delete)
 
 
 def _instances(effect: Effect, state: State,

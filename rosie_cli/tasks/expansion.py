@@ -4,8 +4,10 @@ successors with what each matched (for export), and the key a state is known by.
 A state's proposals are matched once, and a state made by a step from another is matched
 again only by the rules a fact the step changed can concern (by name, or by name and first
 argument where a rule's pattern names its first argument): the others match as they did in the
-state it came from. A step's next state is the model's prediction without dependency records
-(:meth:`OperatorSpace.predict`); the records are built for the plan found, when it is explained.
+state it came from. So with what an op's models change (when no model of it tests what the step
+changed) and what policies prefer. A step's next state is the model's prediction without
+dependency records (:meth:`OperatorSpace.predict`, :meth:`OperatorSpace.change`); the records
+are built for the plan found, when it is explained (:meth:`OperatorSpace.model`).
 
 States are known by the facts that matter: a history fact (``^executed``) of a task that no
 proposal, policy, model or the goal tests is left out of a state's key, so two orders of the
@@ -22,12 +24,15 @@ from rosie_cli.memory.facts import Fact, State, is_var
 from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Op
+from rosie_cli.tasks.ends import clause_model
 from rosie_cli.tasks.innate.base import EXECUTED
 from rosie_cli.tasks.operators import OperatorSpace, Proposed
 from rosie_cli.tasks.planner import Step
 
 #: A rule's dependencies: predicate names, and (name, first argument) pairs; None: any change.
 Dependencies = tuple[frozenset[str], frozenset[tuple[str, str]]] | None
+#: What a step adds and deletes (None: no model applies)
+Change = tuple[frozenset[Fact], frozenset[Fact]] | None
 
 
 @dataclass
@@ -46,26 +51,45 @@ class Expansion:
     _matches: dict[State, list[list[dict[str, str]]]] = field(default_factory=dict)
     _proposed: dict[State, list[Proposed]] = field(default_factory=dict)
     _origin: dict[State, State] = field(default_factory=dict)
+    _keys: dict[State, Hashable] = field(default_factory=dict)
+    _changes: dict[State, dict[Op, Change]] = field(default_factory=dict)
+    _changed: dict[State, tuple[set[str], set[tuple[str, str]]]] = field(default_factory=dict)
+    _model_deps: dict[str, Dependencies] = field(default_factory=dict)
+    _preferred: dict[State, dict[Op, bool]] = field(default_factory=dict)
+    _alike: dict[State, Hashable] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         self._rules = self.space.proposal_rules()
         self._depends = [_dependencies(r.condition) for r in self._rules]
+        space = self.space
+        policies = space.rules.get(RuleKind.POLICY, space.task, space.goal) if space.goal else []
+        self._policy_deps = _union([_dependencies(r.condition) for r in policies])
 
     def successors(self, s: State) -> list[tuple[Op, State]]:
         out = []
         for p in self.proposals(s):
             if self._skipped(s, p.op):
                 continue
-            child = self.space.predict(s, p.op)
+            child = self._predict(s, p.op)
             if child is not None:
                 out.append((p.op, child))
                 self._origin.setdefault(child, s)
         return out
 
     def prefer(self, s: State, ops: list[Op]) -> set[Op]:
+        """The ops some policy prefers in ``s`` (as in the state it came from, for an op
+        proposed there too, when no policy tests what changed between them)."""
         wanted = set(ops)
-        return {p.op for p, _ in self.space.preferred(s, [p for p in self.proposals(s)
-                                                          if p.op in wanted])}
+        parent = self._origin.get(s)
+        before = self._preferred.get(parent, {}) if parent is not None else {}
+        kept = parent is not None and bool(before) and _untouched(
+            self._policy_deps, *self._changes_from(parent, s))
+        own = self._preferred[s] = {}
+        for p in self.proposals(s):
+            if p.op in wanted:
+                own[p.op] = before[p.op] if kept and p.op in before else \
+                    bool(self.space.preferred(s, [p]))
+        return {op for op, yes in own.items() if yes}
 
     def steps(self, s: State) -> list[Step]:
         """The successors with what each matched, their dependency records (for export)."""
@@ -85,8 +109,12 @@ class Expansion:
         """What ``s`` is known by: its facts without the history no condition tests."""
         if self.history is None:
             return s.facts
-        untested = [f for f in s.named(EXECUTED) if f.args and f.args[0] not in self.history]
-        return s.facts.difference(untested) if untested else s.facts
+        found = self._keys.get(s)
+        if found is None:
+            history = self.history
+            untested = [f for f in s.facts if f.name == EXECUTED and f.args[0] not in history]
+            found = self._keys[s] = s.facts.difference(untested) if untested else s.facts
+        return found
 
     def alike(self, s: State) -> Hashable:
         """What ``s`` is alike other states in (the same shortest plan to the goal): its
@@ -95,9 +123,12 @@ class Expansion:
             return self.key(s)
         if s is self.start and self.circle:
             return (s.facts,)
-        key = self.key(s)
-        assert isinstance(key, frozenset)
-        return frozenset(f for f in key if f.name in self.relevant)
+        found = self._alike.get(s)
+        if found is None:
+            key, relevant = self.key(s), self.relevant
+            assert isinstance(key, frozenset)
+            found = self._alike[s] = frozenset(f for f in key if f.name in relevant)
+        return found
 
     def proposals(self, s: State) -> list[Proposed]:
         """The same proposals as ``space.proposals(s)``, matched incrementally."""
@@ -105,6 +136,40 @@ class Expansion:
         if found is None:
             found = self._proposed[s] = self.space.collect(
                 zip(self._rules, self._rule_matches(s), strict=True))
+        return found
+
+    def _predict(self, s: State, op: Op) -> State | None:
+        """``space.predict(s, op)``; what the op changes is taken from the state ``s`` came
+        from when no model of the op tests what changed between them."""
+        if clause_model(op) is not None:
+            return self.space.predict(s, op)
+        own = self._changes.setdefault(s, {})
+        if op not in own:
+            own[op] = self._change(s, op)
+        change = own[op]
+        return None if change is None else s.changed(add=change[0], delete=change[1])
+
+    def _change(self, s: State, op: Op) -> Change:
+        parent = self._origin.get(s)
+        before = self._changes.get(parent, {}) if parent is not None else {}
+        if op in before:
+            assert parent is not None
+            names, pairs = self._changes_from(parent, s)
+            if _untouched(self._models_of(op.task), names, pairs):
+                return before[op]
+        return self.space.change(s, op)
+
+    def _models_of(self, task: str) -> Dependencies:
+        if task not in self._model_deps:
+            self._model_deps[task] = _union([
+                _dependencies(c) for m in self.space.models(task)
+                for c in (m.condition, *(e.when for e in m.effects if e.when is not None))])
+        return self._model_deps[task]
+
+    def _changes_from(self, parent: State, s: State) -> tuple[set[str], set[tuple[str, str]]]:
+        found = self._changed.get(s)
+        if found is None:
+            found = self._changed[s] = _changed(parent, s)
         return found
 
     def _skipped(self, s: State, op: Op) -> bool:
@@ -117,7 +182,7 @@ class Expansion:
             found = [list(r.matches(s)) for r in self._rules]
         else:
             assert parent is not None
-            names, pairs = _changed(parent, s)
+            names, pairs = self._changes_from(parent, s)
             found = [old if _untouched(deps, names, pairs) else list(rule.matches(s))
                      for rule, deps, old in zip(self._rules, self._depends, before,
                                                 strict=True)]
@@ -163,6 +228,17 @@ def _dependencies(condition: Condition) -> Dependencies:
             pairs.add((p.name, p.args[0]))
         else:
             names.add(p.name)
+    return frozenset(names), frozenset(pairs)
+
+
+def _union(every: list[Dependencies]) -> Dependencies:
+    names: set[str] = set()
+    pairs: set[tuple[str, str]] = set()
+    for deps in every:
+        if deps is None:
+            return None
+        names |= deps[0]
+        pairs |= deps[1]
     return frozenset(names), frozenset(pairs)
 
 

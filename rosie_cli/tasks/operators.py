@@ -11,7 +11,15 @@ from functools import cached_property
 from rosie_cli.memory.facts import SELF, Fact, State
 from rosie_cli.memory.matcher import match
 from rosie_cli.memory.procedural import Rule, RuleKind, RuleStore
-from rosie_cli.memory.schema import Application, Op, Why, applied, apply_effects, why_of
+from rosie_cli.memory.schema import (
+    Application,
+    Op,
+    Why,
+    applied,
+    apply_effects,
+    changes,
+    why_of,
+)
 from rosie_cli.memory.vocabulary import BLOCKS, PART_OF, SpatialRelation, is_context
 from rosie_cli.tasks.ends import clause_model, plain, until_fact
 from rosie_cli.tasks.innate.base import executed_fact
@@ -136,9 +144,19 @@ class OperatorSpace:
         clause = clause_model(op)
         for rule in _models_for(self.rules, op.task):
             for bindings in rule.matches(state, plain(op)):
-                after = applied(state, rule.effects, bindings)
-                return _done(after, op, clause)
+                if clause is None:
+                    return applied(state, rule.effects, bindings, (executed_fact(op),))
+                return _done(applied(state, rule.effects, bindings), op, clause)
         return _done(state, op, clause) if clause is not None else None
+
+    def change(self, state: State, op: Op) -> tuple[frozenset[Fact], frozenset[Fact]] | None:
+        """For an op without an end clause: what :meth:`predict` adds and deletes
+        (``state.changed(*change)`` is its prediction), or None if no model applies."""
+        assert clause_model(op) is None
+        for rule in _models_for(self.rules, op.task):
+            for bindings in rule.matches(state, plain(op)):
+                return changes(state, rule.effects, bindings, (executed_fact(op),))
+        return None
 
     def effects(self, state: State, op: Op) -> Effects | None:
         """For export: what the model :meth:`model` uses does in ``state``, every fact it

@@ -30,9 +30,12 @@ def _searched(script: str) -> tuple[Searched, ...]:
 
 
 def _expansion(problem: Problem) -> Expansion:
+    """A fresh expansion like the search's (the rules have been learned from since: what it
+    matched then is not what they match now)."""
     owner = getattr(problem.successors, "__self__", None)
     assert isinstance(owner, Expansion)
-    return owner
+    return Expansion(owner.space, owner.start, owner.failed, owner.circle, owner.history,
+                     owner.relevant)
 
 
 def _replayed(problem: Problem, plan: tuple[Op, ...]) -> State:
@@ -79,13 +82,17 @@ def test_astar_finds_valid_shortest_plans(script: str) -> None:
 @pytest.mark.parametrize("script", SCRIPTS[:2])
 def test_incremental_proposals_and_predictions_are_the_spaces(script: str) -> None:
     for found in _searched(script):
-        problem = found.problem
-        expansion = _expansion(problem)
+        expansion = _expansion(found.problem)
+        problem = replace(found.problem, successors=expansion.successors)
         space = expansion.space
         state = problem.start
         for op in found.result.plan:
             assert [p.op for p in expansion.proposals(state)] == \
                 [p.op for p in space.proposals(state)]
+            ops = [op for op, _ in problem.successors(state)]
+            assert expansion.prefer(state, ops) == {
+                p.op for p, _ in space.preferred(state, [p for p in space.proposals(state)
+                                                         if p.op in ops])}
             steps = {s.op: s for s in expansion.steps(state)}
             for child_op, child in problem.successors(state):
                 modelled = space.model(state, child_op)
