@@ -106,27 +106,32 @@ class Expansion:
         return out
 
     def key(self, s: State) -> Hashable:
-        """What ``s`` is known by: its facts without the history no condition tests."""
-        if self.history is None:
-            return s.facts
+        """What ``s`` is known by: its facts without the history no condition tests. When an
+        op is barred at the start, the start (and a state of the same facts, which shares its
+        successors) is like no other state: the others' successors differ."""
         found = self._keys.get(s)
         if found is None:
-            history = self.history
-            untested = [f for f in s.facts if f.name == EXECUTED and f.args[0] not in history]
-            found = self._keys[s] = s.facts.difference(untested) if untested else s.facts
+            found = self._keys[s] = self._key(s)
         return found
+
+    def _key(self, s: State) -> Hashable:
+        if self.circle and s.facts == self.start.facts:
+            return (s.facts,)
+        if self.history is None:
+            return s.facts
+        history = self.history
+        untested = [f for f in s.facts if f.name == EXECUTED and f.args[0] not in history]
+        return s.facts.difference(untested) if untested else s.facts
 
     def alike(self, s: State) -> Hashable:
         """What ``s`` is alike other states in (the same shortest plan to the goal): its
         relevant facts; the start is alike no other when an op is barred there."""
-        if self.relevant is None:
-            return self.key(s)
-        if s is self.start and self.circle:
-            return (s.facts,)
+        key = self.key(s)
+        if self.relevant is None or not isinstance(key, frozenset):
+            return key
         found = self._alike.get(s)
         if found is None:
-            key, relevant = self.key(s), self.relevant
-            assert isinstance(key, frozenset)
+            relevant = self.relevant
             found = self._alike[s] = frozenset(f for f in key if f.name in relevant)
         return found
 

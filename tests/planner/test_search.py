@@ -13,10 +13,13 @@ import pytest
 
 from rosie_cli.faces.scale_planner import ROOT, Searched, capture, compare, searched_in, world_of
 from rosie_cli.faces.script import ScriptRunner, read_script
-from rosie_cli.memory.facts import State
+from rosie_cli.memory.facts import Fact, State
+from rosie_cli.memory.matcher import Condition
+from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Op
 from rosie_cli.session import Session, SessionConfig
-from rosie_cli.tasks.expansion import Expansion
+from rosie_cli.tasks.expansion import Expansion, history_tested
+from rosie_cli.tasks.innate.base import EXECUTED
 from rosie_cli.tasks.planner import SEARCHES, Limits, Outcome, Problem
 from rosie_cli.tasks.runtime import AgentConfig
 
@@ -130,3 +133,27 @@ def test_astar_is_chosen_by_configuration() -> None:
         session.close()
     assert caught and not other
     assert all(c.result.outcome is Outcome.FOUND for c in caught)
+
+
+def test_a_changed_state_is_indexed_from_its_parent_when_asked() -> None:
+    parent = State([Fact("on", ("a", "b")), Fact("on", ("c", "b")), Fact("clear", ("a",))])
+    parent.indexed()
+    child = parent.changed(add=[Fact("on", ("d", "b"))], delete=[Fact("on", ("a", "b"))])
+    grandchild = child.changed(add=[Fact("clear", ("d",))])
+    assert child.is_indexed() and grandchild.is_indexed()
+    assert grandchild.named("on") == (Fact("on", ("c", "b")), Fact("on", ("d", "b")))
+    assert grandchild.named_first("clear", "d") == (Fact("clear", ("d",)),)
+    fresh = State(grandchild.facts)
+    assert {n: set(fresh.named(n)) for n in fresh.names()} == \
+        {n: set(grandchild.named(n)) for n in grandchild.names()}
+
+
+def test_history_is_kept_where_a_condition_tests_it() -> None:
+    def rule(*negated: Fact) -> Rule:
+        return Rule(RuleKind.SUBTASK_PROPOSAL, "r", Condition((Fact("a", ("?x",)),),
+                                                              (negated,)), op=Op("t1"))
+
+    assert history_tested([rule(Fact("b", ("?x",)))], ()) == frozenset()
+    assert history_tested([rule(Fact(EXECUTED, ("t1", "?x")))], ()) == {"t1"}
+    assert history_tested([], (Fact(EXECUTED, ("t2",)),)) == {"t2"}
+    assert history_tested([rule(Fact(EXECUTED, ("?t", "?x")))], ()) is None
