@@ -18,7 +18,7 @@ from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.vocabulary import IMAGINED, OUTCOMES, is_context
 from rosie_cli.tasks.ends import clause_entities
-from rosie_cli.tasks.expansion import Expansion, context_rules, history_tested
+from rosie_cli.tasks.expansion import Expansion, context_rules, history_tested, tasks_of
 from rosie_cli.tasks.goaltest import description_words, goal_entities, goal_holds, goal_test
 from rosie_cli.tasks.innate import BY_HANDLE
 from rosie_cli.tasks.innate.base import EXECUTED, Family, executed_fact
@@ -159,7 +159,7 @@ class Decider:
         goal = (*segment.desired, *(test.pattern.positive if test.pattern else ()))
         history = history_tested(context_rules(space), goal)
         expansion = Expansion(space, start, failed, circle, history,
-                              relevant_names(space, goal, history))
+                              relevant_names(space, goal, tasks_of(history)))
         holds = test.progress(start)
         depth, deleting = self.rt.config.limits.max_depth, segment.mode is GoalMode.AVOID
         if not could_reach(space, start, holds, depth, deleting=deleting):

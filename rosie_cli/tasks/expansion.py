@@ -9,10 +9,10 @@ changed) and what policies prefer. A step's next state is the model's prediction
 dependency records (:meth:`OperatorSpace.predict`, :meth:`OperatorSpace.change`); the records
 are built for the plan found, when it is explained (:meth:`OperatorSpace.model`).
 
-States are known by the facts that matter: a history fact (``^executed``) of a task that no
-proposal, policy, model or the goal tests is left out of a state's key, so two orders of the
-same steps are one state; when some pattern tests the history of a task it does not name, the
-whole history is kept.
+States are known by the facts that matter: a history fact (``^executed``) that no pattern of a
+proposal, policy, model or the goal could match is left out of a state's key, so two orders of
+the same steps are one state; when some pattern tests the history of a task it does not name,
+the whole history is kept.
 """
 
 from __future__ import annotations
@@ -44,8 +44,8 @@ class Expansion:
     start: State
     failed: set[Op]
     circle: set[Op]
-    #: tasks whose history facts are tested (None: every task's)
-    history: frozenset[str] | None = frozenset()
+    #: the history patterns some condition or the goal tests (None: every history fact counts)
+    history: tuple[Fact, ...] | None = ()
     #: the predicates that can matter to reaching the goal (None: all)
     relevant: frozenset[str] | None = None
     _matches: dict[State, list[list[dict[str, str]]]] = field(default_factory=dict)
@@ -120,7 +120,8 @@ class Expansion:
         if self.history is None:
             return s.facts
         history = self.history
-        untested = [f for f in s.facts if f.name == EXECUTED and f.args[0] not in history]
+        untested = [f for f in s.facts
+                    if f.name == EXECUTED and not any(_fits(p, f) for p in history)]
         return s.facts.difference(untested) if untested else s.facts
 
     def alike(self, s: State) -> Hashable:
@@ -195,17 +196,27 @@ class Expansion:
         return found
 
 
-def history_tested(rules: Iterable[Rule], goal: Iterable[Fact]) -> frozenset[str] | None:
-    """The tasks whose history facts some rule or goal fact tests (None: a pattern tests the
-    history of any task, or a fact of any name)."""
-    out: set[str] = set()
-    patterns = [*goal, *(p for r in rules for p in _patterns(r))]
-    for p in patterns:
+def history_tested(rules: Iterable[Rule], goal: Iterable[Fact]) -> tuple[Fact, ...] | None:
+    """The history patterns some rule or goal fact tests, each once, in order (None: one tests
+    the history of any task, or a fact of any name)."""
+    out: dict[Fact, None] = {}
+    for p in (*goal, *(p for r in rules for p in _patterns(r))):
         if is_var(p.name) or (p.name == EXECUTED and (not p.args or is_var(p.args[0]))):
             return None
         if p.name == EXECUTED:
-            out.add(p.args[0])
-    return frozenset(out)
+            out[p] = None
+    return tuple(out)
+
+
+def tasks_of(history: tuple[Fact, ...] | None) -> frozenset[str] | None:
+    """The tasks whose history the patterns test (None: every task's)."""
+    return None if history is None else frozenset(p.args[0] for p in history)
+
+
+def _fits(pattern: Fact, fact: Fact) -> bool:
+    """Whether ``pattern`` could match ``fact`` (its constants are the fact's)."""
+    return len(pattern.args) == len(fact.args) and all(
+        is_var(p) or p == a for p, a in zip(pattern.args, fact.args, strict=True))
 
 
 def context_rules(space: OperatorSpace) -> list[Rule]:

@@ -15,11 +15,12 @@ from rosie_cli.faces.scale_planner import ROOT, Searched, capture, compare, sear
 from rosie_cli.faces.script import ScriptRunner, read_script
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.matcher import Condition
-from rosie_cli.memory.procedural import Rule, RuleKind
+from rosie_cli.memory.procedural import Rule, RuleKind, RuleStore
 from rosie_cli.memory.schema import Op
 from rosie_cli.session import Session, SessionConfig
 from rosie_cli.tasks.expansion import Expansion, history_tested
 from rosie_cli.tasks.innate.base import EXECUTED
+from rosie_cli.tasks.operators import OperatorSpace
 from rosie_cli.tasks.planner import SEARCHES, Limits, Outcome, Problem
 from rosie_cli.tasks.runtime import AgentConfig
 
@@ -153,7 +154,15 @@ def test_history_is_kept_where_a_condition_tests_it() -> None:
         return Rule(RuleKind.SUBTASK_PROPOSAL, "r", Condition((Fact("a", ("?x",)),),
                                                               (negated,)), op=Op("t1"))
 
-    assert history_tested([rule(Fact("b", ("?x",)))], ()) == frozenset()
-    assert history_tested([rule(Fact(EXECUTED, ("t1", "?x")))], ()) == {"t1"}
-    assert history_tested([], (Fact(EXECUTED, ("t2",)),)) == {"t2"}
+    assert history_tested([rule(Fact("b", ("?x",)))], ()) == ()
+    tested = Fact(EXECUTED, ("t1", "arg1", "", "?x"))
+    assert history_tested([rule(tested)], ()) == (tested,)
+    assert history_tested([], (Fact(EXECUTED, ("t2",)),)) == (Fact(EXECUTED, ("t2",)),)
     assert history_tested([rule(Fact(EXECUTED, ("?t", "?x")))], ()) is None
+    space = OperatorSpace(RuleStore(), "t0", None)
+    start = State([Fact("a", ("e1",))])
+    expansion = Expansion(space, start, set(), set(), (tested,))
+    kept = start.changed(add=[Fact(EXECUTED, ("t1", "arg1", "", "e1"))])
+    other = start.changed(add=[Fact(EXECUTED, ("t1", "arg1", "", "e1", "arg2", "on", "e2")),
+                               Fact(EXECUTED, ("t3", "arg1", "", "e1"))])
+    assert expansion.key(kept) != expansion.key(start) == expansion.key(other)
