@@ -20,9 +20,12 @@ from rosie_cli.tasks.runtime import AgentConfig
 from rosie_cli.tasks.tcn import NodeKind
 from tests.faces.conftest import Recorder
 
-#: a goal whose search, with no budget to end it, takes far longer than the test waits
+#: a goal whose search, with no budget to end it, takes far longer than the test waits (tens
+#: of seconds; three things into the fridge and the fridge closed is now found in a tenth of
+#: a second, 99 states)
 LONG_GOAL = ("The goal is that the soda is in the fridge and the ketchup is in the fridge and "
-             "the apple is in the fridge and the fridge is closed.")
+             "the apple is in the fridge and the mug is in the cupboard and the fork is in the "
+             "drawer.")
 
 
 def ctrl_c_during(state: ReplState, line: str, after_s: float) -> float:
