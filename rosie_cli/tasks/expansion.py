@@ -1,0 +1,270 @@
+"""What a search expands: the successors of a state, the ops a policy prefers there, the same
+successors with what each matched (for export), and the key a state is known by.
+
+A state's proposals are matched once, and a state made by a step from another is matched
+again only by the rules a fact the step changed can concern (by name, or by name and first
+argument where a rule's pattern names its first argument): the others match as they did in the
+state it came from. So with what an op's models change (when no model of it tests what the step
+changed) and what policies prefer. A step's next state is the model's prediction without
+dependency records (:meth:`OperatorSpace.predict`, :meth:`OperatorSpace.change`); the records
+are built for the plan found, when it is explained (:meth:`OperatorSpace.model`).
+
+States are known by the facts that matter: a history fact (``^executed``) that no pattern of a
+proposal, policy, model or the goal could match is left out of a state's key, so two orders of
+the same steps are one state; when some pattern tests the history of a task it does not name,
+the whole history is kept.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Hashable, Iterable
+from dataclasses import dataclass, field
+
+from rosie_cli.memory.facts import Fact, State, is_var
+from rosie_cli.memory.matcher import Condition
+from rosie_cli.memory.procedural import Rule, RuleKind
+from rosie_cli.memory.schema import Op
+from rosie_cli.tasks.ends import clause_model
+from rosie_cli.tasks.innate.base import EXECUTED
+from rosie_cli.tasks.operators import OperatorSpace, Proposed
+from rosie_cli.tasks.planner import Step
+
+#: A rule's dependencies: predicate names, and (name, first argument) pairs; None: any change.
+Dependencies = tuple[frozenset[str], frozenset[tuple[str, str]]] | None
+#: What a step adds and deletes (None: no model applies)
+Change = tuple[frozenset[Fact], frozenset[Fact]] | None
+
+
+@dataclass
+class Expansion:
+    """The expansion of one search from ``start``: not the ops that failed too often, nor at
+    the start one that would go round in a circle."""
+
+    space: OperatorSpace
+    start: State
+    failed: set[Op]
+    circle: set[Op]
+    #: the history patterns some condition or the goal tests (None: every history fact counts)
+    history: tuple[Fact, ...] | None = ()
+    #: the predicates that can matter to reaching the goal (None: all)
+    relevant: frozenset[str] | None = None
+    _matches: dict[State, list[list[dict[str, str]]]] = field(default_factory=dict)
+    _proposed: dict[State, list[Proposed]] = field(default_factory=dict)
+    _origin: dict[State, State] = field(default_factory=dict)
+    _keys: dict[State, Hashable] = field(default_factory=dict)
+    _changes: dict[State, dict[Op, Change]] = field(default_factory=dict)
+    _changed: dict[State, tuple[set[str], set[tuple[str, str]]]] = field(default_factory=dict)
+    _model_deps: dict[str, Dependencies] = field(default_factory=dict)
+    _preferred: dict[State, dict[Op, bool]] = field(default_factory=dict)
+    _alike: dict[State, Hashable] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        self._rules = self.space.proposal_rules()
+        self._depends = [_dependencies(r.condition) for r in self._rules]
+        space = self.space
+        policies = space.rules.get(RuleKind.POLICY, space.task, space.goal) if space.goal else []
+        self._policy_deps = _union([_dependencies(r.condition) for r in policies])
+
+    def successors(self, s: State) -> list[tuple[Op, State]]:
+        out = []
+        for p in self.proposals(s):
+            if self._skipped(s, p.op):
+                continue
+            child = self._predict(s, p.op)
+            if child is not None:
+                out.append((p.op, child))
+                self._origin.setdefault(child, s)
+        return out
+
+    def prefer(self, s: State, ops: list[Op]) -> set[Op]:
+        """The ops some policy prefers in ``s`` (as in the state it came from, for an op
+        proposed there too, when no policy tests what changed between them)."""
+        wanted = set(ops)
+        parent = self._origin.get(s)
+        before = self._preferred.get(parent, {}) if parent is not None else {}
+        kept = parent is not None and bool(before) and _untouched(
+            self._policy_deps, *self._changes_from(parent, s))
+        own = self._preferred[s] = {}
+        for p in self.proposals(s):
+            if p.op in wanted:
+                own[p.op] = before[p.op] if kept and p.op in before else \
+                    bool(self.space.preferred(s, [p]))
+        return {op for op, yes in own.items() if yes}
+
+    def steps(self, s: State) -> list[Step]:
+        """The successors with what each matched, their dependency records (for export)."""
+        out = []
+        for p in self.space.proposals(s):
+            if self._skipped(s, p.op):
+                continue
+            modelled, effects = self.space.model(s, p.op), self.space.effects(s, p.op)
+            if modelled is None or effects is None:
+                continue
+            why = p.why + modelled.why
+            out.append(Step(p.op, modelled.application.state, why.present,
+                            why.absent + effects.conditions, effects.add, effects.delete))
+        return out
+
+    def key(self, s: State) -> Hashable:
+        """What ``s`` is known by: its facts without the history no condition tests. When an
+        op is barred at the start, the start (and a state of the same facts, which shares its
+        successors) is like no other state: the others' successors differ."""
+        found = self._keys.get(s)
+        if found is None:
+            found = self._keys[s] = self._key(s)
+        return found
+
+    def _key(self, s: State) -> Hashable:
+        if self.circle and s.facts == self.start.facts:
+            return (s.facts,)
+        if self.history is None:
+            return s.facts
+        history = self.history
+        untested = [f for f in s.facts
+                    if f.name == EXECUTED and not any(_fits(p, f) for p in history)]
+        return s.facts.difference(untested) if untested else s.facts
+
+    def alike(self, s: State) -> Hashable:
+        """What ``s`` is alike other states in (the same shortest plan to the goal): its
+        relevant facts; the start is alike no other when an op is barred there."""
+        key = self.key(s)
+        if self.relevant is None or not isinstance(key, frozenset):
+            return key
+        found = self._alike.get(s)
+        if found is None:
+            relevant = self.relevant
+            found = self._alike[s] = frozenset(f for f in key if f.name in relevant)
+        return found
+
+    def proposals(self, s: State) -> list[Proposed]:
+        """The same proposals as ``space.proposals(s)``, matched incrementally."""
+        found = self._proposed.get(s)
+        if found is None:
+            found = self._proposed[s] = self.space.collect(
+                zip(self._rules, self._rule_matches(s), strict=True))
+        return found
+
+    def _predict(self, s: State, op: Op) -> State | None:
+        """``space.predict(s, op)``; what the op changes is taken from the state ``s`` came
+        from when no model of the op tests what changed between them."""
+        if clause_model(op) is not None:
+            return self.space.predict(s, op)
+        own = self._changes.setdefault(s, {})
+        if op not in own:
+            own[op] = self._change(s, op)
+        change = own[op]
+        return None if change is None else s.changed(add=change[0], delete=change[1])
+
+    def _change(self, s: State, op: Op) -> Change:
+        parent = self._origin.get(s)
+        before = self._changes.get(parent, {}) if parent is not None else {}
+        if op in before:
+            assert parent is not None
+            names, pairs = self._changes_from(parent, s)
+            if _untouched(self._models_of(op.task), names, pairs):
+                return before[op]
+        return self.space.change(s, op)
+
+    def _models_of(self, task: str) -> Dependencies:
+        if task not in self._model_deps:
+            self._model_deps[task] = _union([
+                _dependencies(c) for m in self.space.models(task)
+                for c in (m.condition, *(e.when for e in m.effects if e.when is not None))])
+        return self._model_deps[task]
+
+    def _changes_from(self, parent: State, s: State) -> tuple[set[str], set[tuple[str, str]]]:
+        found = self._changed.get(s)
+        if found is None:
+            found = self._changed[s] = _changed(parent, s)
+        return found
+
+    def _skipped(self, s: State, op: Op) -> bool:
+        return op in self.failed or (s is self.start and op in self.circle)
+
+    def _rule_matches(self, s: State) -> list[list[dict[str, str]]]:
+        parent = self._origin.get(s)
+        before = self._matches.get(parent) if parent is not None else None
+        if before is None:
+            found = [list(r.matches(s)) for r in self._rules]
+        else:
+            assert parent is not None
+            names, pairs = self._changes_from(parent, s)
+            found = [old if _untouched(deps, names, pairs) else list(rule.matches(s))
+                     for rule, deps, old in zip(self._rules, self._depends, before,
+                                                strict=True)]
+        self._matches[s] = found
+        return found
+
+
+def history_tested(rules: Iterable[Rule], goal: Iterable[Fact]) -> tuple[Fact, ...] | None:
+    """The history patterns some rule or goal fact tests, each once, in order (None: one tests
+    the history of any task, or a fact of any name)."""
+    out: dict[Fact, None] = {}
+    for p in (*goal, *(p for r in rules for p in _patterns(r))):
+        if is_var(p.name) or (p.name == EXECUTED and (not p.args or is_var(p.args[0]))):
+            return None
+        if p.name == EXECUTED:
+            out[p] = None
+    return tuple(out)
+
+
+def tasks_of(history: tuple[Fact, ...] | None) -> frozenset[str] | None:
+    """The tasks whose history the patterns test (None: every task's)."""
+    return None if history is None else frozenset(p.args[0] for p in history)
+
+
+def _fits(pattern: Fact, fact: Fact) -> bool:
+    """Whether ``pattern`` could match ``fact`` (its constants are the fact's)."""
+    return len(pattern.args) == len(fact.args) and all(
+        is_var(p) or p == a for p, a in zip(pattern.args, fact.args, strict=True))
+
+
+def context_rules(space: OperatorSpace) -> list[Rule]:
+    """Every rule a search in ``space`` tests states with: proposals, policies, models."""
+    rules = space.rules
+    policies = rules.get(RuleKind.POLICY, space.task, space.goal) if space.goal else []
+    return [*space.proposal_rules(), *policies, *rules.of_kind(RuleKind.ACTION_MODEL)]
+
+
+def _patterns(rule: Rule) -> Iterable[Fact]:
+    conditions = [rule.condition, *(e.when for e in rule.effects if e.when is not None)]
+    for c in conditions:
+        yield from c.positive
+        for conj in c.negated:
+            yield from conj
+
+
+def _dependencies(condition: Condition) -> Dependencies:
+    names: set[str] = set()
+    pairs: set[tuple[str, str]] = set()
+    for p in (*condition.positive, *(f for conj in condition.negated for f in conj)):
+        if is_var(p.name):
+            return None
+        if p.args and not is_var(p.args[0]):
+            pairs.add((p.name, p.args[0]))
+        else:
+            names.add(p.name)
+    return frozenset(names), frozenset(pairs)
+
+
+def _union(every: list[Dependencies]) -> Dependencies:
+    names: set[str] = set()
+    pairs: set[tuple[str, str]] = set()
+    for deps in every:
+        if deps is None:
+            return None
+        names |= deps[0]
+        pairs |= deps[1]
+    return frozenset(names), frozenset(pairs)
+
+
+def _changed(parent: State, child: State) -> tuple[set[str], set[tuple[str, str]]]:
+    diff = parent.facts ^ child.facts
+    return {f.name for f in diff}, {(f.name, f.args[0]) for f in diff if f.args}
+
+
+def _untouched(deps: Dependencies, names: set[str], pairs: set[tuple[str, str]]) -> bool:
+    if deps is None:
+        return False
+    own_names, own_pairs = deps
+    return own_names.isdisjoint(names) and own_pairs.isdisjoint(pairs)
