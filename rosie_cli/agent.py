@@ -17,7 +17,7 @@ from rosie_cli.grammar.lexicon import Lexicon, WordClass
 from rosie_cli.interaction import templates
 from rosie_cli.interaction.corrections import remember_turn
 from rosie_cli.interaction.discourse import DiscourseStack, Purpose, Satisfaction, Segment
-from rosie_cli.interaction.goal_words import GraphWords, untaught_otherwise
+from rosie_cli.interaction.goal_words import next_goal_question
 from rosie_cli.interaction.interpret import Interpreter
 from rosie_cli.interaction.interrupts import Aside
 from rosie_cli.interaction.reference import Dialogue, Resolver
@@ -291,16 +291,8 @@ class Agent:
     def _next_goal_question(self, segment: TaskSegment) -> str:
         """What comes next; at an if with no else where nothing taught holds, what to do
         otherwise (naming what it was taught for)."""
-        tcn = self.tcns.get(segment.task)
-        if tcn is not None and not tcn.innate and not segment.blocks:  # not inside a block
-            things = {slot: self.words.the(h) for slot, h in tcn.bind(segment.op).items()
-                      if h in self.memory}
-            kinds = frozenset(self.lexicon.classes[WordClass.NOUN].values())
-            graph = GraphWords(tcn, things, templates.task_word, kinds)
-            taught = untaught_otherwise(graph, segment.goal)
-            if taught:
-                return templates.otherwise_question(segment.task, taught)
-        return templates.next_goal_question(segment.task)
+        kinds = frozenset(self.lexicon.classes[WordClass.NOUN].values())
+        return next_goal_question(self.tcns.get(segment.task), segment, self.words, kinds)
 
     def _next_subtask_question(self, segment: TaskSegment) -> str:
         """What to do next; after a failure, why it cannot go on and that it can stop."""

@@ -13,11 +13,15 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from typing import Any
 
+from rosie_cli.interaction.templates import next_goal_question as next_goal_question_text
+from rosie_cli.interaction.templates import otherwise_question, task_word
+from rosie_cli.interaction.trouble import Words
 from rosie_cli.memory.facts import Fact, is_var, parse_fact
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.semantic import NAME_KEY
 from rosie_cli.tasks import loops
 from rosie_cli.tasks.branches import decision_of, join_at
+from rosie_cli.tasks.stack import TaskSegment
 from rosie_cli.tasks.tcn import (
     ANY,
     NEGATED,
@@ -252,6 +256,20 @@ class GraphWords:
         args = [Arg(role, slots[(role, "value")], slots.get((role, "relation"), ""))
                 for role in sorted({r for r, _ in slots}) if (role, "value") in slots]
         return "To " + self.step(Op(self.tcn.handle, tuple(args)))
+
+
+def next_goal_question(tcn: TaskConceptNetwork | None, segment: TaskSegment, words: Words,
+                       kinds: frozenset[str]) -> str:
+    """What the agent asks for next: at a decision point of a taught task where every branch
+    has a condition and none holds (an if with no else; not inside a block being taught),
+    what to do otherwise, naming what it was taught for; else the next goal or subtask."""
+    if tcn is not None and not tcn.innate and not segment.blocks:
+        things = {slot: words.the(h) for slot, h in tcn.bind(segment.op).items()
+                  if h in words.describer.memory}
+        taught = untaught_otherwise(GraphWords(tcn, things, task_word, kinds), segment.goal)
+        if taught:
+            return otherwise_question(segment.task, taught)
+    return next_goal_question_text(segment.task)
 
 
 def untaught_otherwise(words: GraphWords, node: str) -> list[str]:

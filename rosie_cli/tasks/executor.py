@@ -10,15 +10,14 @@ and an instruction has a bounded number of decisions, so no task runs forever.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
-from enum import StrEnum
 
 from rosie_cli.events import AgentSaid, Note, TaskEnded, TaskStarted
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Arg, Op
-from rosie_cli.memory.vocabulary import BLOCKS, EVENT
+from rosie_cli.memory.vocabulary import BLOCKS
 from rosie_cli.tasks import ends
 from rosie_cli.tasks.begin import begin_of, not_yet, repetitions
+from rosie_cli.tasks.clause_cycle import Clauses
 from rosie_cli.tasks.decide import Choice, Decider, How
 from rosie_cli.tasks.decisions import DecisionLog
 from rosie_cli.tasks.goals import GoalGraph
@@ -33,11 +32,12 @@ from rosie_cli.tasks.learning import Episode
 from rosie_cli.tasks.loops import loop_limit
 from rosie_cli.tasks.mind import Outcome
 from rosie_cli.tasks.opportunism import opportunity
+from rosie_cli.tasks.pause import Pause, PauseKind
 from rosie_cli.tasks.procedures import Procedures
 from rosie_cli.tasks.retrospect import Retrospection
 from rosie_cli.tasks.runtime import Runtime
 from rosie_cli.tasks.sources import believe_source
-from rosie_cli.tasks.stack import BEGIN_WHEN_TASK, Problem, TaskSegment, TaskStack
+from rosie_cli.tasks.stack import Problem, TaskSegment, TaskStack
 from rosie_cli.tasks.tcn import START, TERMINAL
 from rosie_cli.world.types import Failure
 
@@ -45,32 +45,7 @@ from rosie_cli.world.types import Failure
 MOVED = frozenset({"go-to-location1", "go-to-waypoint1"})
 
 
-class PauseKind(StrEnum):
-    IDLE = "idle"
-    ASK_NEXT_GOAL = "ask-next-goal"
-    ASK_NEXT_SUBTASK = "ask-next-subtask"
-    ASK_FIND_HELP = "ask-find-help"
-    #: the ask task asked someone a question and waits for the answer
-    AWAIT_ANSWER = "await-answer"
-    #: the goal is one to keep and holds: the agent waits for the world or the instructor
-    KEEPING = "keeping"
-    #: a to-do list being taught has all its tasks done so far: the next one, or its end
-    ASK_LIST_ITEM = "ask-list-item"
-    #: the task begins when something is seen to hold, and it does not yet
-    WAIT_TO_BEGIN = "wait-to-begin"
-    STOPPED = "stopped"
-    GAVE_UP = "gave-up"
-
-
-@dataclass(frozen=True)
-class Pause:
-    kind: PauseKind
-    segment: TaskSegment | None = None
-    #: what the question is about (the entity to find); why the agent gave up
-    about: str | None = None
-
-
-class Executor:
+class Executor(Clauses):
     def __init__(self, runtime: Runtime, interrupted: Callable[[], bool]) -> None:
         self.rt = runtime
         self.stack = TaskStack()
@@ -191,17 +166,6 @@ class Executor:
             return Pause(PauseKind.ASK_FIND_HELP, segment, choice.op.args[0].value)
         return self.perform(segment, choice)
 
-    def _end_clause_reached(self) -> bool:
-        """Finish (successfully) the outermost task whose end clause holds (until, or for how
-        long), and all inside it."""
-        for segment in self.stack:
-            if self._ended(segment):
-                while self.stack.top is not segment:
-                    self.finish(self.stack.top)  # type: ignore[arg-type]
-                self.finish(segment)
-                return True
-        return False
-
     def opportunity(self) -> bool:
         """Start an opportunistic task whose conditions hold now (ch. 9.4.4), once for each
         situation: it interrupts the current task, which resumes after it; it is no step of
@@ -213,43 +177,6 @@ class Executor:
         self.seized.add(situation)
         self.start(op).modifier = True
         return True
-
-    def _begin(self, segment: TaskSegment) -> Pause | None:
-        """The task's start clause first: a wait of so long (a primitive), or, until the
-        condition is seen to hold, looking at what it names and waiting for the world (the
-        experimenter's change, or the instructor) like a goal that is kept."""
-        op = segment.begin
-        assert op is not None
-        if op.task != BEGIN_WHEN_TASK:
-            segment.begin = None
-            self._act(op)
-            self.rt.body.perceive()
-            return None
-        clause = op.args[0]
-        if ends.holds(op, self.rt.memory.state(), self._unseeable):
-            segment.begin = None
-            return None
-        look = Op("view1", (Arg("arg1", clause.value),))
-        if Fact("visible", (clause.value,)) not in self.rt.memory.state() and \
-                not segment.keeping and clause.value in self.rt.memory and \
-                not self._unseeable(clause.value):  # an event is told of, not seen
-            segment.keeping = True  # looks once per wait, then waits
-            self.start(look).modifier = True
-            return None
-        return Pause(PauseKind.WAIT_TO_BEGIN, segment)
-
-    def ending(self) -> bool:
-        """Whether a task on the stack has reached its end clause (its time is up)."""
-        return any(self._ended(segment) for segment in self.stack)
-
-    def _ended(self, segment: TaskSegment) -> bool:
-        clock = ends.Clock(self.rt.body.now_s, self.rt.body.sensors.seconds_of_day())
-        return ends.holds(segment.op, self.rt.memory.state(), self._unseeable) or \
-            ends.time_is_up(segment.op, segment.started_s, clock)
-
-    def _unseeable(self, handle: str) -> bool:
-        """An event (the meeting): what it is is what the instructor tells."""
-        return self.rt.memory.has(EVENT, handle)
 
     def open_list(self, segment: TaskSegment, node: str, taken: bool = True) -> None:
         """A to-do list begins: its tasks come one by one until its end (``taken``: the task
