@@ -199,3 +199,22 @@ def test_the_agent_choices_are_the_agent_variants() -> None:
     from rosie_cli.tasks.innate.base import AgentVariant
 
     assert AGENTS == tuple(v.value for v in AgentVariant)
+
+
+def test_the_search_choices_are_the_planner_registry() -> None:
+    from rosie_cli.faces.cli import SEARCH_NAMES
+    from rosie_cli.tasks.planner import SEARCHES
+
+    assert sorted(SEARCH_NAMES) == sorted(SEARCHES)
+
+
+def test_rosie_run_with_astar_finds_plans_of_the_same_length(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    """The store transcript's trace with A*: the same tasks done (its plans are shortest)."""
+    script = str(TRANSCRIPTS / "store.script")
+    assert main(["run", "--search", "astar", script]) == 0
+    astar = capsys.readouterr().out
+    assert main(["run", script]) == 0
+    iddfs = capsys.readouterr().out
+    assert astar.count("\n") == iddfs.count("\n")
+    assert astar.count("> put-down1") == iddfs.count("> put-down1") == 2

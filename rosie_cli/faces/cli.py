@@ -80,6 +80,15 @@ def _session_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--perception", choices=("exact", "noisy"), default=None,
                         help="exact: every thing seen as itself; noisy: a tracker with "
                         "segmentation and tracking errors (ch. 5.2); default: the world's")
+    parser.add_argument("--search", choices=SEARCH_NAMES, default="iddfs",
+                        help="how the agent plans when it is stuck: iddfs, iterative "
+                        "deepening (the dissertation's, ch. 6.3.3); astar, A* with a relaxed "
+                        "look-ahead (fewer states on large problems); the same plan lengths")
+
+
+#: the searches of the planner's registry (tasks/planner, SEARCHES), named here so that
+#: parsing the command line imports no planner
+SEARCH_NAMES = ("iddfs", "astar")
 
 
 def _session(ns: argparse.Namespace) -> Session:
@@ -89,7 +98,7 @@ def _session(ns: argparse.Namespace) -> Session:
     from rosie_cli.world.spec import PerceptionModel
 
     config = SessionConfig(ns.world, ns.knowledge, ns.seed,
-                           AgentConfig(variant=AgentVariant(ns.agent)),
+                           AgentConfig(variant=AgentVariant(ns.agent), search=ns.search),
                            PerceptionModel(ns.perception) if ns.perception else None)
     return Session(config)
 
