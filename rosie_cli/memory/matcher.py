@@ -59,20 +59,28 @@ def match_all(patterns: Sequence[Fact], state: State,
 
 def unify(pattern: Fact, ground: Fact, bindings: Bindings) -> dict[str, str] | None:
     """Extend ``bindings`` so that ``pattern`` equals ``ground``, or None."""
-    if len(pattern.args) != len(ground.args):
+    terms, values = pattern.args, ground.args
+    if len(terms) != len(values):
         return None
     out = dict(bindings)
-    for term, value in zip((pattern.name, *pattern.args), (ground.name, *ground.args),
-                           strict=True):
-        if is_var(term):
-            bound = out.get(term)
-            if bound is None:
-                out[term] = value
-            elif bound != value:
-                return None
-        elif term != value:
+    if not _bind(pattern.name, ground.name, out):
+        return None
+    for term, value in zip(terms, values, strict=False):  # lengths checked above
+        if not _bind(term, value, out):
             return None
     return out
+
+
+def _bind(term: str, value: str, out: dict[str, str]) -> bool:
+    """Whether ``term`` can equal ``value`` under ``out`` (binding it there if a new
+    variable)."""
+    if term[:1] != "?":
+        return term == value
+    bound = out.get(term)
+    if bound is None:
+        out[term] = value
+        return True
+    return bound == value
 
 
 def candidates(pattern: Fact, state: State) -> Sequence[Fact]:
@@ -110,12 +118,14 @@ def _join(pending: list[Fact], state: State, bindings: dict[str, str]) -> Iterat
         return
     best: tuple[int, int, Sequence[Fact]] | None = None
     for index, pattern in enumerate(pending):
-        if all(v in bindings for v in _variables_of(pattern)):
-            concrete = pattern.substitute(bindings)
-            if concrete not in state:
+        variables = _variables_of(pattern)
+        if all(v in bindings for v in variables):
+            concrete = pattern.substitute(bindings) if variables else pattern
+            if concrete not in state.facts:
                 return
-            best = (0, index, (concrete,))
-            break
+            # a pattern bound already: no new bindings, one way on
+            yield from _join(pending[:index] + pending[index + 1:], state, bindings)
+            return
         name = bindings.get(pattern.name, pattern.name)
         first = bindings.get(pattern.args[0], pattern.args[0]) if pattern.args else None
         found = _candidates(name, first, len(pattern.args), state)

@@ -8,6 +8,8 @@ state it came from. So with what an op's models change (when no model of it test
 changed) and what policies prefer. A step's next state is the model's prediction without
 dependency records (:meth:`OperatorSpace.predict`, :meth:`OperatorSpace.change`); the records
 are built for the plan found, when it is explained (:meth:`OperatorSpace.model`).
+What an op changes is found by its models ground once by the op (``tasks/grounded.py``: the
+preconditions a subset of the state's facts) wherever the op binds every variable of them.
 
 States are known by the facts that matter: a history fact (``^executed``) that no pattern of a
 proposal, policy, model or the goal could match is left out of a state's key, so two orders of
@@ -25,6 +27,7 @@ from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Op
 from rosie_cli.tasks.ends import clause_model
+from rosie_cli.tasks.grounded import GroundModel, ground_change, ground_models
 from rosie_cli.tasks.innate.base import EXECUTED
 from rosie_cli.tasks.operators import OperatorSpace, Proposed
 from rosie_cli.tasks.planner import Step
@@ -57,6 +60,8 @@ class Expansion:
     _model_deps: dict[str, Dependencies] = field(default_factory=dict)
     _preferred: dict[State, dict[Op, bool]] = field(default_factory=dict)
     _alike: dict[State, Hashable] = field(default_factory=dict)
+    #: each op's models ground by it (None: not exactly, the matcher decides)
+    _grounded: dict[Op, list[GroundModel] | None] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         self._rules = self.space.proposal_rules()
@@ -156,6 +161,11 @@ class Expansion:
         return None if change is None else s.changed(add=change[0], delete=change[1])
 
     def _change(self, s: State, op: Op) -> Change:
+        if op not in self._grounded:
+            self._grounded[op] = ground_models(self.space.models(op.task), op)
+        grounded = self._grounded[op]
+        if grounded is not None:
+            return ground_change(grounded, s)
         parent = self._origin.get(s)
         before = self._changes.get(parent, {}) if parent is not None else {}
         if op in before:

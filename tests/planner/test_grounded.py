@@ -1,0 +1,76 @@
+"""Action models ground once per op (``tasks/grounded.py``) predict what the matcher does:
+on the problems the agent searches in golden transcripts, every state within a few steps of
+the start has the same successors, in the same order, as the operator space's own proposals
+and predictions give; and so have states made of random parts of those states."""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from rosie_cli.faces.scale_planner import ROOT, Searched, searched_in
+from rosie_cli.memory.facts import State
+from rosie_cli.memory.schema import Op
+from rosie_cli.tasks.ends import clause_model
+from rosie_cli.tasks.expansion import Expansion
+from rosie_cli.tasks.grounded import ground_change, ground_models
+
+SCRIPTS = ("store.script", "office/deliver.script", "modifiers-kitchen/clear-plates.script")
+_CAUGHT: dict[str, list[Searched]] = {}
+
+
+def _caught(script: str) -> list[Searched]:
+    if script not in _CAUGHT:
+        _CAUGHT[script] = searched_in(ROOT / script)
+    return _CAUGHT[script]
+
+
+def _by_matcher(expansion: Expansion, state: State) -> list[tuple[Op, State]]:
+    space = expansion.space
+    out = []
+    for p in space.proposals(state):
+        if p.op in expansion.failed or (state is expansion.start and p.op in expansion.circle):
+            continue
+        child = space.predict(state, p.op)
+        if child is not None:
+            out.append((p.op, child))
+    return out
+
+
+def _reached(expansion: Expansion, depth: int) -> list[State]:
+    frontier, seen = [expansion.start], [expansion.start]
+    for _ in range(depth):
+        frontier = [c for s in frontier for _, c in expansion.successors(s)]
+        seen += frontier
+    return seen
+
+
+@pytest.mark.parametrize("script", SCRIPTS)
+def test_successors_are_the_matchers_state_by_state(script: str) -> None:
+    caught = _caught(script)
+    assert caught
+    for searched in caught:
+        used = searched.problem.successors.__self__  # type: ignore[attr-defined]
+        expansion = Expansion(used.space, searched.problem.start, used.failed, used.circle,
+                              used.history, used.relevant)
+        for state in _reached(expansion, 2):
+            assert expansion.successors(state) == _by_matcher(expansion, state)
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.data())
+def test_ground_models_change_states_as_the_matcher_does(data: st.DataObject) -> None:
+    searched = data.draw(st.sampled_from(_caught("store.script")))
+    used = searched.problem.successors.__self__  # type: ignore[attr-defined]
+    space, start = used.space, searched.problem.start
+    facts = sorted(start.facts)
+    kept = data.draw(st.lists(st.booleans(), min_size=len(facts), max_size=len(facts)))
+    state = State(f for f, keep in zip(facts, kept, strict=True) if keep or f.name[0] == "^")
+    for p in space.proposals(start):
+        grounded = ground_models(space.models(p.op.task), p.op)
+        if grounded is None or clause_model(p.op) is not None:
+            continue
+        change = ground_change(grounded, state)
+        expected = space.change(state, p.op)
+        assert change == expected, p.op
