@@ -29,9 +29,10 @@ class Fact(NamedTuple):
         return len(self.args)
 
     def substitute(self, bindings: Bindings) -> Fact:
-        return Fact(
-            bindings.get(self.name, self.name) if is_var(self.name) else self.name,
-            tuple(bindings.get(a, a) if is_var(a) else a for a in self.args),
+        name = self.name
+        return Fact(  # is_var, inline: patterns are substituted in every join
+            bindings.get(name, name) if name[:1] == "?" else name,
+            tuple([bindings.get(a, a) if a[:1] == "?" else a for a in self.args]),
         )
 
     def variables(self) -> Iterator[str]:

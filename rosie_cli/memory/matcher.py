@@ -11,7 +11,7 @@ from __future__ import annotations
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
-from rosie_cli.memory.facts import Bindings, Fact, State, is_var
+from rosie_cli.memory.facts import Bindings, Fact, State
 
 
 @dataclass(frozen=True)
@@ -90,24 +90,24 @@ def candidates(pattern: Fact, state: State) -> Sequence[Fact]:
 
 
 def _candidates(name: str, first: str | None, arity: int, state: State) -> Sequence[Fact]:
-    if is_var(name):
+    if name[:1] == "?":  # is_var, inline: asked for every pattern of every join
         return [f for n in state.names() for f in state.named(n) if len(f.args) == arity]
-    if first is not None and not is_var(first):
+    if first is not None and first[:1] != "?":
         return state.named_first(name, first)
     return state.named(name)
 
 
 #: The variables of each pattern (patterns are few and reused: rule conditions).
-_VARIABLES: dict[Fact, tuple[str, ...]] = {}
+_VARIABLES: dict[Fact, frozenset[str]] = {}
 _MOST_PATTERNS = 50_000
 
 
-def _variables_of(pattern: Fact) -> tuple[str, ...]:
+def _variables_of(pattern: Fact) -> frozenset[str]:
     found = _VARIABLES.get(pattern)
     if found is None:
         if len(_VARIABLES) > _MOST_PATTERNS:  # a long session's one-off patterns
             _VARIABLES.clear()
-        found = _VARIABLES[pattern] = tuple(dict.fromkeys(pattern.variables()))
+        found = _VARIABLES[pattern] = frozenset(pattern.variables())
     return found
 
 
@@ -119,7 +119,7 @@ def _join(pending: list[Fact], state: State, bindings: dict[str, str]) -> Iterat
     best: tuple[int, int, Sequence[Fact]] | None = None
     for index, pattern in enumerate(pending):
         variables = _variables_of(pattern)
-        if all(v in bindings for v in variables):
+        if bindings.keys() >= variables:
             concrete = pattern.substitute(bindings) if variables else pattern
             if concrete not in state.facts:
                 return

@@ -65,10 +65,12 @@ class Expansion:
 
     def __post_init__(self) -> None:
         self._rules = self.space.proposal_rules()
-        self._depends = [_dependencies(r.condition) for r in self._rules]
+        self._depends = [_depends_on(r) for r in self._rules]
         space = self.space
         policies = space.rules.get(RuleKind.POLICY, space.task, space.goal) if space.goal else []
-        self._policy_deps = _union([_dependencies(r.condition) for r in policies])
+        self._policy_deps = _union([_depends_on(r) for r in policies])
+        #: the tasks some policy can prefer an op of (no other op is preferred)
+        self._preferring = space.policy_tasks()
 
     def successors(self, s: State) -> list[tuple[Op, State]]:
         out = []
@@ -90,10 +92,12 @@ class Expansion:
         kept = parent is not None and bool(before) and _untouched(
             self._policy_deps, *self._changes_from(parent, s))
         own = self._preferred[s] = {}
+        preferring = self._preferring
         for p in self.proposals(s):
             if p.op in wanted:
-                own[p.op] = before[p.op] if kept and p.op in before else \
-                    bool(self.space.preferred(s, [p]))
+                own[p.op] = p.op.task in preferring and (
+                    before[p.op] if kept and p.op in before else
+                    bool(self.space.preferred(s, [p])))
         return {op for op, yes in own.items() if yes}
 
     def steps(self, s: State) -> list[Step]:
@@ -242,6 +246,22 @@ def _patterns(rule: Rule) -> Iterable[Fact]:
         yield from c.positive
         for conj in c.negated:
             yield from conj
+
+
+#: each rule's dependencies, by identity (the entry keeps the rule, so its identity is not
+#: reused while it is here), across searches
+_DEPENDS: dict[int, tuple[Rule, Dependencies]] = {}
+_MOST_RULES = 20_000
+
+
+def _depends_on(rule: Rule) -> Dependencies:
+    """``_dependencies(rule.condition)``, found once per rule."""
+    found = _DEPENDS.get(id(rule))
+    if found is None or found[0] is not rule:
+        if len(_DEPENDS) > _MOST_RULES:
+            _DEPENDS.clear()
+        found = _DEPENDS[id(rule)] = (rule, _dependencies(rule.condition))
+    return found[1]
 
 
 def _dependencies(condition: Condition) -> Dependencies:
