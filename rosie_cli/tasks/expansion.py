@@ -8,8 +8,9 @@ state it came from. So with what an op's models change (when no model of it test
 changed) and what policies prefer. A step's next state is the model's prediction without
 dependency records (:meth:`OperatorSpace.predict`, :meth:`OperatorSpace.change`); the records
 are built for the plan found, when it is explained (:meth:`OperatorSpace.model`).
-What an op changes is found by its models ground once by the op (``tasks/grounded.py``: the
-preconditions a subset of the state's facts) wherever the op binds every variable of them.
+Elsewhere, what an op changes and whether a policy prefers it are found by its models and
+policies ground once by the op (``tasks/grounded.py``: their preconditions a subset of the
+state's facts), wherever the op binds every variable of them.
 
 States are known by the facts that matter: a history fact (``^executed``) that no pattern of a
 proposal, policy, model or the goal could match is left out of a state's key, so two orders of
@@ -27,7 +28,7 @@ from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Op
 from rosie_cli.tasks.ends import clause_model
-from rosie_cli.tasks.grounded import GroundModel, ground_change, ground_models
+from rosie_cli.tasks.grounded import GroundModel, ground_change, ground_models, ground_policies
 from rosie_cli.tasks.innate.base import EXECUTED
 from rosie_cli.tasks.operators import OperatorSpace, Proposed
 from rosie_cli.tasks.planner import Step
@@ -68,6 +69,7 @@ class Expansion:
         self._depends = [_depends_on(r) for r in self._rules]
         space = self.space
         policies = space.rules.get(RuleKind.POLICY, space.task, space.goal) if space.goal else []
+        self._policies = policies
         self._policy_deps = _union([_depends_on(r) for r in policies])
         #: the tasks some policy can prefer an op of (no other op is preferred)
         self._preferring = space.policy_tasks()
@@ -96,9 +98,16 @@ class Expansion:
         for p in self.proposals(s):
             if p.op in wanted:
                 own[p.op] = p.op.task in preferring and (
-                    before[p.op] if kept and p.op in before else
-                    bool(self.space.preferred(s, [p])))
+                    before[p.op] if kept and p.op in before else self._prefers(s, p))
         return {op for op, yes in own.items() if yes}
+
+    def _prefers(self, s: State, p: Proposed) -> bool:
+        """``bool(space.preferred(s, [p]))``, by the policies ground for the op where they
+        can be."""
+        grounded = ground_policies(self._policies, p.op)
+        if grounded is None:
+            return bool(self.space.preferred(s, [p]))
+        return any(g.applies(s) for g in grounded)
 
     def steps(self, s: State) -> list[Step]:
         """The successors with what each matched, their dependency records (for export)."""
@@ -165,11 +174,6 @@ class Expansion:
         return None if change is None else s.changed(add=change[0], delete=change[1])
 
     def _change(self, s: State, op: Op) -> Change:
-        if op not in self._grounded:
-            self._grounded[op] = ground_models(self.space.models(op.task), op)
-        grounded = self._grounded[op]
-        if grounded is not None:
-            return ground_change(grounded, s)
         parent = self._origin.get(s)
         before = self._changes.get(parent, {}) if parent is not None else {}
         if op in before:
@@ -177,7 +181,10 @@ class Expansion:
             names, pairs = self._changes_from(parent, s)
             if _untouched(self._models_of(op.task), names, pairs):
                 return before[op]
-        return self.space.change(s, op)
+        if op not in self._grounded:
+            self._grounded[op] = ground_models(self.space.models(op.task), op)
+        grounded = self._grounded[op]
+        return self.space.change(s, op) if grounded is None else ground_change(grounded, s)
 
     def _models_of(self, task: str) -> Dependencies:
         if task not in self._model_deps:

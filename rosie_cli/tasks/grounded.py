@@ -60,29 +60,41 @@ class GroundModel:
         return True
 
 
-#: ground models by op and the identity of its task's models (rules are immutable; the
-#: entry keeps them, so an identity is not reused while it is here), across searches
-_CACHE: dict[tuple[Op, tuple[int, ...]], tuple[list[Rule], list[GroundModel] | None]] = {}
+#: ground rules by op, what they were ground for and the identity of the rules (rules are
+#: immutable; the entry keeps them, so an identity is not reused while it is here), across
+#: searches
+_CACHE: dict[tuple[Op, bool, tuple[int, ...]], tuple[list[Rule], list[GroundModel] | None]] = {}
 _MOST = 20_000
 
 
 def ground_models(models: list[Rule], op: Op) -> list[GroundModel] | None:
-    """:func:`grounded`, remembered across searches while the models are the same rules."""
-    key = (op, tuple(map(id, models)))
+    """:func:`grounded` (the models of ``op``'s task, for the op without its end or start
+    clause), remembered across searches while the models are the same rules."""
+    return _remembered(models, op, True)
+
+
+def ground_policies(policies: list[Rule], op: Op) -> list[GroundModel] | None:
+    """The policies ground for ``op`` (``OperatorSpace.preferred`` matches them against the
+    op itself): some policy prefers it in a state when one of these applies there."""
+    return _remembered(policies, op, False)
+
+
+def _remembered(rules: list[Rule], op: Op, modelled: bool) -> list[GroundModel] | None:
+    key = (op, modelled, tuple(map(id, rules)))
     found = _CACHE.get(key)
     if found is None:
         if len(_CACHE) > _MOST:
             _CACHE.clear()
-        found = _CACHE[key] = (list(models), grounded(models, op))
+        found = _CACHE[key] = (list(rules), grounded(rules, op, plain(op) if modelled else op))
     return found[1]
 
 
-def grounded(models: list[Rule], op: Op) -> list[GroundModel] | None:
-    """The models of ``op`` (``models``: those of its task, in order) ground by it, leaving
-    out those that can never apply to it; None if one cannot be ground exactly."""
-    target = plain(op)
+def grounded(rules: list[Rule], op: Op, target: Op) -> list[GroundModel] | None:
+    """The rules (``rules``: in order) ground by unifying their op with ``target``, leaving
+    out those that can never apply to it; None if one cannot be ground exactly. What each
+    changes is what the model does for ``op`` (with its history fact)."""
     out: list[GroundModel] = []
-    for rule in models:
+    for rule in rules:
         if rule.op is None:
             continue
         bindings = unify_op(rule.op, target)

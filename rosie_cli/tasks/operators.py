@@ -96,7 +96,7 @@ class OperatorSpace:
                 if op in found or op in self.exclude or op.variables():
                     continue
                 found[op] = Proposed(op, rule, bindings)
-        return [found[op] for op in sorted(found)]
+        return [found[op] for op in sorted(found, key=op_order)]
 
     def _proposing(self, tasks: Collection[str] | None) -> Iterable[Rule]:
         """The proposal rules of subtasks of ``tasks`` (None: of every task), in order."""
@@ -171,6 +171,12 @@ class OperatorSpace:
 
     def has_model(self, op: Op) -> bool:
         return bool(_models_for(self.rules, op.task)) or until_fact(op) is not None
+
+
+def op_order(op: Op) -> tuple[str, tuple[tuple[str, str, str], ...]]:
+    """Op order (the dataclass's: task, then arguments field by field), as plain tuples,
+    compared without calling the dataclasses' methods."""
+    return op.task, tuple((a.role, a.value, a.relation) for a in op.args)
 
 
 def _modelled(state: State, op: Op, rule: Rule, bindings: dict[str, str],

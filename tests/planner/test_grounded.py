@@ -1,7 +1,8 @@
-"""Action models ground once per op (``tasks/grounded.py``) predict what the matcher does:
-on the problems the agent searches in golden transcripts, every state within a few steps of
-the start has the same successors, in the same order, as the operator space's own proposals
-and predictions give; and so have states made of random parts of those states."""
+"""Action models and policies ground once per op (``tasks/grounded.py``) do what the matcher
+does: on the problems the agent searches in golden transcripts, every state within a few
+steps of the start has the same successors, in the same order, as the operator space's own
+proposals and predictions give; states made of random parts of those states are changed and
+preferred alike; and proposals are sorted as ops compare."""
 
 from __future__ import annotations
 
@@ -11,10 +12,12 @@ from hypothesis import strategies as st
 
 from rosie_cli.faces.scale_planner import ROOT, Searched, searched_in
 from rosie_cli.memory.facts import State
-from rosie_cli.memory.schema import Op
+from rosie_cli.memory.procedural import RuleKind
+from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.tasks.ends import clause_model
 from rosie_cli.tasks.expansion import Expansion
-from rosie_cli.tasks.grounded import ground_change, ground_models
+from rosie_cli.tasks.grounded import ground_change, ground_models, ground_policies
+from rosie_cli.tasks.operators import op_order
 
 SCRIPTS = ("store.script", "office/deliver.script", "modifiers-kitchen/clear-plates.script")
 _CAUGHT: dict[str, list[Searched]] = {}
@@ -74,3 +77,30 @@ def test_ground_models_change_states_as_the_matcher_does(data: st.DataObject) ->
         change = ground_change(grounded, state)
         expected = space.change(state, p.op)
         assert change == expected, p.op
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.data())
+def test_ground_policies_prefer_what_the_matcher_prefers(data: st.DataObject) -> None:
+    script = data.draw(st.sampled_from(SCRIPTS))
+    searched = data.draw(st.sampled_from(_caught(script)))
+    used = searched.problem.successors.__self__  # type: ignore[attr-defined]
+    space, start = used.space, searched.problem.start
+    facts = sorted(start.facts)
+    kept = data.draw(st.lists(st.booleans(), min_size=len(facts), max_size=len(facts)))
+    state = State(f for f, keep in zip(facts, kept, strict=True) if keep or f.name[0] == "^")
+    policies = space.rules.get(RuleKind.POLICY, space.task, space.goal) if space.goal else []
+    for p in space.proposals(start):
+        grounded = ground_policies(policies, p.op)
+        if grounded is not None:
+            assert any(g.applies(state) for g in grounded) == bool(space.preferred(state, [p]))
+
+
+_WORDS = st.sampled_from(["", "a", "ab", "b", "?x"])
+_OPS = st.builds(Op, _WORDS, st.lists(st.builds(Arg, _WORDS, _WORDS, _WORDS),
+                                      max_size=3).map(tuple))
+
+
+@given(st.lists(_OPS, max_size=8, unique=True))
+def test_proposals_are_sorted_as_ops_compare(ops: list[Op]) -> None:
+    assert sorted(ops, key=op_order) == sorted(ops)
