@@ -61,6 +61,7 @@ class Expansion:
     _model_deps: dict[str, Dependencies] = field(default_factory=dict)
     _preferred: dict[State, dict[Op, bool]] = field(default_factory=dict)
     _alike: dict[State, Hashable] = field(default_factory=dict)
+    _history_tested: dict[Fact, bool] = field(default_factory=dict)
     #: each op's models ground by it (None: not exactly, the matcher decides)
     _grounded: dict[Op, list[GroundModel] | None] = field(default_factory=dict)
 
@@ -137,10 +138,16 @@ class Expansion:
             return (s.facts,)
         if self.history is None:
             return s.facts
-        history = self.history
-        untested = [f for f in s.facts
-                    if f.name == EXECUTED and not any(_fits(p, f) for p in history)]
+        untested = [f for f in s.facts if f.name == EXECUTED and not self._tested(f)]
         return s.facts.difference(untested) if untested else s.facts
+
+    def _tested(self, done: Fact) -> bool:
+        """Whether some history pattern could match the history fact ``done``."""
+        found = self._history_tested.get(done)
+        if found is None:
+            history = self.history or ()
+            found = self._history_tested[done] = any(_fits(p, done) for p in history)
+        return found
 
     def alike(self, s: State) -> Hashable:
         """What ``s`` is alike other states in (the same shortest plan to the goal): its
