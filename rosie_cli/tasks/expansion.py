@@ -8,6 +8,9 @@ state it came from. So with what an op's models change (when no model of it test
 changed) and what policies prefer. A step's next state is the model's prediction without
 dependency records (:meth:`OperatorSpace.predict`, :meth:`OperatorSpace.change`); the records
 are built for the plan found, when it is explained (:meth:`OperatorSpace.model`).
+Elsewhere, what an op changes and whether a policy prefers it are found by its models and
+policies ground once by the op (``tasks/grounded.py``: their preconditions a subset of the
+state's facts), wherever the op binds every variable of them.
 
 States are known by the facts that matter: a history fact (``^executed``) that no pattern of a
 proposal, policy, model or the goal could match is left out of a state's key, so two orders of
@@ -25,6 +28,7 @@ from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Op
 from rosie_cli.tasks.ends import clause_model
+from rosie_cli.tasks.grounded import GroundModel, ground_change, ground_models, ground_policies
 from rosie_cli.tasks.innate.base import EXECUTED
 from rosie_cli.tasks.operators import OperatorSpace, Proposed
 from rosie_cli.tasks.planner import Step
@@ -57,13 +61,19 @@ class Expansion:
     _model_deps: dict[str, Dependencies] = field(default_factory=dict)
     _preferred: dict[State, dict[Op, bool]] = field(default_factory=dict)
     _alike: dict[State, Hashable] = field(default_factory=dict)
+    _history_tested: dict[Fact, bool] = field(default_factory=dict)
+    #: each op's models ground by it (None: not exactly, the matcher decides)
+    _grounded: dict[Op, list[GroundModel] | None] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         self._rules = self.space.proposal_rules()
-        self._depends = [_dependencies(r.condition) for r in self._rules]
+        self._depends = [_depends_on(r) for r in self._rules]
         space = self.space
         policies = space.rules.get(RuleKind.POLICY, space.task, space.goal) if space.goal else []
-        self._policy_deps = _union([_dependencies(r.condition) for r in policies])
+        self._policies = policies
+        self._policy_deps = _union([_depends_on(r) for r in policies])
+        #: the tasks some policy can prefer an op of (no other op is preferred)
+        self._preferring = space.policy_tasks()
 
     def successors(self, s: State) -> list[tuple[Op, State]]:
         out = []
@@ -85,11 +95,20 @@ class Expansion:
         kept = parent is not None and bool(before) and _untouched(
             self._policy_deps, *self._changes_from(parent, s))
         own = self._preferred[s] = {}
+        preferring = self._preferring
         for p in self.proposals(s):
             if p.op in wanted:
-                own[p.op] = before[p.op] if kept and p.op in before else \
-                    bool(self.space.preferred(s, [p]))
+                own[p.op] = p.op.task in preferring and (
+                    before[p.op] if kept and p.op in before else self._prefers(s, p))
         return {op for op, yes in own.items() if yes}
+
+    def _prefers(self, s: State, p: Proposed) -> bool:
+        """``bool(space.preferred(s, [p]))``, by the policies ground for the op where they
+        can be."""
+        grounded = ground_policies(self._policies, p.op)
+        if grounded is None:
+            return bool(self.space.preferred(s, [p]))
+        return any(g.applies(s) for g in grounded)
 
     def steps(self, s: State) -> list[Step]:
         """The successors with what each matched, their dependency records (for export)."""
@@ -119,10 +138,16 @@ class Expansion:
             return (s.facts,)
         if self.history is None:
             return s.facts
-        history = self.history
-        untested = [f for f in s.facts
-                    if f.name == EXECUTED and not any(_fits(p, f) for p in history)]
+        untested = [f for f in s.facts if f.name == EXECUTED and not self._tested(f)]
         return s.facts.difference(untested) if untested else s.facts
+
+    def _tested(self, done: Fact) -> bool:
+        """Whether some history pattern could match the history fact ``done``."""
+        found = self._history_tested.get(done)
+        if found is None:
+            history = self.history or ()
+            found = self._history_tested[done] = any(_fits(p, done) for p in history)
+        return found
 
     def alike(self, s: State) -> Hashable:
         """What ``s`` is alike other states in (the same shortest plan to the goal): its
@@ -163,7 +188,10 @@ class Expansion:
             names, pairs = self._changes_from(parent, s)
             if _untouched(self._models_of(op.task), names, pairs):
                 return before[op]
-        return self.space.change(s, op)
+        if op not in self._grounded:
+            self._grounded[op] = ground_models(self.space.models(op.task), op)
+        grounded = self._grounded[op]
+        return self.space.change(s, op) if grounded is None else ground_change(grounded, s)
 
     def _models_of(self, task: str) -> Dependencies:
         if task not in self._model_deps:
@@ -232,6 +260,22 @@ def _patterns(rule: Rule) -> Iterable[Fact]:
         yield from c.positive
         for conj in c.negated:
             yield from conj
+
+
+#: each rule's dependencies, by identity (the entry keeps the rule, so its identity is not
+#: reused while it is here), across searches
+_DEPENDS: dict[int, tuple[Rule, Dependencies]] = {}
+_MOST_RULES = 20_000
+
+
+def _depends_on(rule: Rule) -> Dependencies:
+    """``_dependencies(rule.condition)``, found once per rule."""
+    found = _DEPENDS.get(id(rule))
+    if found is None or found[0] is not rule:
+        if len(_DEPENDS) > _MOST_RULES:
+            _DEPENDS.clear()
+        found = _DEPENDS[id(rule)] = (rule, _dependencies(rule.condition))
+    return found[1]
 
 
 def _dependencies(condition: Condition) -> Dependencies:
