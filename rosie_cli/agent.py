@@ -100,7 +100,8 @@ class Agent:
         self.describer = templates.Describer(self.memory, lexicon.classes[WordClass.COLOR].values(),
                                              lexicon.classes[WordClass.MODIFIER].values())
         self.words = Words(self.describer, english_verbs(lexicon.classes[WordClass.VERB],
-                                                         lexicon.phrasal_verbs), self.tcns)
+                                                         lexicon.phrasal_verbs), self.tcns,
+                           frozenset(lexicon.classes[WordClass.NOUN].values()))
         runtime = Runtime(self.memory, self.rules, self.tcns, self.body, events,
                           self.describer.op, config, rng, self.building, voice=self.words,
                           interrupted=interrupted)
@@ -291,8 +292,7 @@ class Agent:
     def _next_goal_question(self, segment: TaskSegment) -> str:
         """What comes next; at an if with no else where nothing taught holds, what to do
         otherwise (naming what it was taught for)."""
-        kinds = frozenset(self.lexicon.classes[WordClass.NOUN].values())
-        return next_goal_question(self.tcns.get(segment.task), segment, self.words, kinds)
+        return next_goal_question(self.tcns.get(segment.task), segment, self.words)
 
     def _next_subtask_question(self, segment: TaskSegment) -> str:
         """What to do next; after a failure, why it cannot go on and that it can stop."""

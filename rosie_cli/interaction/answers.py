@@ -17,7 +17,7 @@ from rosie_cli.events import AgentSaid, EventLog
 from rosie_cli.grammar.asking import Asked, Question
 from rosie_cli.grammar.lexicon import Lexicon, WordClass, gerund
 from rosie_cli.grammar.phrases import Command, Determiner, NounPhrase
-from rosie_cli.interaction.goal_words import GraphWords, sentences
+from rosie_cli.interaction.goal_words import graph_words, sentences
 from rosie_cli.interaction.templates import READY, Describer, task_word
 from rosie_cli.interaction.trouble import Words
 from rosie_cli.memory.episodic import EpisodicMemory
@@ -81,12 +81,13 @@ class Answers:
     def _goal(self, question: Question) -> str:
         """The goal graph in words; for "How do you store a soda?", about the soda."""
         tcn = self._tcn(question.verb)
-        english = self.verb(question.verb) if tcn is not None else task_word(question.verb)
+        english = self.agent.words.verb(question.verb) if tcn is not None else \
+            task_word(question.verb)
         if tcn is None:
             return f"I don't know how to {english} yet: ask me to do it, and I will ask " \
                    "you what its goal is."
         things = _things(tcn, question.command) if question.command is not None else {}
-        graph = GraphWords(tcn, things, self.verb, self._kinds())
+        graph = graph_words(tcn, things, self.agent.words)
         said = sentences(graph.clauses(), graph.opening())
         if not said:
             return f"I know how to {english} without being taught." if tcn.innate else \
@@ -233,17 +234,6 @@ class Answers:
     def _tcn(self, verb: str) -> TaskConceptNetwork | None:
         tcns = sorted(self.agent.tcns.values(), key=lambda t: (t.innate, t.handle))
         return next((t for t in tcns if t.word == verb or task_word(t.handle) == verb), None)
-
-    def verb(self, task: str) -> str:
-        """A task's word in English: a learned one as taught, an innate one by the verb
-        that says it (``pick-up1`` -> pick up)."""
-        word = task_word(task)
-        if any(t.word == word and not t.innate for t in self.agent.tcns.values()):
-            return word
-        return self.agent.words.verbs.get(word, word.replace("-", " "))
-
-    def _kinds(self) -> frozenset[str]:
-        return frozenset(self.agent.lexicon.classes[WordClass.NOUN].values())
 
     def _states(self) -> frozenset[str]:
         classes = self.agent.lexicon.classes

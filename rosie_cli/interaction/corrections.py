@@ -114,13 +114,9 @@ def changes(before: Checkpoint, now: Checkpoint) -> str:
 UNDO_DEPTH = 50
 
 
-def _changed(before: Checkpoint, agent: Agent) -> bool:
-    """Whether what the agent knows differs from ``before`` (the learned rules by name, the
-    verbs and long-term edges, then the taught tasks' graphs, node by node and edge by edge,
-    which is cheaper than writing them out)."""
-    if frozenset(r.name for r in before.rules.learned()) != \
-            frozenset(r.name for r in agent.rules.learned()):
-        return True
+def _changed_besides_rules(before: Checkpoint, agent: Agent) -> bool:
+    """Whether the verbs, long-term edges or taught tasks differ from ``before`` (the tasks'
+    graphs compared node by node and edge by edge, cheaper than writing them out)."""
     if before.verbs != agent.verbs or before.edges != agent.edges.snapshot():
         return True
     old, new = taught_tasks(before.tcns), taught_tasks(agent.tcns)
@@ -140,11 +136,12 @@ def remember_turn(agent: Agent, said: str, before: Checkpoint) -> None:
     if agent.undid:
         agent.undid = False
         return
-    if not _changed(before, agent):
+    old = frozenset(r.name for r in before.rules.learned())
+    now = [r.name for r in agent.rules.learned()]
+    if frozenset(now) == old and not _changed_besides_rules(before, agent):
         return
     agent.taught.append((said, before))
     del agent.taught[:-UNDO_DEPTH]
-    old = {r.name for r in before.rules.learned()}
-    for rule in agent.rules.learned():
-        if rule.name not in old:
-            agent.learned_in.setdefault(rule.name, said)
+    for name in now:
+        if name not in old:
+            agent.learned_in.setdefault(name, said)

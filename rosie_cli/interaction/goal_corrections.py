@@ -20,7 +20,7 @@ from rosie_cli.events import AgentSaid
 from rosie_cli.grammar.asking import DropStep, GoalCorrection
 from rosie_cli.grammar.phrases import Determiner, GoalPredicate, NounPhrase
 from rosie_cli.interaction import templates
-from rosie_cli.interaction.goal_words import GraphWords, sentences
+from rosie_cli.interaction.goal_words import graph_words, sentences
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.tasks.tcn import NodeKind, SlotType, TaskConceptNetwork
@@ -35,10 +35,8 @@ EXAMPLES = ("The goal of store is not that the fridge is closed.",
 
 
 class GoalCorrections:
-    def __init__(self, agent: Agent, verb: Callable[[str], str]) -> None:
+    def __init__(self, agent: Agent) -> None:
         self.agent = agent
-        #: a task's word in English ("pick-up1" -> pick up)
-        self.verb = verb
 
     def interpret(self, message: GoalCorrection | DropStep) -> Commit:
         if isinstance(message, DropStep):
@@ -149,7 +147,7 @@ class GoalCorrections:
         self.agent.events.emit(AgentSaid(said))
 
     def _goal_words(self, tcn: TaskConceptNetwork, now: bool = True) -> str:
-        graph = GraphWords(tcn, {}, self.verb)
+        graph = graph_words(tcn, {}, self.agent.words)
         opening = graph.opening()
         if now:
             opening = f"Now, {opening[:1].lower()}{opening[1:]}"

@@ -14,7 +14,7 @@ from collections.abc import Callable, Mapping
 from typing import Any
 
 from rosie_cli.interaction.templates import next_goal_question as next_goal_question_text
-from rosie_cli.interaction.templates import otherwise_question, task_word
+from rosie_cli.interaction.templates import otherwise_question
 from rosie_cli.interaction.trouble import Words
 from rosie_cli.memory.facts import Fact, is_var, parse_fact
 from rosie_cli.memory.schema import Arg, Op
@@ -258,15 +258,21 @@ class GraphWords:
         return "To " + self.step(Op(self.tcn.handle, tuple(args)))
 
 
-def next_goal_question(tcn: TaskConceptNetwork | None, segment: TaskSegment, words: Words,
-                       kinds: frozenset[str]) -> str:
+def graph_words(tcn: TaskConceptNetwork, things: Mapping[str, str], words: Words
+                ) -> GraphWords:
+    """A task's graph in the agent's words: its verbs and the categories of its lexicon."""
+    return GraphWords(tcn, things, words.verb, words.kinds)
+
+
+def next_goal_question(tcn: TaskConceptNetwork | None, segment: TaskSegment, words: Words
+                       ) -> str:
     """What the agent asks for next: at a decision point of a taught task where every branch
     has a condition and none holds (an if with no else; not inside a block being taught),
     what to do otherwise, naming what it was taught for; else the next goal or subtask."""
     if tcn is not None and not tcn.innate and not segment.blocks:
         things = {slot: words.the(h) for slot, h in tcn.bind(segment.op).items()
                   if h in words.describer.memory}
-        taught = untaught_otherwise(GraphWords(tcn, things, task_word, kinds), segment.goal)
+        taught = untaught_otherwise(graph_words(tcn, things, words), segment.goal)
         if taught:
             return otherwise_question(segment.task, taught)
     return next_goal_question_text(segment.task)

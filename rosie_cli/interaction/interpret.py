@@ -77,7 +77,7 @@ class Interpreter:
         self.interrupts = Interrupts(agent, self.g, self._next_goal, self._subtask_op)
         self.corrections = Corrections(agent, self.clarifier)
         self.answers = Answers(agent)
-        self.goal_corrections = GoalCorrections(agent, self.answers.verb)
+        self.goal_corrections = GoalCorrections(agent)
 
     # ---- entry --------------------------------------------------------------------------
     def interpret(self, readings: list[Message]) -> Commit:

@@ -30,12 +30,27 @@ class Words:
     """Sentences about problems, in the words of the agent's describer and lexicon."""
 
     def __init__(self, describer: Describer, verbs: Mapping[str, str],
-                 tcns: Mapping[str, TaskConceptNetwork] | None = None) -> None:
+                 tcns: Mapping[str, TaskConceptNetwork] | None = None,
+                 kinds: frozenset[str] = frozenset()) -> None:
         self.describer = describer
         #: task word -> the English verb that says it (``go-to-location`` -> ``go``)
         self.verbs = verbs
         #: the tasks it knows (a learned task's word is its verb)
         self.tcns = tcns or {}
+        #: the categories of things ("utensil"): ``utensil(x)`` reads "x is a utensil"
+        self.kinds = kinds
+
+    def verb(self, task: str) -> str:
+        """A task (by handle, or by word) in English: a learned one as it was taught
+        (``store``), an innate one by the verb that says it (``pick-up1`` -> pick up)."""
+        word = task_word(task)
+        tcn = self.tcns.get(task)
+        if tcn is None and word == task:  # a word: is a task of that word learned?
+            tcn = next((t for t in self.tcns.values() if t.word == word and not t.innate),
+                       None)
+        if tcn is not None and not tcn.innate:
+            return word
+        return self.verbs.get(word, word.replace("-", " "))
 
     def _said(self, task: str) -> bool:
         """Whether a task has words of its own: a verb of the lexicon, or a learned task."""
@@ -88,10 +103,7 @@ class Words:
     def doing(self, op: Op) -> str:
         """The task in words: ``go to the kitchen``, ``pick up the red apple``, ``drive 2
         meters``."""
-        word = task_word(op.task)
-        tcn = self.tcns.get(op.task)
-        learned = tcn is not None and not tcn.innate  # said as it was taught
-        parts = [word if learned else self.verbs.get(word, word.replace("-", " "))]
+        parts = [self.verb(op.task)]
         memory = self.describer.memory
         # the one asked comes first ("ask Bob the preferred drink")
         ordered = sorted(op.args, key=lambda a: 0 if a.role == "arg2" and not a.relation else 1)
