@@ -79,7 +79,8 @@ def _crash(item: FuzzInput, seed: str, done: list[FuzzInput], error: Exception) 
 def test_fuzzed_inputs_never_crash_the_agent(world: str | None) -> None:
     """Only RosieErrors that are answers (never an InternalError, never anything else)."""
     for chunk in range(FUZZ_INPUTS // SESSION_INPUTS):
-        seed = f"{FUZZ_SEED}:{world}:{chunk}"
+        # the world's file name, not its path: the same inputs in every checkout
+        seed = f"{FUZZ_SEED}:{world and world.rsplit('/', 1)[-1]}:{chunk}"
         session = Session(SessionConfig(world=world, seed=FUZZ_SEED))
         done: list[FuzzInput] = []
         try:

@@ -384,9 +384,12 @@ def source_constraint(g: Grounder, command: Command, ground: Op, bound: Bound
     if command.source is None or thing is None:
         return (), words
     target = g.resolve(command.source.target)
-    assert target.handle is not None
-    words.setdefault(target.handle, target.words)
-    return (Fact(source_relation(target, g.agent), (thing.value, target.handle)),), words
+    index = bound.add(target)
+    g.create(bound)  # one seen on an earlier visit is restored, as every referent is
+    handle = bound.handles[index]
+    words.setdefault(handle, target.words)
+    return (Fact(source_relation(replace(target, handle=handle), g.agent),
+                 (thing.value, handle)),), words
 
 
 #: every clause that modifies when a task is done: no argument the task was taught with

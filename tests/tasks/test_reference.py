@@ -52,3 +52,18 @@ def test_an_unknown_object_is_a_new_entity_that_anchors_when_seen(session: Sessi
     session.say("Open the pantry.")
     assert plate.anchor in {"plate1", "plate2"}
     assert f"on({plate.anchor},counter1)" in session.sim.facts()
+
+
+def test_a_step_from_a_place_seen_on_an_earlier_visit_is_learned() -> None:
+    """"From the table" said in another room: the table is remembered from the kitchen's
+    episode, restored, and is where the step takes its object from (it once met an assert)."""
+    house = Session(SessionConfig(world="tests/words/house.world"))
+    house.say("Go to the storage room.")
+    assert "table1" not in house.agent.memory  # out of sight: only remembered
+    house.say("Tidy.")
+    house.say("Move an object from the table onto the shelves.")
+    tcn = house.tcn("tidy")
+    (where,) = [d["where"] for _, d in tcn.graph.nodes(data=True) if d.get("where")]
+    assert len(where) == 1 and where[0].startswith("on(")
+    house.say("You are done.")
+    house.close()
