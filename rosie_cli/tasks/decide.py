@@ -9,6 +9,7 @@ fails too, there is no choice and the agent must ask.
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from enum import StrEnum
 
@@ -24,8 +25,8 @@ from rosie_cli.tasks.innate import BY_HANDLE
 from rosie_cli.tasks.innate.base import EXECUTED, Family, executed_fact
 from rosie_cli.tasks.operators import OperatorSpace, Proposed, project, relevant_entities
 from rosie_cli.tasks.planner import SEARCHES, Grounding, Outcome, Problem
-from rosie_cli.tasks.reachable import could_reach, relaxed_steps
-from rosie_cli.tasks.relevance import relevant_names
+from rosie_cli.tasks.reachable import could_reach, relaxed_steps, relaxed_within
+from rosie_cli.tasks.relevance import Relevance, relevance
 from rosie_cli.tasks.runtime import Runtime
 from rosie_cli.tasks.stack import TaskSegment
 from rosie_cli.tasks.tcn import GoalMode
@@ -160,8 +161,10 @@ class Decider:
         test = goal_test(segment.desired, start, segment.mode)
         goal = (*segment.desired, *(test.pattern.positive if test.pattern else ()))
         history = history_tested(context_rules(space), goal)
+        relevant = relevance(space, goal, tasks_of(history))
+        after = _after(relevant, circle)
         expansion = Expansion(space, start, failed, circle, history,
-                              relevant_names(space, goal, tasks_of(history)))
+                              None if relevant is None else relevant.names)
         holds = test.progress(start)
         depth, deleting = self.rt.config.limits.max_depth, segment.mode is GoalMode.AVOID
         if not could_reach(space, start, holds, depth, deleting=deleting):
@@ -170,7 +173,8 @@ class Decider:
         problem = Problem(start, segment.desired, expansion.successors, expansion.prefer, holds,
                           _think_first, self.rt.interrupted, grounding, expansion.key,
                           expansion.alike,
-                          lambda s: relaxed_steps(space, s, holds, depth, deleting=deleting))
+                          lambda s: relaxed_steps(space, s, holds, depth, deleting=deleting),
+                          _within(space, holds, deleting, after), after)
         result = SEARCHES[self.rt.config.search](problem, self.rt.config.limits)
         self.rt.last_search = (segment.task, problem, result)
         self.rt.search_stats.record(result.expanded, result.elapsed_s)
@@ -196,6 +200,31 @@ def _deciding(segment: TaskSegment, space: OperatorSpace) -> frozenset[str]:
     if segment.plan:
         tasks.add(segment.plan[0].task)
     return frozenset(tasks)
+
+
+def _within(space: OperatorSpace, holds: Callable[[State], bool], deleting: bool,
+            after: Callable[[Op], int | None]) -> Callable[[State, int], bool]:
+    """``Problem.within``: by the relaxed look-ahead from the state, each round with only the
+    tasks a shortest plan can have there."""
+    by_task: dict[str, int | None] = {}
+
+    def task_after(task: str) -> int | None:
+        if task not in by_task:
+            by_task[task] = after(Op(task, ()))
+        return by_task[task]
+
+    def within(state: State, steps: int) -> bool:
+        return relaxed_within(space, state, holds, steps, task_after, deleting=deleting)
+    return within
+
+
+def _after(relevant: Relevance | None, circle: set[Op]) -> Callable[[Op], int | None]:
+    """``Problem.after``: by the tasks' relevance; with an op barred where the search starts,
+    a step that changes nothing may be what lifts the bar, so every op is tried."""
+    if relevant is None or circle:
+        return lambda op: 0
+    after = relevant.after
+    return lambda op: after.get(op.task)
 
 
 def _fitting_imagined(state: State, seeds: set[str]) -> set[str]:

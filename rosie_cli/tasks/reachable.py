@@ -3,20 +3,26 @@
 A relaxed look-ahead: starting from the search's start state, every proposed subtask with an
 action model adds what its model adds, nothing is ever deleted, and absence tests are not
 made, except that a subtask already done in this task instance stays done (``^executed``
-only grows). What the relaxed look-ahead cannot reach, no plan reaches; what it can, a search
-may still fail to (it is an over-estimate). The agent asks, instead of searching, when it is
-sure there is no plan: after Bob says no, nothing it knows how to do makes a drink desired.
-"""
+only grows), and that a test of what no step can change (a *static* predicate: no model of a
+proposed task adds or deletes it, as ``imagined``) is made as written: its truth is the
+start state's in every state a plan reaches (find is not proposed for an imagined drink, so
+no relaxed plan picks one up). What the relaxed look-ahead cannot reach, no plan reaches;
+what it can, a search may still fail to (it is an over-estimate). The agent asks, instead of
+searching, when it is sure there is no plan: after Bob says no, nothing it knows how to do
+makes a drink desired."""
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from weakref import WeakKeyDictionary
 
-from rosie_cli.memory.facts import Fact, State
+from rosie_cli.memory.facts import Fact, State, is_var
 from rosie_cli.memory.matcher import Condition, match
 from rosie_cli.memory.procedural import Rule
 from rosie_cli.memory.schema import Op, unify_op
-from rosie_cli.tasks.ends import plain, until_fact
+from rosie_cli.tasks.ends import UNTIL, plain, until_fact
 from rosie_cli.tasks.innate.base import EXECUTED, executed_fact
 from rosie_cli.tasks.operators import OperatorSpace
 
@@ -34,30 +40,114 @@ def relaxed_steps(space: OperatorSpace, start: State, holds: Callable[[State], b
     """The rounds of the relaxed look-ahead from ``start`` before ``holds`` is true: no plan
     is shorter (a heuristic that never over-estimates, for a heuristic search); ``rounds``
     when not decided within them; None when no plan can make it true."""
-    state = start
-    deleted: set[Fact] = set()
-    for done in range(rounds):
+    for done, (state, deleted) in enumerate(_layers(space, start, deleting)):
+        if done == rounds:
+            return rounds  # not decided within the bound: the search will tell
         if holds(state) or (deleting and holds(State(state.facts - deleted))):
             return done
+    return None
+
+
+def relaxed_within(space: OperatorSpace, start: State, holds: Callable[[State], bool],
+                   steps: int, after: Callable[[str], int | None],
+                   deleting: bool = False) -> bool:
+    """Whether the relaxed look-ahead makes ``holds`` true within ``steps`` rounds (False:
+    no plan of at most ``steps`` steps can). Round ``i`` has only the
+    tasks a shortest plan can have ``i`` steps from its end (``after``: the fewest steps that
+    follow one of a task's steps in a shortest plan, None: it is in none; as
+    ``Relevance.after``), so a last round matches only what can change the goal."""
+    def allowed(layer: int) -> Callable[[str], bool]:
+        left = steps - layer - 1
+
+        def may(task: str) -> bool:
+            found = after(task)
+            return found is not None and found <= left
+        return may
+
+    for done, (state, deleted) in enumerate(_layers(space, start, deleting, allowed)):
+        if holds(state) or (deleting and holds(State(state.facts - deleted))):
+            return True
+        if done == steps:
+            return False
+    return False  # a round added nothing: no later one of fewer tasks adds more
+
+
+def _layers(space: OperatorSpace, start: State, deleting: bool,
+            allowed: Callable[[int], Callable[[str], bool]] | None = None
+            ) -> Iterator[tuple[State, set[Fact]]]:
+    """The states of the relaxed look-ahead, round by round (with what a round could delete,
+    when ``deleting``), until nothing more is added: ``allowed(i)`` says which tasks may act
+    in round ``i`` (from 0; None: every task)."""
+    state = start
+    deleted: set[Fact] = set()
+    changed = _changes_memo(space)
+    for layer in itertools.count():
+        yield state, deleted
+        may = None if allowed is None else allowed(layer)
         added: set[Fact] = set()
         removed: set[Fact] = set()
-        for op in _proposed(space, state, start):
-            adds, deletes = _effects(space, state, op)
+        for op in _proposed(space, state, start, changed, may):
+            adds, deletes = _effects(space, state, op, changed)
             added |= adds
             removed |= deletes
         new, gone = added - state.facts, (removed - deleted) if deleting else set()
         if not new and not gone:
-            return None
-        deleted |= gone
+            return
+        deleted = deleted | gone
         state = State(state.facts | new)
-    return rounds  # not decided within the bound: the search will tell
 
 
-def _proposed(space: OperatorSpace, state: State, start: State) -> Iterator[Op]:
+@dataclass(frozen=True)
+class Changes:
+    """What the steps of a space can add or delete: predicates by name, and by arity those
+    a model names by a variable (put down adds ``?r(?o, ?d)``: any relation)."""
+
+    names: frozenset[str]
+    arities: frozenset[int] = frozenset()
+
+    def static(self, fact: Fact) -> bool:
+        return not is_var(fact.name) and fact.name not in self.names and \
+            len(fact.args) not in self.arities
+
+
+def changes_of(space: OperatorSpace) -> Changes | None:
+    """What some step of ``space`` can change (None: anything, as an until clause naming its
+    predicate by a variable); every other predicate is static."""
+    names, arities = {EXECUTED}, set()
+    tasks = set()
+    for rule in space.proposal_rules():
+        assert rule.op is not None
+        tasks.add(rule.op.task)
+        clause = rule.op.arg(UNTIL)
+        if clause is not None and clause.relation:
+            if is_var(clause.relation):
+                return None
+            names.add(clause.relation)
+    for task in tasks:
+        for model in space.models(task):
+            for f in (f for e in model.effects for f in (*e.add, *e.delete)):
+                (arities.add(len(f.args)) if is_var(f.name) else names.add(f.name))
+    return Changes(frozenset(names), frozenset(arities))
+
+
+def _changes_memo(space: OperatorSpace) -> Changes | None:
+    """``changes_of(space)``, once per space (a space lives for one decision)."""
+    if space not in _CHANGES:
+        _CHANGES[space] = changes_of(space)
+    return _CHANGES[space]
+
+
+_CHANGES: WeakKeyDictionary[OperatorSpace, Changes | None] = WeakKeyDictionary()
+
+
+def _proposed(space: OperatorSpace, state: State, start: State, changed: Changes | None,
+              may: Callable[[str], bool] | None = None) -> Iterator[Op]:
     seen: set[Op] = set()
     for rule in space.proposal_rules():
         assert rule.op is not None
-        for bindings in match(_positive(rule.condition), state):
+        if may is not None and not may(rule.op.task):
+            continue
+        for bindings in match(_relaxed(rule.condition, changed), state):
             op = rule.op.substitute(bindings)
             if op in seen or op.variables() or op in space.exclude or \
                     _done_already(rule.condition, bindings, start):
@@ -66,14 +156,15 @@ def _proposed(space: OperatorSpace, state: State, start: State) -> Iterator[Op]:
             yield op
 
 
-def _effects(space: OperatorSpace, state: State, op: Op) -> tuple[set[Fact], set[Fact]]:
+def _effects(space: OperatorSpace, state: State, op: Op, changed: Changes | None
+             ) -> tuple[set[Fact], set[Fact]]:
     """What ``op`` adds (and that it was done) and deletes, by any of its models that
     applies."""
     added: set[Fact] = set()
     deleted: set[Fact] = set()
     modelled = False
     for model in space.models(op.task):
-        effects = _model_effects(model, state, plain(op))
+        effects = _model_effects(model, state, plain(op), changed)
         if effects is not None:
             modelled = True
             added |= effects[0]
@@ -87,18 +178,19 @@ def _effects(space: OperatorSpace, state: State, op: Op) -> tuple[set[Fact], set
     return added, deleted
 
 
-def _model_effects(model: Rule, state: State, op: Op) -> tuple[set[Fact], set[Fact]] | None:
+def _model_effects(model: Rule, state: State, op: Op, changed: Changes | None
+                   ) -> tuple[set[Fact], set[Fact]] | None:
     """None if the model does not apply."""
     assert model.op is not None
     start = unify_op(model.op, op)
     if start is None:
         return None
     out: tuple[set[Fact], set[Fact]] | None = None
-    for bindings in match(_positive(model.condition), state, start):
+    for bindings in match(_relaxed(model.condition, changed), state, start):
         out = out if out is not None else (set(), set())
         for effect in model.effects:
             instances = [bindings] if effect.when is None else \
-                list(match(_positive(effect.when), state, bindings))
+                list(match(_relaxed(effect.when, changed), state, bindings))
             for found in instances:
                 out[0].update(g for g in (f.substitute(found) for f in effect.add)
                               if g.is_ground())
@@ -107,8 +199,11 @@ def _model_effects(model: Rule, state: State, op: Op) -> tuple[set[Fact], set[Fa
     return out
 
 
-def _positive(condition: Condition) -> Condition:
-    return Condition(condition.positive, (), condition.distinct)
+def _relaxed(condition: Condition, changed: Changes | None) -> Condition:
+    """The condition without its absence tests, but those of static predicates only."""
+    static = () if changed is None else tuple(
+        conj for conj in condition.negated if all(changed.static(f) for f in conj))
+    return Condition(condition.positive, static, condition.distinct)
 
 
 def _done_already(condition: Condition, bindings: dict[str, str], start: State) -> bool:
@@ -118,4 +213,4 @@ def _done_already(condition: Condition, bindings: dict[str, str], start: State) 
                for conj in condition.negated)
 
 
-__all__ = ["could_reach", "relaxed_steps"]
+__all__ = ["could_reach", "relaxed_steps", "relaxed_within"]

@@ -13,7 +13,8 @@ whose end clause names its own predicate (``until``), or a pattern over any pred
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
 
 from rosie_cli.memory.facts import Fact, is_var
 from rosie_cli.memory.matcher import Condition
@@ -23,10 +24,33 @@ from rosie_cli.tasks.innate.base import EXECUTED
 from rosie_cli.tasks.operators import OperatorSpace
 
 
-def relevant_names(space: OperatorSpace, goal: Iterable[Fact],
-                   history: frozenset[str] | None = None) -> frozenset[str] | None:
-    """The predicates that can matter to reaching ``goal`` in ``space`` (None: all);
-    ``history``: the tasks whose history facts are tested (None: every task's)."""
+@dataclass(frozen=True)
+class Relevance:
+    """What can matter to reaching a goal: its predicates, and for each task that can, the
+    fewest steps that follow one of its steps in a shortest plan (0: it changes a goal
+    predicate; n: a predicate tested by a task of n - 1). A task not named is in no shortest
+    plan.
+
+    In a shortest plan every step changes something the goal or a later step tests (else the
+    plan without it is shorter), so a step ``n`` from the end is of a task of at most
+    ``n - 1``: a search with ``n`` steps left need not try any other."""
+
+    names: frozenset[str]
+    after: Mapping[str, int]
+
+
+def relevance(space: OperatorSpace, goal: Iterable[Fact],
+              history: frozenset[str] | None = None) -> Relevance | None:
+    """What can matter to reaching ``goal`` in ``space`` (None: anything); ``history``: the
+    tasks whose history facts are tested (None: every task's)."""
+    found = _analysis(space, goal, history)
+    return None if found is None else Relevance(found[1], found[0])
+
+
+def _analysis(space: OperatorSpace, goal: Iterable[Fact], history: frozenset[str] | None
+              ) -> tuple[dict[str, int], frozenset[str]] | None:
+    """The relevant tasks by layer (steps after), and the relevant predicates; layer by
+    layer: a layer's tasks change what the goal or an earlier layer tests."""
     proposing: dict[str, list[Rule]] = {}
     for rule in space.proposal_rules():
         assert rule.op is not None
@@ -34,22 +58,27 @@ def relevant_names(space: OperatorSpace, goal: Iterable[Fact],
             return None
         proposing.setdefault(rule.op.task, []).append(rule)
     names = {f.name for f in goal}
-    relevant: set[str] = set()
-    grew = True
-    while grew:
-        grew = False
-        for task in sorted(proposing):
+    layers: dict[str, int] = {}
+    while True:
+        added: dict[str, set[str]] = {}
+        for task in sorted(t for t in proposing if t not in layers):
             models = space.models(task)
             tested_history = EXECUTED in names and (history is None or task in history)
-            if task in relevant or not (tested_history or _changes(models, names)):
+            if not (tested_history or _changes(models, names)):
                 continue
             tested = _tested([*models, *proposing[task]])
             if tested is None:
                 return None
-            relevant.add(task)
+            added[task] = tested
+        if not added:
+            break
+        layer = max(layers.values(), default=-1) + 1
+        for task, tested in added.items():
+            layers[task] = layer
             names |= tested
-            grew = True
-    return None if any(is_var(n) for n in names) else frozenset(names)
+    if any(is_var(n) for n in names):
+        return None
+    return layers, frozenset(names)
 
 
 def _changes(models: list[Rule], names: set[str]) -> bool:

@@ -74,7 +74,7 @@ def test_preferred_ops_are_tried_first() -> None:
     assert result.plan == (b,)
 
 
-def _space(executed_ask: bool = False):
+def _space(executed_ask: bool = False, waiting: bool = True):
     from rosie_cli.memory.matcher import Condition
     from rosie_cli.memory.procedural import Rule, RuleKind, RuleStore
     from rosie_cli.memory.schema import Effect
@@ -99,6 +99,12 @@ def _space(executed_ask: bool = False):
              effects=(Effect(add=(fact("desired", "?a1"),)),)),
     ):
         rules.add(rule)
+    if waiting:  # waiting for a person ends their being busy: "busy" is not static
+        wait = Op("wait1", (Arg("arg1", "?p"),))
+        rules.add(Rule(RuleKind.SUBTASK_PROPOSAL, "p-wait", Condition((fact("person", "?p"),)),
+                       task="t1", op=wait))
+        rules.add(Rule(RuleKind.ACTION_MODEL, "m-wait", op=Op("wait1", (Arg("arg1", "?a1"),)),
+                       effects=(Effect(delete=(fact("busy", "?a1"),)),)))
     start = [fact("question", "q"), fact("person", "p"), fact("slot", "d"), fact("busy", "p")]
     if executed_ask:
         start.append(executed_fact(Op("ask1", (Arg("arg1", "q"), Arg("arg2", "p")))))
@@ -118,3 +124,7 @@ def test_a_relaxed_look_ahead_tells_a_hopeless_goal_without_searching() -> None:
     space, asked = _space(executed_ask=True)
     # ... but once asked (and no yes came), nothing the agent can do gives a yes
     assert not could_reach(space, asked, holds, rounds=10)
+    # and when nothing it can do ends the person's being busy, it cannot ask at all: the
+    # absence test of a static predicate is made as written
+    space, start = _space(waiting=False)
+    assert not could_reach(space, start, holds, rounds=10)

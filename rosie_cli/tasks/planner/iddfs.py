@@ -12,6 +12,9 @@ prune them:
   iteration), and every state at its least depth is still reached there, so the plan found
   first, and whether the depth was cut off, are what they were without the table.
 
+An op that is in no shortest plan with the steps left (``Problem.after``) is not tried; the
+first plan found is still the first shortest one, as every step of a shortest plan passes.
+
 Children are ordered so that ops whose predicted state satisfies more of the goal, and ops
 learned policies suggest, come first; ties by the ops' order, so the search is deterministic.
 """
@@ -24,6 +27,12 @@ from rosie_cli.memory.facts import State
 from rosie_cli.memory.schema import Op
 from rosie_cli.tasks.planner.budget import Budget, Stop
 from rosie_cli.tasks.planner.problem import Limits, Outcome, Problem, Result
+
+#: the steps left at most for which a state is first tested by the relaxed look-ahead (with
+#: more, it is dearer than it saves: it rarely finds such a state hopeless), once a search
+#: has expanded this many states (a small search costs less than the tests would)
+LOOK_AHEAD = 1
+LOOK_AHEAD_PAST = 24
 
 
 class _Search:
@@ -74,7 +83,17 @@ class _Search:
         if depth == 0 or seen.get(alike, -1) >= depth:
             return None
         seen[alike] = depth
+        if depth <= LOOK_AHEAD and self.budget.expanded >= LOOK_AHEAD_PAST and \
+                not self.problem.within(state, depth):
+            self.cut_off = True  # a plan with more steps left may still be
+            return None
         for op, child in self._ordered(state, key):
+            after = self.problem.after(op)
+            if after is None:
+                continue  # in no shortest plan
+            if after >= depth:
+                self.cut_off = True  # in one only with more steps left
+                continue
             rest = self._dls(child, reached + 1, depth - 1, seen)
             if rest is not None:
                 return [op, *rest]

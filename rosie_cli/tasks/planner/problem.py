@@ -88,6 +88,13 @@ class Problem:
     #: steps at least left to the goal (a heuristic that never over-estimates), for a
     #: heuristic search; None: unreachable
     estimate: Callable[[State], int | None] = field(default=lambda s: 0)
+    #: whether a plan of at most n steps could reach the goal from a state (a relaxed
+    #: look-ahead: False only when none can), tried by a depth-bounded search with few
+    #: steps left
+    within: Callable[[State, int], bool] = field(default=lambda s, n: True)
+    #: the fewest steps that follow an op in any shortest plan (None: it is in none), so a
+    #: depth-bounded search with fewer left does not try it (``relevance.steps_after``)
+    after: Callable[[Op], int | None] = field(default=lambda op: 0)
 
     def satisfied(self, state: State) -> bool:
         if self.test is not None:
