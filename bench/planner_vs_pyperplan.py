@@ -17,6 +17,7 @@ import statistics
 from pathlib import Path
 
 from rosie_cli.faces.scale_planner import ROOT, SCRIPTS, compare
+from rosie_cli.faces.scale_report import planner_summary
 
 
 def _cell(value: object) -> str:
@@ -50,6 +51,7 @@ def main() -> None:
         print(f"\n{len(rows)} problems, {len(both)} exported; median µs per state: agent "
               f"{agent:.0f}, pyperplan {pyper:.1f} ({agent / pyper:.0f}x); plan lengths equal "
               f"in {same} of {len(both)}")
+        print(planner_summary(both))
     if ns.report is not None:
         ns.report.write_text(json.dumps(rows, indent=1, sort_keys=True) + "\n", encoding="utf-8")
 

@@ -48,6 +48,8 @@ class Solved:
     plan: tuple[str, ...] | None
     states: int
     seconds: float
+    #: the seconds its grounding took (outside ``seconds``)
+    grounding_s: float = 0.0
 
 
 @contextmanager
@@ -80,7 +82,10 @@ def solve(pddl: Pddl) -> Solved:
     parser = Parser(None)
     parser.domInput, parser.probInput = pddl.domain, pddl.problem
     domain = parser.parse_domain(read_from_file=False)
-    task = ground(parser.parse_problem(domain, read_from_file=False))
+    problem = parser.parse_problem(domain, read_from_file=False)
+    grounding = time.perf_counter()
+    task = ground(problem)
+    grounding = time.perf_counter() - grounding
     expanded = [0]
     successors: Callable[[Any], Any] = task.get_successor_states
 
@@ -93,7 +98,7 @@ def solve(pddl: Pddl) -> Solved:
     plan = breadth_first_search(task)
     seconds = time.perf_counter() - started
     names = None if plan is None else tuple(op.name.strip("()").strip() for op in plan)
-    return Solved(names, max(expanded[0], 1), seconds)
+    return Solved(names, max(expanded[0], 1), seconds, grounding)
 
 
 def world_of(script: Path) -> str | None:
@@ -137,6 +142,7 @@ def _row(name: str, found: Searched) -> dict[str, object]:
     row: dict[str, object] = {
         "problem": name, "outcome": result.outcome.value, "states": result.expanded,
         "per_state_us": round(result.elapsed_s / max(result.expanded, 1) * 1e6, 1),
+        "prepared_us": round(found.problem.prepared_s * 1e6, 1),
         "plan_length": len(result.plan) if result.outcome is Outcome.FOUND else None,
         "pyperplan_states": None, "pyperplan_per_state_us": None,
         "pyperplan_plan_length": None}
@@ -150,6 +156,7 @@ def _row(name: str, found: Searched) -> dict[str, object]:
     row["pddl_differing_states"] = pddl.ground.differing
     row["pyperplan_states"] = solved.states
     row["pyperplan_per_state_us"] = round(solved.seconds / solved.states * 1e6, 1)
+    row["pyperplan_grounding_us"] = round(solved.grounding_s * 1e6, 1)
     if solved.plan is not None:
         row["pyperplan_plan_length"] = len(solved.plan) - pddl.goal_steps
     return row

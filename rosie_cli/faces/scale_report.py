@@ -11,7 +11,9 @@ searching cost, as tables side by side, with a progress bar.
 ``--report FILE.json`` writes ``{"rules": [{"n", "decision_ms"}], "objects": [{"n",
 "perception_ms", "decision_ms", "script_s"}], "planner": [{"problem", "states",
 "per_state_us", "pyperplan_states", "pyperplan_per_state_us", "plan_length",
-"pyperplan_plan_length"}]}``.
+"pyperplan_plan_length", "prepared_us", "pyperplan_grounding_us"}]}``: each side's time
+before its search (the agent's relevance analysis, pyperplan's grounding) apart from the
+time per state, and both counted in by the summary.
 """
 
 from __future__ import annotations
@@ -32,7 +34,8 @@ OBJECTS = (10, 50, 100, 200, 400)
 QUICK_RULES = (250, 1000)
 QUICK_OBJECTS = (10, 50, 100)
 PLANNER_KEYS = ("problem", "states", "per_state_us", "pyperplan_states",
-                "pyperplan_per_state_us", "plan_length", "pyperplan_plan_length")
+                "pyperplan_per_state_us", "plan_length", "pyperplan_plan_length",
+                "prepared_us", "pyperplan_grounding_us")
 
 
 def bench_scale(seed: int, report_path: Path | None, out: Console, quick: bool = False,
@@ -122,8 +125,22 @@ def planner_summary(rows: Sequence[dict[str, object]]) -> str:
     more = sum(1 for r in solved if r.get("plan_length") == r.get("pyperplan_plan_length")
                and int(str(r["states"])) > int(str(r["pyperplan_states"])))
     return (f"{len(solved)} problems: median {ours:.0f} µs per state against pyperplan's "
-            f"{theirs:.1f} ({ours / theirs:.0f}x); more states than pyperplan's breadth-first "
-            f"search for a plan of the same length in {more}")
+            f"{theirs:.1f} ({ours / theirs:.0f}x); {_with_grounding(solved)}; more states than "
+            f"pyperplan's breadth-first search for a plan of the same length in {more}")
+
+
+def _with_grounding(rows: Sequence[dict[str, object]]) -> str:
+    """Both sides' median µs per state with what each did before its search (the agent's
+    relevance analysis, pyperplan's grounding) counted in."""
+    def per_state(r: dict[str, object], seconds: str, before: str, states: str) -> float:
+        spent = float(str(r[seconds])) * int(str(r[states])) + float(str(r.get(before) or 0))
+        return spent / int(str(r[states]))
+    ours = statistics.median(per_state(r, "per_state_us", "prepared_us", "states")
+                             for r in rows)
+    theirs = statistics.median(per_state(r, "pyperplan_per_state_us",
+                                         "pyperplan_grounding_us", "pyperplan_states")
+                               for r in rows)
+    return f"with grounding, {ours:.0f} against {theirs:.0f} ({ours / theirs:.1f}x)"
 
 
 def _table(title: str, headers: Sequence[str], rows: Sequence[dict[str, object]],

@@ -20,7 +20,14 @@ from rosie_cli.memory.schema import Op
 from rosie_cli.memory.vocabulary import IMAGINED, OUTCOMES, is_context
 from rosie_cli.tasks.ends import clause_entities
 from rosie_cli.tasks.expansion import Expansion, context_rules, history_tested, tasks_of
-from rosie_cli.tasks.goaltest import description_words, goal_entities, goal_holds, goal_test
+from rosie_cli.tasks.goaltest import (
+    GoalTest,
+    description_words,
+    goal_entities,
+    goal_holds,
+    goal_test,
+)
+from rosie_cli.tasks.ground_relevance import ground_relevance
 from rosie_cli.tasks.innate import BY_HANDLE
 from rosie_cli.tasks.innate.base import EXECUTED, Family, executed_fact
 from rosie_cli.tasks.operators import OperatorSpace, Proposed, project, relevant_entities
@@ -159,22 +166,12 @@ class Decider:
         failed = {op for op, n in segment.failures.items() if n >= self.rt.config.max_failures}
         circle = segment.done_from.get(self.rt.memory.state(), set())
         test = goal_test(segment.desired, start, segment.mode)
-        goal = (*segment.desired, *(test.pattern.positive if test.pattern else ()))
-        history = history_tested(context_rules(space), goal)
-        relevant = relevance(space, goal, tasks_of(history))
-        after = _after(relevant, circle)
-        expansion = Expansion(space, start, failed, circle, history,
-                              None if relevant is None else relevant.names)
         holds = test.progress(start)
         depth, deleting = self.rt.config.limits.max_depth, segment.mode is GoalMode.AVOID
         if not could_reach(space, start, holds, depth, deleting=deleting):
             return (), Outcome.EXHAUSTED  # no plan can do it: no search needed to know
-        grounding = Grounding(expansion.steps, test.mode, test.pattern, depth)
-        problem = Problem(start, segment.desired, expansion.successors, expansion.prefer, holds,
-                          _think_first, self.rt.interrupted, grounding, expansion.key,
-                          expansion.alike,
-                          lambda s: relaxed_steps(space, s, holds, depth, deleting=deleting),
-                          _within(space, holds, deleting, after), after)
+        problem = _problem(segment, space, start, test, (failed, circle), depth,
+                           self.rt.interrupted)
         result = SEARCHES[self.rt.config.search](problem, self.rt.config.limits)
         self.rt.last_search = (segment.task, problem, result)
         self.rt.search_stats.record(result.expanded, result.elapsed_s)
@@ -218,13 +215,42 @@ def _within(space: OperatorSpace, holds: Callable[[State], bool], deleting: bool
     return within
 
 
+def _problem(segment: TaskSegment, space: OperatorSpace, start: State, test: GoalTest,
+             barred: tuple[set[Op], set[Op]], depth: int, interrupted: Callable[[], bool]
+             ) -> Problem:
+    """The planning problem of reaching the segment's goal from ``start`` (``barred``: the
+    ops that failed too often, and those that would go round in a circle at the start), with
+    what can matter to it (the ground relevance analysis: its time is ``prepared_s``)."""
+    started = time.perf_counter()
+    failed, circle = barred
+    goal = (*segment.desired, *(test.pattern.positive if test.pattern else ()))
+    holds, deleting = test.progress(start), segment.mode is GoalMode.AVOID
+    history = history_tested(context_rules(space), goal)
+    by_name = relevance(space, goal, tasks_of(history))
+    relevant = ground_relevance(space, start, _goal_patterns(goal, test), depth)
+    expansion = Expansion(space, start, failed, circle, history, relevant.matters)
+    return Problem(
+        start, segment.desired, expansion.successors, expansion.prefer, holds, _think_first,
+        interrupted, grounding=Grounding(expansion.steps, test.mode, test.pattern, depth),
+        key=expansion.key, alike=expansion.alike,
+        estimate=lambda s: relaxed_steps(space, s, holds, depth, deleting=deleting),
+        within=_within(space, holds, deleting, _after(by_name, circle)),
+        after=_after(relevant, circle), prepared_s=time.perf_counter() - started)
+
+
+def _goal_patterns(goal: tuple[Fact, ...], test: GoalTest) -> tuple[Fact, ...]:
+    """What the goal test reads: the goal's facts and its pattern's, absence tests too."""
+    if test.pattern is None:
+        return goal
+    return (*goal, *(f for conj in test.pattern.negated for f in conj))
+
+
 def _after(relevant: Relevance | None, circle: set[Op]) -> Callable[[Op], int | None]:
-    """``Problem.after``: by the tasks' relevance; with an op barred where the search starts,
+    """``Problem.after`` by the tasks' relevance; with an op barred where the search starts,
     a step that changes nothing may be what lifts the bar, so every op is tried."""
     if relevant is None or circle:
         return lambda op: 0
-    after = relevant.after
-    return lambda op: after.get(op.task)
+    return relevant.after
 
 
 def _fitting_imagined(state: State, seeds: set[str]) -> set[str]:

@@ -20,7 +20,7 @@ the whole history is kept.
 
 from __future__ import annotations
 
-from collections.abc import Hashable, Iterable
+from collections.abc import Callable, Hashable, Iterable
 from dataclasses import dataclass, field
 
 from rosie_cli.memory.facts import Fact, State, is_var
@@ -50,8 +50,8 @@ class Expansion:
     circle: set[Op]
     #: the history patterns some condition or the goal tests (None: every history fact counts)
     history: tuple[Fact, ...] | None = ()
-    #: the predicates that can matter to reaching the goal (None: all)
-    relevant: frozenset[str] | None = None
+    #: whether a fact can matter to reaching the goal (None: every fact can)
+    relevant: Callable[[Fact], bool] | None = None
     _matches: dict[State, list[list[dict[str, str]]]] = field(default_factory=dict)
     _proposed: dict[State, list[Proposed]] = field(default_factory=dict)
     _origin: dict[State, State] = field(default_factory=dict)
@@ -158,7 +158,7 @@ class Expansion:
         found = self._alike.get(s)
         if found is None:
             relevant = self.relevant
-            found = self._alike[s] = frozenset(f for f in key if f.name in relevant)
+            found = self._alike[s] = frozenset(f for f in key if relevant(f))
         return found
 
     def proposals(self, s: State) -> list[Proposed]:

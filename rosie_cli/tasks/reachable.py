@@ -77,24 +77,97 @@ def _layers(space: OperatorSpace, start: State, deleting: bool,
             ) -> Iterator[tuple[State, set[Fact]]]:
     """The states of the relaxed look-ahead, round by round (with what a round could delete,
     when ``deleting``), until nothing more is added: ``allowed(i)`` says which tasks may act
-    in round ``i`` (from 0; None: every task)."""
+    in round ``i`` (from 0; None: every task, and then a round matches again only the rules
+    and models a fact new in the round before can concern)."""
     state = start
     deleted: set[Fact] = set()
     changed = _changes_memo(space)
+    rounds = _Rounds(space, start, changed)
+    fresh: set[str] | None = None
     for layer in itertools.count():
         yield state, deleted
-        may = None if allowed is None else allowed(layer)
-        added: set[Fact] = set()
-        removed: set[Fact] = set()
-        for op in _proposed(space, state, start, changed, may):
-            adds, deletes = _effects(space, state, op, changed)
-            added |= adds
-            removed |= deletes
+        if allowed is None:
+            added, removed = rounds.next(state, fresh)
+        else:
+            added, removed = set(), set()
+            for op in _proposed(space, state, start, changed, allowed(layer)):
+                adds, deletes = _effects(space, state, op, changed)
+                added |= adds
+                removed |= deletes
         new, gone = added - state.facts, (removed - deleted) if deleting else set()
         if not new and not gone:
             return
+        fresh = {f.name for f in new}
         deleted = deleted | gone
         state = State(state.facts | new)
+
+
+class _Rounds:
+    """The ops of the relaxed look-ahead so far and what each adds and deletes (semi-naive:
+    what matched stays matched, as nothing is deleted and only static absence is tested)."""
+
+    def __init__(self, space: OperatorSpace, start: State, changed: Changes | None) -> None:
+        self.space, self.start, self.changed = space, start, changed
+        self.rules = [(r, _names(r.condition)) for r in space.proposal_rules()]
+        self.effects: dict[Op, tuple[set[Fact], set[Fact]] | None] = {}
+        self._tested: dict[str, set[str] | None] = {}
+
+    def next(self, state: State, fresh: set[str] | None) -> tuple[set[Fact], set[Fact]]:
+        """What every op adds and deletes in ``state``; ``fresh``: the names of the facts
+        new since the last round (None: the first)."""
+        for rule, names in self.rules:
+            if _touches(names, fresh):
+                for op in _rule_ops(self.space, rule, state, self.start, self.changed):
+                    self.effects.setdefault(op, None)
+        added: set[Fact] = set()
+        removed: set[Fact] = set()
+        for op, found in self.effects.items():
+            if found is None or _touches(self._task_names(op.task), fresh):
+                found = self.effects[op] = _effects(self.space, state, op, self.changed)
+            added |= found[0]
+            removed |= found[1]
+        return added, removed
+
+    def _task_names(self, task: str) -> set[str] | None:
+        if task not in self._tested:
+            names: set[str] | None = set()
+            for model in self.space.models(task):
+                for c in (model.condition, *(e.when for e in model.effects if e.when)):
+                    more = _names(c)
+                    names = None if names is None or more is None else names | more
+            self._tested[task] = names
+        return self._tested[task]
+
+
+def _names(condition: Condition) -> set[str] | None:
+    """The names a condition's positive patterns test (None: one by a variable)."""
+    names = {f.name for f in condition.positive}
+    return None if any(is_var(n) for n in names) else names
+
+
+def _touches(names: set[str] | None, fresh: set[str] | None) -> bool:
+    return fresh is None or names is None or not names.isdisjoint(fresh)
+
+
+def relaxed_state(space: OperatorSpace, start: State, rounds: int) -> State:
+    """The state of the relaxed look-ahead after ``rounds`` rounds (or when nothing more is
+    added): every fact a plan of at most ``rounds`` steps can make true is in it."""
+    state = start
+    for done, (state, _) in enumerate(_layers(space, start, False)):
+        if done == rounds:
+            break
+    return state
+
+
+def relaxed_condition(space: OperatorSpace, condition: Condition) -> Condition:
+    """``condition`` as the relaxed look-ahead matches it (only static absence tests)."""
+    return _relaxed(condition, _changes_memo(space))
+
+
+def done_already(condition: Condition, bindings: dict[str, str], start: State) -> bool:
+    """Whether a "not done yet" test of ``condition`` already fails in ``start``: then the
+    proposal it is part of never matches again in the task instance."""
+    return _done_already(condition, bindings, start)
 
 
 @dataclass(frozen=True)
@@ -147,12 +220,20 @@ def _proposed(space: OperatorSpace, state: State, start: State, changed: Changes
         assert rule.op is not None
         if may is not None and not may(rule.op.task):
             continue
-        for bindings in match(_relaxed(rule.condition, changed), state):
-            op = rule.op.substitute(bindings)
-            if op in seen or op.variables() or op in space.exclude or \
-                    _done_already(rule.condition, bindings, start):
-                continue
-            seen.add(op)
+        for op in _rule_ops(space, rule, state, start, changed):
+            if op not in seen:
+                seen.add(op)
+                yield op
+
+
+def _rule_ops(space: OperatorSpace, rule: Rule, state: State, start: State,
+              changed: Changes | None) -> Iterator[Op]:
+    """The ops ``rule`` proposes in ``state`` as the relaxed look-ahead matches it."""
+    assert rule.op is not None
+    for bindings in match(_relaxed(rule.condition, changed), state):
+        op = rule.op.substitute(bindings)
+        if not (op.variables() or op in space.exclude or
+                _done_already(rule.condition, bindings, start)):
             yield op
 
 
@@ -213,4 +294,5 @@ def _done_already(condition: Condition, bindings: dict[str, str], start: State) 
                for conj in condition.negated)
 
 
-__all__ = ["could_reach", "relaxed_steps", "relaxed_within"]
+__all__ = ["could_reach", "done_already", "relaxed_condition", "relaxed_state", "relaxed_steps",
+           "relaxed_within"]

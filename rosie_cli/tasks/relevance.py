@@ -13,12 +13,13 @@ whose end clause names its own predicate (``until``), or a pattern over any pred
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 
 from rosie_cli.memory.facts import Fact, is_var
 from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.procedural import Rule
+from rosie_cli.memory.schema import Op
 from rosie_cli.tasks.ends import UNTIL
 from rosie_cli.tasks.innate.base import EXECUTED
 from rosie_cli.tasks.operators import OperatorSpace
@@ -26,25 +27,28 @@ from rosie_cli.tasks.operators import OperatorSpace
 
 @dataclass(frozen=True)
 class Relevance:
-    """What can matter to reaching a goal: its predicates, and for each task that can, the
-    fewest steps that follow one of its steps in a shortest plan (0: it changes a goal
-    predicate; n: a predicate tested by a task of n - 1). A task not named is in no shortest
-    plan.
+    """What can matter to reaching a goal: which facts (``matters``), and for each op that
+    can, the fewest steps that follow it in a shortest plan (``after``: 0, it changes what
+    the goal tests; n, what an op of n - 1 tests; None: it is in no shortest plan).
 
     In a shortest plan every step changes something the goal or a later step tests (else the
-    plan without it is shorter), so a step ``n`` from the end is of a task of at most
-    ``n - 1``: a search with ``n`` steps left need not try any other."""
+    plan without it is shorter), so a step ``n`` from the end has ``after`` at most
+    ``n - 1``: a search with ``n`` steps left need not try any other; and two states alike
+    in the facts that matter have the same shortest plans."""
 
-    names: frozenset[str]
-    after: Mapping[str, int]
+    matters: Callable[[Fact], bool]
+    after: Callable[[Op], int | None]
 
 
 def relevance(space: OperatorSpace, goal: Iterable[Fact],
               history: frozenset[str] | None = None) -> Relevance | None:
-    """What can matter to reaching ``goal`` in ``space`` (None: anything); ``history``: the
-    tasks whose history facts are tested (None: every task's)."""
+    """By predicate name, over the action models as written (None: anything may matter);
+    ``history``: the tasks whose history facts are tested (None: every task's)."""
     found = _analysis(space, goal, history)
-    return None if found is None else Relevance(found[1], found[0])
+    if found is None:
+        return None
+    layers, names = found
+    return Relevance(lambda f: f.name in names, lambda op: layers.get(op.task))
 
 
 def _analysis(space: OperatorSpace, goal: Iterable[Fact], history: frozenset[str] | None

@@ -109,8 +109,10 @@ def test_rosie_export_pddl_without_a_search_says_so(tmp_path: Path,
 def test_compare_gives_the_figures_rosie_bench_scale_reports() -> None:
     rows = compare(("store.script",))
     keys = {"problem", "states", "per_state_us", "pyperplan_states", "pyperplan_per_state_us",
-            "plan_length", "pyperplan_plan_length"}
+            "plan_length", "pyperplan_plan_length", "prepared_us", "pyperplan_grounding_us"}
     assert rows and all(keys <= set(r) for r in rows)
+    assert all(float(str(r["prepared_us"])) > 0 and float(str(r["pyperplan_grounding_us"])) > 0
+               for r in rows)
     assert all(r["plan_length"] == r["pyperplan_plan_length"] for r in rows)
 
 

@@ -1,0 +1,151 @@
+"""Which ground facts and ops can matter to reaching a goal: a classical planner's relevance
+analysis (pyperplan's), over the ops the relaxed look-ahead finds from the search's start.
+
+Every op a plan of at most the search's depth can take is among those proposed in the
+relaxed look-ahead's state after that many rounds (``reachable.relaxed_state``: every fact
+such a plan makes true is in it), with every match of its proposals and models there. Each
+op *tests* the facts its proposal, models and conditional effects match (patterns, where a
+negated or conditional test has variables of its own) and *changes* what its models add and
+delete, and that it was done (``^executed``). The goal's patterns matter; an op that changes
+what matters is relevant, and what it tests matters too, layer by layer
+(``Relevance.after``). A step of any other op changes nothing that matters, so it is in no
+shortest plan, and two states alike in what matters have the same shortest plans.
+
+Patterns are compared by overlap (the same arity, and at each place the same constant or a
+variable on either side): more matters than an exact unification would say, never less.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass, field
+
+from rosie_cli.memory.facts import Fact, State, is_var
+from rosie_cli.memory.matcher import Condition, match
+from rosie_cli.memory.schema import Op, unify_op
+from rosie_cli.tasks.ends import clause_model, plain
+from rosie_cli.tasks.innate.base import executed_fact
+from rosie_cli.tasks.operators import OperatorSpace
+from rosie_cli.tasks.reachable import done_already, relaxed_condition, relaxed_state
+from rosie_cli.tasks.relevance import Relevance
+
+
+@dataclass
+class GroundOp:
+    """An op of the relaxed look-ahead: what it tests and what it changes (patterns)."""
+
+    op: Op
+    tests: set[Fact] = field(default_factory=set)
+    changes: set[Fact] = field(default_factory=set)
+
+
+class Patterns:
+    """Patterns that matter, indexed by name (those named by a variable, by arity)."""
+
+    def __init__(self) -> None:
+        self._named: dict[str, set[Fact]] = {}
+        self._any: dict[int, set[Fact]] = {}
+        self._memo: dict[Fact, bool] = {}
+
+    def add(self, pattern: Fact) -> None:
+        where = self._any.setdefault(len(pattern.args), set()) if is_var(pattern.name) \
+            else self._named.setdefault(pattern.name, set())
+        where.add(pattern)
+        self._memo.clear()
+
+    def overlaps(self, fact: Fact) -> bool:
+        """Whether some pattern could be the same fact as ``fact`` (itself a pattern)."""
+        found = self._memo.get(fact)
+        if found is None:
+            found = self._memo[fact] = any(_overlap(fact, p) for p in self._candidates(fact))
+        return found
+
+    def _candidates(self, fact: Fact) -> Iterator[Fact]:
+        if is_var(fact.name):
+            yield from (p for ps in self._named.values() for p in ps)
+        else:
+            yield from self._named.get(fact.name, ())
+        yield from self._any.get(len(fact.args), ())
+
+
+def _overlap(a: Fact, b: Fact) -> bool:
+    if len(a.args) != len(b.args):
+        return False
+    if a.name != b.name and not (is_var(a.name) or is_var(b.name)):
+        return False
+    return all(x == y or is_var(x) or is_var(y) for x, y in zip(a.args, b.args, strict=True))
+
+
+def ground_relevance(space: OperatorSpace, start: State, goal: Iterable[Fact],
+                     rounds: int) -> Relevance:
+    """What can matter to reaching ``goal`` (patterns) from ``start`` in at most ``rounds``
+    steps."""
+    ops = _ground_ops(space, start, relaxed_state(space, start, rounds))
+    patterns = Patterns()
+    for pattern in goal:
+        patterns.add(pattern)
+    layers: dict[Op, int] = {}
+    pending = list(ops.values())
+    layer = 0
+    while pending:
+        added = [g for g in pending if any(patterns.overlaps(c) for c in g.changes)]
+        if not added:
+            break
+        for g in added:
+            layers[g.op] = layer
+            for t in g.tests:
+                patterns.add(t)
+        pending = [g for g in pending if g.op not in layers]
+        layer += 1
+    return Relevance(patterns.overlaps, lambda op: layers.get(op, 0 if op not in ops else None))
+
+
+def _ground_ops(space: OperatorSpace, start: State, final: State) -> dict[Op, GroundOp]:
+    """Every op proposed in ``final`` that some model of it applies to there."""
+    ops: dict[Op, GroundOp] = {}
+    for rule in space.proposal_rules():
+        assert rule.op is not None
+        for bindings in match(relaxed_condition(space, rule.condition), final):
+            op = rule.op.substitute(bindings)
+            if op.variables() or op in space.exclude or \
+                    done_already(rule.condition, bindings, start):
+                continue
+            ops.setdefault(op, GroundOp(op)).tests.update(_tested(rule.condition, bindings))
+    for g in list(ops.values()):
+        if not _modelled(space, g, final):
+            del ops[g.op]
+    return ops
+
+
+def _modelled(space: OperatorSpace, g: GroundOp, final: State) -> bool:
+    """Adds what ``g``'s models test and change in ``final``; whether any applies."""
+    applies = False
+    for model in space.models(g.op.task):
+        assert model.op is not None
+        first = unify_op(model.op, plain(g.op))
+        if first is None:
+            continue
+        for bindings in match(relaxed_condition(space, model.condition), final, first):
+            applies = True
+            g.tests.update(_tested(model.condition, bindings))
+            for effect in model.effects:
+                if effect.when is not None:
+                    g.tests.update(_tested(effect.when, bindings))
+                g.changes.update(f.substitute(bindings) for f in (*effect.add, *effect.delete))
+    clause = clause_model(g.op)  # an until predicate is a model of its subtask too
+    if clause is not None:
+        applies = True
+        rule, bindings = clause
+        g.changes.update(f.substitute(bindings) for e in rule.effects
+                         for f in (*e.add, *e.delete))
+    if applies:
+        g.changes.add(executed_fact(g.op))
+    return applies
+
+
+def _tested(condition: Condition, bindings: dict[str, str]) -> Iterator[Fact]:
+    yield from (f.substitute(bindings) for f in condition.positive)
+    yield from (f.substitute(bindings) for conj in condition.negated for f in conj)
+
+
+__all__ = ["ground_relevance"]
