@@ -88,16 +88,27 @@ class _Search:
             self.cut_off = True  # a plan with more steps left may still be
             return None
         for op, child in self._ordered(state, key):
-            after = self.problem.after(op)
-            if after is None:
-                continue  # in no shortest plan
-            if after >= depth:
-                self.cut_off = True  # in one only with more steps left
+            if self._skipped(op, child, reached + 1, depth):
                 continue
             rest = self._dls(child, reached + 1, depth - 1, seen)
             if rest is not None:
                 return [op, *rest]
         return None
+
+    def _skipped(self, op: Op, child: State, reached: int, depth: int) -> bool:
+        """Whether ``op`` is in no shortest plan with ``depth`` steps left. The state it
+        leads to is still reached there: its least depth is kept, as if it were visited (so
+        no state is expanded that would have been pruned without the cut)."""
+        after = self.problem.after(op)
+        if after is not None and after < depth:
+            return False
+        if after is not None:
+            self.cut_off = True  # in one only with more steps left
+        if not self._satisfied(child, self.problem.key(child)):
+            alike = self.problem.alike(child)
+            least = self._least.get(alike)
+            self._least[alike] = reached if least is None else min(least, reached)
+        return True
 
     def _ordered(self, state: State, key: Hashable) -> list[tuple[Op, State]]:
         cached = self._children.get(key)

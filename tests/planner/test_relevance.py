@@ -1,0 +1,149 @@
+"""What can matter to a goal (tasks/ground_relevance.py, tasks/relevance.py) and the relaxed
+look-ahead's tests of a state (tasks/reachable.py), in a small hand-made space and on the
+problems the agent searches in golden transcripts (caught at the search registry)."""
+
+from __future__ import annotations
+
+import pytest
+
+from rosie_cli.faces.scale_planner import ROOT, searched_in
+from rosie_cli.memory.facts import Fact, State
+from rosie_cli.memory.matcher import Condition
+from rosie_cli.memory.procedural import Rule, RuleKind, RuleStore
+from rosie_cli.memory.schema import Arg, Effect, Op
+from rosie_cli.tasks.ground_relevance import ground_relevance
+from rosie_cli.tasks.operators import OperatorSpace
+from rosie_cli.tasks.planner import Outcome
+from rosie_cli.tasks.reachable import relaxed_within
+from rosie_cli.tasks.relevance import relevance
+
+
+def fact(name: str, *args: str) -> Fact:
+    return Fact(name, args)
+
+
+def _rule(kind: RuleKind, name: str, op: Op, condition: Condition = Condition(),
+          *effects: Effect) -> Rule:
+    return Rule(kind, name, condition, task="t1" if kind is RuleKind.SUBTASK_PROPOSAL else None,
+                op=op, effects=effects)
+
+
+def _kitchen() -> tuple[OperatorSpace, State]:
+    """Look at anything; go to a room; pick up a thing in the room you are in; put what you
+    hold into the fridge. Looking and going to the hall change nothing a goal of the fridge
+    tests: the hall is not where the mug is."""
+    x, r = "?x", "?r"
+    rules = RuleStore()
+    for rule in (
+        _rule(RuleKind.SUBTASK_PROPOSAL, "p-look", Op("look1", (Arg("arg1", x),)),
+              Condition((fact("object", x),))),
+        _rule(RuleKind.ACTION_MODEL, "m-look", Op("look1", (Arg("arg1", x),)), Condition(),
+              Effect(add=(fact("seen", x),))),
+        _rule(RuleKind.SUBTASK_PROPOSAL, "p-go", Op("go1", (Arg("arg1", r),)),
+              Condition((fact("room", r),), ((fact("at", r),),))),
+        _rule(RuleKind.ACTION_MODEL, "m-go", Op("go1", (Arg("arg1", r),)),
+              Condition((fact("at", "?old"),)),
+              Effect(add=(fact("at", r),), delete=(fact("at", "?old"),))),
+        _rule(RuleKind.SUBTASK_PROPOSAL, "p-pick", Op("pick1", (Arg("arg1", x),)),
+              Condition((fact("object", x), fact("in", x, r), fact("at", r)))),
+        _rule(RuleKind.ACTION_MODEL, "m-pick", Op("pick1", (Arg("arg1", x),)), Condition(),
+              Effect(add=(fact("held", x),))),
+        _rule(RuleKind.SUBTASK_PROPOSAL, "p-put", Op("put1", (Arg("arg1", x),)),
+              Condition((fact("held", x),))),
+        _rule(RuleKind.ACTION_MODEL, "m-put", Op("put1", (Arg("arg1", x),)), Condition(),
+              Effect(add=(fact("in", x, "fridge"),), delete=(fact("held", x),))),
+    ):
+        rules.add(rule)
+    start = State([fact("object", "mug"), fact("in", "mug", "kitchen"), fact("room", "kitchen"),
+                   fact("room", "hall"), fact("at", "hall"), fact("object", "spoon"),
+                   fact("in", "spoon", "hall")])
+    return OperatorSpace(rules, "t1", None), start
+
+
+def op(task: str, value: str) -> Op:
+    return Op(task, (Arg("arg1", value),))
+
+
+def test_ground_relevance_layers_the_ops_that_can_matter() -> None:
+    space, start = _kitchen()
+    relevant = ground_relevance(space, start, (fact("in", "mug", "fridge"),), 10)
+    assert relevant.after(op("put1", "mug")) == 0
+    assert relevant.after(op("pick1", "mug")) == 1
+    assert relevant.after(op("go1", "kitchen")) == 2
+    # going to the hall leaves the kitchen (it deletes at(kitchen)): relevant as well
+    assert relevant.after(op("go1", "hall")) == 2
+    # looking changes only seen(), which nothing tests; the spoon's steps are of no use
+    assert relevant.after(op("look1", "mug")) is None
+    assert relevant.after(op("put1", "spoon")) is None
+    assert relevant.after(op("pick1", "spoon")) is None
+    assert not relevant.matters(fact("seen", "mug"))
+    assert not relevant.matters(fact("held", "spoon"))
+    assert relevant.matters(fact("at", "kitchen")) and relevant.matters(fact("held", "mug"))
+    # by name, every held and every look is alike: nothing is left out but seen()
+    by_name = relevance(space, (fact("in", "mug", "fridge"),))
+    assert by_name is not None and by_name.matters(fact("held", "spoon"))
+    assert by_name.after(op("pick1", "spoon")) == 1
+
+
+def test_the_relaxed_look_ahead_counts_the_steps_a_plan_needs_at_least() -> None:
+    space, start = _kitchen()
+    goal = fact("in", "mug", "fridge")
+
+    def after(task: str) -> int | None:
+        return {"put1": 0, "pick1": 1, "go1": 2}.get(task)
+
+    def holds(s: State) -> bool:
+        return goal in s
+    assert not relaxed_within(space, start, holds, 2, after)
+    assert relaxed_within(space, start, holds, 3, after)  # go, pick, put
+    # a round has only the tasks that can be that far from the end: with going said to be in
+    # no plan, or to need three steps after it, three are not enough
+    assert not relaxed_within(space, start, holds, 3, lambda t: None if t == "go1" else 0)
+    assert not relaxed_within(space, start, holds, 3,
+                              lambda t: {"put1": 0, "pick1": 1, "go1": 3}.get(t))
+    assert relaxed_within(space, start, holds, 3, lambda t: 0)  # every task in every round
+
+
+@pytest.mark.parametrize("script", ["move.script", "store.script", "office/deliver.script",
+                                    "modifiers-kitchen/move-variations.script"])
+def test_every_step_of_a_plan_found_is_as_relevant_as_its_place_says(script: str) -> None:
+    """A plan found is a shortest one: its step n from the end changes what the goal or a
+    later step tests, so it is relevant with at most n - 1 steps after it."""
+    checked = 0
+    for found in searched_in(ROOT / script):
+        if found.result.outcome is not Outcome.FOUND:
+            continue
+        plan = found.result.plan
+        for i, step in enumerate(plan):
+            after = found.problem.after(step)
+            assert after is not None and after <= len(plan) - i - 1, (script, plan, step)
+        checked += 1
+    assert checked
+
+
+@pytest.mark.parametrize("script", ["store.script", "office/serve.script",
+                                    "modifiers-kitchen/test4.script"])
+def test_what_relevance_prunes_leaves_the_first_plan_found_as_it_was(
+        script: str, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The same search without what relevance and the look-ahead cut (every op tried, every
+    state by its own key, no state tested before it is expanded) finds the same plan, with
+    at least as many states: each problem searched both ways when the agent searches it
+    (later, what the agent has learned since would order the steps otherwise)."""
+    from dataclasses import replace
+
+    from rosie_cli.tasks.planner import SEARCHES, Limits, Problem, Result, iddfs
+    pairs: list[tuple[Result, Result]] = []
+
+    def both(problem: Problem, limits: Limits) -> Result:
+        plain = replace(problem, after=lambda op: 0, within=lambda s, n: True,
+                        alike=problem.key)
+        found = iddfs.search(problem, limits)
+        pairs.append((found, iddfs.search(plain, limits)))
+        return found
+    monkeypatch.setitem(SEARCHES, "iddfs", both)
+    searched_in(ROOT / script)
+    assert pairs
+    for found, again in pairs:
+        assert again.outcome is found.outcome and again.plan == found.plan
+        assert again.expanded >= found.expanded
+    assert any(again.expanded > found.expanded for found, again in pairs)
