@@ -33,15 +33,15 @@ from rosie_cli.memory.rooms import RoomContext
 from rosie_cli.memory.schema import Op, unify_op
 from rosie_cli.memory.semantic import NAME_KEY, Building, Edge, SemanticEdges
 from rosie_cli.memory.working import Origin, WorkingMemory
-from rosie_cli.tasks.body import Body, Robot, Sensors
-from rosie_cli.tasks.compile import subtask_rule
-from rosie_cli.tasks.decisions import DecisionLog
-from rosie_cli.tasks.executor import Executor, Pause, PauseKind
+from rosie_cli.tasks.execution.body import Body, Robot, Sensors
+from rosie_cli.tasks.execution.decisions import DecisionLog
+from rosie_cli.tasks.execution.executor import Executor, Pause, PauseKind
+from rosie_cli.tasks.execution.mind import Mind
+from rosie_cli.tasks.execution.runtime import AgentConfig, Runtime
+from rosie_cli.tasks.execution.stack import TaskSegment, TaskStack
 from rosie_cli.tasks.innate import BY_HANDLE, INNATE_TASKS
 from rosie_cli.tasks.innate.base import Family, build_rules, build_tcn, executed_fact
-from rosie_cli.tasks.mind import Mind
-from rosie_cli.tasks.runtime import AgentConfig, Runtime
-from rosie_cli.tasks.stack import TaskSegment, TaskStack
+from rosie_cli.tasks.learning.compile import subtask_rule
 from rosie_cli.tasks.tcn import TaskConceptNetwork
 from rosie_cli.tasks.untaught import rules_about, untaught
 from rosie_cli.world.types import KnownMap

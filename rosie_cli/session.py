@@ -33,7 +33,7 @@ from rosie_cli.grammar.lexicon import Lexicon
 from rosie_cli.memory.ontology import default_ontology
 from rosie_cli.memory.persistence import Knowledge, check_writable, load_knowledge, save_knowledge
 from rosie_cli.memory.schema import Op
-from rosie_cli.tasks.runtime import AgentConfig
+from rosie_cli.tasks.execution.runtime import AgentConfig
 from rosie_cli.tasks.tcn import TaskConceptNetwork
 from rosie_cli.world.simulation import Simulation
 from rosie_cli.world.spec import PerceptionModel

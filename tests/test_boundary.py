@@ -14,7 +14,7 @@ import pytest
 from rosie_cli.errors import InternalError
 from rosie_cli.faces.dump import diff
 from rosie_cli.session import Session, SessionConfig
-from rosie_cli.tasks.body import Body
+from rosie_cli.tasks.execution.body import Body
 
 
 class Injected(RuntimeError):

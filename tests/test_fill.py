@@ -15,8 +15,8 @@ from rosie_cli.grammar.lexicon import Lexicon
 from rosie_cli.grammar.messages import Command, Determiner, GoalDescription
 from rosie_cli.grammar.parser import SentenceParser as Parser
 from rosie_cli.session import Session, SessionConfig
+from rosie_cli.tasks.execution.runtime import AgentConfig
 from rosie_cli.tasks.innate.base import AgentVariant
-from rosie_cli.tasks.runtime import AgentConfig
 from rosie_cli.world.loaders.info import load_info
 from rosie_cli.world.simulation import Simulation
 from rosie_cli.world.types import Failure, MotorCommand

@@ -20,9 +20,9 @@ from dataclasses import dataclass, field
 from rosie_cli.errors import RosieError
 from rosie_cli.memory.schema import Op
 from rosie_cli.session import Session, SessionConfig
+from rosie_cli.tasks.execution.runtime import AgentConfig
 from rosie_cli.tasks.innate.base import AgentVariant
 from rosie_cli.tasks.innate.superlatives import BIN, relocate_op, superlative_op
-from rosie_cli.tasks.runtime import AgentConfig
 from rosie_cli.world.arm import TrackedRobot
 
 AGENTS = ("A1", "A2", "A3", "A4")

@@ -94,8 +94,8 @@ SEARCH_NAMES = ("iddfs", "astar")
 
 def _session(ns: argparse.Namespace) -> Session:
     from rosie_cli.session import Session, SessionConfig
+    from rosie_cli.tasks.execution.runtime import AgentConfig
     from rosie_cli.tasks.innate.base import AgentVariant
-    from rosie_cli.tasks.runtime import AgentConfig
     from rosie_cli.world.spec import PerceptionModel
 
     config = SessionConfig(ns.world, ns.knowledge, ns.seed,

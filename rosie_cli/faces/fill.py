@@ -23,8 +23,8 @@ from rosie_cli.errors import InputError
 from rosie_cli.events import AgentSaid, Event, QuestionKind, Searched, TaskStarted
 from rosie_cli.memory.persistence import Knowledge
 from rosie_cli.session import Session, SessionConfig
+from rosie_cli.tasks.execution.runtime import AgentConfig
 from rosie_cli.tasks.innate.base import AgentVariant
-from rosie_cli.tasks.runtime import AgentConfig
 from rosie_cli.tasks.tcn import NodeKind, TaskConceptNetwork
 
 WORLD = "fill-kitchen"

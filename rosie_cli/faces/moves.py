@@ -17,8 +17,8 @@ from dataclasses import dataclass, field
 from rosie_cli.errors import ExperimenterError, InputError
 from rosie_cli.events import AgentSaid, Event, QuestionKind, Searched, TaskStarted
 from rosie_cli.session import Session, SessionConfig
+from rosie_cli.tasks.execution.runtime import AgentConfig
 from rosie_cli.tasks.innate.base import AgentVariant
-from rosie_cli.tasks.runtime import AgentConfig
 
 WORLD = "moves-kitchen"
 OBJECTS = ("fork1", "spoon1", "mug1", "cup1", "apple1", "soda1")

@@ -2,10 +2,10 @@
 the dissertation leaves out of its scope and says its declarative goal graphs make possible).
 
 Every answer is read off what the agent holds: a task's goal graph (``goal_words.py``), the
-decisions it made (``tasks/decisions.py``: the task and goal each subtask was for, how it was
-chosen, the rule that chose it and the instruction that rule was learned in), the task stack,
-working memory and episodic memory. A question changes nothing, and a question the agent was
-waiting on stays open.
+decisions it made (``tasks/execution/decisions.py``: the task and goal each subtask was for,
+how it was chosen, the rule that chose it and the instruction that rule was learned in), the
+task stack, working memory and episodic memory. A question changes nothing, and a question
+the agent was waiting on stays open.
 """
 
 from __future__ import annotations
@@ -24,11 +24,11 @@ from rosie_cli.memory.episodic import EpisodicMemory
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.working import EntityKind, WorkingMemory
-from rosie_cli.tasks.decide import How
-from rosie_cli.tasks.decisions import Decision, DecisionLog
+from rosie_cli.tasks.execution.decide import How
+from rosie_cli.tasks.execution.decisions import Decision, DecisionLog
+from rosie_cli.tasks.execution.stack import TaskStack
 from rosie_cli.tasks.innate import is_primitive
 from rosie_cli.tasks.innate.base import EXECUTED
-from rosie_cli.tasks.stack import TaskStack
 from rosie_cli.tasks.tcn import TaskConceptNetwork
 
 Commit = Callable[[], None]

@@ -39,7 +39,7 @@ from rosie_cli.interaction.discourse import Satisfaction
 from rosie_cli.interaction.grounding import Bound, Grounder
 from rosie_cli.tasks import branches, loops, teach
 from rosie_cli.tasks.branches import Block
-from rosie_cli.tasks.stack import TaskSegment
+from rosie_cli.tasks.execution.stack import TaskSegment
 
 if TYPE_CHECKING:
     from rosie_cli.agent import Agent

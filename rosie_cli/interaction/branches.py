@@ -36,7 +36,7 @@ from rosie_cli.memory.facts import Fact, State, is_var
 from rosie_cli.memory.matcher import Condition, match
 from rosie_cli.memory.schema import Op
 from rosie_cli.tasks import branches, conditions, teach
-from rosie_cli.tasks.stack import TaskSegment
+from rosie_cli.tasks.execution.stack import TaskSegment
 from rosie_cli.tasks.tcn import TERMINAL, GoalMode, TaskConceptNetwork
 
 if TYPE_CHECKING:
@@ -96,7 +96,7 @@ class Branches:
         def commit() -> None:
             when = tuple(self.g.materialize_fact(f, bound) for f in conditions)
             # about what is in a room the task has not looked around yet: the agent looks
-            # first, then takes the edge as it will each time (tasks/goals.py look_first)
+            # first, then takes the edge as it will each time (tasks/execution/goals.py look_first)
             taken = now and not (look and self._look_first(segment, when)) and \
                 holds(when, self.agent.memory.state())
             act(when, taken)

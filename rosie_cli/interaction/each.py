@@ -24,8 +24,8 @@ from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.vocabulary import IMAGINED
 from rosie_cli.tasks import loops, teach
+from rosie_cli.tasks.execution.stack import TaskSegment
 from rosie_cli.tasks.loops import LoopKind
-from rosie_cli.tasks.stack import TaskSegment
 from rosie_cli.tasks.tcn import SlotType, TaskConceptNetwork
 
 if TYPE_CHECKING:

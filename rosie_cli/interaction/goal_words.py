@@ -21,7 +21,7 @@ from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.semantic import NAME_KEY
 from rosie_cli.tasks import loops
 from rosie_cli.tasks.branches import decision_of, join_at
-from rosie_cli.tasks.stack import TaskSegment
+from rosie_cli.tasks.execution.stack import TaskSegment
 from rosie_cli.tasks.tcn import (
     ANY,
     NEGATED,

@@ -54,9 +54,9 @@ from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.working import EntityKind, Origin
 from rosie_cli.tasks import teach
+from rosie_cli.tasks.execution.stack import TaskSegment
 from rosie_cli.tasks.innate import BY_HANDLE
 from rosie_cli.tasks.innate.communication import MESSAGE
-from rosie_cli.tasks.stack import TaskSegment
 from rosie_cli.tasks.tcn import START, GoalMode
 
 if TYPE_CHECKING:

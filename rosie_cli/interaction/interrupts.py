@@ -40,9 +40,9 @@ from rosie_cli.interaction.discourse import Purpose, Satisfaction, Segment
 from rosie_cli.interaction.grounding import Bound, Grounder
 from rosie_cli.memory.schema import Op
 from rosie_cli.tasks import teach
+from rosie_cli.tasks.execution.stack import TaskSegment
 from rosie_cli.tasks.innate import BY_WORD
 from rosie_cli.tasks.insertion import insert_after, learn_conditional_step, rejoin_of
-from rosie_cli.tasks.stack import TaskSegment
 from rosie_cli.tasks.tcn import NodeKind
 
 if TYPE_CHECKING:

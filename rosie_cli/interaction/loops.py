@@ -24,8 +24,8 @@ from rosie_cli.interaction.each import Each
 from rosie_cli.interaction.grounding import Bound, Grounder
 from rosie_cli.memory.facts import Fact
 from rosie_cli.tasks import loops, teach
+from rosie_cli.tasks.execution.stack import TaskSegment
 from rosie_cli.tasks.loops import LoopKind
-from rosie_cli.tasks.stack import TaskSegment
 from rosie_cli.tasks.tcn import ANY, NEGATED, TaskConceptNetwork
 
 if TYPE_CHECKING:

@@ -25,8 +25,8 @@ from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Arg, Op
+from rosie_cli.tasks.execution.opportunism import OPPORTUNITY_THING
 from rosie_cli.tasks.innate.communication import description_fact
-from rosie_cli.tasks.opportunism import OPPORTUNITY_THING
 
 if TYPE_CHECKING:
     from rosie_cli.agent import Agent

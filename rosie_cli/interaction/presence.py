@@ -2,7 +2,7 @@
 ch. 10): believed in the room the robot is in, not only in view now. ``X is present`` is
 ``in(X, ?here) and current(?here)``; ``an X is not present`` is that nothing of that kind is
 there (tasks/conditions.py: a negated conjunction over ``?any``). The agent looks around a room
-once before it decides on such a condition (tasks/goals.py ``look_first``)."""
+once before it decides on such a condition (tasks/execution/goals.py ``look_first``)."""
 
 from __future__ import annotations
 

@@ -1,7 +1,7 @@
 """Start clauses (ch. 9.3, Table 9.2): "After thirty seconds, ...", "At 8:15, ...", "When the
-fridge is open, ...". The clause becomes arguments of the task's operator (tasks/begin.py says
-what the task does with them before it begins), so it works with any task, innate or learned,
-as a command or as a step of a task being taught."""
+fridge is open, ...". The clause becomes arguments of the task's operator
+(tasks/execution/begin.py says what the task does with them before it begins), so it works
+with any task, innate or learned, as a command or as a step of a task being taught."""
 
 from __future__ import annotations
 

@@ -16,7 +16,7 @@ from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.vocabulary import FOR, START_ROLES, TIMES, StateWord
 from rosie_cli.memory.working import EntityKind
 from rosie_cli.tasks.ends import UNTIL_OBJECT, UNTIL_TIME
-from rosie_cli.tasks.stack import Problem
+from rosie_cli.tasks.execution.stack import Problem
 from rosie_cli.tasks.tcn import TaskConceptNetwork
 from rosie_cli.world.types import Failure
 

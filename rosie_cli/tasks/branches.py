@@ -5,7 +5,7 @@ edge carries the conditions. By default the branch is temporary: the new node le
 node (a goal node with nothing to achieve, marked ``join_of`` its decision point), and the
 decision point leads there too, with no condition, as the else branch (Fig. 9.3, left). With
 "first" the split is permanent (no join); with "only" the node leads to the terminal. An edge
-with conditions is preferred over one without when both fit (tasks/goals.py).
+with conditions is preferred over one without when both fit (tasks/execution/goals.py).
 
 Beyond the dissertation: "Otherwise, ..." fills the else branch of the last conditional (it
 replaces the decision point's edge to the join), and "Otherwise, if ..., then ..." adds another

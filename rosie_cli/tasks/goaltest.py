@@ -22,8 +22,8 @@ from rosie_cli.memory.vocabulary import (
 from rosie_cli.tasks.tcn import START, GoalMode
 
 if TYPE_CHECKING:
-    from rosie_cli.tasks.operators import Proposed
-    from rosie_cli.tasks.stack import TaskSegment
+    from rosie_cli.tasks.execution.stack import TaskSegment
+    from rosie_cli.tasks.planner.operators import Proposed
 
 
 def goal_holds(desired: Sequence[Fact], state: State,

@@ -1,7 +1,7 @@
 """Where a task's thing is to come from ("Fetch a radio from the eastern sentry-post."): a thing
 not seen yet is believed to be in the place it is to come from once the task starts, whether
 the instructor says it or a learned task's step does; so that belief is no precondition of the
-task (tasks/learning.py)."""
+task (tasks/learning/learning.py)."""
 
 from __future__ import annotations
 

@@ -15,8 +15,8 @@ import pytest
 from rosie_cli.faces.repl.app import handle_line
 from rosie_cli.faces.repl.state import ReplState
 from rosie_cli.session import Session, SessionConfig
+from rosie_cli.tasks.execution.runtime import AgentConfig
 from rosie_cli.tasks.planner import Limits
-from rosie_cli.tasks.runtime import AgentConfig
 from rosie_cli.tasks.tcn import NodeKind
 from tests.faces.conftest import Recorder
 

@@ -1,4 +1,4 @@
-"""Action models and policies ground once per op (``tasks/grounded.py``) do what the matcher
+"""Action models and policies ground once per op (``tasks/planner/grounded.py``) do what the matcher
 does: on the problems the agent searches in golden transcripts, every state within a few
 steps of the start has the same successors, in the same order, as the operator space's own
 proposals and predictions give; states made of random parts of those states are changed and
@@ -15,9 +15,9 @@ from rosie_cli.memory.facts import State
 from rosie_cli.memory.procedural import RuleKind
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.tasks.ends import clause_model
-from rosie_cli.tasks.expansion import Expansion
-from rosie_cli.tasks.grounded import ground_change, ground_models, ground_policies
-from rosie_cli.tasks.operators import op_order
+from rosie_cli.tasks.planner.expansion import Expansion
+from rosie_cli.tasks.planner.grounded import ground_change, ground_models, ground_policies
+from rosie_cli.tasks.planner.operators import op_order
 
 SCRIPTS = ("store.script", "office/deliver.script", "modifiers-kitchen/clear-plates.script")
 _CAUGHT: dict[str, list[Searched]] = {}

@@ -1,6 +1,7 @@
-"""What can matter to a goal (tasks/ground_relevance.py, tasks/relevance.py) and the relaxed
-look-ahead's tests of a state (tasks/reachable.py), in a small hand-made space and on the
-problems the agent searches in golden transcripts (caught at the search registry)."""
+"""What can matter to a goal (tasks/planner/ground_relevance.py, tasks/planner/relevance.py)
+and the relaxed look-ahead's tests of a state (tasks/planner/reachable.py), in a small
+hand-made space and on the problems the agent searches in golden transcripts (caught at the
+search registry)."""
 
 from __future__ import annotations
 
@@ -11,11 +12,11 @@ from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.procedural import Rule, RuleKind, RuleStore
 from rosie_cli.memory.schema import Arg, Effect, Op
-from rosie_cli.tasks.ground_relevance import ground_relevance
-from rosie_cli.tasks.operators import OperatorSpace
 from rosie_cli.tasks.planner import Outcome
-from rosie_cli.tasks.reachable import relaxed_within
-from rosie_cli.tasks.relevance import relevance
+from rosie_cli.tasks.planner.ground_relevance import ground_relevance
+from rosie_cli.tasks.planner.operators import OperatorSpace
+from rosie_cli.tasks.planner.reachable import relaxed_within
+from rosie_cli.tasks.planner.relevance import relevance
 
 
 def fact(name: str, *args: str) -> Fact:

@@ -18,11 +18,11 @@ from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.procedural import Rule, RuleKind, RuleStore
 from rosie_cli.memory.schema import Op
 from rosie_cli.session import Session, SessionConfig
-from rosie_cli.tasks.expansion import Expansion, history_tested
+from rosie_cli.tasks.execution.runtime import AgentConfig
 from rosie_cli.tasks.innate.base import EXECUTED
-from rosie_cli.tasks.operators import OperatorSpace
 from rosie_cli.tasks.planner import SEARCHES, Limits, Outcome, Problem
-from rosie_cli.tasks.runtime import AgentConfig
+from rosie_cli.tasks.planner.expansion import Expansion, history_tested
+from rosie_cli.tasks.planner.operators import OperatorSpace
 
 SCRIPTS = ("move.script", "store.script", "office/deliver.script",
            "barracks/guard-first.script")

@@ -18,7 +18,7 @@ from rosie_cli.memory.procedural import RuleKind
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.session import Session, SessionConfig
 from rosie_cli.tasks.ends import UNTIL_OBJECT, UNTIL_TIME, clause_model, plain
-from rosie_cli.tasks.operators import OperatorSpace
+from rosie_cli.tasks.planner.operators import OperatorSpace
 from tests.events import said, started
 
 

@@ -10,7 +10,7 @@ from rosie_cli.events import AgentSaid, EventLog, TaskEnded
 from rosie_cli.grammar.lexicon import Lexicon
 from rosie_cli.memory.ontology import default_ontology
 from rosie_cli.session import Session, SessionConfig
-from rosie_cli.tasks.runtime import AgentConfig
+from rosie_cli.tasks.execution.runtime import AgentConfig
 from rosie_cli.world.simulation import Simulation
 
 TEACH = ["Move the fork onto the table.", "The only goal is that the fork is on the table."]

@@ -17,7 +17,7 @@ from rosie_cli.faces.dump import dump_text, loop_clause
 from rosie_cli.memory.persistence import load_knowledge
 from rosie_cli.session import Session, SessionConfig
 from rosie_cli.tasks import loops
-from rosie_cli.tasks.runtime import AgentConfig
+from rosie_cli.tasks.execution.runtime import AgentConfig
 from rosie_cli.tasks.tcn import TaskConceptNetwork
 from tests.events import said, started
 

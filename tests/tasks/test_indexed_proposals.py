@@ -17,8 +17,8 @@ from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.persistence import Knowledge
 from rosie_cli.memory.procedural import RuleKind
 from rosie_cli.session import Session, SessionConfig
-from rosie_cli.tasks.operators import OperatorSpace
-from rosie_cli.tasks.runtime import AgentConfig
+from rosie_cli.tasks.execution.runtime import AgentConfig
+from rosie_cli.tasks.planner.operators import OperatorSpace
 
 from ..conftest import TRANSCRIPTS
 

@@ -8,8 +8,8 @@ import re
 from rosie_cli.events import AgentSaid, Event, Searched, TaskStarted
 from rosie_cli.memory.procedural import RuleKind
 from rosie_cli.session import Session, SessionConfig
+from rosie_cli.tasks.execution.runtime import AgentConfig
 from rosie_cli.tasks.innate.base import AgentVariant
-from rosie_cli.tasks.runtime import AgentConfig
 
 TEACH = ["Move the fork onto the table.", "The only goal is that the fork is on the table."]
 

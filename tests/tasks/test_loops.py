@@ -13,7 +13,7 @@ from rosie_cli.errors import DialogueError, InputError
 from rosie_cli.events import Event
 from rosie_cli.session import Session, SessionConfig
 from rosie_cli.tasks import loops
-from rosie_cli.tasks.runtime import AgentConfig
+from rosie_cli.tasks.execution.runtime import AgentConfig
 from rosie_cli.tasks.tcn import TaskConceptNetwork
 from tests.events import said, started
 

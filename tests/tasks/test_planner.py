@@ -79,7 +79,7 @@ def _space(executed_ask: bool = False, waiting: bool = True):
     from rosie_cli.memory.procedural import Rule, RuleKind, RuleStore
     from rosie_cli.memory.schema import Effect
     from rosie_cli.tasks.innate.base import executed_fact
-    from rosie_cli.tasks.operators import OperatorSpace
+    from rosie_cli.tasks.planner.operators import OperatorSpace
 
     ask = Op("ask1", (Arg("arg1", "?q"), Arg("arg2", "?p")))
     remember = Op("remember1", (Arg("arg1", "?a"), Arg("arg2", "?d")))
@@ -112,7 +112,7 @@ def _space(executed_ask: bool = False, waiting: bool = True):
 
 
 def test_a_relaxed_look_ahead_tells_a_hopeless_goal_without_searching() -> None:
-    from rosie_cli.tasks.reachable import could_reach
+    from rosie_cli.tasks.planner.reachable import could_reach
 
     def holds(s: State) -> bool:
         return fact("desired", "y") in s

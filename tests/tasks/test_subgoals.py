@@ -11,8 +11,8 @@ import pytest
 
 from rosie_cli.events import AgentSaid, Event
 from rosie_cli.session import Session, SessionConfig
+from rosie_cli.tasks.execution.runtime import AgentConfig
 from rosie_cli.tasks.innate.base import AgentVariant
-from rosie_cli.tasks.runtime import AgentConfig
 from rosie_cli.tasks.tcn import START, NodeKind
 from tests.events import started
 

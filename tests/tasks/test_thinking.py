@@ -9,9 +9,9 @@ from rosie_cli.memory.ontology import default_ontology
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.vocabulary import SAYS
 from rosie_cli.session import Session, SessionConfig
-from rosie_cli.tasks.experience import experienced_model
 from rosie_cli.tasks.goaltest import goal_as_it_fits
 from rosie_cli.tasks.innate.communication import question_of
+from rosie_cli.tasks.learning.experience import experienced_model
 
 MODIFIERS = frozenset({"preferred", "desired", "recalled"})
 ASK = Op("ask1", (Arg("arg1", "q"), Arg("arg2", "p")))

@@ -1,7 +1,7 @@
 """Innate mental tasks (ch. 7.3.5, Appendix B.5): remember, recall, wait.
 
 remember and recall act on the agent's own memories, not on the world: their primitives are
-done by the agent's mind (:mod:`rosie_cli.tasks.mind`). Short-term remember connects two
+done by the agent's mind (:mod:`rosie_cli.tasks.execution.mind`). Short-term remember connects two
 descriptions so that one entity carries both; permanently, it stores an edge in semantic memory.
 Semantic recall copies an edge's tail into working memory with ``recalled`` (or adds
 ``{nothing, recalled}``); episodic recall is cued retrieval of the most recent matching moment.

@@ -1,4 +1,6 @@
-"""Searches for the next subtask, by name (one search per module)."""
+"""Planning over action models: the operator space of a context, what a search expands, the
+relaxed look-ahead and the relevance analyses, and the searches for the next subtask, by
+name (one search per module)."""
 
 from __future__ import annotations
 

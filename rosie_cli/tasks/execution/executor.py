@@ -16,11 +16,17 @@ from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.vocabulary import BLOCKS
 from rosie_cli.tasks import ends
-from rosie_cli.tasks.begin import begin_of, not_yet, repetitions
-from rosie_cli.tasks.clause_cycle import Clauses
-from rosie_cli.tasks.decide import Choice, Decider, How
-from rosie_cli.tasks.decisions import DecisionLog
-from rosie_cli.tasks.goals import GoalGraph
+from rosie_cli.tasks.execution.begin import begin_of, not_yet, repetitions
+from rosie_cli.tasks.execution.clause_cycle import Clauses
+from rosie_cli.tasks.execution.decide import Choice, Decider, How
+from rosie_cli.tasks.execution.decisions import DecisionLog
+from rosie_cli.tasks.execution.goals import GoalGraph
+from rosie_cli.tasks.execution.mind import Outcome
+from rosie_cli.tasks.execution.opportunism import opportunity
+from rosie_cli.tasks.execution.pause import Pause, PauseKind
+from rosie_cli.tasks.execution.procedures import Procedures
+from rosie_cli.tasks.execution.runtime import Runtime
+from rosie_cli.tasks.execution.stack import Problem, TaskSegment, TaskStack
 from rosie_cli.tasks.goaltest import goal_holds, goal_test, unseen_evidence
 from rosie_cli.tasks.innate import BY_HANDLE, BY_PRIMITIVE, is_primitive
 from rosie_cli.tasks.innate.base import executed_fact
@@ -28,16 +34,10 @@ from rosie_cli.tasks.innate.checks import failed_check
 from rosie_cli.tasks.innate.communication import ASK_PRIMITIVE
 from rosie_cli.tasks.innate.finding import ASK_HELP, RETRY_ELSEWHERE
 from rosie_cli.tasks.innate.hooks import Step, finished_fact
-from rosie_cli.tasks.learning import Episode
+from rosie_cli.tasks.learning.learning import Episode
+from rosie_cli.tasks.learning.retrospect import Retrospection
 from rosie_cli.tasks.loops import loop_limit
-from rosie_cli.tasks.mind import Outcome
-from rosie_cli.tasks.opportunism import opportunity
-from rosie_cli.tasks.pause import Pause, PauseKind
-from rosie_cli.tasks.procedures import Procedures
-from rosie_cli.tasks.retrospect import Retrospection
-from rosie_cli.tasks.runtime import Runtime
 from rosie_cli.tasks.sources import believe_source
-from rosie_cli.tasks.stack import Problem, TaskSegment, TaskStack
 from rosie_cli.tasks.tcn import START, TERMINAL
 from rosie_cli.world.types import Failure
 

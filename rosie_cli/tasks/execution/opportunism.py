@@ -12,7 +12,7 @@ from rosie_cli.memory.matcher import match_all
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.working import EntityKind, Origin
-from rosie_cli.tasks.runtime import Runtime
+from rosie_cli.tasks.execution.runtime import Runtime
 
 #: the variables of what an opportunistic task is about besides its situation
 OPPORTUNITY_THING = "?d"

@@ -14,9 +14,9 @@ from rosie_cli.memory.procedural import Rule, RuleStore
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.semantic import Building
 from rosie_cli.memory.working import WorkingMemory
-from rosie_cli.tasks.body import Body
+from rosie_cli.tasks.execution.body import Body
+from rosie_cli.tasks.execution.mind import Mind
 from rosie_cli.tasks.innate.base import AgentVariant
-from rosie_cli.tasks.mind import Mind
 from rosie_cli.tasks.planner import Limits, Problem, Result
 from rosie_cli.tasks.tcn import TaskConceptNetwork
 

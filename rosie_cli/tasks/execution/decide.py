@@ -19,7 +19,8 @@ from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.vocabulary import IMAGINED, OUTCOMES, is_context
 from rosie_cli.tasks.ends import clause_entities
-from rosie_cli.tasks.expansion import Expansion, context_rules, history_tested, tasks_of
+from rosie_cli.tasks.execution.runtime import Runtime
+from rosie_cli.tasks.execution.stack import TaskSegment
 from rosie_cli.tasks.goaltest import (
     GoalTest,
     description_words,
@@ -27,15 +28,14 @@ from rosie_cli.tasks.goaltest import (
     goal_holds,
     goal_test,
 )
-from rosie_cli.tasks.ground_relevance import ground_relevance
 from rosie_cli.tasks.innate import BY_HANDLE
 from rosie_cli.tasks.innate.base import EXECUTED, Family, executed_fact
-from rosie_cli.tasks.operators import OperatorSpace, Proposed, project, relevant_entities
 from rosie_cli.tasks.planner import SEARCHES, Grounding, Outcome, Problem
-from rosie_cli.tasks.reachable import could_reach, relaxed_steps, relaxed_within
-from rosie_cli.tasks.relevance import Relevance, relevance
-from rosie_cli.tasks.runtime import Runtime
-from rosie_cli.tasks.stack import TaskSegment
+from rosie_cli.tasks.planner.expansion import Expansion, context_rules, history_tested, tasks_of
+from rosie_cli.tasks.planner.ground_relevance import ground_relevance
+from rosie_cli.tasks.planner.operators import OperatorSpace, Proposed, project, relevant_entities
+from rosie_cli.tasks.planner.reachable import could_reach, relaxed_steps, relaxed_within
+from rosie_cli.tasks.planner.relevance import Relevance, relevance
 from rosie_cli.tasks.tcn import GoalMode
 
 

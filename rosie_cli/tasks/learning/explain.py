@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 
 from rosie_cli.memory.facts import Fact, State, is_var
 from rosie_cli.memory.schema import Op, Why
-from rosie_cli.tasks.operators import Modelled, OperatorSpace, Proposed
+from rosie_cli.tasks.planner.operators import Modelled, OperatorSpace, Proposed
 
 Chooser = Callable[[State, list[Proposed], int], Proposed | None]
 

@@ -15,24 +15,24 @@ from rosie_cli.events import Note
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.vocabulary import SAYS, is_context
-from rosie_cli.tasks import subgoals
-from rosie_cli.tasks.compile import model_rule
-from rosie_cli.tasks.decide import Decider
-from rosie_cli.tasks.experience import experienced_model
-from rosie_cli.tasks.explain import Explanation
+from rosie_cli.tasks.execution.decide import Decider
+from rosie_cli.tasks.execution.runtime import Runtime
+from rosie_cli.tasks.execution.stack import TaskSegment
 from rosie_cli.tasks.innate import BY_HANDLE, is_primitive
 from rosie_cli.tasks.innate.base import Family, executed_fact
-from rosie_cli.tasks.learning import (
+from rosie_cli.tasks.learning import subgoals
+from rosie_cli.tasks.learning.compile import model_rule
+from rosie_cli.tasks.learning.experience import experienced_model
+from rosie_cli.tasks.learning.explain import Explanation
+from rosie_cli.tasks.learning.learning import (
     Episode,
     explain_subtask,
     explain_task,
     policy_rule,
     precondition_rule,
 )
-from rosie_cli.tasks.operators import OperatorSpace
-from rosie_cli.tasks.runtime import Runtime
-from rosie_cli.tasks.stack import TaskSegment
-from rosie_cli.tasks.subgoals import subtask_node
+from rosie_cli.tasks.learning.subgoals import subtask_node
+from rosie_cli.tasks.planner.operators import OperatorSpace
 from rosie_cli.tasks.tcn import START, GoalMode
 
 

@@ -21,9 +21,9 @@ from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.vocabulary import ContextPredicate, is_context
 from rosie_cli.tasks.ends import END_ROLES
-from rosie_cli.tasks.explain import Explanation, Step, backtrace, simulate
 from rosie_cli.tasks.goaltest import GoalTest, avoided, goal_as_it_fits
-from rosie_cli.tasks.operators import OperatorSpace, Proposed
+from rosie_cli.tasks.learning.explain import Explanation, Step, backtrace, simulate
+from rosie_cli.tasks.planner.operators import OperatorSpace, Proposed
 from rosie_cli.tasks.sources import source_fact
 from rosie_cli.tasks.tcn import GoalMode
 

@@ -9,8 +9,8 @@ from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.vocabulary import AFTER, AT, EVENT, ONCE, TIMES
 from rosie_cli.memory.working import WorkingMemory
+from rosie_cli.tasks.execution.stack import BEGIN_WHEN_TASK
 from rosie_cli.tasks.innate.mental import seconds
-from rosie_cli.tasks.stack import BEGIN_WHEN_TASK
 
 DAY_S = 24 * 3600.0
 #: the primitive that waits

@@ -9,7 +9,7 @@ from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.schema import Op, goal_facts
 from rosie_cli.tasks.branches import Block
 from rosie_cli.tasks.goaltest import GoalTest
-from rosie_cli.tasks.learning import Episode
+from rosie_cli.tasks.learning.learning import Episode
 from rosie_cli.tasks.loops import context as loop_context
 from rosie_cli.tasks.tcn import START, GoalMode
 from rosie_cli.world.types import Failure

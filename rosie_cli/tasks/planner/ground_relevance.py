@@ -25,9 +25,9 @@ from rosie_cli.memory.matcher import Condition, match
 from rosie_cli.memory.schema import Op, unify_op
 from rosie_cli.tasks.ends import clause_model, plain
 from rosie_cli.tasks.innate.base import executed_fact
-from rosie_cli.tasks.operators import OperatorSpace
-from rosie_cli.tasks.reachable import done_already, relaxed_condition, relaxed_state
-from rosie_cli.tasks.relevance import Relevance
+from rosie_cli.tasks.planner.operators import OperatorSpace
+from rosie_cli.tasks.planner.reachable import done_already, relaxed_condition, relaxed_state
+from rosie_cli.tasks.planner.relevance import Relevance
 
 
 @dataclass

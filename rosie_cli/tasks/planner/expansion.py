@@ -9,7 +9,7 @@ changed) and what policies prefer. A step's next state is the model's prediction
 dependency records (:meth:`OperatorSpace.predict`, :meth:`OperatorSpace.change`); the records
 are built for the plan found, when it is explained (:meth:`OperatorSpace.model`).
 Elsewhere, what an op changes and whether a policy prefers it are found by its models and
-policies ground once by the op (``tasks/grounded.py``: their preconditions a subset of the
+policies ground once by the op (``tasks/planner/grounded.py``: their preconditions a subset of the
 state's facts), wherever the op binds every variable of them.
 
 States are known by the facts that matter: a history fact (``^executed``) that no pattern of a
@@ -28,10 +28,15 @@ from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Op
 from rosie_cli.tasks.ends import clause_model
-from rosie_cli.tasks.grounded import GroundModel, ground_change, ground_models, ground_policies
 from rosie_cli.tasks.innate.base import EXECUTED
-from rosie_cli.tasks.operators import OperatorSpace, Proposed
 from rosie_cli.tasks.planner import Step
+from rosie_cli.tasks.planner.grounded import (
+    GroundModel,
+    ground_change,
+    ground_models,
+    ground_policies,
+)
+from rosie_cli.tasks.planner.operators import OperatorSpace, Proposed
 
 #: A rule's dependencies: predicate names, and (name, first argument) pairs; None: any change.
 Dependencies = tuple[frozenset[str], frozenset[tuple[str, str]]] | None

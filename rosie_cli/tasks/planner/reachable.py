@@ -24,7 +24,7 @@ from rosie_cli.memory.procedural import Rule
 from rosie_cli.memory.schema import Op, unify_op
 from rosie_cli.tasks.ends import UNTIL, plain, until_fact
 from rosie_cli.tasks.innate.base import EXECUTED, executed_fact
-from rosie_cli.tasks.operators import OperatorSpace
+from rosie_cli.tasks.planner.operators import OperatorSpace
 
 
 def could_reach(space: OperatorSpace, start: State, holds: Callable[[State], bool],

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from enum import StrEnum
 
-from rosie_cli.tasks.stack import TaskSegment
+from rosie_cli.tasks.execution.stack import TaskSegment
 
 
 class PauseKind(StrEnum):

@@ -10,8 +10,8 @@ from dataclasses import dataclass
 
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Op
-from rosie_cli.tasks.decide import Choice, How
-from rosie_cli.tasks.stack import TaskSegment
+from rosie_cli.tasks.execution.decide import Choice, How
+from rosie_cli.tasks.execution.stack import TaskSegment
 
 #: how many decisions are kept (the oldest go first)
 KEPT = 1000

@@ -1,7 +1,7 @@
 """Start and end clauses in the execution cycle (ch. 9.3): a task waits before it begins
 (so long, or until what it names is seen to hold), and the outermost task whose end clause
 holds (until, for how long, a time of day) finishes with all inside it. A base of the executor
-(tasks/executor.py), which gives the stack, the runtime and how tasks start and finish."""
+(tasks/execution/executor.py), which gives the stack, the runtime and how tasks start and finish."""
 
 from __future__ import annotations
 
@@ -9,10 +9,10 @@ from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.vocabulary import EVENT
 from rosie_cli.tasks import ends
-from rosie_cli.tasks.mind import Outcome
-from rosie_cli.tasks.pause import Pause, PauseKind
-from rosie_cli.tasks.runtime import Runtime
-from rosie_cli.tasks.stack import BEGIN_WHEN_TASK, TaskSegment, TaskStack
+from rosie_cli.tasks.execution.mind import Outcome
+from rosie_cli.tasks.execution.pause import Pause, PauseKind
+from rosie_cli.tasks.execution.runtime import Runtime
+from rosie_cli.tasks.execution.stack import BEGIN_WHEN_TASK, TaskSegment, TaskStack
 
 
 class Clauses:

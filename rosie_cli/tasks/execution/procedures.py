@@ -3,10 +3,10 @@
 from __future__ import annotations
 
 from rosie_cli.memory.schema import Op
+from rosie_cli.tasks.execution.runtime import Runtime
+from rosie_cli.tasks.execution.stack import TaskSegment
 from rosie_cli.tasks.innate import BY_HANDLE
 from rosie_cli.tasks.innate.hooks import ProcedureView, Step
-from rosie_cli.tasks.runtime import Runtime
-from rosie_cli.tasks.stack import TaskSegment
 from rosie_cli.world.types import Box
 
 

@@ -22,7 +22,7 @@ from rosie_cli.memory.procedural import Rule
 from rosie_cli.memory.schema import Op
 from rosie_cli.tasks.ends import UNTIL
 from rosie_cli.tasks.innate.base import EXECUTED
-from rosie_cli.tasks.operators import OperatorSpace
+from rosie_cli.tasks.planner.operators import OperatorSpace
 
 
 @dataclass(frozen=True)

@@ -19,12 +19,12 @@ from rosie_cli.memory.semantic import NAME_KEY
 from rosie_cli.memory.vocabulary import IMAGINED, MENTAL_MODIFIERS, OUTCOMES
 from rosie_cli.memory.working import EntityKind, Origin
 from rosie_cli.tasks import loops
-from rosie_cli.tasks.compile import SlotVariables, goal_rule, next_goal_rules
 from rosie_cli.tasks.conditions import HERE
+from rosie_cli.tasks.execution.runtime import Runtime
+from rosie_cli.tasks.execution.stack import TaskSegment
 from rosie_cli.tasks.innate.base import EXECUTED, executed_fact
 from rosie_cli.tasks.innate.communication import description_fact, is_quoted
-from rosie_cli.tasks.runtime import Runtime
-from rosie_cli.tasks.stack import TaskSegment
+from rosie_cli.tasks.learning.compile import SlotVariables, goal_rule, next_goal_rules
 from rosie_cli.tasks.tcn import ANY, START, GoalMode, NodeKind, Slot, TaskConceptNetwork
 
 #: the bindings of a goal's rule compared when more than one fits (the first ones found)
