@@ -66,6 +66,8 @@ class Expansion:
     _model_deps: dict[str, Dependencies] = field(default_factory=dict)
     _preferred: dict[State, dict[Op, bool]] = field(default_factory=dict)
     _alike: dict[State, Hashable] = field(default_factory=dict)
+    #: each state's facts gone from its origin and new in it
+    _delta: dict[State, tuple[frozenset[Fact], frozenset[Fact]]] = field(default_factory=dict)
     _history_tested: dict[Fact, bool] = field(default_factory=dict)
     #: each op's models ground by it (None: not exactly, the matcher decides)
     _grounded: dict[Op, list[GroundModel] | None] = field(default_factory=dict)
@@ -88,7 +90,9 @@ class Expansion:
             child = self._predict(s, p.op)
             if child is not None:
                 out.append((p.op, child))
-                self._origin.setdefault(child, s)
+                if child not in self._origin:
+                    self._origin[child] = s
+                    self._delta[child] = _delta(s, child, self._changes.get(s, {}).get(p.op))
         return out
 
     def prefer(self, s: State, ops: list[Op]) -> set[Op]:
@@ -162,9 +166,20 @@ class Expansion:
             return key
         found = self._alike.get(s)
         if found is None:
-            relevant = self.relevant
-            found = self._alike[s] = frozenset(f for f in key if relevant(f))
+            found = self._alike[s] = self._alike_from_origin(s, key) or frozenset(
+                f for f in key if self.relevant(f))
         return found
+
+    def _alike_from_origin(self, s: State, key: frozenset[Fact]) -> frozenset[Fact] | None:
+        """What ``s`` is alike others in, from its origin's by the step's change: the facts
+        gone are gone, and the new ones that matter and are in its key are in."""
+        parent = self._origin.get(s)
+        before = self._alike.get(parent) if parent is not None else None
+        if not isinstance(before, frozenset) or self.relevant is None:
+            return None
+        gone, new = self._delta[s]
+        relevant = self.relevant
+        return (before - gone) | {f for f in new if f in key and relevant(f)}
 
     def proposals(self, s: State) -> list[Proposed]:
         """The same proposals as ``space.proposals(s)``, matched incrementally."""
@@ -208,7 +223,12 @@ class Expansion:
     def _changes_from(self, parent: State, s: State) -> tuple[set[str], set[tuple[str, str]]]:
         found = self._changed.get(s)
         if found is None:
-            found = self._changed[s] = _changed(parent, s)
+            if self._origin.get(s) is parent:
+                diff = self._delta[s][0] | self._delta[s][1]
+            else:
+                diff = parent.facts ^ s.facts
+            found = self._changed[s] = ({f.name for f in diff},
+                                        {(f.name, f.args[0]) for f in diff if f.args})
         return found
 
     def _skipped(self, s: State, op: Op) -> bool:
@@ -307,9 +327,12 @@ def _union(every: list[Dependencies]) -> Dependencies:
     return frozenset(names), frozenset(pairs)
 
 
-def _changed(parent: State, child: State) -> tuple[set[str], set[tuple[str, str]]]:
-    diff = parent.facts ^ child.facts
-    return {f.name for f in diff}, {(f.name, f.args[0]) for f in diff if f.args}
+def _delta(parent: State, child: State, change: Change) -> tuple[frozenset[Fact], frozenset[Fact]]:
+    """The facts gone from ``parent`` in ``child`` and the new ones: by the step's ``change``
+    (what its model adds and deletes) where it is known."""
+    if change is None:
+        return parent.facts - child.facts, child.facts - parent.facts
+    return change[1] & parent.facts, change[0] - parent.facts
 
 
 def _untouched(deps: Dependencies, names: set[str], pairs: set[tuple[str, str]]) -> bool:
