@@ -4,7 +4,8 @@ so the first plan found is a shortest one, but not always the one IDDFS finds fi
 
 For large problems: a state is expanded once (by key, ``Problem.key``), the most promising
 first (least ``reached + estimate``; then the deeper, then the order it was found in, so the
-search is deterministic). A state the estimate finds hopeless is never queued. Chosen by
+search is deterministic). A state the estimate finds hopeless is never queued, nor a step
+in no shortest plan (``Problem.after``). Chosen by
 configuration (``AgentConfig.search = "astar"``); IDDFS stays the default.
 """
 
@@ -50,7 +51,7 @@ class _Search:
     def _expand(self, state: State, reached: int, plan: tuple[Op, ...]) -> None:
         self.budget.tick()
         children = [(op, child) for op, child in self.problem.successors(state)
-                    if child != state]
+                    if child != state and self.problem.after(op) is not None]
         for op, child in sorted(children, key=lambda item: self.problem.rank(item[0])):
             self._push(child, reached + 1, (*plan, op))
 
