@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import random
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from typing import TYPE_CHECKING
 
 from rosie_cli.events import AgentSaid, Anchored, EventLog
@@ -20,6 +20,7 @@ from rosie_cli.interaction.discourse import DiscourseStack, Purpose, Satisfactio
 from rosie_cli.interaction.goal_words import next_goal_question
 from rosie_cli.interaction.interpret import Interpreter
 from rosie_cli.interaction.interrupts import Aside
+from rosie_cli.interaction.pupil import Checkpoint, Pupil  # Checkpoint re-exported (session.py)
 from rosie_cli.interaction.reference import Dialogue, Resolver
 from rosie_cli.interaction.trouble import Words, english_verbs
 from rosie_cli.memory.anchoring import Anchoring
@@ -50,19 +51,6 @@ if TYPE_CHECKING:
     from rosie_cli.grammar.parser import SentenceParser
 
 INNATE_HANDLES = frozenset(t.handle for t in INNATE_TASKS)
-
-
-@dataclass(frozen=True)
-class Checkpoint:
-    """What the agent knows (tasks, rules, long-term edges, verbs taught), taken before an
-    instruction so that a bug met while doing it leaves the knowledge as it was."""
-
-    tcns: dict[str, TaskConceptNetwork]
-    rules: RuleStore
-    edges: dict[tuple[str, str], str]
-    verbs: dict[str, str]
-    lexicon: Lexicon
-    parser: SentenceParser
 
 
 #: how the agent knows of a thing it has not perceived
@@ -415,3 +403,10 @@ class Agent:
             self.events.emit(AgentSaid(templates.STOPPED))
             if words:
                 self.events.emit(AgentSaid(templates.not_kept(words)))
+
+
+if TYPE_CHECKING:
+    def _a_pupil(agent: Agent) -> Pupil:
+        """mypy checks here that an Agent is everything the interaction takes of it
+        (``interaction/pupil.py``), member by member and type by type."""
+        return agent

@@ -11,22 +11,19 @@ the agent was waiting on stays open.
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import Protocol
 
-from rosie_cli.events import AgentSaid, EventLog
+from rosie_cli.events import AgentSaid
 from rosie_cli.grammar.asking import Asked, Question
-from rosie_cli.grammar.lexicon import Lexicon, WordClass, gerund
+from rosie_cli.grammar.lexicon import WordClass, gerund
 from rosie_cli.grammar.phrases import Command, Determiner, NounPhrase
 from rosie_cli.interaction.goal_words import graph_words, sentences
-from rosie_cli.interaction.templates import READY, Describer, task_word
-from rosie_cli.interaction.trouble import Words
-from rosie_cli.memory.episodic import EpisodicMemory
+from rosie_cli.interaction.pupil import Knowing
+from rosie_cli.interaction.templates import READY, task_word
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Op
-from rosie_cli.memory.working import EntityKind, WorkingMemory
+from rosie_cli.memory.working import EntityKind
 from rosie_cli.tasks.execution.decide import How
-from rosie_cli.tasks.execution.decisions import Decision, DecisionLog
-from rosie_cli.tasks.execution.stack import TaskStack
+from rosie_cli.tasks.execution.decisions import Decision
 from rosie_cli.tasks.innate import is_primitive
 from rosie_cli.tasks.innate.base import EXECUTED
 from rosie_cli.tasks.tcn import TaskConceptNetwork
@@ -37,29 +34,6 @@ MOST_THINGS = 3
 _SUPPORT = ("on", "in")
 #: states that say how it is perceived, not how it is (said apart, when it was seen)
 _PERCEIVED = frozenset({"visible", "reachable", "confirmed"})
-
-
-class Knowing(Protocol):
-    """What answering needs of the agent."""
-
-    tcns: dict[str, TaskConceptNetwork]
-    events: EventLog
-    words: Words
-    describer: Describer
-    memory: WorkingMemory
-    episodic: EpisodicMemory
-    lexicon: Lexicon
-    learned_in: dict[str, str]
-
-    @property
-    def decisions(self) -> DecisionLog: ...
-
-    @property
-    def stack(self) -> TaskStack: ...
-
-    def now_s(self) -> float: ...
-
-    def waiting_for_instructor(self) -> bool: ...
 
 
 class Answers:

@@ -16,7 +16,6 @@ Here each sentence is checked (and refused with nothing changed) before it is co
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import TYPE_CHECKING
 
 from rosie_cli.errors import DialogueError
 from rosie_cli.events import AgentSaid
@@ -37,12 +36,10 @@ from rosie_cli.interaction import templates
 from rosie_cli.interaction.branches import Branches, GoalFacts, Kinds, SubtaskOp, holds
 from rosie_cli.interaction.discourse import Satisfaction
 from rosie_cli.interaction.grounding import Bound, Grounder
+from rosie_cli.interaction.pupil import Pupil
 from rosie_cli.tasks import branches, loops, teach
 from rosie_cli.tasks.branches import Block
 from rosie_cli.tasks.execution.stack import TaskSegment
-
-if TYPE_CHECKING:
-    from rosie_cli.agent import Agent
 
 Commit = Callable[[], None]
 Branching = Conditional | ConditionalGoal | ConditionalEnd
@@ -56,7 +53,7 @@ class Blocks:
     """The branching sentences at a decision point: blocks here, single conditionals and
     their else branches in :class:`Branches`, where the next step goes."""
 
-    def __init__(self, agent: Agent, g: Grounder, goal_facts: GoalFacts, kinds: Kinds,
+    def __init__(self, agent: Pupil, g: Grounder, goal_facts: GoalFacts, kinds: Kinds,
                  subtask_op: SubtaskOp) -> None:
         self.agent = agent
         self.g = g

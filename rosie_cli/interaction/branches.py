@@ -13,7 +13,6 @@ taught there: a step, a goal, "you are done", or another conditional (an else-if
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import TYPE_CHECKING
 
 from rosie_cli.errors import DialogueError
 from rosie_cli.events import AgentSaid
@@ -32,15 +31,13 @@ from rosie_cli.grammar.messages import (
 from rosie_cli.interaction import templates
 from rosie_cli.interaction.discourse import Satisfaction
 from rosie_cli.interaction.grounding import Bound, Grounder, source_constraint
+from rosie_cli.interaction.pupil import Pupil
 from rosie_cli.memory.facts import Fact, State, is_var
 from rosie_cli.memory.matcher import Condition, match
 from rosie_cli.memory.schema import Op
 from rosie_cli.tasks import branches, conditions, teach
 from rosie_cli.tasks.execution.stack import TaskSegment
 from rosie_cli.tasks.tcn import TERMINAL, GoalMode, TaskConceptNetwork
-
-if TYPE_CHECKING:
-    from rosie_cli.agent import Agent
 
 Commit = Callable[[], None]
 #: the facts of a goal description and how they are to hold
@@ -54,7 +51,7 @@ Words = dict[str, tuple[str, ...]]
 
 
 class Branches:
-    def __init__(self, agent: Agent, g: Grounder, goal_facts: GoalFacts, kinds: Kinds,
+    def __init__(self, agent: Pupil, g: Grounder, goal_facts: GoalFacts, kinds: Kinds,
                  subtask_op: SubtaskOp) -> None:
         self.agent = agent
         self.g = g

@@ -14,7 +14,6 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 from enum import StrEnum
-from typing import TYPE_CHECKING
 
 from rosie_cli.errors import DialogueError, InputError
 from rosie_cli.events import AgentSaid, QuestionKind, Rejected
@@ -31,9 +30,7 @@ from rosie_cli.grammar.messages import (
 )
 from rosie_cli.interaction import templates
 from rosie_cli.interaction.discourse import Purpose, Satisfaction, Segment
-
-if TYPE_CHECKING:
-    from rosie_cli.agent import Agent
+from rosie_cli.interaction.pupil import Pupil
 
 Commit = Callable[[], None]
 #: interprets a message where it was said (the question it answers, or none)
@@ -72,7 +69,7 @@ class Clarification:
 class Clarifier:
     """Asks clarification questions and takes their answers."""
 
-    def __init__(self, agent: Agent, interpret: Interpret,
+    def __init__(self, agent: Pupil, interpret: Interpret,
                  hear: Callable[[list[Message]], Commit]) -> None:
         self.agent = agent
         self._interpret = interpret

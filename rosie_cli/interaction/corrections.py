@@ -10,7 +10,6 @@ before that instruction and after the undo are the same. A task going on stops.
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import TYPE_CHECKING
 
 from rosie_cli.errors import DialogueError
 from rosie_cli.events import AgentSaid
@@ -18,19 +17,17 @@ from rosie_cli.grammar.messages import Forget, Message, Undo
 from rosie_cli.interaction import templates
 from rosie_cli.interaction.clarify import Clarifier, Doubt, Unclear
 from rosie_cli.interaction.discourse import Segment
+from rosie_cli.interaction.pupil import Checkpoint, Pupil
 from rosie_cli.tasks.innate import BY_WORD
 from rosie_cli.tasks.tcn import TaskConceptNetwork
 from rosie_cli.tasks.untaught import rules_about, taught_tasks, untaught
-
-if TYPE_CHECKING:
-    from rosie_cli.agent import Agent, Checkpoint
 
 Commit = Callable[[], None]
 EXAMPLES = ("Forget move.", "Undo.")
 
 
 class Corrections:
-    def __init__(self, agent: Agent, clarifier: Clarifier) -> None:
+    def __init__(self, agent: Pupil, clarifier: Clarifier) -> None:
         self.agent = agent
         self.clarifier = clarifier
 
@@ -114,7 +111,7 @@ def changes(before: Checkpoint, now: Checkpoint) -> str:
 UNDO_DEPTH = 50
 
 
-def _changed_besides_rules(before: Checkpoint, agent: Agent) -> bool:
+def _changed_besides_rules(before: Checkpoint, agent: Pupil) -> bool:
     """Whether the verbs, long-term edges or taught tasks differ from ``before`` (the tasks'
     graphs compared node by node and edge by edge, cheaper than writing them out)."""
     if before.verbs != agent.verbs or before.edges != agent.edges.snapshot():
@@ -130,7 +127,7 @@ def _same(a: TaskConceptNetwork, b: TaskConceptNetwork) -> bool:
         {(u, v): d for u, v, d in gb.edges(data=True)}
 
 
-def remember_turn(agent: Agent, said: str, before: Checkpoint) -> None:
+def remember_turn(agent: Pupil, said: str, before: Checkpoint) -> None:
     """After an instruction: if it taught something, keep what was known before it (for
     ``Undo.``; an undo itself is not kept) and the instruction each new rule was learned in."""
     if agent.undid:

@@ -11,13 +11,13 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 from rosie_cli.errors import DialogueError
 from rosie_cli.events import AgentSaid
 from rosie_cli.grammar.messages import Command, Determiner, ForEach, NounPhrase, RepeatStart
 from rosie_cli.interaction.discourse import Purpose, Satisfaction, Segment
 from rosie_cli.interaction.grounding import Bound, Grounder
+from rosie_cli.interaction.pupil import Pupil
 from rosie_cli.interaction.reference import Referent
 from rosie_cli.interaction.starts import with_start
 from rosie_cli.memory.facts import Fact
@@ -27,9 +27,6 @@ from rosie_cli.tasks import loops, teach
 from rosie_cli.tasks.execution.stack import TaskSegment
 from rosie_cli.tasks.loops import LoopKind
 from rosie_cli.tasks.tcn import SlotType, TaskConceptNetwork
-
-if TYPE_CHECKING:
-    from rosie_cli.agent import Agent
 
 Commit = Callable[[], None]
 
@@ -52,7 +49,7 @@ class Description:
 class _About(Grounder):
     """Grounds a step of a for-each loop: "it", or "the plate", is the loop's current thing."""
 
-    def __init__(self, agent: Agent, thing: Referent) -> None:
+    def __init__(self, agent: Pupil, thing: Referent) -> None:
         super().__init__(agent)
         self.thing = thing
         self.used = False
@@ -72,7 +69,7 @@ def _means(np: NounPhrase, words: tuple[str, ...]) -> bool:
 
 
 class Each:
-    def __init__(self, agent: Agent, g: Grounder) -> None:
+    def __init__(self, agent: Pupil, g: Grounder) -> None:
         self.agent = agent
         self.g = g
 

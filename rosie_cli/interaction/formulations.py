@@ -5,7 +5,6 @@ is over.", which only the instructor can tell); a list's tasks come one by one u
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import TYPE_CHECKING
 
 from rosie_cli.errors import DialogueError
 from rosie_cli.events import AgentSaid
@@ -13,19 +12,17 @@ from rosie_cli.grammar.messages import Command, Done, ListEnd, Message, Statemen
 from rosie_cli.interaction import templates
 from rosie_cli.interaction.discourse import Satisfaction
 from rosie_cli.interaction.grounding import Bound, Grounder
+from rosie_cli.interaction.pupil import Pupil
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.schema import Op
 from rosie_cli.memory.vocabulary import EVENT
 from rosie_cli.tasks import teach
 
-if TYPE_CHECKING:
-    from rosie_cli.agent import Agent
-
 Commit = Callable[[], None]
 
 
 class Formulations:
-    def __init__(self, agent: Agent, grounder: Grounder,
+    def __init__(self, agent: Pupil, grounder: Grounder,
                  statement: Callable[[Statement], Commit],
                  subtask_op: Callable[[Command, Bound], Op]) -> None:
         self.agent = agent

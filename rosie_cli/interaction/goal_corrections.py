@@ -13,7 +13,6 @@ next time it does the task. ``Undo.`` puts everything back.
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import TYPE_CHECKING
 
 from rosie_cli.errors import DialogueError
 from rosie_cli.events import AgentSaid
@@ -21,13 +20,11 @@ from rosie_cli.grammar.asking import DropStep, GoalCorrection
 from rosie_cli.grammar.phrases import Determiner, GoalPredicate, NounPhrase
 from rosie_cli.interaction import templates
 from rosie_cli.interaction.goal_words import graph_words, sentences
+from rosie_cli.interaction.pupil import Pupil
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.tasks.tcn import NodeKind, SlotType, TaskConceptNetwork
 from rosie_cli.tasks.untaught import rules_about
-
-if TYPE_CHECKING:
-    from rosie_cli.agent import Agent
 
 Commit = Callable[[], None]
 EXAMPLES = ("The goal of store is not that the fridge is closed.",
@@ -35,7 +32,7 @@ EXAMPLES = ("The goal of store is not that the fridge is closed.",
 
 
 class GoalCorrections:
-    def __init__(self, agent: Agent) -> None:
+    def __init__(self, agent: Pupil) -> None:
         self.agent = agent
 
     def interpret(self, message: GoalCorrection | DropStep) -> Commit:

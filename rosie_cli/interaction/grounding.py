@@ -6,7 +6,6 @@ with nothing changed); entities are created only when it is committed.
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
-from typing import TYPE_CHECKING
 
 from rosie_cli.errors import DialogueError, InputError
 from rosie_cli.events import Note
@@ -25,6 +24,7 @@ from rosie_cli.interaction.destination import IN, ON, TO, meant_relation
 from rosie_cli.interaction.endings import end_args
 from rosie_cli.interaction.mental_args import recall_args, remember_args
 from rosie_cli.interaction.presence import PRESENT, is_room, nobody_in, present
+from rosie_cli.interaction.pupil import Pupil
 from rosie_cli.interaction.reference import Referent
 from rosie_cli.interaction.superlatives import superlative_task
 from rosie_cli.memory.facts import Fact
@@ -51,9 +51,6 @@ from rosie_cli.tasks.innate.communication import (
     quoted,
 )
 from rosie_cli.tasks.tcn import ANY, NEGATED
-
-if TYPE_CHECKING:
-    from rosie_cli.agent import Agent
 
 _NOT_TASKS = {"pick": "pick up", "switch": "switch on", "set": "set down"}
 NOTHING = "nothing"
@@ -109,7 +106,7 @@ class Grounder:
     """Turns the referring expressions of a message into entities, and commands into task
     operators: resolved when the message is interpreted, created when it is committed."""
 
-    def __init__(self, agent: Agent) -> None:
+    def __init__(self, agent: Pupil) -> None:
         self.agent = agent
 
     def task_op(self, command: Command, bound: Bound) -> Op:
@@ -367,7 +364,7 @@ class Grounder:
             self.agent.tcns[op.task] = teach.new_tcn(verb, op)
 
 
-def source_relation(target: Referent, agent: Agent) -> str:
+def source_relation(target: Referent, agent: Pupil) -> str:
     """``on`` a surface, else ``in``: how a thing taken from ``target`` is there."""
     handle = target.handle
     kinds = agent.memory.properties(handle) if handle and handle in agent.memory else set()

@@ -9,7 +9,6 @@ committed: new entities are created, the TCN is extended, the task stack is chan
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import TYPE_CHECKING
 
 from rosie_cli.errors import DialogueError, InputError, Span
 from rosie_cli.events import AgentSaid
@@ -48,6 +47,7 @@ from rosie_cli.interaction.grounding import Bound, Grounder
 from rosie_cli.interaction.interrupts import Aside, Interrupts
 from rosie_cli.interaction.loops import Loops
 from rosie_cli.interaction.opportunities import standing
+from rosie_cli.interaction.pupil import Pupil
 from rosie_cli.interaction.reference import Referent
 from rosie_cli.interaction.starts import with_start
 from rosie_cli.memory.facts import Fact
@@ -59,15 +59,12 @@ from rosie_cli.tasks.innate import BY_HANDLE
 from rosie_cli.tasks.innate.communication import MESSAGE
 from rosie_cli.tasks.tcn import START, GoalMode
 
-if TYPE_CHECKING:
-    from rosie_cli.agent import Agent
-
 Commit = Callable[[], None]
 
 
 
 class Interpreter:
-    def __init__(self, agent: Agent) -> None:
+    def __init__(self, agent: Pupil) -> None:
         self.agent = agent
         self.g = Grounder(agent)
         self.clarifier = Clarifier(agent, self._interpret, self.interpret)

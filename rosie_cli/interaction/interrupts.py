@@ -19,7 +19,6 @@ Execution is synchronous (a sentence runs the task until the agent needs the ins
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import TYPE_CHECKING
 
 from rosie_cli.errors import DialogueError
 from rosie_cli.events import AgentSaid
@@ -38,15 +37,13 @@ from rosie_cli.interaction import templates
 from rosie_cli.interaction.branches import holds
 from rosie_cli.interaction.discourse import Purpose, Satisfaction, Segment
 from rosie_cli.interaction.grounding import Bound, Grounder
+from rosie_cli.interaction.pupil import Pupil
 from rosie_cli.memory.schema import Op
 from rosie_cli.tasks import teach
 from rosie_cli.tasks.execution.stack import TaskSegment
 from rosie_cli.tasks.innate import BY_WORD
 from rosie_cli.tasks.insertion import insert_after, learn_conditional_step, rejoin_of
 from rosie_cli.tasks.tcn import NodeKind
-
-if TYPE_CHECKING:
-    from rosie_cli.agent import Agent
 
 Commit = Callable[[], None]
 EXAMPLES = ("Interrupt check.", "Continue check.")
@@ -65,7 +62,7 @@ class Aside:
 
 
 class Interrupts:
-    def __init__(self, agent: Agent, g: Grounder, next_goal: Callable[[Message], Commit],
+    def __init__(self, agent: Pupil, g: Grounder, next_goal: Callable[[Message], Commit],
                  subtask_op: Callable[[Command, Bound], Op]) -> None:
         self.agent = agent
         self.g = g

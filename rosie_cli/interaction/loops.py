@@ -8,7 +8,6 @@ committed: the repeat and exit nodes, the conditions on their edges over the tas
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import TYPE_CHECKING
 
 from rosie_cli.errors import DialogueError
 from rosie_cli.grammar.messages import (
@@ -22,14 +21,12 @@ from rosie_cli.grammar.messages import (
 from rosie_cli.interaction.discourse import Satisfaction
 from rosie_cli.interaction.each import Each
 from rosie_cli.interaction.grounding import Bound, Grounder
+from rosie_cli.interaction.pupil import Pupil
 from rosie_cli.memory.facts import Fact
 from rosie_cli.tasks import loops, teach
 from rosie_cli.tasks.execution.stack import TaskSegment
 from rosie_cli.tasks.loops import LoopKind
 from rosie_cli.tasks.tcn import ANY, NEGATED, TaskConceptNetwork
-
-if TYPE_CHECKING:
-    from rosie_cli.agent import Agent
 
 Commit = Callable[[], None]
 
@@ -41,7 +38,7 @@ END_EXAMPLES = ("Repeat.", "End the loop.")
 
 
 class Loops:
-    def __init__(self, agent: Agent, g: Grounder) -> None:
+    def __init__(self, agent: Pupil, g: Grounder) -> None:
         self.agent = agent
         self.g = g
         self.each_ = Each(agent, g)

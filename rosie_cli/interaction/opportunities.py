@@ -13,13 +13,13 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import replace
-from typing import TYPE_CHECKING
 
 from rosie_cli.errors import DialogueError
 from rosie_cli.events import AgentSaid
 from rosie_cli.grammar.messages import Opportunistic
 from rosie_cli.interaction import templates
 from rosie_cli.interaction.grounding import Bound, Grounder
+from rosie_cli.interaction.pupil import Pupil
 from rosie_cli.interaction.reference import Referent
 from rosie_cli.memory.facts import Fact
 from rosie_cli.memory.matcher import Condition
@@ -28,15 +28,12 @@ from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.tasks.execution.opportunism import OPPORTUNITY_THING
 from rosie_cli.tasks.innate.communication import description_fact
 
-if TYPE_CHECKING:
-    from rosie_cli.agent import Agent
-
 PRONOUNS = frozenset({"it", "them"})
 THING = OPPORTUNITY_THING
 Commit = Callable[[], None]
 
 
-def standing(agent: Agent, g: Grounder, message: Opportunistic) -> Commit:
+def standing(agent: Pupil, g: Grounder, message: Opportunistic) -> Commit:
     """A standing instruction, taken at any time: learned at once, tried at every decision."""
     bound = Bound()
     facts, op, variables = opportunity_rule(g, message, bound)
