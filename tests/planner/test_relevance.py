@@ -15,7 +15,7 @@ from rosie_cli.memory.schema import Arg, Effect, Op
 from rosie_cli.tasks.planner import Outcome
 from rosie_cli.tasks.planner.ground_relevance import ground_relevance
 from rosie_cli.tasks.planner.operators import OperatorSpace
-from rosie_cli.tasks.planner.reachable import relaxed_within
+from rosie_cli.tasks.planner.reachable import relaxed_look_ahead, relaxed_within
 from rosie_cli.tasks.planner.relevance import relevance
 
 
@@ -67,7 +67,8 @@ def op(task: str, value: str) -> Op:
 
 def test_ground_relevance_layers_the_ops_that_can_matter() -> None:
     space, start = _kitchen()
-    relevant = ground_relevance(space, start, (fact("in", "mug", "fridge"),), 10)
+    relevant = ground_relevance(space, start, (fact("in", "mug", "fridge"),),
+                                relaxed_look_ahead(space, start, lambda s: False, 10)[1])
     assert relevant.after(op("put1", "mug")) == 0
     assert relevant.after(op("pick1", "mug")) == 1
     assert relevant.after(op("go1", "kitchen")) == 2

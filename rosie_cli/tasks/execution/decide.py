@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from enum import StrEnum
 
 from rosie_cli.events import AgentSaid, Searched
@@ -34,7 +34,11 @@ from rosie_cli.tasks.planner import SEARCHES, Grounding, Outcome, Problem
 from rosie_cli.tasks.planner.expansion import Expansion, context_rules, history_tested, tasks_of
 from rosie_cli.tasks.planner.ground_relevance import ground_relevance
 from rosie_cli.tasks.planner.operators import OperatorSpace, Proposed, project, relevant_entities
-from rosie_cli.tasks.planner.reachable import could_reach, relaxed_steps, relaxed_within
+from rosie_cli.tasks.planner.reachable import (
+    relaxed_look_ahead,
+    relaxed_steps,
+    relaxed_within,
+)
 from rosie_cli.tasks.planner.relevance import Relevance, relevance
 from rosie_cli.tasks.tcn import GoalMode
 
@@ -168,10 +172,13 @@ class Decider:
         test = goal_test(segment.desired, start, segment.mode)
         holds = test.progress(start)
         depth, deleting = self.rt.config.limits.max_depth, segment.mode is GoalMode.AVOID
-        if not could_reach(space, start, holds, depth, deleting=deleting):
+        began = time.perf_counter()
+        steps, reached = relaxed_look_ahead(space, start, holds, depth, deleting=deleting)
+        if steps is None:
             return (), Outcome.EXHAUSTED  # no plan can do it: no search needed to know
-        problem = _problem(segment, space, start, test, (failed, circle), depth,
+        problem = _problem(segment, space, (start, reached), test, (failed, circle), depth,
                            self.rt.interrupted)
+        problem = replace(problem, prepared_s=time.perf_counter() - began)
         result = SEARCHES[self.rt.config.search](problem, self.rt.config.limits)
         self.rt.last_search = (segment.task, problem, result)
         self.rt.search_stats.record(result.expanded, result.elapsed_s)
@@ -215,19 +222,19 @@ def _within(space: OperatorSpace, holds: Callable[[State], bool], deleting: bool
     return within
 
 
-def _problem(segment: TaskSegment, space: OperatorSpace, start: State, test: GoalTest,
-             barred: tuple[set[Op], set[Op]], depth: int, interrupted: Callable[[], bool]
-             ) -> Problem:
-    """The planning problem of reaching the segment's goal from ``start`` (``barred``: the
-    ops that failed too often, and those that would go round in a circle at the start), with
-    what can matter to it (the ground relevance analysis: its time is ``prepared_s``)."""
-    started = time.perf_counter()
-    failed, circle = barred
+def _problem(segment: TaskSegment, space: OperatorSpace, states: tuple[State, State],
+             test: GoalTest, barred: tuple[set[Op], set[Op]], depth: int,
+             interrupted: Callable[[], bool]) -> Problem:
+    """The planning problem of reaching the segment's goal from the start (``states``: it and
+    the relaxed look-ahead's state after ``depth`` rounds; ``barred``: the ops that failed too
+    often, and those that would go round in a circle at the start), with what can matter to
+    it (the ground relevance analysis)."""
+    (start, reached), (failed, circle) = states, barred
     goal = (*segment.desired, *(test.pattern.positive if test.pattern else ()))
     holds, deleting = test.progress(start), segment.mode is GoalMode.AVOID
     history = history_tested(context_rules(space), goal)
     by_name = relevance(space, goal, tasks_of(history))
-    relevant = ground_relevance(space, start, _goal_patterns(goal, test), depth)
+    relevant = ground_relevance(space, start, _goal_patterns(goal, test), reached)
     expansion = Expansion(space, start, failed, circle, history, relevant.matters)
     return Problem(
         start, segment.desired, expansion.successors, expansion.prefer, holds, _think_first,
@@ -235,7 +242,7 @@ def _problem(segment: TaskSegment, space: OperatorSpace, start: State, test: Goa
         key=expansion.key, alike=expansion.alike,
         estimate=lambda s: relaxed_steps(space, s, holds, depth, deleting=deleting),
         within=_within(space, holds, deleting, _after(by_name, circle)),
-        after=_after(relevant, circle), prepared_s=time.perf_counter() - started)
+        after=_after(relevant, circle))
 
 
 def _goal_patterns(goal: tuple[Fact, ...], test: GoalTest) -> tuple[Fact, ...]:

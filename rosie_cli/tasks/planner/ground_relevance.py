@@ -2,7 +2,7 @@
 analysis (pyperplan's), over the ops the relaxed look-ahead finds from the search's start.
 
 Every op a plan of at most the search's depth can take is among those proposed in the
-relaxed look-ahead's state after that many rounds (``reachable.relaxed_state``: every fact
+relaxed look-ahead's state after that many rounds (``reachable.relaxed_look_ahead``: every fact
 such a plan makes true is in it), with every match of its proposals and models there. Each
 op *tests* the facts its proposal, models and conditional effects match (patterns, where a
 negated or conditional test has variables of its own) and *changes* what its models add and
@@ -26,7 +26,7 @@ from rosie_cli.memory.schema import Op, unify_op
 from rosie_cli.tasks.ends import clause_model, plain
 from rosie_cli.tasks.innate.base import executed_fact
 from rosie_cli.tasks.planner.operators import OperatorSpace
-from rosie_cli.tasks.planner.reachable import done_already, relaxed_condition, relaxed_state
+from rosie_cli.tasks.planner.reachable import done_already, relaxed_condition
 from rosie_cli.tasks.planner.relevance import Relevance
 
 
@@ -77,10 +77,10 @@ def _overlap(a: Fact, b: Fact) -> bool:
 
 
 def ground_relevance(space: OperatorSpace, start: State, goal: Iterable[Fact],
-                     rounds: int) -> Relevance:
-    """What can matter to reaching ``goal`` (patterns) from ``start`` in at most ``rounds``
-    steps."""
-    ops = _ground_ops(space, start, relaxed_state(space, start, rounds))
+                     reached: State) -> Relevance:
+    """What can matter to reaching ``goal`` (patterns) from ``start`` in at most as many steps
+    as the relaxed look-ahead took to ``reached``."""
+    ops = _ground_ops(space, start, reached)
     patterns = Patterns()
     for pattern in goal:
         patterns.add(pattern)

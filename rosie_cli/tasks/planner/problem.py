@@ -95,8 +95,8 @@ class Problem:
     #: the fewest steps that follow an op in any shortest plan (None: it is in none), so a
     #: depth-bounded search with fewer left does not try it (``relevance.steps_after``)
     after: Callable[[Op], int | None] = field(default=lambda op: 0)
-    #: the seconds it took to make the problem (its relevance analysis: a classical
-    #: planner's grounding), outside the search's own
+    #: the seconds it took to make the problem (the relaxed look-ahead and the relevance
+    #: analysis: a classical planner's grounding), outside the search's own
     prepared_s: float = 0.0
 
     def satisfied(self, state: State) -> bool:

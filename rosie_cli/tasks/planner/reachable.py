@@ -149,14 +149,20 @@ def _touches(names: set[str] | None, fresh: set[str] | None) -> bool:
     return fresh is None or names is None or not names.isdisjoint(fresh)
 
 
-def relaxed_state(space: OperatorSpace, start: State, rounds: int) -> State:
-    """The state of the relaxed look-ahead after ``rounds`` rounds (or when nothing more is
-    added): every fact a plan of at most ``rounds`` steps can make true is in it."""
+def relaxed_look_ahead(space: OperatorSpace, start: State, holds: Callable[[State], bool],
+                       rounds: int, deleting: bool = False) -> tuple[int | None, State]:
+    """``relaxed_steps`` and the look-ahead's state after ``rounds`` rounds (or when nothing
+    more is added) at once: every fact a plan of at most ``rounds`` steps can make true is in
+    that state (the ground relevance analysis grounds the ops there)."""
+    steps: int | None = None
     state = start
-    for done, (state, _) in enumerate(_layers(space, start, False)):
+    for done, (state, deleted) in enumerate(_layers(space, start, deleting)):
+        if steps is None and done < rounds and (
+                holds(state) or (deleting and holds(State(state.facts - deleted)))):
+            steps = done
         if done == rounds:
-            break
-    return state
+            return (rounds if steps is None else steps), state
+    return steps, state
 
 
 def relaxed_condition(space: OperatorSpace, condition: Condition) -> Condition:
@@ -294,5 +300,5 @@ def _done_already(condition: Condition, bindings: dict[str, str], start: State) 
                for conj in condition.negated)
 
 
-__all__ = ["could_reach", "done_already", "relaxed_condition", "relaxed_state", "relaxed_steps",
-           "relaxed_within"]
+__all__ = ["could_reach", "done_already", "relaxed_condition", "relaxed_look_ahead",
+           "relaxed_steps", "relaxed_within"]
