@@ -9,7 +9,7 @@ searching cost, as tables side by side, with a progress bar.
   the golden transcripts' problems (``faces/scale_planner.py``; from a source checkout).
 
 ``--report FILE.json`` writes ``{"rules": [{"n", "decision_ms"}], "objects": [{"n",
-"perception_ms", "decision_ms", "script_s"}], "planner": [{"problem", "states",
+"perception_ms", "moved_ms", "decision_ms", "script_s"}], "planner": [{"problem", "states",
 "per_state_us", "pyperplan_states", "pyperplan_per_state_us", "plan_length",
 "pyperplan_plan_length"}]}``.
 """
@@ -55,9 +55,11 @@ def bench_scale(seed: int, report_path: Path | None, out: Console, quick: bool =
     out.print(_table("Learned rules (kitchen)", ("rules", "decision ms"), figures["rules"],
                      ("n", "decision_ms")))
     out.print(_table("Objects (generated kitchen)",
-                     ("objects", "believed", "perception ms", "decision ms", "script s"),
+                     ("objects", "believed", "perception ms", "after a move ms", "decision ms",
+                      "script s"),
                      figures["objects"],
-                     ("n", "believed", "perception_ms", "decision_ms", "script_s")))
+                     ("n", "believed", "perception_ms", "moved_ms", "decision_ms",
+                      "script_s")))
     if note:
         out.print(note)
     else:

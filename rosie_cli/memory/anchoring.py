@@ -162,8 +162,8 @@ class Anchoring:
         entity.last_seen_s = time_s
         for word in percept.states:
             self.memory.set_state(word, entity.handle)
-        self.memory.set_state(StateWord.VISIBLE.value, entity.handle)
-        self.memory.set_state(StateWord.CONFIRMED.value, entity.handle)
+        self.memory.set_state(_VISIBLE, entity.handle)
+        self.memory.set_state(_CONFIRMED, entity.handle)
         self._held_by(entity, percept, held)
         self._contents(entity, percept)
         self._measures(entity, percept)
@@ -172,7 +172,7 @@ class Anchoring:
         """What is believed in a container that moved moved with it (a drawer slid shut with
         the fork in it): unless seen elsewhere now, it is believed where the container took
         it."""
-        for f in self.memory.named(SpatialRelation.IN.value):
+        for f in self.memory.named(_IN):
             thing, holder = f.args
             if holder not in moved or thing in seen or thing not in self.memory:
                 continue
@@ -221,10 +221,10 @@ class Anchoring:
                 report: AnchorReport) -> None:
         """Not perceived now: still believed where it was, unless that place is in plain view
         (then it is not there any more: where it is becomes unknown)."""
-        self.memory.set_state(StateWord.NOT_VISIBLE.value, entity.handle)
+        self.memory.set_state(_NOT_VISIBLE, entity.handle)
         if entity.box is None:
-            if not self.memory.has(StateWord.CONFIRMED.value, entity.handle):
-                self.memory.set_state(StateWord.NOT_CONFIRMED.value, entity.handle)
+            if not self.memory.has(_CONFIRMED, entity.handle):
+                self.memory.set_state(_NOT_CONFIRMED, entity.handle)
             return
         if self.level < AnchoringLevel.PERMANENCE:
             self._forget_measures(entity.handle)  # what it knew came with the percept
@@ -236,7 +236,7 @@ class Anchoring:
         entity.box = None
         entity.told = None
         entity.room = None
-        self.memory.set_state(StateWord.NOT_CONFIRMED.value, entity.handle)
+        self.memory.set_state(_NOT_CONFIRMED, entity.handle)
         for f in self.memory.named("holding"):  # not in their hands any more either
             if f.args[1] == entity.handle:
                 self.memory.remove_fact(f)
@@ -270,18 +270,18 @@ class Anchoring:
         word = StateWord.HOLDING_OBJECT if held else StateWord.NOT_HOLDING_OBJECT
         self.memory.set_state(word.value, SELF)
         for entity in self.memory.physical():
-            if self.memory.has(Affordance.GRABBABLE.value, entity.handle):
-                state = StateWord.GRABBED if held is entity else StateWord.NOT_GRABBED
-                self.memory.set_state(state.value, entity.handle)
+            if self.memory.has(_GRABBABLE, entity.handle):
+                self.memory.set_state(_GRABBED if held is entity else _NOT_GRABBED,
+                                      entity.handle)
 
     # ---- spatial filters ----------------------------------------------------------------
     def recompute_spatial(self) -> None:
         """Relations and reachability from believed boxes (SVS-style filters)."""
         placed = [e for e in self.memory.physical() if e.box is not None]
-        held = {e.handle for e in placed if self.memory.has(StateWord.GRABBED.value, e.handle)}
+        held = {e.handle for e in placed if self.memory.has(_GRABBED, e.handle)}
         relations = self._supports(placed, held)
         relations += [e.told for e in self.memory.physical() if e.box is None and e.told]
-        relations += [Fact(SpatialRelation.ON.value, f.args)  # a part is on its whole
+        relations += [Fact(_ON, f.args)  # a part is on its whole
                       for f in self.memory.named(PART_OF)]
         relations += self._room_relations()
         self.memory.set_relations(relations)
@@ -290,8 +290,7 @@ class Anchoring:
             box = e.box or self._holder_box(e)
             reach = box is not None and self.robot is not None and \
                 (e.handle in held or geometry.is_reachable(self.robot, box))
-            word = StateWord.REACHABLE if reach else StateWord.NOT_REACHABLE
-            self.memory.set_state(word.value, e.handle)
+            self.memory.set_state(_REACHABLE if reach else _NOT_REACHABLE, e.handle)
 
     def _holder_box(self, entity: BeliefEntity) -> Box | None:
         """Where something known only to be in or on another thing is: that thing's box."""
@@ -305,11 +304,11 @@ class Anchoring:
             return []
         out = []
         for e in self.memory.physical():
-            if self.memory.has(StateWord.GRABBED.value, e.handle):
+            if self.memory.has(_GRABBED, e.handle):
                 continue  # what the robot holds is with it, not in a place
             where = self.rooms.location(e.room)
             if where is not None:
-                out.append(Fact(SpatialRelation.IN.value, (e.handle, where)))
+                out.append(Fact(_IN, (e.handle, where)))
         return out
 
     def _supports(self, placed: list[BeliefEntity], held: set[str]) -> list[Fact]:
@@ -326,7 +325,7 @@ class Anchoring:
             if a.handle in held or a.kind is EntityKind.PERSON:
                 continue
             over = [placed[i] for i in indices]
-            key = (a.box, tuple((b.handle, b.box, b.kind, self._receptacle(b)) for b in over))
+            key = (a.box, tuple(decided[0][i] for i in indices))
             known = self._support_cache.get(a.handle)
             relation = known[1] if known is not None and known[0] == key \
                 else self._support(a, over)
@@ -338,7 +337,7 @@ class Anchoring:
         return relations
 
     def _receptacle(self, entity: BeliefEntity) -> bool:
-        return self.memory.has(Affordance.RECEPTACLE.value, entity.handle)
+        return self.memory.has(_RECEPTACLE, entity.handle)
 
     def _support(self, a: BeliefEntity, placed: list[BeliefEntity]) -> Fact | None:
         """``in`` or ``on`` the first of ``placed`` (those its centre may be over, in order)
@@ -348,17 +347,25 @@ class Anchoring:
             if b is a or b.box is None or b.kind is EntityKind.PERSON:
                 continue
             if self._receptacle(b) and geometry.is_in(a.box, b.box):
-                return Fact(SpatialRelation.IN.value, (a.handle, b.handle))
+                return Fact(_IN, (a.handle, b.handle))
         under = [b for b in placed
                  if b is not a and b.box is not None and geometry.is_on(a.box, b.box)]
         if not under:
             return None
         # the one it rests on directly: the highest top (a pad on the table, not the table)
         best = max(under, key=lambda b: b.box.top if b.box is not None else 0.0)
-        return Fact(SpatialRelation.ON.value, (a.handle, best.handle))
+        return Fact(_ON, (a.handle, best.handle))
 
 
 _STATE_WORDS = frozenset(w.value for w in StateWord)
+# the words an update sets for every thing, as plain strings (an enum's value is looked up
+# each time it is asked for)
+_VISIBLE, _NOT_VISIBLE = StateWord.VISIBLE.value, StateWord.NOT_VISIBLE.value
+_CONFIRMED, _NOT_CONFIRMED = StateWord.CONFIRMED.value, StateWord.NOT_CONFIRMED.value
+_GRABBED, _NOT_GRABBED = StateWord.GRABBED.value, StateWord.NOT_GRABBED.value
+_REACHABLE, _NOT_REACHABLE = StateWord.REACHABLE.value, StateWord.NOT_REACHABLE.value
+_GRABBABLE, _RECEPTACLE = Affordance.GRABBABLE.value, Affordance.RECEPTACLE.value
+_IN, _ON = SpatialRelation.IN.value, SpatialRelation.ON.value
 
 #: what decides what a thing is in or on: its box, and the handle, box, kind and receptacle
 #: affordance of each thing its centre is over

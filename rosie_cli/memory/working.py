@@ -171,9 +171,13 @@ class WorkingMemory:
         return sorted(self._by_first.get((name, first), ()))
 
     def set_state(self, word: str, handle: str) -> None:
-        """Believe ``word(handle)`` and not its complement."""
-        self.remove_fact(Fact(COMPLEMENT[word], (handle,)))
-        self.add_fact(Fact(word, (handle,)))
+        """Believe ``word(handle)`` and not its complement (most often, as already)."""
+        other = Fact(COMPLEMENT[word], (handle,))
+        if other in self._facts:
+            self.remove_fact(other)
+        fact = Fact(word, (handle,))
+        if fact not in self._facts:
+            self.add_fact(fact)
 
     def has(self, word: str, handle: str) -> bool:
         return Fact(word, (handle,)) in self._facts

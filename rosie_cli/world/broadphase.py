@@ -29,6 +29,9 @@ the exact test would keep."""
 _MAX_CELLS = 64
 """A footprint over more grid cells than this is tested against every centre instead."""
 
+_MIN_PAIRS, _MAX_PAIRS = 1 << 11, 1 << 18
+"""The fewest and most pairs :func:`aabbs_meeting` tests all at once."""
+
 
 def centres_over(boxes: list[Box]) -> list[list[int]]:
     """For each box, the indices (ascending) of the boxes it might be on or in: those whose
@@ -96,9 +99,27 @@ def _key(i: np.ndarray, j: np.ndarray) -> np.ndarray:
 def aabbs_meeting(first: list[Box], second: list[Box]) -> list[list[int]]:
     """For each box of ``first``, the indices (ascending) of the boxes of ``second`` whose
     axis-aligned bounds share a positive volume with its own (the only pairs whose
-    ``overlap_fraction`` either way is above 0)."""
+    ``overlap_fraction`` either way is above 0): every pair at once with numpy (the same
+    float minimum, maximum and difference as one by one), or swept along x when there are
+    too few pairs for numpy to pay or too many for memory."""
     if not first or not second:
         return [[] for _ in first]
+    if not _MIN_PAIRS <= len(first) * len(second) <= _MAX_PAIRS:
+        return _swept(first, second)
+    a = np.array([(*lo, *hi) for lo, hi in (b.aabb() for b in first)])
+    b = np.array([(*lo, *hi) for lo, hi in (b.aabb() for b in second)])
+    meet = np.ones((len(first), len(second)), dtype=bool)
+    for k in range(3):
+        meet &= np.minimum(a[:, None, k + 3], b[None, :, k + 3]) - \
+            np.maximum(a[:, None, k], b[None, :, k]) > 0
+    rows, columns = np.divmod(np.flatnonzero(meet), len(second))
+    cuts = np.searchsorted(rows, np.arange(len(first) + 1)).tolist()
+    flat = columns.tolist()
+    return [flat[cuts[i]:cuts[i + 1]] for i in range(len(first))]
+
+
+def _swept(first: list[Box], second: list[Box]) -> list[list[int]]:
+    """:func:`aabbs_meeting`, the boxes of ``second`` sorted along x and swept."""
     low = [b.aabb() for b in second]
     order = sorted(range(len(second)), key=lambda j: low[j][0][0])
     starts = [low[j][0][0] for j in order]

@@ -198,3 +198,40 @@ class RobotBody:
         probe = Box(self.x, self.y, 0.0, self.yaw, 0.0, 0.0, 0.0)
         x, y = to_world(self.radius + HAND_GAP + forward, 0.0, probe)
         return Box(x, y, HAND_HEIGHT, yaw, obj.length, obj.width, obj.height)
+
+
+Panel = tuple[tuple[float, float, float], tuple[float, float, float]]
+"""A box of a collision shape: its half extents and its centre in the body's frame."""
+
+
+def hollow_panels(entity: Entity) -> list[Panel]:
+    """Panels of a hollow kind in the box frame (x = heading = the open side)."""
+    b, t = entity.box, min(entity.info.wall, entity.box.height / 4)
+    hl, hw, hh = b.length / 2, b.width / 2, b.height / 2
+    kind = entity.kind
+    inner = entity.inner_volume()
+    floor = inner.bottom - b.z
+    panels: list[Panel] = [
+        ((hl, hw, t / 2), (0.0, 0.0, floor - t / 2)),
+        ((t / 2, hw, hh), (-hl + t / 2, 0.0, 0.0)),
+        ((hl, t / 2, hh), (0.0, hw - t / 2, 0.0)),
+        ((hl, t / 2, hh), (0.0, -hw + t / 2, 0.0)),
+    ]
+    if kind is PhysicalKind.RECEPTACLE:
+        panels.append(((hl, hw, t / 2), (0.0, 0.0, hh - t / 2)))
+        if entity.shelf_level() is not None:
+            panels.append(((hl, hw, t / 2), (0.0, 0.0, -hh + t / 2)))
+    else:
+        panels.append(((t / 2, hw, hh), (hl - t / 2, 0.0, 0.0)))
+    return panels
+
+
+def closure_panel(entity: Entity) -> Panel | None:
+    """The door panel (front) or drawer cover (top) that is present only while closed."""
+    if not entity.openable:
+        return None
+    b, t = entity.box, min(entity.info.wall, entity.box.height / 4)
+    hl, hw, hh = b.length / 2, b.width / 2, b.height / 2
+    if entity.kind is PhysicalKind.DRAWER:
+        return ((hl, hw, t / 2), (0.0, 0.0, hh - t / 2))
+    return ((t / 2, hw, hh), (hl - t / 2, 0.0, 0.0))

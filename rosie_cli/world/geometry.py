@@ -104,8 +104,13 @@ def is_in(a: Box, container: Box) -> bool:
 
 
 def is_reachable(robot: RobotState, b: Box) -> bool:
-    """The box footprint is within the robot's reach and its bottom is below 1.9 m."""
+    """The box footprint is within the robot's reach and its bottom is below 1.9 m. (A box
+    farther along x or y than its half length and half width together beyond reach is out
+    of it, by more than rounding: no footprint point is nearer than that.)"""
     if b.bottom >= REACH_MAX_HEIGHT:
+        return False
+    far = robot.reach + 2 * _EPS + (b.length + b.width) / 2
+    if abs(robot.x - b.x) > far or abs(robot.y - b.y) > far:
         return False
     return footprint_distance(robot.x, robot.y, b) <= robot.reach + _EPS
 

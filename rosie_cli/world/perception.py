@@ -27,6 +27,7 @@ from rosie_cli.world.inview import contained
 from rosie_cli.world.liquids import contents, part_of
 from rosie_cli.world.measuring import measures
 from rosie_cli.world.scene import Scene
+from rosie_cli.world.sightlines import Sightlines
 from rosie_cli.world.spec import CameraSpec, PerceptionSpec
 from rosie_cli.world.tracking import Tracker
 from rosie_cli.world.types import Box, Percept, PerceptFrame, RobotState, ViewVolume
@@ -130,15 +131,20 @@ class Perception:
         self._shape: tuple[list[Box], np.ndarray] = ([], np.zeros((0, 6)))
         #: each thing's sample points, with the box they are of
         self._samples: dict[str, tuple[Box, list[Point3]]] = {}
+        #: the robot's camera's view volume, as last asked for (the same while it stays)
+        self._view: ViewVolume | None = None
 
     def view(self) -> ViewVolume:
         if self._fixed is not None:
             return self._fixed
         robot = self._scene.robot
-        return ViewVolume(
-            robot.x, robot.y, CAMERA_HEIGHT, robot.yaw,
-            CAMERA_HFOV, CAMERA_VFOV, CAMERA_RANGE, CAMERA_PITCH,
-        )
+        last = self._view
+        if last is None or not (last.x is robot.x and last.y is robot.y
+                                and last.yaw is robot.yaw):  # the very floats, signed zeros
+            last = self._view = ViewVolume(robot.x, robot.y, CAMERA_HEIGHT, robot.yaw,
+                                           CAMERA_HFOV, CAMERA_VFOV, CAMERA_RANGE,
+                                           CAMERA_PITCH)
+        return last
 
     # ---- the perception layer's ids ---------------------------------------------------
     def world_id(self, percept_id: str | None) -> str | None:
@@ -288,7 +294,8 @@ class Perception:
     def _visible(self, candidates: list[Entity], view: ViewVolume) -> dict[str, float]:
         """What is seen, with the fraction of its rays in view that reach it."""
         rays = self._rays(candidates, view)
-        reached = self._reaching(view, rays)
+        lines = Sightlines(self._scene, (view.x, view.y, view.z), rays)
+        reached = lines.counts([(k, 0, len(points)) for k, (_, points) in enumerate(rays)])
         return {owner: count / len(points) for (owner, points), count in zip(rays, reached,
                                                                              strict=True)
                 if count >= _needed(len(points))}
@@ -297,16 +304,15 @@ class Perception:
         """What is seen (the keys of :meth:`_visible`), casting fewer rays: first as many of
         each thing's as it needs; the rest only for a thing some of those did not reach."""
         rays = self._rays(candidates, view)
-        first = [(owner, points[:_needed(len(points))]) for owner, points in rays]
-        reached = self._reaching(view, first)
-        seen = {owner for (owner, points), count in zip(first, reached, strict=True)
-                if count == len(points)}
-        again = [(owner, points, count) for (owner, points), count in zip(rays, reached,
-                                                                          strict=True)
-                 if owner not in seen]
-        more = self._reaching(view, [(o, p[_needed(len(p)):]) for o, p, _ in again])
-        return seen | {owner for (owner, points, count), extra in zip(again, more, strict=True)
-                       if count + extra >= _needed(len(points))}
+        lines = Sightlines(self._scene, (view.x, view.y, view.z), rays)
+        needed = [_needed(len(points)) for _, points in rays]
+        reached = lines.counts([(k, 0, need) for k, need in enumerate(needed)])
+        again = [k for k, (count, need) in enumerate(zip(reached, needed, strict=True))
+                 if count < need]
+        more = lines.counts([(k, needed[k], len(rays[k][1])) for k in again])
+        return {owner for k, (owner, _) in enumerate(rays) if reached[k] == needed[k]} | \
+            {rays[k][0] for k, extra in zip(again, more, strict=True)
+             if reached[k] + extra >= needed[k]}
 
     def _rays(self, candidates: list[Entity],
               view: ViewVolume) -> list[tuple[str, list[tuple[float, float, float]]]]:
@@ -329,20 +335,6 @@ class Perception:
         if known is None or known[0] != box:
             known = self._samples[entity.id] = (box, sample_points(box))
         return known[1]
-
-    def _reaching(self, view: ViewVolume,
-                  rays: list[tuple[str, list[tuple[float, float, float]]]]) -> list[int]:
-        """For each owner, how many of the rays from the camera to its points reach it (or
-        reach the point unobstructed; what someone holds does not hide them)."""
-        camera = (view.x, view.y, view.z)
-        ends = [p for _, points in rays for p in points]
-        hits = iter(self._scene.cast([camera] * len(ends), ends))
-        counts = []
-        for owner, points in rays:
-            counts.append(sum(1 for _, hit in zip(points, hits, strict=False)
-                              if hit.entity is None or hit.entity == owner
-                              or self._scene.holder_of(hit.entity) == owner))
-        return counts
 
     def _room(self, entity_id: str) -> str | None:
         """The region the entity is seen in: the robot's, for a door between it and another."""

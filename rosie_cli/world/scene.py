@@ -21,7 +21,16 @@ from typing import Any
 
 from rosie_cli.errors import WorldFileError
 from rosie_cli.world.catalogue import Catalogue, PhysicalKind
-from rosie_cli.world.entities import Entity, RobotBody, hand_layout, make_entity
+from rosie_cli.world.entities import (
+    Entity,
+    Panel,
+    RobotBody,
+    closure_panel,
+    hand_layout,
+    hollow_panels,
+    make_entity,
+)
+from rosie_cli.world.occluders import Child, Occluders, box_child, cylinder_child
 from rosie_cli.world.rays import RayHit, RayMemo
 from rosie_cli.world.spec import WorldSpec
 from rosie_cli.world.types import Box
@@ -37,7 +46,6 @@ MIN_HALF = 0.001
 #: fewer (measured with pybullet 3.2.7), so a batch stays well below it.
 RAY_BATCH = 8192
 _Vec = tuple[float, float, float]
-_Panel = tuple[_Vec, _Vec]  # (half extents, local centre)
 #: the pybullet calls that change nothing in the ray world
 _QUERIES = frozenset({"rayTestBatch", "getClosestPoints"})
 
@@ -74,39 +82,6 @@ def _quaternion(yaw: float) -> tuple[float, float, float, float]:
     return (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
 
 
-def _hollow_panels(entity: Entity) -> list[_Panel]:
-    """Panels of a hollow kind in the box frame (x = heading = the open side)."""
-    b, t = entity.box, min(entity.info.wall, entity.box.height / 4)
-    hl, hw, hh = b.length / 2, b.width / 2, b.height / 2
-    kind = entity.kind
-    inner = entity.inner_volume()
-    floor = inner.bottom - b.z
-    panels: list[_Panel] = [
-        ((hl, hw, t / 2), (0.0, 0.0, floor - t / 2)),
-        ((t / 2, hw, hh), (-hl + t / 2, 0.0, 0.0)),
-        ((hl, t / 2, hh), (0.0, hw - t / 2, 0.0)),
-        ((hl, t / 2, hh), (0.0, -hw + t / 2, 0.0)),
-    ]
-    if kind is PhysicalKind.RECEPTACLE:
-        panels.append(((hl, hw, t / 2), (0.0, 0.0, hh - t / 2)))
-        if entity.shelf_level() is not None:
-            panels.append(((hl, hw, t / 2), (0.0, 0.0, -hh + t / 2)))
-    else:
-        panels.append(((t / 2, hw, hh), (hl - t / 2, 0.0, 0.0)))
-    return panels
-
-
-def _closure_panel(entity: Entity) -> _Panel | None:
-    """The door panel (front) or drawer cover (top) that is present only while closed."""
-    if not entity.openable:
-        return None
-    b, t = entity.box, min(entity.info.wall, entity.box.height / 4)
-    hl, hw, hh = b.length / 2, b.width / 2, b.height / 2
-    if entity.kind is PhysicalKind.DRAWER:
-        return ((hl, hw, t / 2), (0.0, 0.0, hh - t / 2))
-    return ((t / 2, hw, hh), (hl - t / 2, 0.0, 0.0))
-
-
 class Scene:
     """The entities, the walls and the robot, mirrored into a pybullet client."""
 
@@ -129,6 +104,8 @@ class Scene:
         self._probe = -1
         #: the hits of rays cast since a body last moved (``world/rays.py``)
         self.rays = RayMemo()
+        #: every body's boxes where they are, to decide rays without casting them
+        self.occluders = Occluders(self._owner)
         self._closed = self._cid < 0
         if self._closed:
             raise WorldFileError("cannot start the physics engine (pybullet)", path=spec.source)
@@ -160,7 +137,7 @@ class Scene:
         return getattr(self._p, name)(*args, physicsClientId=self._cid, **kwargs)
 
     def _box_shape(self, half: _Vec) -> int:
-        half = (max(half[0], MIN_HALF), max(half[1], MIN_HALF), max(half[2], MIN_HALF))
+        half = _clamped(half)
         key = ("box", *(round(v, 5) for v in half))
         if key not in self._shapes:
             self._shapes[key] = self._call("createCollisionShape", self._p.GEOM_BOX,
@@ -169,19 +146,27 @@ class Scene:
 
     def _box_body(self, box: Box) -> int:
         half = (box.length / 2, box.width / 2, box.height / 2)
-        return int(self._call("createMultiBody", 0, self._box_shape(half),
+        body = int(self._call("createMultiBody", 0, self._box_shape(half),
                               basePosition=(box.x, box.y, box.z),
                               baseOrientation=_quaternion(box.yaw)))
+        return self._mirrored(body, [box_child(_clamped(half))], box, box.yaw)
 
-    def _compound_body(self, box: Box, panels: list[_Panel]) -> int:
+    def _mirrored(self, body: int, children: list[Child], box: Box, yaw: float) -> int:
+        """The body, its boxes told to the occluders where it was created."""
+        self.occluders.add(body, children, (box.x, box.y, box.z), yaw)
+        return body
+
+    def _compound_body(self, box: Box, panels: list[Panel]) -> int:
         shape = self._call(
             "createCollisionShapeArray",
             [self._p.GEOM_BOX] * len(panels),
-            halfExtents=[tuple(max(v, MIN_HALF) for v in half) for half, _ in panels],
+            halfExtents=[_clamped(half) for half, _ in panels],
             collisionFramePositions=[centre for _, centre in panels],
         )
-        return int(self._call("createMultiBody", 0, shape, basePosition=(box.x, box.y, box.z),
+        body = int(self._call("createMultiBody", 0, shape, basePosition=(box.x, box.y, box.z),
                               baseOrientation=_quaternion(box.yaw)))
+        return self._mirrored(body, [box_child(_clamped(h), c) for h, c in panels], box,
+                              box.yaw)
 
     def _person_body(self, box: Box) -> int:
         radius = max(min(box.length, box.width) / 2, MIN_HALF)
@@ -189,20 +174,21 @@ class Scene:
         if key not in self._shapes:
             self._shapes[key] = self._call("createCollisionShape", self._p.GEOM_CYLINDER,
                                            radius=radius, height=box.height)
-        return int(self._call("createMultiBody", 0, self._shapes[key],
+        body = int(self._call("createMultiBody", 0, self._shapes[key],
                               basePosition=(box.x, box.y, box.z)))
+        return self._mirrored(body, [cylinder_child(radius, box.height)], box, 0.0)
 
     def _add(self, entity: Entity) -> None:
         self.entities[entity.id] = entity
         if entity.info.receptacle:
-            body = self._compound_body(entity.box, _hollow_panels(entity))
+            body = self._compound_body(entity.box, hollow_panels(entity))
         elif entity.kind is PhysicalKind.PERSON:
             body = self._person_body(entity.box)
         else:
             body = self._box_body(entity.box)
         self._main[entity.id] = body
         self._owner[body] = entity.id
-        closure = _closure_panel(entity)
+        closure = closure_panel(entity)
         if closure is not None:
             half, centre = closure
             panel = Box(0.0, 0.0, 0.0, 0.0, 2 * half[0], 2 * half[1], 2 * half[2])
@@ -215,6 +201,7 @@ class Scene:
 
     def _reset(self, body: int, position: _Vec, yaw: float) -> None:
         self._call("resetBasePositionAndOrientation", body, position, _quaternion(yaw))
+        self.occluders.place(body, position, yaw)
 
     def _place_bodies(self, entity: Entity) -> None:
         b = entity.box
@@ -393,6 +380,10 @@ class Scene:
         if not self._closed:
             self._closed = True
             self._p.disconnect(physicsClientId=self._cid)
+
+
+def _clamped(half: _Vec) -> _Vec:
+    return (max(half[0], MIN_HALF), max(half[1], MIN_HALF), max(half[2], MIN_HALF))
 
 
 def _aabb_hit(box: Box, lo: _Vec, hi: _Vec) -> bool:

@@ -21,6 +21,7 @@ def test_the_smallest_scale_bench_reports_every_section(tmp_path: Path) -> None:
     (objects,) = figures["objects"]
     assert objects["n"] == 10 and objects["believed"] > 0
     assert float(objects["perception_ms"]) > 0 and float(objects["script_s"]) > 0
+    assert float(objects["moved_ms"]) > 0
     assert float(objects["decision_ms"]) > 0
     text = out.getvalue()
     assert "Learned rules" in text and "Objects" in text and "not asked for" in text

@@ -151,3 +151,11 @@ def test_bounds_meeting_are_the_pairs_that_overlap(first: list[Box], second: lis
     found = broadphase.aabbs_meeting(first, second)
     assert [[j for j in js if geometry.overlap_fraction(first[i], second[j]) > 0]
             for i, js in enumerate(found)] == expected
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(furniture(), min_size=1, max_size=25), st.lists(furniture(), max_size=25))
+def test_bounds_meeting_all_at_once_are_those_swept(first: list[Box], second: list[Box]) -> None:
+    touching = [b.moved_to(b.x + b.length, b.y, b.z) for b in first[:3]]  # faces shared
+    second = (second + touching + first[:2]) * (1 + 2048 // (len(first) * len(second) + 1))
+    assert broadphase.aabbs_meeting(first, second) == broadphase._swept(first, second)
