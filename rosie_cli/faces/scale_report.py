@@ -33,6 +33,8 @@ RULES = (250, 1000, 2500, 5000)
 OBJECTS = (10, 50, 100, 200, 400)
 QUICK_RULES = (250, 1000)
 QUICK_OBJECTS = (10, 50, 100)
+#: the planner rows' keys: the table's seven, then each side's time before its search (in
+#: the report and the summary)
 PLANNER_KEYS = ("problem", "states", "per_state_us", "pyperplan_states",
                 "pyperplan_per_state_us", "plan_length", "pyperplan_plan_length",
                 "prepared_us", "pyperplan_grounding_us")
@@ -66,10 +68,7 @@ def bench_scale(seed: int, report_path: Path | None, out: Console, quick: bool =
     if note:
         out.print(note)
     else:
-        out.print(_table("Search: the agent and pyperplan on the same exported problems",
-                         ("problem", "states", "µs/state", "pyperplan states",
-                          "pyperplan µs/state", "plan", "pyperplan plan"),
-                         figures["planner"], PLANNER_KEYS))
+        out.print(planner_table(figures["planner"]))
         out.print(planner_summary(figures["planner"]))
     if report_path is not None:
         try:
@@ -116,6 +115,15 @@ def _planner() -> tuple[list[dict[str, object]], str]:
     return [{k: r.get(k) for k in PLANNER_KEYS} for r in rows], ""
 
 
+def planner_table(rows: Sequence[dict[str, object]]) -> Table:
+    """The planner rows as a table of the seven figures (it fits 80 columns)."""
+    table = _table("Search: the agent and pyperplan (pp) on the same exported problems",
+                   ("problem", "states", "µs/state", "pp states", "pp µs/state", "plan",
+                    "pp plan"), rows, PLANNER_KEYS[:7])
+    table.caption = "pp: pyperplan's breadth-first search; µs/state: search only"
+    return table
+
+
 def planner_summary(rows: Sequence[dict[str, object]]) -> str:
     """The medians of µs per state, their ratio, and how often the agent expanded more states
     than pyperplan's breadth-first search for a plan of the same length."""
@@ -147,10 +155,17 @@ def _with_grounding(rows: Sequence[dict[str, object]]) -> str:
 
 def _table(title: str, headers: Sequence[str], rows: Sequence[dict[str, object]],
            keys: Sequence[str]) -> Table:
+    """A figure is never cut: a header wraps, and a problem's name folds onto a second line
+    where the terminal is narrow."""
     table = Table(title=title)
+    cells = [["–" if row.get(k) is None else str(row.get(k)) for k in keys] for row in rows]
     for i, header in enumerate(headers):
-        first = i == 0 and keys[0] == "problem"
-        table.add_column(header, justify="left" if first else "right", no_wrap=first)
-    for row in rows:
-        table.add_row(*("–" if row.get(k) is None else str(row.get(k)) for k in keys))
+        if i == 0 and keys[0] == "problem":
+            table.add_column(header, justify="left", overflow="fold")
+            continue
+        width = max(max((len(c[i]) for c in cells), default=1),
+                    max(len(w) for w in header.split()))
+        table.add_column(header, justify="right", min_width=width, max_width=width)
+    for row_cells in cells:
+        table.add_row(*row_cells)
     return table

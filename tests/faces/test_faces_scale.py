@@ -26,3 +26,19 @@ def test_the_smallest_scale_bench_reports_every_section(tmp_path: Path) -> None:
     text = out.getvalue()
     assert "Learned rules" in text and "Objects" in text and "not asked for" in text
     assert json.loads(report.read_text(encoding="utf-8")) == json.loads(json.dumps(figures))
+
+
+def test_the_planner_table_fits_80_columns_with_the_grounding_in_the_report_only() -> None:
+    from rosie_cli.faces.scale_report import PLANNER_KEYS, planner_summary, planner_table
+    row = dict(zip(PLANNER_KEYS, ("modifiers-kitchen/move-variations#12", 141, 1770.2, 84,
+                                  13.8, 7, 7, 3123.4, 812.5), strict=True))
+    out = io.StringIO()
+    console = make_console(out, width=80)
+    console.print(planner_table([row]))
+    console.print(planner_summary([row]))
+    text = out.getvalue()
+    assert "…" not in text and "1770.2" in text and "13.8" in text
+    assert "modifiers-kitchen/move" in text and "-variations#12" in text  # folded, not cut
+    assert "3123.4" not in text and "812.5" not in text  # in the report, not the table
+    # (1770.2 * 141 + 3123.4) / 141 and (13.8 * 84 + 812.5) / 84
+    assert "with grounding, 1792 against 23 (76.4x)" in text.replace("\n", " ")
