@@ -41,4 +41,4 @@ def test_the_planner_table_fits_80_columns_with_the_grounding_in_the_report_only
     assert "modifiers-kitchen/move" in text and "-variations#12" in text  # folded, not cut
     assert "3123.4" not in text and "812.5" not in text  # in the report, not the table
     # (1770.2 * 141 + 3123.4) / 141 and (13.8 * 84 + 812.5) / 84
-    assert "with grounding, 1792 against 23 (76.4x)" in text.replace("\n", " ")
+    assert "with grounding, 1792 against 23 (76.4x)" in " ".join(text.split())
