@@ -155,17 +155,19 @@ def _with_grounding(rows: Sequence[dict[str, object]]) -> str:
 
 def _table(title: str, headers: Sequence[str], rows: Sequence[dict[str, object]],
            keys: Sequence[str]) -> Table:
-    """A figure is never cut: a header wraps, and a problem's name folds onto a second line
-    where the terminal is narrow."""
+    """A figure is never cut: a table of problems has its headers wrap, and a problem's name
+    folds onto a second line where the terminal is narrow."""
     table = Table(title=title)
+    folding = keys[0] == "problem"
     cells = [["–" if row.get(k) is None else str(row.get(k)) for k in keys] for row in rows]
     for i, header in enumerate(headers):
-        if i == 0 and keys[0] == "problem":
+        if i == 0 and folding:
             table.add_column(header, justify="left", overflow="fold")
             continue
         width = max(max((len(c[i]) for c in cells), default=1),
                     max(len(w) for w in header.split()))
-        table.add_column(header, justify="right", min_width=width, max_width=width)
+        table.add_column(header, justify="right", min_width=width,
+                         max_width=width if folding else None)
     for row_cells in cells:
         table.add_row(*row_cells)
     return table
