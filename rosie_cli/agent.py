@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import random
 from collections.abc import Callable, Iterable
-from dataclasses import replace
 from typing import TYPE_CHECKING
 
 from rosie_cli.events import AgentSaid, Anchored, EventLog
@@ -26,23 +25,21 @@ from rosie_cli.interaction.trouble import Words, english_verbs
 from rosie_cli.memory.anchoring import Anchoring
 from rosie_cli.memory.discrepancy import EXACT, NOISY
 from rosie_cli.memory.episodic import EpisodicMemory, Moment
-from rosie_cli.memory.facts import Fact
-from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.ontology import Ontology
 from rosie_cli.memory.procedural import Rule, RuleKind, RuleStore
 from rosie_cli.memory.rooms import RoomContext
-from rosie_cli.memory.schema import Op, unify_op
+from rosie_cli.memory.schema import Op
 from rosie_cli.memory.semantic import NAME_KEY, Building, Edge, SemanticEdges
-from rosie_cli.memory.working import Origin, WorkingMemory
+from rosie_cli.memory.working import WorkingMemory
 from rosie_cli.tasks.execution.body import Body, Robot, Sensors
 from rosie_cli.tasks.execution.decisions import DecisionLog
 from rosie_cli.tasks.execution.executor import Executor, Pause, PauseKind
 from rosie_cli.tasks.execution.mind import Mind
 from rosie_cli.tasks.execution.runtime import AgentConfig, Runtime
 from rosie_cli.tasks.execution.stack import TaskSegment, TaskStack
-from rosie_cli.tasks.innate import BY_HANDLE, INNATE_TASKS
-from rosie_cli.tasks.innate.base import Family, build_rules, build_tcn, executed_fact
-from rosie_cli.tasks.learning.compile import subtask_rule
+from rosie_cli.tasks.innate import INNATE_TASKS
+from rosie_cli.tasks.innate.base import build_rules, build_tcn
+from rosie_cli.tasks.learning.taught import subtask_proposal
 from rosie_cli.tasks.tcn import TaskConceptNetwork
 from rosie_cli.tasks.untaught import rules_about, untaught
 from rosie_cli.world.types import KnownMap
@@ -51,10 +48,6 @@ if TYPE_CHECKING:
     from rosie_cli.grammar.parser import SentenceParser
 
 INNATE_HANDLES = frozenset(t.handle for t in INNATE_TASKS)
-
-
-#: how the agent knows of a thing it has not perceived
-UNSEEN = frozenset({Origin.IMPLICIT, Origin.DESCRIBED})
 
 
 class Agent:
@@ -317,46 +310,9 @@ class Agent:
 
     def compile_subtask(self, tcn: TaskConceptNetwork, node: str, ground: Op,
                         once: bool = False) -> None:
-        """Learn the proposal rule of a subtask the instructor gave (ch. 6.4.2). A mental or
-        communicative task is always possible, so it is proposed once per task (ch. 7.4.1);
-        so is a task of a to-do list (``once``: done, it is not proposed again)."""
-        rule = subtask_rule(tcn, node, self._matching_proposal(ground))
-        innate = BY_HANDLE.get(ground.task)
-        talks = innate is not None and innate.family in (Family.MENTAL, Family.COMMUNICATION)
-        if (once or talks) and rule.op is not None:
-            done = ((executed_fact(rule.op),),)
-            variables = sorted({a.value for a in rule.op.args if a.value.startswith("?")})
-            apart = tuple((a, b) for i, a in enumerate(variables) for b in variables[i + 1:])
-            rule = replace(rule, condition=Condition(rule.condition.positive,
-                                                     rule.condition.negated + done,
-                                                     rule.condition.distinct + apart))
-        self.runtime.learn(rule)
-
-    def _matching_proposal(self, ground: Op) -> Rule | None:
-        """The task proposal that fits the subtask: one that matches now, else the one of
-        which the most conditions hold (so its preconditions are kept even when they do not
-        hold yet, and the agent can plan to meet them next time), but for what it could not
-        know of a thing it has not seen (the alarm's state, when "Turn on the alarm." is
-        taught with no alarm seen yet: the step's own task found it)."""
-        state = self.memory.state()
-        best: tuple[int, Rule, Condition] | None = None
-        for rule in self.rules.get(RuleKind.TASK_PROPOSAL, ground.task):  # only they unify
-            bindings = unify_op(rule.op, ground) if rule.op is not None else None
-            if bindings is None:
-                continue
-            if next(rule.matches(state, ground), None) is not None:
-                return rule
-            facts = [(p, p.substitute(bindings)) for p in rule.condition.positive]
-            held = sum(1 for _, f in facts if f in state)
-            kept = tuple(p for p, f in facts if f in state or not self._unseen(f))
-            if best is None or held > best[0]:
-                best = (held, rule, replace(rule.condition, positive=kept))
-        return replace(best[1], condition=best[2]) if best else None
-
-    def _unseen(self, f: Fact) -> bool:
-        """Whether a fact is about a thing the agent has not perceived (only described)."""
-        return any(a in self.memory and self.memory.entity(a).origin in UNSEEN
-                   for a in f.args)
+        """Learn the proposal rule of a subtask the instructor gave (ch. 6.4.2;
+        ``tasks/learning/taught.py``)."""
+        self.runtime.learn(subtask_proposal(tcn, node, ground, self.rules, self.memory, once))
 
     # ---- what answering a question reads (interaction/answers.py) ----------------------
     @property
