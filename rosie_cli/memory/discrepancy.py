@@ -182,8 +182,14 @@ class Discrepancies:
     def _fragments(self, new: list[Percept], placed: list[BeliefEntity],
                    out: Reconciled) -> list[Percept]:
         rest = []
-        for percept in new:
-            whole = [e for e in placed if e.box is not None and self._part_of(percept, e.box)
+        boxed = [e for e in placed if e.box is not None]
+        if self.constants.c_overlap < 0:
+            near = [boxed for _ in new]
+        else:  # only a thing whose bounds meet the percept's can hold it as a part
+            near = [[boxed[j] for j in js] for js in aabbs_meeting(
+                [p.box for p in new], [e.box for e in boxed if e.box is not None])]
+        for percept, close in zip(new, near, strict=True):
+            whole = [e for e in close if e.box is not None and self._part_of(percept, e.box)
                      and self._compatible(e, percept)]
             if not whole:
                 rest.append(percept)
