@@ -39,7 +39,7 @@ from rosie_cli.tasks.planner.reachable import (
     relaxed_steps,
     relaxed_within,
 )
-from rosie_cli.tasks.planner.relevance import Relevance, relevance
+from rosie_cli.tasks.planner.relevance import relevance
 from rosie_cli.tasks.tcn import GoalMode
 
 
@@ -207,16 +207,9 @@ def _deciding(segment: TaskSegment, space: OperatorSpace) -> frozenset[str]:
 
 
 def _within(space: OperatorSpace, holds: Callable[[State], bool], deleting: bool,
-            after: Callable[[Op], int | None]) -> Callable[[State, int], bool]:
+            task_after: Callable[[str], int | None]) -> Callable[[State, int], bool]:
     """``Problem.within``: by the relaxed look-ahead from the state, each round with only the
-    tasks a shortest plan can have there."""
-    by_task: dict[str, int | None] = {}
-
-    def task_after(task: str) -> int | None:
-        if task not in by_task:
-            by_task[task] = after(Op(task, ()))
-        return by_task[task]
-
+    tasks a shortest plan can have there (``task_after``, as ``Relevance.task_after``)."""
     def within(state: State, steps: int) -> bool:
         return relaxed_within(space, state, holds, steps, task_after, deleting=deleting)
     return within
@@ -241,8 +234,11 @@ def _problem(segment: TaskSegment, space: OperatorSpace, states: tuple[State, St
         interrupted, grounding=Grounding(expansion.steps, test.mode, test.pattern, depth),
         key=expansion.key, alike=expansion.alike,
         estimate=lambda s: relaxed_steps(space, s, holds, depth, deleting=deleting),
-        within=_within(space, holds, deleting, _after(by_name, circle)),
-        after=_after(relevant, circle))
+        # with an op barred where the search starts, a step that changes nothing may be
+        # what lifts the bar: every op is tried
+        within=_within(space, holds, deleting, (lambda task: 0) if by_name is None or circle
+                       else by_name.task_after),
+        after=(lambda op: 0) if circle else relevant.after)
 
 
 def _goal_patterns(goal: tuple[Fact, ...], test: GoalTest) -> tuple[Fact, ...]:
@@ -250,14 +246,6 @@ def _goal_patterns(goal: tuple[Fact, ...], test: GoalTest) -> tuple[Fact, ...]:
     if test.pattern is None:
         return goal
     return (*goal, *(f for conj in test.pattern.negated for f in conj))
-
-
-def _after(relevant: Relevance | None, circle: set[Op]) -> Callable[[Op], int | None]:
-    """``Problem.after`` by the tasks' relevance; with an op barred where the search starts,
-    a step that changes nothing may be what lifts the bar, so every op is tried."""
-    if relevant is None or circle:
-        return lambda op: 0
-    return relevant.after
 
 
 def _fitting_imagined(state: State, seeds: set[str]) -> set[str]:

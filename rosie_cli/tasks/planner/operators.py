@@ -8,7 +8,7 @@ from collections.abc import Collection, Iterable, Mapping
 from dataclasses import dataclass, field, replace
 from functools import cached_property
 
-from rosie_cli.memory.facts import SELF, Fact, State
+from rosie_cli.memory.facts import SELF, Fact, State, is_var
 from rosie_cli.memory.matcher import match
 from rosie_cli.memory.procedural import Rule, RuleKind, RuleStore
 from rosie_cli.memory.schema import (
@@ -21,8 +21,8 @@ from rosie_cli.memory.schema import (
     why_of,
 )
 from rosie_cli.memory.vocabulary import BLOCKS, PART_OF, SpatialRelation, is_context
-from rosie_cli.tasks.ends import clause_model, plain, until_fact
-from rosie_cli.tasks.innate.base import executed_fact
+from rosie_cli.tasks.ends import UNTIL, clause_model, plain, until_fact
+from rosie_cli.tasks.innate.base import EXECUTED, executed_fact
 
 
 @dataclass(frozen=True)
@@ -46,6 +46,20 @@ class Modelled:
     rule: Rule
     application: Application
     why: Why
+
+
+@dataclass(frozen=True)
+class Changes:
+    """What the steps of a space can add or delete: predicates by name, and by arity those
+    a model names by a variable (put down adds ``?r(?o, ?d)``: any relation); every other
+    predicate is static."""
+
+    names: frozenset[str]
+    arities: frozenset[int] = frozenset()
+
+    def static(self, fact: Fact) -> bool:
+        return not is_var(fact.name) and fact.name not in self.names and \
+            len(fact.args) not in self.arities
 
 
 class OperatorSpace:
@@ -72,6 +86,26 @@ class OperatorSpace:
 
     def proposal_rules(self) -> list[Rule]:
         return self._proposal_rules
+
+    @cached_property
+    def changes(self) -> Changes | None:
+        """What some step of this space can change (None: anything, as an until clause
+        naming its predicate by a variable)."""
+        names, arities = {EXECUTED}, set()
+        tasks = set()
+        for rule in self._proposal_rules:
+            assert rule.op is not None
+            tasks.add(rule.op.task)
+            clause = rule.op.arg(UNTIL)
+            if clause is not None and clause.relation:
+                if is_var(clause.relation):
+                    return None
+                names.add(clause.relation)
+        for task in tasks:
+            for model in self.models(task):
+                for f in (f for e in model.effects for f in (*e.add, *e.delete)):
+                    (arities.add(len(f.args)) if is_var(f.name) else names.add(f.name))
+        return Changes(frozenset(names), frozenset(arities))
 
     def models(self, task: str) -> list[Rule]:
         return _models_for(self.rules, task)

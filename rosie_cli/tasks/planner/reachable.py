@@ -15,16 +15,14 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Callable, Iterator
-from dataclasses import dataclass
-from weakref import WeakKeyDictionary
 
 from rosie_cli.memory.facts import Fact, State, is_var
 from rosie_cli.memory.matcher import Condition, match
 from rosie_cli.memory.procedural import Rule
 from rosie_cli.memory.schema import Op, unify_op
-from rosie_cli.tasks.ends import UNTIL, plain, until_fact
+from rosie_cli.tasks.ends import plain, until_fact
 from rosie_cli.tasks.innate.base import EXECUTED, executed_fact
-from rosie_cli.tasks.planner.operators import OperatorSpace
+from rosie_cli.tasks.planner.operators import Changes, OperatorSpace
 
 
 def could_reach(space: OperatorSpace, start: State, holds: Callable[[State], bool],
@@ -81,12 +79,13 @@ def _layers(space: OperatorSpace, start: State, deleting: bool,
     and models a fact new in the round before can concern)."""
     state = start
     deleted: set[Fact] = set()
-    changed = _changes_memo(space)
-    rounds = _Rounds(space, start, changed)
+    changed = space.changes
+    rounds = _Rounds(space, start, changed) if allowed is None else None
     fresh: set[str] | None = None
     for layer in itertools.count():
         yield state, deleted
         if allowed is None:
+            assert rounds is not None
             added, removed = rounds.next(state, fresh)
         else:
             added, removed = set(), set()
@@ -167,56 +166,7 @@ def relaxed_look_ahead(space: OperatorSpace, start: State, holds: Callable[[Stat
 
 def relaxed_condition(space: OperatorSpace, condition: Condition) -> Condition:
     """``condition`` as the relaxed look-ahead matches it (only static absence tests)."""
-    return _relaxed(condition, _changes_memo(space))
-
-
-def done_already(condition: Condition, bindings: dict[str, str], start: State) -> bool:
-    """Whether a "not done yet" test of ``condition`` already fails in ``start``: then the
-    proposal it is part of never matches again in the task instance."""
-    return _done_already(condition, bindings, start)
-
-
-@dataclass(frozen=True)
-class Changes:
-    """What the steps of a space can add or delete: predicates by name, and by arity those
-    a model names by a variable (put down adds ``?r(?o, ?d)``: any relation)."""
-
-    names: frozenset[str]
-    arities: frozenset[int] = frozenset()
-
-    def static(self, fact: Fact) -> bool:
-        return not is_var(fact.name) and fact.name not in self.names and \
-            len(fact.args) not in self.arities
-
-
-def changes_of(space: OperatorSpace) -> Changes | None:
-    """What some step of ``space`` can change (None: anything, as an until clause naming its
-    predicate by a variable); every other predicate is static."""
-    names, arities = {EXECUTED}, set()
-    tasks = set()
-    for rule in space.proposal_rules():
-        assert rule.op is not None
-        tasks.add(rule.op.task)
-        clause = rule.op.arg(UNTIL)
-        if clause is not None and clause.relation:
-            if is_var(clause.relation):
-                return None
-            names.add(clause.relation)
-    for task in tasks:
-        for model in space.models(task):
-            for f in (f for e in model.effects for f in (*e.add, *e.delete)):
-                (arities.add(len(f.args)) if is_var(f.name) else names.add(f.name))
-    return Changes(frozenset(names), frozenset(arities))
-
-
-def _changes_memo(space: OperatorSpace) -> Changes | None:
-    """``changes_of(space)``, once per space (a space lives for one decision)."""
-    if space not in _CHANGES:
-        _CHANGES[space] = changes_of(space)
-    return _CHANGES[space]
-
-
-_CHANGES: WeakKeyDictionary[OperatorSpace, Changes | None] = WeakKeyDictionary()
+    return _relaxed(condition, space.changes)
 
 
 def _proposed(space: OperatorSpace, state: State, start: State, changed: Changes | None,
@@ -239,7 +189,7 @@ def _rule_ops(space: OperatorSpace, rule: Rule, state: State, start: State,
     for bindings in match(_relaxed(rule.condition, changed), state):
         op = rule.op.substitute(bindings)
         if not (op.variables() or op in space.exclude or
-                _done_already(rule.condition, bindings, start)):
+                done_already(rule.condition, bindings, start)):
             yield op
 
 
@@ -293,8 +243,10 @@ def _relaxed(condition: Condition, changed: Changes | None) -> Condition:
     return Condition(condition.positive, static, condition.distinct)
 
 
-def _done_already(condition: Condition, bindings: dict[str, str], start: State) -> bool:
-    """A "not done yet" test (``-{^executed(...)}``) that already fails: it always will."""
+def done_already(condition: Condition, bindings: dict[str, str], start: State) -> bool:
+    """Whether a "not done yet" test (``-{^executed(...)}``) of ``condition`` already fails
+    in ``start``: then it always will (the proposal never matches again in the task
+    instance)."""
     return any(all(f.name == EXECUTED for f in conj) and
                next(match(Condition(conj), start, bindings), None) is not None
                for conj in condition.negated)

@@ -38,6 +38,8 @@ class Relevance:
 
     matters: Callable[[Fact], bool]
     after: Callable[[Op], int | None]
+    #: ``after`` of a task's steps, where it does not depend on their arguments (by name)
+    task_after: Callable[[str], int | None] = lambda task: 0
 
 
 def relevance(space: OperatorSpace, goal: Iterable[Fact],
@@ -48,7 +50,7 @@ def relevance(space: OperatorSpace, goal: Iterable[Fact],
     if found is None:
         return None
     layers, names = found
-    return Relevance(lambda f: f.name in names, lambda op: layers.get(op.task))
+    return Relevance(lambda f: f.name in names, lambda op: layers.get(op.task), layers.get)
 
 
 def _analysis(space: OperatorSpace, goal: Iterable[Fact], history: frozenset[str] | None
