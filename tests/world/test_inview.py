@@ -13,10 +13,9 @@ from hypothesis import strategies as st
 from rosie_cli.world.generate import kitchen_world
 from rosie_cli.world.geometry import sample_points
 from rosie_cli.world.inview import contained
-from rosie_cli.world.perception import _ENOUGH_IN_VIEW, Perception, _needed
-from rosie_cli.world.scene import Scene
 from rosie_cli.world.simulation import Simulation
 from rosie_cli.world.types import Box, MotorCommand, ViewVolume
+from tests.world.oracle import brute_force
 
 coordinate = st.floats(-12, 12, allow_nan=False)
 angle = st.floats(-math.pi, math.pi, allow_nan=False)
@@ -47,29 +46,6 @@ def test_the_vectorised_view_test_is_the_scalar_one(view: ViewVolume,
     assert contained(view, points) == [view.contains(*p) for p in points]
 
 
-def _reference(perception: Perception, scene: Scene) -> set[str]:
-    """What perception sees, as it was decided before issue 14: every thing of the room, its
-    sample points tested one by one, every ray cast afresh."""
-    view = perception.view()
-    camera = (view.x, view.y, view.z)
-    room, held = scene.robot_room(), scene.robot.held
-    out = {held} if held is not None else set()
-    for entity in scene.entities.values():
-        if entity.id == held or room not in scene.rooms_of(entity.id) or \
-                perception._attended_away(entity):
-            continue
-        samples = sample_points(entity.visual_box())
-        points = [p for p in samples if view.contains(*p)]
-        if not (view.contains(*samples[0]) or len(points) >= _ENOUGH_IN_VIEW):
-            continue
-        hits = scene._cast([camera] * len(points), points)
-        reached = sum(1 for hit in hits if hit.entity is None or hit.entity == entity.id
-                      or scene.holder_of(hit.entity) == entity.id)
-        if reached >= _needed(len(points)):
-            out.add(entity.id)
-    return out
-
-
 @settings(max_examples=6, deadline=None)
 @given(st.integers(10, 80), st.integers(0, 10_000))
 def test_perception_sees_what_it_saw_on_random_layouts(tmp_path_factory: object, n: int,
@@ -90,7 +66,7 @@ def test_perception_sees_what_it_saw_on_random_layouts(tmp_path_factory: object,
                 except Exception:  # no free place there: nothing moved
                     pass
             sim.robot.execute(MotorCommand.TURN, degrees=rng.choice((30.0, 45.0, 90.0)))
-            expected = _reference(perception, scene)
+            expected = set(brute_force(perception, scene))
             assert perception.visible_ids() == expected
             assert {p.id for p in perception.frame().percepts} == expected
             seen |= expected

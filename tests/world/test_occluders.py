@@ -16,14 +16,12 @@ from hypothesis import strategies as st
 
 from rosie_cli.world import sightlines
 from rosie_cli.world.generate import kitchen_world
-from rosie_cli.world.geometry import sample_points
 from rosie_cli.world.occluders import BLOCKED, REACHES, UNDECIDED
-from rosie_cli.world.perception import _ENOUGH_IN_VIEW, Perception, _needed
+from rosie_cli.world.perception import Perception
 from rosie_cli.world.scene import Scene
 from rosie_cli.world.simulation import Simulation
 from rosie_cli.world.types import MotorCommand
-
-Point = tuple[float, float, float]
+from tests.world.oracle import brute_force, reaches
 
 
 def _holders(scene: Scene) -> dict[str, str]:
@@ -34,31 +32,6 @@ def _holders(scene: Scene) -> dict[str, str]:
     return out
 
 
-def _reaches(scene: Scene, camera: Point, ends: list[Point], owners: list[str]) -> list[bool]:
-    """Every ray cast afresh: whether it reaches its owner."""
-    hits = scene._cast([camera] * len(ends), ends)
-    return [hit.entity is None or hit.entity == owner or scene.holder_of(hit.entity) == owner
-            for hit, owner in zip(hits, owners, strict=True)]
-
-
-def _brute_force(perception: Perception, scene: Scene) -> dict[str, float]:
-    """What is seen, and how much of it, every sample point tested and every ray cast."""
-    view = perception.view()
-    camera = (view.x, view.y, view.z)
-    room, held = scene.robot_room(), scene.robot.held
-    out = {held: 1.0} if held is not None else {}
-    for entity in scene.entities.values():
-        if entity.id == held or room not in scene.rooms_of(entity.id) or \
-                perception._attended_away(entity):
-            continue
-        samples = sample_points(entity.visual_box())
-        points = [p for p in samples if view.contains(*p)]
-        if not (view.contains(*samples[0]) or len(points) >= _ENOUGH_IN_VIEW):
-            continue
-        reached = sum(_reaches(scene, camera, points, [entity.id] * len(points)))
-        if reached >= _needed(len(points)):
-            out[entity.id] = reached / len(points)
-    return out
 
 
 def _check(perception: Perception, scene: Scene) -> tuple[int, int]:
@@ -71,10 +44,10 @@ def _check(perception: Perception, scene: Scene) -> tuple[int, int]:
     owners = [owner for owner, points in rays for _ in points]
     runs = [(owner, len(list(run))) for owner, run in groupby(owners)]
     verdicts = scene.occluders.decide(camera, ends, runs, _holders(scene))
-    truth = _reaches(scene, camera, ends, owners)
+    truth = reaches(scene, camera, ends, owners)
     for verdict, reached, end, owner in zip(verdicts.tolist(), truth, ends, owners, strict=True):
         assert verdict == UNDECIDED or (verdict == REACHES) == reached, (owner, end, verdict)
-    expected = _brute_force(perception, scene)
+    expected = brute_force(perception, scene)
     assert perception.visible_ids() == set(expected)
     assert {p.id for p in perception.frame().percepts} == set(expected)
     visible = perception._visible(perception._candidates(view), view)
