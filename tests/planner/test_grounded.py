@@ -16,6 +16,7 @@ from rosie_cli.memory.procedural import RuleKind
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.tasks.ends import clause_model
 from rosie_cli.tasks.planner.expansion import Expansion
+from rosie_cli.tasks.planner.ground_proposals import ground_proposals
 from rosie_cli.tasks.planner.grounded import ground_change, ground_models, ground_policies
 from rosie_cli.tasks.planner.operators import op_order
 
@@ -49,16 +50,42 @@ def _reached(expansion: Expansion, depth: int) -> list[State]:
     return seen
 
 
+def _expansion(searched: Searched) -> Expansion:
+    """An expansion like the search's, its proposals ground again (the rules have been
+    learned from since the search)."""
+    used = searched.problem.successors.__self__  # type: ignore[attr-defined]
+    assert used.ground is not None
+    ground = ground_proposals(used.space, used.start, used.ground.reached)
+    return Expansion(used.space, used.start, used.failed, used.circle, used.history,
+                     used.relevant, ground)
+
+
 @pytest.mark.parametrize("script", SCRIPTS)
 def test_successors_are_the_matchers_state_by_state(script: str) -> None:
     caught = _caught(script)
     assert caught
     for searched in caught:
-        used = searched.problem.successors.__self__  # type: ignore[attr-defined]
-        expansion = Expansion(used.space, searched.problem.start, used.failed, used.circle,
-                              used.history, used.relevant)
+        expansion = _expansion(searched)
         for state in _reached(expansion, 2):
             assert expansion.successors(state) == _by_matcher(expansion, state)
+
+
+@pytest.mark.parametrize("script", (*SCRIPTS, "branches.script", "office/serve.script"))
+def test_ground_proposals_are_the_matchers_in_every_state_a_search_reaches(script: str
+                                                                            ) -> None:
+    """Within three steps of each start: the same ops, in the same order, as the operator
+    space matches, found by the ground instances (every such state's facts are reachable)
+    and, after a step, by testing again only the instances the step concerns."""
+    states = 0
+    for searched in _caught(script):
+        expansion = _expansion(searched)
+        assert expansion.ground is not None
+        for state in _reached(expansion, 3):
+            assert expansion.ground.covers(state)
+            assert expansion.ops(state) == [p.op for p in expansion.space.proposals(state)]
+            assert expansion.ground.applicable(state) == expansion._applicable[state]
+            states += 1
+    assert states > 20
 
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])

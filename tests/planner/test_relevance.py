@@ -13,6 +13,7 @@ from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.procedural import Rule, RuleKind, RuleStore
 from rosie_cli.memory.schema import Arg, Effect, Op
 from rosie_cli.tasks.planner import Outcome
+from rosie_cli.tasks.planner.ground_proposals import ground_proposals
 from rosie_cli.tasks.planner.ground_relevance import ground_relevance
 from rosie_cli.tasks.planner.operators import OperatorSpace
 from rosie_cli.tasks.planner.reachable import relaxed_look_ahead, relaxed_within
@@ -67,8 +68,9 @@ def op(task: str, value: str) -> Op:
 
 def test_ground_relevance_layers_the_ops_that_can_matter() -> None:
     space, start = _kitchen()
-    relevant = ground_relevance(space, start, (fact("in", "mug", "fridge"),),
-                                relaxed_look_ahead(space, start, lambda s: False, 10)[1])
+    reached = relaxed_look_ahead(space, start, lambda s: False, 10)[1]
+    relevant = ground_relevance(space, (fact("in", "mug", "fridge"),),
+                                ground_proposals(space, start, reached))
     assert relevant.after(op("put1", "mug")) == 0
     assert relevant.after(op("pick1", "mug")) == 1
     assert relevant.after(op("go1", "kitchen")) == 2

@@ -22,6 +22,7 @@ from rosie_cli.tasks.execution.runtime import AgentConfig
 from rosie_cli.tasks.innate.base import EXECUTED
 from rosie_cli.tasks.planner import SEARCHES, Limits, Outcome, Problem
 from rosie_cli.tasks.planner.expansion import Expansion, history_tested
+from rosie_cli.tasks.planner.ground_proposals import ground_proposals
 from rosie_cli.tasks.planner.operators import OperatorSpace
 
 SCRIPTS = ("move.script", "store.script", "office/deliver.script",
@@ -38,8 +39,9 @@ def _expansion(problem: Problem) -> Expansion:
     matched then is not what they match now)."""
     owner = getattr(problem.successors, "__self__", None)
     assert isinstance(owner, Expansion)
+    ground = owner.ground and ground_proposals(owner.space, owner.start, owner.ground.reached)
     return Expansion(owner.space, owner.start, owner.failed, owner.circle, owner.history,
-                     owner.relevant)
+                     owner.relevant, ground)
 
 
 def _replayed(problem: Problem, plan: tuple[Op, ...]) -> State:
@@ -91,7 +93,7 @@ def test_incremental_proposals_and_predictions_are_the_spaces(script: str) -> No
         space = expansion.space
         state = problem.start
         for op in found.result.plan:
-            assert [p.op for p in expansion.proposals(state)] == \
+            assert expansion.ops(state) == \
                 [p.op for p in space.proposals(state)]
             ops = [op for op, _ in problem.successors(state)]
             assert expansion.prefer(state, ops) == {

@@ -32,6 +32,7 @@ from rosie_cli.tasks.innate import BY_HANDLE
 from rosie_cli.tasks.innate.base import EXECUTED, Family, executed_fact
 from rosie_cli.tasks.planner import SEARCHES, Grounding, Outcome, Problem
 from rosie_cli.tasks.planner.expansion import Expansion, context_rules, history_tested, tasks_of
+from rosie_cli.tasks.planner.ground_proposals import ground_proposals
 from rosie_cli.tasks.planner.ground_relevance import ground_relevance
 from rosie_cli.tasks.planner.operators import OperatorSpace, Proposed, project, relevant_entities
 from rosie_cli.tasks.planner.reachable import (
@@ -227,8 +228,9 @@ def _problem(segment: TaskSegment, space: OperatorSpace, states: tuple[State, St
     holds, deleting = test.progress(start), segment.mode is GoalMode.AVOID
     history = history_tested(context_rules(space), goal)
     by_name = relevance(space, goal, tasks_of(history))
-    relevant = ground_relevance(space, start, _goal_patterns(goal, test), reached)
-    expansion = Expansion(space, start, failed, circle, history, relevant.matters)
+    ground = ground_proposals(space, start, reached)
+    relevant = ground_relevance(space, _goal_patterns(goal, test), ground)
+    expansion = Expansion(space, start, failed, circle, history, relevant.matters, ground)
     return Problem(
         start, segment.desired, expansion.successors, expansion.prefer, holds, _think_first,
         interrupted, grounding=Grounding(expansion.steps, test.mode, test.pattern, depth),

@@ -1,16 +1,16 @@
 """What a search expands: the successors of a state, the ops a policy prefers there, the same
 successors with what each matched (for export), and the key a state is known by.
 
-A state's proposals are matched once, and a state made by a step from another is matched
-again only by the rules a fact the step changed can concern (by name, or by name and first
-argument where a rule's pattern names its first argument): the others match as they did in the
-state it came from. So with what an op's models change (when no model of it tests what the step
-changed) and what policies prefer. A step's next state is the model's prediction without
-dependency records (:meth:`OperatorSpace.predict`, :meth:`OperatorSpace.change`); the records
-are built for the plan found, when it is explained (:meth:`OperatorSpace.model`).
-Elsewhere, what an op changes and whether a policy prefers it are found by its models and
-policies ground once by the op (``tasks/planner/grounded.py``: their preconditions a subset of the
-state's facts), wherever the op binds every variable of them.
+A state's proposals are found by the proposals ground for the search
+(``tasks/planner/ground_proposals.py``: a subset test of each instance, and after a step only
+of the instances the facts it changed concern). A step's next state is the model's prediction
+without dependency records (:meth:`OperatorSpace.predict`, :meth:`OperatorSpace.change`); the
+records are built for the plan found, when it is explained (:meth:`OperatorSpace.model`). What
+an op changes and whether a policy prefers it are found by its models and policies ground once
+by the op (``tasks/planner/grounded.py``: their preconditions a subset of the state's facts),
+wherever the op binds every variable of them; and they are taken from the state a step came
+from when no model (or policy) tests what the step changed (by name, or by name and first
+argument where a pattern names its first argument).
 
 States are known by the facts that matter: a history fact (``^executed``) that no pattern of a
 proposal, policy, model or the goal could match is left out of a state's key, so two orders of
@@ -30,13 +30,14 @@ from rosie_cli.memory.schema import Op
 from rosie_cli.tasks.ends import clause_model
 from rosie_cli.tasks.innate.base import EXECUTED
 from rosie_cli.tasks.planner import Step
+from rosie_cli.tasks.planner.ground_proposals import GroundProposals
 from rosie_cli.tasks.planner.grounded import (
     GroundModel,
     ground_change,
     ground_models,
     ground_policies,
 )
-from rosie_cli.tasks.planner.operators import OperatorSpace, Proposed
+from rosie_cli.tasks.planner.operators import OperatorSpace
 
 #: A rule's dependencies: predicate names, and (name, first argument) pairs; None: any change.
 Dependencies = tuple[frozenset[str], frozenset[tuple[str, str]]] | None
@@ -57,8 +58,11 @@ class Expansion:
     history: tuple[Fact, ...] | None = ()
     #: whether a fact can matter to reaching the goal (None: every fact can)
     relevant: Callable[[Fact], bool] | None = None
-    _matches: dict[State, list[list[dict[str, str]]]] = field(default_factory=dict)
-    _proposed: dict[State, list[Proposed]] = field(default_factory=dict)
+    #: the proposals ground for the search (None: every state is matched by the space)
+    ground: GroundProposals | None = None
+    _ops: dict[State, list[Op]] = field(default_factory=dict)
+    #: the ground proposal instances that apply in each state
+    _applicable: dict[State, frozenset[int]] = field(default_factory=dict)
     _origin: dict[State, State] = field(default_factory=dict)
     _keys: dict[State, Hashable] = field(default_factory=dict)
     _changes: dict[State, dict[Op, Change]] = field(default_factory=dict)
@@ -73,26 +77,24 @@ class Expansion:
     _grounded: dict[Op, list[GroundModel] | None] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
-        self._rules = self.space.proposal_rules()
-        self._depends = [_depends_on(r) for r in self._rules]
         space = self.space
         policies = space.rules.get(RuleKind.POLICY, space.task, space.goal) if space.goal else []
         self._policies = policies
-        self._policy_deps = _union([_depends_on(r) for r in policies])
+        self._policy_deps = _union([_dependencies(r.condition) for r in policies])
         #: the tasks some policy can prefer an op of (no other op is preferred)
         self._preferring = space.policy_tasks()
 
     def successors(self, s: State) -> list[tuple[Op, State]]:
         out = []
-        for p in self.proposals(s):
-            if self._skipped(s, p.op):
+        for op in self.ops(s):
+            if self._skipped(s, op):
                 continue
-            child = self._predict(s, p.op)
+            child = self._predict(s, op)
             if child is not None:
-                out.append((p.op, child))
+                out.append((op, child))
                 if child not in self._origin:
                     self._origin[child] = s
-                    self._delta[child] = _delta(s, child, self._changes.get(s, {}).get(p.op))
+                    self._delta[child] = _delta(s, child, self._changes.get(s, {}).get(op))
         return out
 
     def prefer(self, s: State, ops: list[Op]) -> set[Op]:
@@ -105,18 +107,18 @@ class Expansion:
             self._policy_deps, *self._changes_from(parent, s))
         own = self._preferred[s] = {}
         preferring = self._preferring
-        for p in self.proposals(s):
-            if p.op in wanted:
-                own[p.op] = p.op.task in preferring and (
-                    before[p.op] if kept and p.op in before else self._prefers(s, p))
+        for op in self.ops(s):
+            if op in wanted:
+                own[op] = op.task in preferring and (
+                    before[op] if kept and op in before else self._prefers(s, op))
         return {op for op, yes in own.items() if yes}
 
-    def _prefers(self, s: State, p: Proposed) -> bool:
-        """``bool(space.preferred(s, [p]))``, by the policies ground for the op where they
-        can be."""
-        grounded = ground_policies(self._policies, p.op)
+    def _prefers(self, s: State, op: Op) -> bool:
+        """Whether some policy prefers ``op`` in ``s`` (as ``space.preferred`` says), by the
+        policies ground for the op where they can be."""
+        grounded = ground_policies(self._policies, op)
         if grounded is None:
-            return bool(self.space.preferred(s, [p]))
+            return self.space.preferring(s, op) is not None
         return any(g.applies(s) for g in grounded)
 
     def steps(self, s: State) -> list[Step]:
@@ -181,13 +183,28 @@ class Expansion:
         relevant = self.relevant
         return (before - gone) | {f for f in new if f in key and relevant(f)}
 
-    def proposals(self, s: State) -> list[Proposed]:
-        """The same proposals as ``space.proposals(s)``, matched incrementally."""
-        found = self._proposed.get(s)
+    def ops(self, s: State) -> list[Op]:
+        """The ops of ``space.proposals(s)``, in the same order: by the ground proposals
+        (tested again after a step only where the facts it changed concern them) wherever
+        they are exact."""
+        found = self._ops.get(s)
         if found is None:
-            found = self._proposed[s] = self.space.collect(
-                zip(self._rules, self._rule_matches(s), strict=True))
+            found = self._ops[s] = self._proposed_ops(s)
         return found
+
+    def _proposed_ops(self, s: State) -> list[Op]:
+        ground = self.ground
+        if ground is None or not ground.covers(s):
+            return [p.op for p in self.space.proposals(s)]
+        parent = self._origin.get(s)
+        before = self._applicable.get(parent) if parent is not None else None
+        if before is None:
+            applicable = ground.applicable(s)
+        else:
+            gone, new = self._delta[s]
+            applicable = ground.applicable_after(before, s, gone, new)
+        self._applicable[s] = applicable
+        return ground.ops(applicable)
 
     def _predict(self, s: State, op: Op) -> State | None:
         """``space.predict(s, op)``; what the op changes is taken from the state ``s`` came
@@ -234,20 +251,6 @@ class Expansion:
     def _skipped(self, s: State, op: Op) -> bool:
         return op in self.failed or (s is self.start and op in self.circle)
 
-    def _rule_matches(self, s: State) -> list[list[dict[str, str]]]:
-        parent = self._origin.get(s)
-        before = self._matches.get(parent) if parent is not None else None
-        if before is None:
-            found = [list(r.matches(s)) for r in self._rules]
-        else:
-            assert parent is not None
-            names, pairs = self._changes_from(parent, s)
-            found = [old if _untouched(deps, names, pairs) else list(rule.matches(s))
-                     for rule, deps, old in zip(self._rules, self._depends, before,
-                                                strict=True)]
-        self._matches[s] = found
-        return found
-
 
 def history_tested(rules: Iterable[Rule], goal: Iterable[Fact]) -> tuple[Fact, ...] | None:
     """The history patterns some rule or goal fact tests, each once, in order (None: one tests
@@ -285,22 +288,6 @@ def _patterns(rule: Rule) -> Iterable[Fact]:
         yield from c.positive
         for conj in c.negated:
             yield from conj
-
-
-#: each rule's dependencies, by identity (the entry keeps the rule, so its identity is not
-#: reused while it is here), across searches
-_DEPENDS: dict[int, tuple[Rule, Dependencies]] = {}
-_MOST_RULES = 20_000
-
-
-def _depends_on(rule: Rule) -> Dependencies:
-    """``_dependencies(rule.condition)``, found once per rule."""
-    found = _DEPENDS.get(id(rule))
-    if found is None or found[0] is not rule:
-        if len(_DEPENDS) > _MOST_RULES:
-            _DEPENDS.clear()
-        found = _DEPENDS[id(rule)] = (rule, _dependencies(rule.condition))
-    return found[1]
 
 
 def _dependencies(condition: Condition) -> Dependencies:

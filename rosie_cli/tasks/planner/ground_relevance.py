@@ -3,7 +3,8 @@ analysis (pyperplan's), over the ops the relaxed look-ahead finds from the searc
 
 Every op a plan of at most the search's depth can take is among those proposed in the
 relaxed look-ahead's state after that many rounds (``reachable.relaxed_look_ahead``: every fact
-such a plan makes true is in it), with every match of its proposals and models there. Each
+such a plan makes true is in it), with every match of its proposals (``ground_proposals``)
+and models there. Each
 op *tests* the facts its proposal, models and conditional effects match (patterns, where a
 negated or conditional test has variables of its own) and *changes* what its models add and
 delete, and that it was done (``^executed``). The goal's patterns matter; an op that changes
@@ -25,8 +26,9 @@ from rosie_cli.memory.matcher import Condition, match
 from rosie_cli.memory.schema import Op, unify_op
 from rosie_cli.tasks.ends import clause_model, plain
 from rosie_cli.tasks.innate.base import executed_fact
+from rosie_cli.tasks.planner.ground_proposals import GroundProposals
 from rosie_cli.tasks.planner.operators import OperatorSpace
-from rosie_cli.tasks.planner.reachable import done_already, relaxed_condition
+from rosie_cli.tasks.planner.reachable import relaxed_condition
 from rosie_cli.tasks.planner.relevance import Relevance
 
 
@@ -76,11 +78,11 @@ def _overlap(a: Fact, b: Fact) -> bool:
     return all(x == y or is_var(x) or is_var(y) for x, y in zip(a.args, b.args, strict=True))
 
 
-def ground_relevance(space: OperatorSpace, start: State, goal: Iterable[Fact],
-                     reached: State) -> Relevance:
-    """What can matter to reaching ``goal`` (patterns) from ``start`` in at most as many steps
-    as the relaxed look-ahead took to ``reached``."""
-    ops = _ground_ops(space, start, reached)
+def ground_relevance(space: OperatorSpace, goal: Iterable[Fact],
+                     proposals: GroundProposals) -> Relevance:
+    """What can matter to reaching ``goal`` (patterns) in at most as many steps as the
+    relaxed look-ahead took to the state ``proposals`` are ground in."""
+    ops = _ground_ops(space, proposals)
     patterns = Patterns()
     for pattern in goal:
         patterns.add(pattern)
@@ -100,19 +102,14 @@ def ground_relevance(space: OperatorSpace, start: State, goal: Iterable[Fact],
     return Relevance(patterns.overlaps, lambda op: layers.get(op, 0 if op not in ops else None))
 
 
-def _ground_ops(space: OperatorSpace, start: State, final: State) -> dict[Op, GroundOp]:
-    """Every op proposed in ``final`` that some model of it applies to there."""
+def _ground_ops(space: OperatorSpace, proposals: GroundProposals) -> dict[Op, GroundOp]:
+    """Every op proposed in the look-ahead's state that some model of it applies to there."""
     ops: dict[Op, GroundOp] = {}
-    for rule in space.proposal_rules():
-        assert rule.op is not None
-        for bindings in match(relaxed_condition(space, rule.condition), final):
-            op = rule.op.substitute(bindings)
-            if op.variables() or op in space.exclude or \
-                    done_already(rule.condition, bindings, start):
-                continue
-            ops.setdefault(op, GroundOp(op)).tests.update(_tested(rule.condition, bindings))
+    for instance in proposals.instances:
+        ops.setdefault(instance.op, GroundOp(instance.op)).tests.update(
+            _tested(instance.rule.condition, dict(instance.bindings)))
     for g in list(ops.values()):
-        if not _modelled(space, g, final):
+        if not _modelled(space, g, proposals.reached):
             del ops[g.op]
     return ops
 

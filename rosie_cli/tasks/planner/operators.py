@@ -151,16 +151,21 @@ class OperatorSpace:
 
     def preferred(self, state: State, candidates: list[Proposed]) -> list[tuple[Proposed, Rule]]:
         """Candidates some policy rule of this context prefers, with the rule."""
-        if self.goal is None:
-            return []
-        policies = self.rules.get(RuleKind.POLICY, self.task, self.goal)
         out: list[tuple[Proposed, Rule]] = []
         for candidate in candidates:
-            for rule in policies:
-                if next(rule.matches(state, candidate.op), None) is not None:
-                    out.append((candidate, rule))
-                    break
+            rule = self.preferring(state, candidate.op)
+            if rule is not None:
+                out.append((candidate, rule))
         return out
+
+    def preferring(self, state: State, op: Op) -> Rule | None:
+        """The first policy rule of this context that prefers ``op`` in ``state``."""
+        if self.goal is None:
+            return None
+        for rule in self.rules.get(RuleKind.POLICY, self.task, self.goal):
+            if next(rule.matches(state, op), None) is not None:
+                return rule
+        return None
 
     def model(self, state: State, op: Op) -> Modelled | None:
         """Simulate ``op`` with the first action model that applies (to it without its end

@@ -1,0 +1,146 @@
+"""Proposals ground once per search, as a classical planner grounds its operators: every
+match of every proposal rule in the relaxed look-ahead's state (``reachable``: every fact a
+plan within the search's depth makes true is in it), each an instance that applies in a
+state when its ground facts are a subset of the state's (and none of its absence tests
+holds there). What a state proposes is then found by set inclusion, and a state made by a
+step from another is tested again only for the instances a fact the step changed is in (or
+an absence test of theirs names).
+
+This is exact for every state whose facts are among the look-ahead's: a match in such a
+state is a match there too (the look-ahead only adds facts), and an absence test of what no
+step can change (a static predicate, ``Changes``) is as true there as in the start, where
+the look-ahead tested it. A state whose facts are not all among them (made otherwise than
+by steps from the start) is matched by the operator space, as before.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+
+from rosie_cli.memory.facts import Fact, State, is_var
+from rosie_cli.memory.matcher import Condition, holds, match
+from rosie_cli.memory.procedural import Rule
+from rosie_cli.memory.schema import Op
+from rosie_cli.tasks.planner.operators import OperatorSpace, op_order
+from rosie_cli.tasks.planner.reachable import done_already, relaxed_condition
+
+
+@dataclass(frozen=True)
+class Instance:
+    """One match of a proposal rule: the op it proposes, the facts it needs, and its
+    absence tests that a step can make true or false (ground as far as the match goes)."""
+
+    op: Op
+    rule: Rule
+    bindings: Mapping[str, str] = field(compare=False, repr=False)
+    needs: frozenset[Fact] = frozenset()
+    #: absence tests of ground facts (each fails when all its facts hold)
+    ground_absent: tuple[frozenset[Fact], ...] = ()
+    #: absence tests with variables of their own (each fails when it matches)
+    open_absent: tuple[Condition, ...] = ()
+
+    def applies(self, state: State) -> bool:
+        facts = state.facts
+        if not self.needs <= facts:
+            return False
+        if any(conj <= facts for conj in self.ground_absent):
+            return False
+        return not any(holds(conj, state) for conj in self.open_absent)
+
+    def absent_names(self) -> set[str]:
+        """The names its absence tests read."""
+        return {f.name for conj in (*self.ground_absent, *(c.positive for c in self.open_absent))
+                for f in conj}
+
+
+def proposal_instances(space: OperatorSpace, start: State, reached: State) -> list[Instance]:
+    """Every match of the space's proposal rules in ``reached`` that proposes an op (ground,
+    not excluded, not done already in ``start``), in rule and match order."""
+    out: list[Instance] = []
+    changed = space.changes
+    for rule in space.proposal_rules():
+        assert rule.op is not None
+        condition = rule.condition
+        for bindings in match(relaxed_condition(space, condition), reached):
+            op = rule.op.substitute(bindings)
+            if op.variables() or op in space.exclude or \
+                    done_already(condition, bindings, start):
+                continue
+            absent = [tuple(f.substitute(bindings) for f in conj) for conj in condition.negated
+                      if changed is None or not all(changed.static(f) for f in conj)]
+            out.append(Instance(
+                op, rule, bindings, frozenset(p.substitute(bindings) for p in condition.positive),
+                tuple(frozenset(c) for c in absent if all(f.is_ground() for f in c)),
+                tuple(Condition(c) for c in absent if not all(f.is_ground() for f in c))))
+    return out
+
+
+class GroundProposals:
+    """The proposal instances of one search, indexed by the facts they need and the names
+    their absence tests read."""
+
+    def __init__(self, reached: State, instances: list[Instance]) -> None:
+        self.reached = reached
+        self.instances = instances
+        self._needing: dict[Fact, list[int]] = {}
+        self._testing: dict[str, list[int]] = {}
+        #: instances an absence test of which names a predicate by a variable
+        self._always: list[int] = []
+        for i, instance in enumerate(instances):
+            for f in instance.needs:
+                self._needing.setdefault(f, []).append(i)
+            names = instance.absent_names()
+            if any(is_var(n) for n in names):
+                self._always.append(i)
+            for name in names:
+                self._testing.setdefault(name, []).append(i)
+        ops = sorted({instance.op for instance in instances}, key=op_order)
+        self._rank = {op: n for n, op in enumerate(ops)}
+
+    def covers(self, state: State) -> bool:
+        """Whether the instances are exact in ``state``: its facts are all reachable."""
+        return state.facts <= self.reached.facts
+
+    def applicable(self, state: State) -> frozenset[int]:
+        """The instances that apply in ``state`` (by index)."""
+        return frozenset(i for i, instance in enumerate(self.instances)
+                         if instance.applies(state))
+
+    def applicable_after(self, before: frozenset[int], state: State,
+                         gone: Iterable[Fact], new: Iterable[Fact]) -> frozenset[int]:
+        """The instances that apply in ``state``, made from a state where ``before`` apply
+        by taking away the facts ``gone`` and adding the facts ``new``."""
+        out = set(before)
+        maybe: set[int] = set(self._always)
+        names: set[str] = set()
+        for f in gone:
+            out.difference_update(self._needing.get(f, ()))
+            names.add(f.name)
+        for f in new:
+            maybe.update(self._needing.get(f, ()))
+            names.add(f.name)
+        for name in names:
+            maybe.update(self._testing.get(name, ()))
+        instances = self.instances
+        for i in maybe:
+            if instances[i].applies(state):
+                out.add(i)
+            else:
+                out.discard(i)
+        return frozenset(out)
+
+    def ops(self, applicable: Iterable[int]) -> list[Op]:
+        """The ops the instances ``applicable`` propose, each once, in op order (as
+        ``OperatorSpace.proposals`` lists them)."""
+        instances = self.instances
+        return sorted({instances[i].op for i in applicable}, key=self._rank.__getitem__)
+
+
+def ground_proposals(space: OperatorSpace, start: State, reached: State) -> GroundProposals:
+    """The space's proposals ground in ``reached`` (the relaxed look-ahead's state from
+    ``start``)."""
+    return GroundProposals(reached, proposal_instances(space, start, reached))
+
+
+__all__ = ["GroundProposals", "Instance", "ground_proposals", "proposal_instances"]
