@@ -52,7 +52,7 @@ def _reached(expansion: Expansion, depth: int) -> list[State]:
 
 def _expansion(searched: Searched) -> Expansion:
     """An expansion like the search's, its proposals ground again (the rules have been
-    learned from since the search)."""
+    learned from since the search), predicting every op (useless ones too)."""
     used = searched.problem.successors.__self__  # type: ignore[attr-defined]
     assert used.ground is not None
     ground = ground_proposals(used.space, used.start, used.ground.reached)

@@ -129,18 +129,23 @@ def test_every_step_of_a_plan_found_is_as_relevant_as_its_place_says(script: str
                                     "modifiers-kitchen/test4.script"])
 def test_what_relevance_prunes_leaves_the_first_plan_found_as_it_was(
         script: str, monkeypatch: pytest.MonkeyPatch) -> None:
-    """The same search without what relevance and the look-ahead cut (every op tried, every
-    state by its own key, no state tested before it is expanded) finds the same plan, with
-    at least as many states: each problem searched both ways when the agent searches it
-    (later, what the agent has learned since would order the steps otherwise)."""
+    """The same search without what relevance and the look-ahead cut (every op predicted and
+    tried, every state by its own key, no state tested before it is expanded) finds the same
+    plan, with at least as many states: each problem searched both ways when the agent
+    searches it (later, what the agent has learned since would order the steps otherwise)."""
     from dataclasses import replace
 
     from rosie_cli.tasks.planner import SEARCHES, Limits, Problem, Result, iddfs
+    from rosie_cli.tasks.planner.expansion import Expansion
     pairs: list[tuple[Result, Result]] = []
 
     def both(problem: Problem, limits: Limits) -> Result:
-        plain = replace(problem, after=lambda op: 0, within=lambda s, n: True,
-                        alike=problem.key)
+        used = problem.successors.__self__  # type: ignore[attr-defined]
+        every = Expansion(used.space, used.start, used.failed, used.circle, used.history,
+                          used.relevant, used.ground)
+        plain = replace(problem, successors=every.successors, prefer=every.prefer,
+                        key=every.key, after=lambda op: 0, within=lambda s, n: True,
+                        alike=every.key)
         found = iddfs.search(problem, limits)
         pairs.append((found, iddfs.search(plain, limits)))
         return found

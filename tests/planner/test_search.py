@@ -41,7 +41,7 @@ def _expansion(problem: Problem) -> Expansion:
     assert isinstance(owner, Expansion)
     ground = owner.ground and ground_proposals(owner.space, owner.start, owner.ground.reached)
     return Expansion(owner.space, owner.start, owner.failed, owner.circle, owner.history,
-                     owner.relevant, ground)
+                     owner.relevant, ground, owner.useless)
 
 
 def _replayed(problem: Problem, plan: tuple[Op, ...]) -> State:

@@ -230,7 +230,8 @@ def _problem(segment: TaskSegment, space: OperatorSpace, states: tuple[State, St
     by_name = relevance(space, goal, tasks_of(history))
     ground = ground_proposals(space, start, reached)
     relevant = ground_relevance(space, _goal_patterns(goal, test), ground)
-    expansion = Expansion(space, start, failed, circle, history, relevant.matters, ground)
+    expansion = Expansion(space, start, failed, circle, history, relevant.matters, ground,
+                          None if circle else (lambda op: relevant.after(op) is None))
     return Problem(
         start, segment.desired, expansion.successors, expansion.prefer, holds, _think_first,
         interrupted, grounding=Grounding(expansion.steps, test.mode, test.pattern, depth),

@@ -60,6 +60,9 @@ class Expansion:
     relevant: Callable[[Fact], bool] | None = None
     #: the proposals ground for the search (None: every state is matched by the space)
     ground: GroundProposals | None = None
+    #: whether an op is in no shortest plan, its steps changing nothing that can matter
+    #: (``Relevance.after`` is None): such a step is not predicted (None: every op may be)
+    useless: Callable[[Op], bool] | None = None
     _ops: dict[State, list[Op]] = field(default_factory=dict)
     #: the ground proposal instances that apply in each state
     _applicable: dict[State, frozenset[int]] = field(default_factory=dict)
@@ -85,9 +88,13 @@ class Expansion:
         self._preferring = space.policy_tasks()
 
     def successors(self, s: State) -> list[tuple[Op, State]]:
+        """The ops proposed in ``s`` that a model predicts, with the state each leads to; not
+        those ``useless``: the state one leads to is alike ``s`` in every fact that matters,
+        so a search would prune it anyway."""
         out = []
+        useless = self.useless
         for op in self.ops(s):
-            if self._skipped(s, op):
+            if self._skipped(s, op) or (useless is not None and useless(op)):
                 continue
             child = self._predict(s, op)
             if child is not None:

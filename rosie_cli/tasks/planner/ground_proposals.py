@@ -19,39 +19,23 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 
 from rosie_cli.memory.facts import Fact, State, is_var
-from rosie_cli.memory.matcher import Condition, holds, match
+from rosie_cli.memory.matcher import match
 from rosie_cli.memory.procedural import Rule
 from rosie_cli.memory.schema import Op
+from rosie_cli.tasks.planner.grounded import GroundCondition, ground_condition
 from rosie_cli.tasks.planner.operators import OperatorSpace, op_order
 from rosie_cli.tasks.planner.reachable import done_already, relaxed_condition
 
 
 @dataclass(frozen=True)
 class Instance:
-    """One match of a proposal rule: the op it proposes, the facts it needs, and its
-    absence tests that a step can make true or false (ground as far as the match goes)."""
+    """One match of a proposal rule: the op it proposes, and its condition ground by the
+    match (the facts it needs, and the absence tests a step can make true or false)."""
 
     op: Op
     rule: Rule
     bindings: Mapping[str, str] = field(compare=False, repr=False)
-    needs: frozenset[Fact] = frozenset()
-    #: absence tests of ground facts (each fails when all its facts hold)
-    ground_absent: tuple[frozenset[Fact], ...] = ()
-    #: absence tests with variables of their own (each fails when it matches)
-    open_absent: tuple[Condition, ...] = ()
-
-    def applies(self, state: State) -> bool:
-        facts = state.facts
-        if not self.needs <= facts:
-            return False
-        if any(conj <= facts for conj in self.ground_absent):
-            return False
-        return not any(holds(conj, state) for conj in self.open_absent)
-
-    def absent_names(self) -> set[str]:
-        """The names its absence tests read."""
-        return {f.name for conj in (*self.ground_absent, *(c.positive for c in self.open_absent))
-                for f in conj}
+    condition: GroundCondition = GroundCondition()
 
 
 def proposal_instances(space: OperatorSpace, start: State, reached: State) -> list[Instance]:
@@ -59,6 +43,9 @@ def proposal_instances(space: OperatorSpace, start: State, reached: State) -> li
     not excluded, not done already in ``start``), in rule and match order."""
     out: list[Instance] = []
     changed = space.changes
+
+    def changing(conj: tuple[Fact, ...]) -> bool:
+        return changed is None or not all(changed.static(f) for f in conj)
     for rule in space.proposal_rules():
         assert rule.op is not None
         condition = rule.condition
@@ -67,12 +54,8 @@ def proposal_instances(space: OperatorSpace, start: State, reached: State) -> li
             if op.variables() or op in space.exclude or \
                     done_already(condition, bindings, start):
                 continue
-            absent = [tuple(f.substitute(bindings) for f in conj) for conj in condition.negated
-                      if changed is None or not all(changed.static(f) for f in conj)]
-            out.append(Instance(
-                op, rule, bindings, frozenset(p.substitute(bindings) for p in condition.positive),
-                tuple(frozenset(c) for c in absent if all(f.is_ground() for f in c)),
-                tuple(Condition(c) for c in absent if not all(f.is_ground() for f in c))))
+            out.append(Instance(op, rule, bindings,
+                                ground_condition(condition, bindings, changing)))
     return out
 
 
@@ -88,9 +71,9 @@ class GroundProposals:
         #: instances an absence test of which names a predicate by a variable
         self._always: list[int] = []
         for i, instance in enumerate(instances):
-            for f in instance.needs:
+            for f in instance.condition.needs:
                 self._needing.setdefault(f, []).append(i)
-            names = instance.absent_names()
+            names = instance.condition.absent_names()
             if any(is_var(n) for n in names):
                 self._always.append(i)
             for name in names:
@@ -105,7 +88,7 @@ class GroundProposals:
     def applicable(self, state: State) -> frozenset[int]:
         """The instances that apply in ``state`` (by index)."""
         return frozenset(i for i, instance in enumerate(self.instances)
-                         if instance.applies(state))
+                         if instance.condition.applies(state))
 
     def applicable_after(self, before: frozenset[int], state: State,
                          gone: Iterable[Fact], new: Iterable[Fact]) -> frozenset[int]:
@@ -124,7 +107,7 @@ class GroundProposals:
             maybe.update(self._testing.get(name, ()))
         instances = self.instances
         for i in maybe:
-            if instances[i].applies(state):
+            if instances[i].condition.applies(state):
                 out.add(i)
             else:
                 out.discard(i)

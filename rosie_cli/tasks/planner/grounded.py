@@ -12,6 +12,7 @@ the matcher, as before.
 
 from __future__ import annotations
 
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
 from rosie_cli.memory.facts import Fact, State, is_var
@@ -27,13 +28,46 @@ _EMPTY = State()
 
 
 @dataclass(frozen=True)
+class GroundCondition:
+    """A condition ground as far as a match goes: the facts it needs, and its absence tests
+    (those of ground facts by membership, those with variables of their own by matching)."""
+
+    needs: frozenset[Fact] = frozenset()
+    ground_absent: tuple[frozenset[Fact], ...] = ()
+    open_absent: tuple[Condition, ...] = ()
+
+    def applies(self, state: State) -> bool:
+        facts = state.facts
+        if not self.needs <= facts:
+            return False
+        if any(conj <= facts for conj in self.ground_absent):
+            return False
+        return not any(holds(conj, state) for conj in self.open_absent)
+
+    def absent_names(self) -> set[str]:
+        """The names its absence tests read."""
+        return {f.name for conj in (*self.ground_absent, *(c.positive for c in self.open_absent))
+                for f in conj}
+
+
+def ground_condition(condition: Condition, bindings: Mapping[str, str],
+                     tested: Callable[[tuple[Fact, ...]], bool] = lambda conj: True
+                     ) -> GroundCondition:
+    """``condition`` under ``bindings`` (its absence tests only where ``tested``)."""
+    absent = [tuple(f.substitute(bindings) for f in conj) for conj in condition.negated
+              if tested(conj)]
+    return GroundCondition(
+        frozenset(p.substitute(bindings) for p in condition.positive),
+        tuple(frozenset(c) for c in absent if all(f.is_ground() for f in c)),
+        tuple(Condition(c) for c in absent if not all(f.is_ground() for f in c)))
+
+
+@dataclass(frozen=True)
 class GroundModel:
     """One model of an op, ground by the op's arguments."""
 
-    needs: frozenset[Fact]
-    #: negated conjunctions under the op's bindings (ground ones are tested by membership)
-    absent: tuple[tuple[Fact, ...], ...]
-    #: the op's bindings, for a negated conjunction or a ``when`` with variables of its own
+    condition: GroundCondition
+    #: the op's bindings, for a ``when`` with variables of its own
     bindings: tuple[tuple[str, str], ...]
     #: what the effects without a ``when`` condition (and the op's history fact) change
     fixed: Change
@@ -48,16 +82,7 @@ class GroundModel:
         return added, (self.fixed[1] | deletes) - added
 
     def applies(self, state: State) -> bool:
-        if not self.needs <= state.facts:
-            return False
-        facts = state.facts
-        for conj in self.absent:
-            if all(not f.variables() for f in conj):
-                if all(f in facts for f in conj):
-                    return False
-            elif holds(Condition(conj), state, dict(self.bindings)):
-                return False
-        return True
+        return self.condition.applies(state)
 
 
 #: ground rules by op, what they were ground for and the identity of the rules (rules are
@@ -107,8 +132,7 @@ def grounded(rules: list[Rule], op: Op, target: Op) -> list[GroundModel] | None:
         if not all(bindings.get(a, a) != bindings.get(b, b) for a, b in condition.distinct):
             continue
         out.append(GroundModel(
-            frozenset(p.substitute(bindings) for p in condition.positive),
-            tuple(tuple(p.substitute(bindings) for p in conj) for conj in condition.negated),
+            ground_condition(condition, bindings),
             tuple(sorted(bindings.items())),
             changes(_EMPTY, [e for e in rule.effects if e.when is None], bindings,
                     (executed_fact(op),)),
