@@ -17,7 +17,7 @@ from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.tasks.ends import clause_model
 from rosie_cli.tasks.planner.expansion import Expansion
 from rosie_cli.tasks.planner.ground_proposals import ground_proposals
-from rosie_cli.tasks.planner.grounded import ground_change, ground_models, ground_policies
+from rosie_cli.tasks.planner.grounded import ground_change, ground_in, ground_models
 from rosie_cli.tasks.planner.operators import op_order
 
 SCRIPTS = ("store.script", "office/deliver.script", "modifiers-kitchen/clear-plates.script")
@@ -118,9 +118,8 @@ def test_ground_policies_prefer_what_the_matcher_prefers(data: st.DataObject) ->
     state = State(f for f, keep in zip(facts, kept, strict=True) if keep or f.name[0] == "^")
     policies = space.rules.get(RuleKind.POLICY, space.task, space.goal) if space.goal else []
     for p in space.proposals(start):
-        grounded = ground_policies(policies, p.op)
-        if grounded is not None:
-            assert any(g.applies(state) for g in grounded) == bool(space.preferred(state, [p]))
+        grounded = ground_in(policies, p.op, used.ground.reached)
+        assert any(g.applies(state) for g in grounded) == bool(space.preferred(state, [p]))
 
 
 _WORDS = st.sampled_from(["", "a", "ab", "b", "?x"])

@@ -30,7 +30,7 @@ from rosie_cli.tasks.goaltest import (
 )
 from rosie_cli.tasks.innate import BY_HANDLE
 from rosie_cli.tasks.innate.base import EXECUTED, Family, executed_fact
-from rosie_cli.tasks.planner import SEARCHES, Grounding, Outcome, Problem
+from rosie_cli.tasks.planner import Grounding, Outcome, Problem, run_search
 from rosie_cli.tasks.planner.expansion import Expansion, context_rules, history_tested, tasks_of
 from rosie_cli.tasks.planner.ground_proposals import ground_proposals
 from rosie_cli.tasks.planner.ground_relevance import ground_relevance
@@ -180,7 +180,7 @@ class Decider:
         problem = _problem(segment, space, (start, reached), test, (failed, circle), depth,
                            self.rt.interrupted)
         problem = replace(problem, prepared_s=time.perf_counter() - began)
-        result = SEARCHES[self.rt.config.search](problem, self.rt.config.limits)
+        result = run_search(self.rt.config.search, problem, self.rt.config.limits)
         self.rt.last_search = (segment.task, problem, result)
         self.rt.search_stats.record(result.expanded, result.elapsed_s)
         if result.outcome is Outcome.TIMEOUT and self.rt.voice is not None:

@@ -32,10 +32,11 @@ from rosie_cli.tasks.innate.base import EXECUTED
 from rosie_cli.tasks.planner import Step
 from rosie_cli.tasks.planner.ground_proposals import GroundProposals
 from rosie_cli.tasks.planner.grounded import (
+    GroundCondition,
     GroundModel,
     ground_change,
+    ground_in,
     ground_models,
-    ground_policies,
 )
 from rosie_cli.tasks.planner.operators import OperatorSpace
 
@@ -78,6 +79,9 @@ class Expansion:
     _history_tested: dict[Fact, bool] = field(default_factory=dict)
     #: each op's models ground by it (None: not exactly, the matcher decides)
     _grounded: dict[Op, list[GroundModel] | None] = field(default_factory=dict)
+    #: each op's policies ground in the look-ahead's state
+    _ground_policies: dict[Op, list[GroundCondition]] = field(default_factory=dict)
+    _covers: dict[State, bool] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         space = self.space
@@ -122,11 +126,18 @@ class Expansion:
 
     def _prefers(self, s: State, op: Op) -> bool:
         """Whether some policy prefers ``op`` in ``s`` (as ``space.preferred`` says), by the
-        policies ground for the op where they can be."""
-        grounded = ground_policies(self._policies, op)
-        if grounded is None:
+        policies ground for the op where the ground proposals are exact."""
+        if not self._covered(s):
             return self.space.preferring(s, op) is not None
-        return any(g.applies(s) for g in grounded)
+        return any(c.applies(s) for c in self._policies_for(op))
+
+    def _policies_for(self, op: Op) -> list[GroundCondition]:
+        found = self._ground_policies.get(op)
+        if found is None:
+            assert self.ground is not None
+            found = self._ground_policies[op] = ground_in(self._policies, op,
+                                                          self.ground.reached)
+        return found
 
     def steps(self, s: State) -> list[Step]:
         """The successors with what each matched, their dependency records (for export)."""
@@ -201,7 +212,7 @@ class Expansion:
 
     def _proposed_ops(self, s: State) -> list[Op]:
         ground = self.ground
-        if ground is None or not ground.covers(s):
+        if ground is None or not self._covered(s):
             return [p.op for p in self.space.proposals(s)]
         parent = self._origin.get(s)
         before = self._applicable.get(parent) if parent is not None else None
@@ -232,10 +243,20 @@ class Expansion:
             names, pairs = self._changes_from(parent, s)
             if _untouched(self._models_of(op.task), names, pairs):
                 return before[op]
+        grounded = self._ground_models(op)
+        return self.space.change(s, op) if grounded is None else ground_change(grounded, s)
+
+    def _ground_models(self, op: Op) -> list[GroundModel] | None:
         if op not in self._grounded:
             self._grounded[op] = ground_models(self.space.models(op.task), op)
-        grounded = self._grounded[op]
-        return self.space.change(s, op) if grounded is None else ground_change(grounded, s)
+        return self._grounded[op]
+
+    def _covered(self, s: State) -> bool:
+        """Whether the ground proposals (and policies) are exact in ``s``."""
+        found = self._covers.get(s)
+        if found is None:
+            found = self._covers[s] = self.ground is not None and self.ground.covers(s)
+        return found
 
     def _models_of(self, task: str) -> Dependencies:
         if task not in self._model_deps:

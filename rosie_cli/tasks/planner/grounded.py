@@ -7,7 +7,8 @@ This is exact where the op binds every variable of a model's positive conditions
 same change. What an effect with a ``when`` condition does depends on the state, so those
 effects are matched in each state (under the op's bindings), the others ground once. For an
 op whose model has variables of its own, :func:`ground_models` says None and the search asks
-the matcher, as before.
+the matcher, as before. Policies are ground for an op in the relaxed look-ahead's state, by
+every match there (:func:`ground_in`), for the states whose facts are all in it.
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
 from rosie_cli.memory.facts import Fact, State, is_var
-from rosie_cli.memory.matcher import Condition, holds
+from rosie_cli.memory.matcher import Condition, holds, match
 from rosie_cli.memory.procedural import Rule
 from rosie_cli.memory.schema import Effect, Op, changes, unify_op
 from rosie_cli.tasks.ends import plain
@@ -85,33 +86,42 @@ class GroundModel:
         return self.condition.applies(state)
 
 
-#: ground rules by op, what they were ground for and the identity of the rules (rules are
-#: immutable; the entry keeps them, so an identity is not reused while it is here), across
-#: searches
-_CACHE: dict[tuple[Op, bool, tuple[int, ...]], tuple[list[Rule], list[GroundModel] | None]] = {}
+#: ground models by op and the identity of the rules (rules are immutable; the entry keeps
+#: them, so an identity is not reused while it is here), across searches
+_CACHE: dict[tuple[Op, tuple[int, ...]], tuple[list[Rule], list[GroundModel] | None]] = {}
 _MOST = 20_000
 
 
 def ground_models(models: list[Rule], op: Op) -> list[GroundModel] | None:
     """:func:`grounded` (the models of ``op``'s task, for the op without its end or start
     clause), remembered across searches while the models are the same rules."""
-    return _remembered(models, op, True)
-
-
-def ground_policies(policies: list[Rule], op: Op) -> list[GroundModel] | None:
-    """The policies ground for ``op`` (``OperatorSpace.preferred`` matches them against the
-    op itself): some policy prefers it in a state when one of these applies there."""
-    return _remembered(policies, op, False)
-
-
-def _remembered(rules: list[Rule], op: Op, modelled: bool) -> list[GroundModel] | None:
-    key = (op, modelled, tuple(map(id, rules)))
+    key = (op, tuple(map(id, models)))
     found = _CACHE.get(key)
     if found is None:
         if len(_CACHE) > _MOST:
             _CACHE.clear()
-        found = _CACHE[key] = (list(rules), grounded(rules, op, plain(op) if modelled else op))
+        found = _CACHE[key] = (list(models), grounded(models, op, plain(op)))
     return found[1]
+
+
+def ground_in(rules: list[Rule], op: Op, reached: State) -> list[GroundCondition]:
+    """The conditions of ``rules`` (policies, matched against ``op`` itself) ground by every
+    match of their positive patterns in ``reached`` under the op's bindings. In a state
+    whose facts are all in ``reached``, some rule matches ``op`` exactly when one of these
+    applies: a match there is a match in ``reached``, and absence tests are made in each
+    state."""
+    out: list[GroundCondition] = []
+    for rule in rules:
+        if rule.op is None:
+            continue
+        bindings = unify_op(rule.op, op)
+        if bindings is None:
+            continue
+        condition = rule.condition
+        positive = Condition(condition.positive, (), condition.distinct)
+        out.extend(ground_condition(condition, found)
+                   for found in match(positive, reached, bindings))
+    return out
 
 
 def grounded(rules: list[Rule], op: Op, target: Op) -> list[GroundModel] | None:
