@@ -8,6 +8,7 @@ seeded generator, and simulated time never depends on the wall clock.
 from __future__ import annotations
 
 import functools
+import gc
 import random
 import threading
 import time
@@ -107,6 +108,11 @@ class Session:
             load_knowledge(self.config.knowledge).install(self.agent)
         self.agent.wake()
         self.events.since_last()
+        # What the session keeps for good (the world, the lexicon, innate knowledge) is
+        # moved out of the cyclic garbage collector's way: every full collection went
+        # through all of it again (70 ms each, seven times over the default transcripts).
+        # Until the session is closed: then it can be collected as usual.
+        gc.freeze()
 
     def build_grammar_in_background(self) -> None:
         """Start building the agent's parser in a background thread (the REPL, once its
@@ -261,3 +267,4 @@ class Session:
 
     def close(self) -> None:
         self.sim.close()
+        gc.unfreeze()

@@ -8,7 +8,7 @@ Negated conjunctions are tested by absence once every positive pattern is bound.
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 
 from rosie_cli.memory.facts import Bindings, Fact, State
@@ -45,6 +45,29 @@ def match(condition: Condition, state: State, bindings: Bindings | None = None) 
             _exists(conj, state, found) for conj in condition.negated
         ):
             yield found
+
+
+def match_new(condition: Condition, state: State, new: Mapping[str, Sequence[Fact]],
+              bindings: Bindings | None = None) -> Iterator[dict[str, str]]:
+    """The matches of ``match(condition, state, bindings)`` in which some positive pattern
+    matches a fact of ``new`` (facts of ``state`` by name): what a state that grew by those
+    facts matches that it did not before, when the condition's absence tests cannot change
+    (semi-naive evaluation). A match of several new facts may come more than once."""
+    start = dict(bindings or {})
+    positive = condition.positive
+    for index, pattern in enumerate(positive):
+        concrete = pattern.substitute(start)
+        facts = [f for fs in new.values() for f in fs] if concrete.name[:1] == "?" else \
+            new.get(concrete.name, ())
+        rest = None
+        for fact in facts:
+            extended = unify(concrete, fact, start)
+            if extended is None:
+                continue
+            if rest is None:
+                rest = Condition(positive[:index] + positive[index + 1:], condition.negated,
+                                 condition.distinct)
+            yield from match(rest, state, extended)
 
 
 def holds(condition: Condition, state: State, bindings: Bindings | None = None) -> bool:

@@ -68,7 +68,7 @@ def op(task: str, value: str) -> Op:
 
 def test_ground_relevance_layers_the_ops_that_can_matter() -> None:
     space, start = _kitchen()
-    reached = relaxed_look_ahead(space, start, lambda s: False, 10)[1]
+    reached = relaxed_look_ahead(space, start, lambda s: False, 10)
     relevant = ground_relevance(space, (fact("in", "mug", "fridge"),),
                                 ground_proposals(space, start, reached))
     assert relevant.after(op("put1", "mug")) == 0

@@ -36,6 +36,7 @@ from rosie_cli.tasks.planner.ground_proposals import ground_proposals
 from rosie_cli.tasks.planner.ground_relevance import ground_relevance
 from rosie_cli.tasks.planner.operators import OperatorSpace, Proposed, project, relevant_entities
 from rosie_cli.tasks.planner.reachable import (
+    LookAhead,
     relaxed_look_ahead,
     relaxed_steps,
     relaxed_within,
@@ -174,8 +175,8 @@ class Decider:
         holds = test.progress(start)
         depth, deleting = self.rt.config.limits.max_depth, segment.mode is GoalMode.AVOID
         began = time.perf_counter()
-        steps, reached = relaxed_look_ahead(space, start, holds, depth, deleting=deleting)
-        if steps is None:
+        reached = relaxed_look_ahead(space, start, holds, depth, deleting=deleting)
+        if reached.steps is None:
             return (), Outcome.EXHAUSTED  # no plan can do it: no search needed to know
         problem = _problem(segment, space, (start, reached), test, (failed, circle), depth,
                            self.rt.interrupted)
@@ -216,11 +217,12 @@ def _within(space: OperatorSpace, holds: Callable[[State], bool], deleting: bool
     return within
 
 
-def _problem(segment: TaskSegment, space: OperatorSpace, states: tuple[State, State],
+def _problem(segment: TaskSegment, space: OperatorSpace, states: tuple[State, LookAhead],
              test: GoalTest, barred: tuple[set[Op], set[Op]], depth: int,
              interrupted: Callable[[], bool]) -> Problem:
     """The planning problem of reaching the segment's goal from the start (``states``: it and
-    the relaxed look-ahead's state after ``depth`` rounds; ``barred``: the ops that failed too
+    the relaxed look-ahead of ``depth`` rounds, with its state and what the proposals match
+    there; ``barred``: the ops that failed too
     often, and those that would go round in a circle at the start), with what can matter to
     it (the ground relevance analysis)."""
     (start, reached), (failed, circle) = states, barred

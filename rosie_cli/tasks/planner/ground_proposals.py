@@ -24,7 +24,7 @@ from rosie_cli.memory.procedural import Rule
 from rosie_cli.memory.schema import Op
 from rosie_cli.tasks.planner.grounded import GroundCondition, ground_condition
 from rosie_cli.tasks.planner.operators import OperatorSpace, op_order
-from rosie_cli.tasks.planner.reachable import done_already, relaxed_condition
+from rosie_cli.tasks.planner.reachable import LookAhead, done_already, relaxed_condition
 
 
 @dataclass(frozen=True)
@@ -38,18 +38,26 @@ class Instance:
     condition: GroundCondition = GroundCondition()
 
 
-def proposal_instances(space: OperatorSpace, start: State, reached: State) -> list[Instance]:
-    """Every match of the space's proposal rules in ``reached`` that proposes an op (ground,
-    not excluded, not done already in ``start``), in rule and match order."""
+def proposal_instances(space: OperatorSpace, start: State, reached: State,
+                       matches: Iterable[tuple[Rule, Iterable[dict[str, str]]]] | None = None
+                       ) -> list[Instance]:
+    """Every match of the space's proposal rules in ``reached`` (``matches``: those the
+    look-ahead found, each rule with its matches as relaxed; None: matched here) that
+    proposes an op (ground, not excluded, not done already in ``start``), in rule and
+    match order."""
     out: list[Instance] = []
     changed = space.changes
 
     def changing(conj: tuple[Fact, ...]) -> bool:
         return changed is None or not all(changed.static(f) for f in conj)
-    for rule in space.proposal_rules():
+
+    if matches is None:
+        matches = ((rule, match(relaxed_condition(space, rule.condition), reached))
+                   for rule in space.proposal_rules())
+    for rule, found in matches:
         assert rule.op is not None
         condition = rule.condition
-        for bindings in match(relaxed_condition(space, condition), reached):
+        for bindings in found:
             op = rule.op.substitute(bindings)
             if op.variables() or op in space.exclude or \
                     done_already(condition, bindings, start):
@@ -120,9 +128,13 @@ class GroundProposals:
         return sorted({instances[i].op for i in applicable}, key=self._rank.__getitem__)
 
 
-def ground_proposals(space: OperatorSpace, start: State, reached: State) -> GroundProposals:
-    """The space's proposals ground in ``reached`` (the relaxed look-ahead's state from
-    ``start``)."""
+def ground_proposals(space: OperatorSpace, start: State, reached: State | LookAhead
+                     ) -> GroundProposals:
+    """The space's proposals ground in the relaxed look-ahead's state from ``start``
+    (``reached``: the state, matched here, or the look-ahead with its matches there)."""
+    if isinstance(reached, LookAhead):
+        return GroundProposals(reached.state, proposal_instances(
+            space, start, reached.state, reached.proposals))
     return GroundProposals(reached, proposal_instances(space, start, reached))
 
 

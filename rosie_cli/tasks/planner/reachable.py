@@ -15,14 +15,16 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Callable, Iterator
+from dataclasses import dataclass
 
-from rosie_cli.memory.facts import Fact, State, is_var
+from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.matcher import Condition, match
 from rosie_cli.memory.procedural import Rule
 from rosie_cli.memory.schema import Op, unify_op
 from rosie_cli.tasks.ends import plain, until_fact
-from rosie_cli.tasks.innate.base import EXECUTED, executed_fact
+from rosie_cli.tasks.innate.base import executed_fact
 from rosie_cli.tasks.planner.operators import Changes, OperatorSpace
+from rosie_cli.tasks.planner.rounds import NewFacts, Rounds, by_name, done_already, relaxed
 
 
 def could_reach(space: OperatorSpace, start: State, holds: Callable[[State], bool],
@@ -38,7 +40,7 @@ def relaxed_steps(space: OperatorSpace, start: State, holds: Callable[[State], b
     """The rounds of the relaxed look-ahead from ``start`` before ``holds`` is true: no plan
     is shorter (a heuristic that never over-estimates, for a heuristic search); ``rounds``
     when not decided within them; None when no plan can make it true."""
-    for done, (state, deleted) in enumerate(_layers(space, start, deleting)):
+    for done, (state, deleted, _) in enumerate(_layers(space, start, deleting)):
         if done == rounds:
             return rounds  # not decided within the bound: the search will tell
         if holds(state) or (deleting and holds(State(state.facts - deleted))):
@@ -62,7 +64,7 @@ def relaxed_within(space: OperatorSpace, start: State, holds: Callable[[State], 
             return found is not None and found <= left
         return may
 
-    for done, (state, deleted) in enumerate(_layers(space, start, deleting, allowed)):
+    for done, (state, deleted, _) in enumerate(_layers(space, start, deleting, allowed)):
         if holds(state) or (deleting and holds(State(state.facts - deleted))):
             return True
         if done == steps:
@@ -71,22 +73,23 @@ def relaxed_within(space: OperatorSpace, start: State, holds: Callable[[State], 
 
 
 def _layers(space: OperatorSpace, start: State, deleting: bool,
-            allowed: Callable[[int], Callable[[str], bool]] | None = None
-            ) -> Iterator[tuple[State, set[Fact]]]:
+            allowed: Callable[[int], Callable[[str], bool]] | None = None,
+            rounds: Rounds | None = None) -> Iterator[tuple[State, set[Fact], NewFacts]]:
     """The states of the relaxed look-ahead, round by round (with what a round could delete,
-    when ``deleting``), until nothing more is added: ``allowed(i)`` says which tasks may act
-    in round ``i`` (from 0; None: every task, and then a round matches again only the rules
-    and models a fact new in the round before can concern)."""
+    when ``deleting``, and the facts new in it), until nothing more is added: ``allowed(i)``
+    says which tasks may act in round ``i`` (from 0; None: every task, and then the rounds
+    are semi-naive, ``rounds``, made here if not given)."""
     state = start
     deleted: set[Fact] = set()
     changed = space.changes
-    rounds = _Rounds(space, start, changed) if allowed is None else None
-    fresh: set[str] | None = None
+    if allowed is None and rounds is None:
+        rounds = Rounds(space, start)
+    new_facts: NewFacts | None = None
     for layer in itertools.count():
-        yield state, deleted
+        yield state, deleted, new_facts or {}
         if allowed is None:
             assert rounds is not None
-            added, removed = rounds.next(state, fresh)
+            added, removed = rounds.next(state, new_facts)
         else:
             added, removed = set(), set()
             for op in _proposed(space, state, start, changed, allowed(layer)):
@@ -96,77 +99,44 @@ def _layers(space: OperatorSpace, start: State, deleting: bool,
         new, gone = added - state.facts, (removed - deleted) if deleting else set()
         if not new and not gone:
             return
-        fresh = {f.name for f in new}
+        new_facts = by_name(new)
         deleted = deleted | gone
         state = State(state.facts | new)
 
 
-class _Rounds:
-    """The ops of the relaxed look-ahead so far and what each adds and deletes (semi-naive:
-    what matched stays matched, as nothing is deleted and only static absence is tested)."""
+@dataclass(frozen=True)
+class LookAhead:
+    """What the relaxed look-ahead found: the rounds before the goal could hold (None: it
+    cannot), its last state, and every match of each proposal rule there (relaxed)."""
 
-    def __init__(self, space: OperatorSpace, start: State, changed: Changes | None) -> None:
-        self.space, self.start, self.changed = space, start, changed
-        self.rules = [(r, _names(r.condition)) for r in space.proposal_rules()]
-        self.effects: dict[Op, tuple[set[Fact], set[Fact]] | None] = {}
-        self._tested: dict[str, set[str] | None] = {}
-
-    def next(self, state: State, fresh: set[str] | None) -> tuple[set[Fact], set[Fact]]:
-        """What every op adds and deletes in ``state``; ``fresh``: the names of the facts
-        new since the last round (None: the first)."""
-        for rule, names in self.rules:
-            if _touches(names, fresh):
-                for op in _rule_ops(self.space, rule, state, self.start, self.changed):
-                    self.effects.setdefault(op, None)
-        added: set[Fact] = set()
-        removed: set[Fact] = set()
-        for op, found in self.effects.items():
-            if found is None or _touches(self._task_names(op.task), fresh):
-                found = self.effects[op] = _effects(self.space, state, op, self.changed)
-            added |= found[0]
-            removed |= found[1]
-        return added, removed
-
-    def _task_names(self, task: str) -> set[str] | None:
-        if task not in self._tested:
-            names: set[str] | None = set()
-            for model in self.space.models(task):
-                for c in (model.condition, *(e.when for e in model.effects if e.when)):
-                    more = _names(c)
-                    names = None if names is None or more is None else names | more
-            self._tested[task] = names
-        return self._tested[task]
-
-
-def _names(condition: Condition) -> set[str] | None:
-    """The names a condition's positive patterns test (None: one by a variable)."""
-    names = {f.name for f in condition.positive}
-    return None if any(is_var(n) for n in names) else names
-
-
-def _touches(names: set[str] | None, fresh: set[str] | None) -> bool:
-    return fresh is None or names is None or not names.isdisjoint(fresh)
+    steps: int | None
+    state: State
+    proposals: list[tuple[Rule, list[dict[str, str]]]]
 
 
 def relaxed_look_ahead(space: OperatorSpace, start: State, holds: Callable[[State], bool],
-                       rounds: int, deleting: bool = False) -> tuple[int | None, State]:
+                       rounds: int, deleting: bool = False) -> LookAhead:
     """``relaxed_steps`` and the look-ahead's state after ``rounds`` rounds (or when nothing
     more is added) at once: every fact a plan of at most ``rounds`` steps can make true is in
-    that state (the ground relevance analysis grounds the ops there)."""
+    that state (the ground proposals and relevance analysis are ground there)."""
     steps: int | None = None
     state = start
-    for done, (state, deleted) in enumerate(_layers(space, start, deleting)):
+    semi_naive = Rounds(space, start)
+    for done, (state, deleted, new) in enumerate(
+            _layers(space, start, deleting, rounds=semi_naive)):
         if steps is None and done < rounds and (
                 holds(state) or (deleting and holds(State(state.facts - deleted)))):
             steps = done
         if done == rounds:
-            return (rounds if steps is None else steps), state
-    return steps, state
+            semi_naive.match(state, new)  # what the last round's facts make match
+            return LookAhead(rounds if steps is None else steps, state,
+                             semi_naive.proposal_matches())
+    return LookAhead(steps, state, semi_naive.proposal_matches())
 
 
 def relaxed_condition(space: OperatorSpace, condition: Condition) -> Condition:
     """``condition`` as the relaxed look-ahead matches it (only static absence tests)."""
-    return _relaxed(condition, space.changes)
+    return relaxed(condition, space.changes)
 
 
 def _proposed(space: OperatorSpace, state: State, start: State, changed: Changes | None,
@@ -186,7 +156,7 @@ def _rule_ops(space: OperatorSpace, rule: Rule, state: State, start: State,
               changed: Changes | None) -> Iterator[Op]:
     """The ops ``rule`` proposes in ``state`` as the relaxed look-ahead matches it."""
     assert rule.op is not None
-    for bindings in match(_relaxed(rule.condition, changed), state):
+    for bindings in match(relaxed(rule.condition, changed), state):
         op = rule.op.substitute(bindings)
         if not (op.variables() or op in space.exclude or
                 done_already(rule.condition, bindings, start)):
@@ -223,11 +193,11 @@ def _model_effects(model: Rule, state: State, op: Op, changed: Changes | None
     if start is None:
         return None
     out: tuple[set[Fact], set[Fact]] | None = None
-    for bindings in match(_relaxed(model.condition, changed), state, start):
+    for bindings in match(relaxed(model.condition, changed), state, start):
         out = out if out is not None else (set(), set())
         for effect in model.effects:
             instances = [bindings] if effect.when is None else \
-                list(match(_relaxed(effect.when, changed), state, bindings))
+                list(match(relaxed(effect.when, changed), state, bindings))
             for found in instances:
                 out[0].update(g for g in (f.substitute(found) for f in effect.add)
                               if g.is_ground())
@@ -236,21 +206,5 @@ def _model_effects(model: Rule, state: State, op: Op, changed: Changes | None
     return out
 
 
-def _relaxed(condition: Condition, changed: Changes | None) -> Condition:
-    """The condition without its absence tests, but those of static predicates only."""
-    static = () if changed is None else tuple(
-        conj for conj in condition.negated if all(changed.static(f) for f in conj))
-    return Condition(condition.positive, static, condition.distinct)
-
-
-def done_already(condition: Condition, bindings: dict[str, str], start: State) -> bool:
-    """Whether a "not done yet" test (``-{^executed(...)}``) of ``condition`` already fails
-    in ``start``: then it always will (the proposal never matches again in the task
-    instance)."""
-    return any(all(f.name == EXECUTED for f in conj) and
-               next(match(Condition(conj), start, bindings), None) is not None
-               for conj in condition.negated)
-
-
-__all__ = ["could_reach", "done_already", "relaxed_condition", "relaxed_look_ahead",
-           "relaxed_steps", "relaxed_within"]
+__all__ = ["LookAhead", "could_reach", "done_already", "relaxed_condition",
+           "relaxed_look_ahead", "relaxed_steps", "relaxed_within"]
