@@ -37,6 +37,7 @@ from rosie_cli.tasks.planner.grounded import (
     ground_change,
     ground_in,
     ground_models,
+    ground_policies,
 )
 from rosie_cli.tasks.planner.operators import OperatorSpace
 
@@ -134,9 +135,11 @@ class Expansion:
     def _policies_for(self, op: Op) -> list[GroundCondition]:
         found = self._ground_policies.get(op)
         if found is None:
-            assert self.ground is not None
-            found = self._ground_policies[op] = ground_in(self._policies, op,
-                                                          self.ground.reached)
+            found = ground_policies(self._policies, op)
+            if found is None:
+                assert self.ground is not None
+                found = ground_in(self._policies, op, self.ground.reached)
+            self._ground_policies[op] = found
         return found
 
     def steps(self, s: State) -> list[Step]:

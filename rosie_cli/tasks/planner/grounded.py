@@ -7,8 +7,9 @@ This is exact where the op binds every variable of a model's positive conditions
 same change. What an effect with a ``when`` condition does depends on the state, so those
 effects are matched in each state (under the op's bindings), the others ground once. For an
 op whose model has variables of its own, :func:`ground_models` says None and the search asks
-the matcher, as before. Policies are ground for an op in the relaxed look-ahead's state, by
-every match there (:func:`ground_in`), for the states whose facts are all in it.
+the matcher, as before. Policies are ground for an op alike; one with variables of its own is
+ground in the relaxed look-ahead's state, by every match there (:func:`ground_in`), for the
+states whose facts are all in it.
 """
 
 from __future__ import annotations
@@ -86,21 +87,35 @@ class GroundModel:
         return self.condition.applies(state)
 
 
-#: ground models by op and the identity of the rules (rules are immutable; the entry keeps
-#: them, so an identity is not reused while it is here), across searches
-_CACHE: dict[tuple[Op, tuple[int, ...]], tuple[list[Rule], list[GroundModel] | None]] = {}
+#: ground rules by op, whether they are models, and the identity of the rules (rules are
+#: immutable; the entry keeps them, so an identity is not reused while it is here), across
+#: searches
+_CACHE: dict[tuple[Op, bool, tuple[int, ...]], tuple[list[Rule], list[GroundModel] | None]] = {}
 _MOST = 20_000
 
 
 def ground_models(models: list[Rule], op: Op) -> list[GroundModel] | None:
     """:func:`grounded` (the models of ``op``'s task, for the op without its end or start
     clause), remembered across searches while the models are the same rules."""
-    key = (op, tuple(map(id, models)))
+    return _remembered(models, op, True)
+
+
+def ground_policies(policies: list[Rule], op: Op) -> list[GroundCondition] | None:
+    """The conditions of the policies ground for ``op`` (``OperatorSpace.preferred`` matches
+    them against the op itself), remembered across searches: some policy prefers it in a
+    state when one of these applies there; None if one has variables of its own (then
+    :func:`ground_in`)."""
+    found = _remembered(policies, op, False)
+    return None if found is None else [g.condition for g in found]
+
+
+def _remembered(rules: list[Rule], op: Op, modelled: bool) -> list[GroundModel] | None:
+    key = (op, modelled, tuple(map(id, rules)))
     found = _CACHE.get(key)
     if found is None:
         if len(_CACHE) > _MOST:
             _CACHE.clear()
-        found = _CACHE[key] = (list(models), grounded(models, op, plain(op)))
+        found = _CACHE[key] = (list(rules), grounded(rules, op, plain(op) if modelled else op))
     return found[1]
 
 
