@@ -14,11 +14,11 @@ states whose facts are all in it.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
 
 from rosie_cli.memory.facts import Fact, State, is_var
-from rosie_cli.memory.matcher import Condition, holds, match
+from rosie_cli.memory.matcher import Condition, candidates, holds, match, unify
 from rosie_cli.memory.procedural import Rule
 from rosie_cli.memory.schema import Effect, Op, changes, unify_op
 from rosie_cli.tasks.ends import plain
@@ -65,21 +65,65 @@ def ground_condition(condition: Condition, bindings: Mapping[str, str],
 
 
 @dataclass(frozen=True)
+class Conditional:
+    """An effect with a ``when`` condition, under an op's bindings: what it adds and deletes
+    for each match of its condition in a state. A condition of one pattern and no other test
+    (``reachable(?x)``, ``on(e3, ?y)``) is matched by the pattern alone."""
+
+    when: Condition
+    bindings: tuple[tuple[str, str], ...]
+    add: tuple[Fact, ...]
+    delete: tuple[Fact, ...]
+    #: the condition's one pattern, ground by the op (None: the matcher matches it)
+    only: Fact | None = None
+
+    def instances(self, state: State) -> Iterator[Mapping[str, str]]:
+        pattern = self.only
+        if pattern is None:
+            yield from match(self.when, state, dict(self.bindings))
+            return
+        for fact in candidates(pattern, state):
+            found = unify(pattern, fact, {})
+            if found is not None:
+                yield found
+
+
+def conditional(effect: Effect, bindings: Mapping[str, str]) -> Conditional:
+    """``effect`` (with a ``when``) under an op's ``bindings``."""
+    when = effect.when
+    assert when is not None
+    single = len(when.positive) == 1 and not when.negated and not when.distinct
+    return Conditional(
+        when, tuple(sorted(bindings.items())),
+        tuple(f.substitute(bindings) for f in effect.add),
+        tuple(f.substitute(bindings) for f in effect.delete),
+        when.positive[0].substitute(bindings) if single else None)
+
+
+@dataclass(frozen=True)
 class GroundModel:
     """One model of an op, ground by the op's arguments."""
 
     condition: GroundCondition
-    #: the op's bindings, for a ``when`` with variables of its own
-    bindings: tuple[tuple[str, str], ...]
     #: what the effects without a ``when`` condition (and the op's history fact) change
     fixed: Change
     #: the effects with a ``when`` condition, matched in each state
-    dynamic: tuple[Effect, ...]
+    dynamic: tuple[Conditional, ...]
 
     def change(self, state: State) -> Change:
+        """What the model changes in ``state``: as ``schema.changes`` says (every ground
+        fact an instance adds; every fact one deletes, unless some instance adds it)."""
         if not self.dynamic:
             return self.fixed
-        adds, deletes = changes(state, self.dynamic, dict(self.bindings))
+        adds: set[Fact] = set()
+        deletes: set[Fact] = set()
+        for effect in self.dynamic:
+            for found in effect.instances(state):
+                for f in effect.add:
+                    g = f.substitute(found)
+                    if g.is_ground():
+                        adds.add(g)
+                deletes.update(f.substitute(found) for f in effect.delete)
         added = self.fixed[0] | adds
         return added, (self.fixed[1] | deletes) - added
 
@@ -158,10 +202,9 @@ def grounded(rules: list[Rule], op: Op, target: Op) -> list[GroundModel] | None:
             continue
         out.append(GroundModel(
             ground_condition(condition, bindings),
-            tuple(sorted(bindings.items())),
             changes(_EMPTY, [e for e in rule.effects if e.when is None], bindings,
                     (executed_fact(op),)),
-            tuple(e for e in rule.effects if e.when is not None)))
+            tuple(conditional(e, bindings) for e in rule.effects if e.when is not None)))
     return out
 
 
