@@ -82,6 +82,8 @@ class Expansion:
     _grounded: dict[Op, list[GroundModel] | None] = field(default_factory=dict)
     #: each op's policies ground in the look-ahead's state
     _ground_policies: dict[Op, list[GroundCondition]] = field(default_factory=dict)
+    #: the ops whose policies have variables of their own, asked about once
+    _asked: set[Op] = field(default_factory=set)
     _covers: dict[State, bool] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
@@ -128,17 +130,24 @@ class Expansion:
     def _prefers(self, s: State, op: Op) -> bool:
         """Whether some policy prefers ``op`` in ``s`` (as ``space.preferred`` says), by the
         policies ground for the op where the ground proposals are exact."""
-        if not self._covered(s):
+        conditions = self._policies_for(op) if self._covered(s) else None
+        if conditions is None:
             return self.space.preferring(s, op) is not None
-        return any(c.applies(s) for c in self._policies_for(op))
+        return any(c.applies(s) for c in conditions)
 
-    def _policies_for(self, op: Op) -> list[GroundCondition]:
+    def _policies_for(self, op: Op) -> list[GroundCondition] | None:
+        """The policies ground for ``op``; one with variables of its own is ground in the
+        look-ahead's state only once the op is asked about a second time (None: ask the
+        matcher: grounding every match costs more than one test)."""
         found = self._ground_policies.get(op)
         if found is None:
             found = ground_policies(self._policies, op)
-            if found is None:
+            if found is None and op in self._asked:
                 assert self.ground is not None
                 found = ground_in(self._policies, op, self.ground.reached)
+            if found is None:
+                self._asked.add(op)
+                return None
             self._ground_policies[op] = found
         return found
 
