@@ -32,8 +32,9 @@ from rosie_cli.tasks.innate import BY_HANDLE
 from rosie_cli.tasks.innate.base import EXECUTED, Family, executed_fact
 from rosie_cli.tasks.planner import Grounding, Outcome, Problem, run_search
 from rosie_cli.tasks.planner.expansion import Expansion, context_rules, history_tested, tasks_of
-from rosie_cli.tasks.planner.ground_proposals import ground_proposals
+from rosie_cli.tasks.planner.ground_proposals import GroundProposals, ground_proposals
 from rosie_cli.tasks.planner.ground_relevance import ground_relevance
+from rosie_cli.tasks.planner.ground_within import GroundLookAhead
 from rosie_cli.tasks.planner.operators import OperatorSpace, Proposed, project, relevant_entities
 from rosie_cli.tasks.planner.reachable import (
     LookAhead,
@@ -208,12 +209,19 @@ def _deciding(segment: TaskSegment, space: OperatorSpace) -> frozenset[str]:
     return frozenset(tasks)
 
 
-def _within(space: OperatorSpace, holds: Callable[[State], bool], deleting: bool,
-            task_after: Callable[[str], int | None]) -> Callable[[State, int], bool]:
+def _within(space: OperatorSpace, ground: GroundProposals, holds: Callable[[State], bool],
+            deleting: bool, task_after: Callable[[str], int | None]
+            ) -> Callable[[State, int], bool]:
     """``Problem.within``: by the relaxed look-ahead from the state, each round with only the
-    tasks a shortest plan can have there (``task_after``, as ``Relevance.task_after``)."""
+    tasks a shortest plan can have there (``task_after``, as ``Relevance.task_after``); over
+    the search's ground proposals and models where it is exact."""
+    ahead = GroundLookAhead(space, ground)
+
     def within(state: State, steps: int) -> bool:
-        return relaxed_within(space, state, holds, steps, task_after, deleting=deleting)
+        found = ahead.within(state, holds, steps, task_after, deleting)
+        if found is None:
+            return relaxed_within(space, state, holds, steps, task_after, deleting=deleting)
+        return found
     return within
 
 
@@ -241,8 +249,8 @@ def _problem(segment: TaskSegment, space: OperatorSpace, states: tuple[State, Lo
         estimate=lambda s: relaxed_steps(space, s, holds, depth, deleting=deleting),
         # with an op barred where the search starts, a step that changes nothing may be
         # what lifts the bar: every op is tried
-        within=_within(space, holds, deleting, (lambda task: 0) if by_name is None or circle
-                       else by_name.task_after),
+        within=_within(space, ground, holds, deleting, (lambda task: 0)
+                       if by_name is None or circle else by_name.task_after),
         after=(lambda op: 0) if circle else relevant.after)
 
 

@@ -1,0 +1,153 @@
+"""The relaxed look-ahead from a state of a search (``reachable.relaxed_within``), made over
+what was ground for the search instead of by matching in every round.
+
+The relaxed look-ahead matches proposals and models without their absence tests (but those
+of static predicates), so whatever matches in a state matches in every larger one: a match
+in a state whose facts are all in the look-ahead's last state (``GroundProposals.reached``)
+is a match there too. So each proposal instance proposes its op in a round when the facts it
+needs are there (and it is not done already in the state the look-ahead starts from), and each
+match of an op's models in the last state (and of their conditional effects) adds and deletes
+what it does when the facts it needs are there: a test of subsets, round by round, the same
+rounds as matching. A round whose facts are not all in the last state (not met in a search:
+its states are within the look-ahead's depth) is not decided here.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from rosie_cli.memory.facts import Fact, State
+from rosie_cli.memory.matcher import Condition, holds, match
+from rosie_cli.memory.schema import Op, unify_op
+from rosie_cli.tasks.ends import plain, until_fact
+from rosie_cli.tasks.innate.base import EXECUTED, executed_fact
+from rosie_cli.tasks.planner.ground_proposals import GroundProposals, Instance
+from rosie_cli.tasks.planner.operators import OperatorSpace
+from rosie_cli.tasks.planner.rounds import relaxed
+
+#: what a match adds and deletes when the facts it needs hold
+_Part = tuple[frozenset[Fact], frozenset[Fact], frozenset[Fact]]
+
+
+@dataclass(frozen=True)
+class _Modelled:
+    """An op's models matched in the last state: each match (what it needs, adds, deletes)
+    with the instances of its conditional effects; and the op's end clause, if any."""
+
+    matches: tuple[tuple[_Part, tuple[_Part, ...]], ...]
+    clause: Fact | None
+    done: Fact
+
+
+class GroundLookAhead:
+    """The relaxed look-ahead of one search, over its ground proposals."""
+
+    def __init__(self, space: OperatorSpace, ground: GroundProposals) -> None:
+        self.space = space
+        self.reached = ground.reached.facts
+        self.proposals = [(i, _done_tests(i)) for i in ground.instances]
+        self._modelled: dict[Op, _Modelled] = {}
+
+    def within(self, start: State, holds_goal: Callable[[State], bool], steps: int,
+               after: Callable[[str], int | None], deleting: bool = False) -> bool | None:
+        """``relaxed_within(space, start, holds_goal, steps, after, deleting)``, or None
+        when a round's facts are not all in the last state (then it is not exact here)."""
+        proposals = [i for i, done in self.proposals if not _done_in(done, start)]
+        state, deleted = start, frozenset[Fact]()
+        for layer in range(steps + 1):
+            if not state.facts <= self.reached:
+                return None
+            if holds_goal(state) or (deleting and holds_goal(State(state.facts - deleted))):
+                return True
+            if layer == steps:
+                return False
+            left = steps - layer - 1
+            added, removed = self._round(state.facts, proposals, left, after)
+            new = added - state.facts
+            gone = (removed - deleted) if deleting else frozenset()
+            if not new and not gone:
+                return False  # a round added nothing: no later one of fewer tasks adds more
+            deleted = deleted | gone
+            state = State(state.facts | new)
+        return False
+
+    def _round(self, facts: frozenset[Fact], proposals: list[Instance], left: int,
+               after: Callable[[str], int | None]) -> tuple[set[Fact], set[Fact]]:
+        ops = {i.op for i in proposals if i.condition.needs <= facts}
+        added: set[Fact] = set()
+        removed: set[Fact] = set()
+        for op in ops:
+            found = after(op.task)
+            if found is None or found > left:
+                continue
+            modelled = self._modelled_of(op)
+            applies = modelled.clause is not None
+            for (needs, adds, deletes), whens in modelled.matches:
+                if not needs <= facts:
+                    continue
+                applies = True
+                added |= adds
+                removed |= deletes
+                for w_needs, w_adds, w_deletes in whens:
+                    if w_needs <= facts:
+                        added |= w_adds
+                        removed |= w_deletes
+            if modelled.clause is not None:
+                added.add(modelled.clause)
+            if applies:
+                added.add(modelled.done)
+        return added, removed
+
+    def _modelled_of(self, op: Op) -> _Modelled:
+        found = self._modelled.get(op)
+        if found is None:
+            found = self._modelled[op] = _model_matches(self.space, op, State(self.reached))
+        return found
+
+
+def _model_matches(space: OperatorSpace, op: Op, reached: State) -> _Modelled:
+    """Every match of the op's models (as relaxed) in ``reached``, with its effects."""
+    changed = space.changes
+    out = []
+    for model in space.models(op.task):
+        assert model.op is not None
+        start = unify_op(model.op, plain(op))
+        if start is None:
+            continue
+        for bindings in match(relaxed(model.condition, changed), reached, start):
+            fixed = [e for e in model.effects if e.when is None]
+            whens = tuple(
+                (_needs(effect.when, found), _ground(effect.add, found),
+                 _ground(effect.delete, found))
+                for effect in model.effects if effect.when is not None
+                for found in match(relaxed(effect.when, changed), reached, bindings))
+            part = (_needs(model.condition, bindings),
+                    frozenset().union(*(_ground(e.add, bindings) for e in fixed)),
+                    frozenset().union(*(_ground(e.delete, bindings) for e in fixed)))
+            out.append((part, whens))
+    return _Modelled(tuple(out), until_fact(op), executed_fact(op))
+
+
+def _needs(condition: Condition, bindings: dict[str, str]) -> frozenset[Fact]:
+    return frozenset(p.substitute(bindings) for p in condition.positive)
+
+
+def _ground(templates: tuple[Fact, ...], bindings: dict[str, str]) -> frozenset[Fact]:
+    return frozenset(g for g in (f.substitute(bindings) for f in templates) if g.is_ground())
+
+
+def _done_tests(instance: Instance) -> tuple[Condition, ...]:
+    """The instance's "not done yet" tests (``-{^executed(...)}``), ground by its match: one
+    that fails in the state the look-ahead starts from always will."""
+    bindings = dict(instance.bindings)
+    return tuple(Condition(tuple(f.substitute(bindings) for f in conj))
+                 for conj in instance.rule.condition.negated
+                 if all(f.name == EXECUTED for f in conj))
+
+
+def _done_in(tests: tuple[Condition, ...], state: State) -> bool:
+    return any(holds(test, state) for test in tests)
+
+
+__all__ = ["GroundLookAhead"]
