@@ -26,7 +26,7 @@ from lark.grammar import NonTerminal, Rule, Terminal
 
 from rosie_cli.grammar.lexicon import TERMINAL_CLASSES, Lexicon
 from rosie_cli.session import Session
-from rosie_cli.world.experimenter import Verb
+from rosie_cli.world.experimenter_verbs import Verb
 from rosie_cli.world.harness import CmdVerb
 
 #: how deep an expansion may go before it takes the shallowest alternatives

@@ -13,6 +13,7 @@ taught there: a step, a goal, "you are done", or another conditional (an else-if
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import replace
 
 from rosie_cli.errors import DialogueError
 from rosie_cli.events import AgentSaid
@@ -29,8 +30,9 @@ from rosie_cli.grammar.messages import (
     Otherwise,
 )
 from rosie_cli.interaction import templates
+from rosie_cli.interaction.destination import source_relation
 from rosie_cli.interaction.discourse import Satisfaction
-from rosie_cli.interaction.grounding import Bound, Grounder, source_constraint
+from rosie_cli.interaction.grounding import Bound, Grounder
 from rosie_cli.interaction.pupil import Pupil
 from rosie_cli.memory.facts import Fact, State, is_var
 from rosie_cli.memory.matcher import Condition, match
@@ -257,3 +259,21 @@ def holds(condition: tuple[Fact, ...], state: State) -> bool:
     that nothing fits it): tasks/conditions.py."""
     held, negated = conditions.split(condition)
     return next(match(Condition(held, negated), state), None) is not None
+
+
+def source_constraint(g: Grounder, command: Command, ground: Op, bound: Bound
+                      ) -> tuple[tuple[Fact, ...], dict[str, tuple[str, ...]]]:
+    """A step's "from X" ("Move a plate from the table into the sink."): which thing is meant
+    (on or in X when the step is chosen), no argument of the task; and the words of the
+    message's entities with X's."""
+    words = g.words(bound)
+    thing = ground.arg("arg1")
+    if command.source is None or thing is None:
+        return (), words
+    target = g.resolve(command.source.target)
+    index = bound.add(target)
+    g.create(bound)  # one seen on an earlier visit is restored, as every referent is
+    handle = bound.handles[index]
+    words.setdefault(handle, target.words)
+    return (Fact(source_relation(replace(target, handle=handle), g.agent.memory),
+                 (thing.value, handle)),), words

@@ -60,3 +60,11 @@ def _believed(target: Referent, memory: WorkingMemory, ontology: Ontology) -> se
     if not words:
         return {"person"} if target.name is not None else set(target.words)
     return set(ontology.kinds(words))
+
+
+def source_relation(target: Referent, memory: WorkingMemory) -> str:
+    """``on`` a surface, else ``in``: how a thing taken from ``target`` ("from the table") is
+    there."""
+    handle = target.handle
+    kinds = memory.properties(handle) if handle and handle in memory else set()
+    return ON if Affordance.SURFACE.value in kinds else IN

@@ -20,7 +20,7 @@ from rosie_cli.grammar.messages import (
 )
 from rosie_cli.interaction import templates
 from rosie_cli.interaction.clarify import Doubt, Unclear
-from rosie_cli.interaction.destination import IN, ON, TO, meant_relation
+from rosie_cli.interaction.destination import IN, ON, TO, meant_relation, source_relation
 from rosie_cli.interaction.endings import end_args
 from rosie_cli.interaction.mental_args import recall_args, remember_args
 from rosie_cli.interaction.presence import PRESENT, is_room, nobody_in, present
@@ -28,7 +28,6 @@ from rosie_cli.interaction.pupil import Pupil
 from rosie_cli.interaction.reference import Referent
 from rosie_cli.interaction.superlatives import superlative_task
 from rosie_cli.memory.facts import Fact
-from rosie_cli.memory.ontology import Affordance
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.memory.semantic import NAME_KEY
 from rosie_cli.memory.vocabulary import (
@@ -165,7 +164,7 @@ class Grounder:
             raise DialogueError(f'I don\'t know of {command.source.target.text}.',
                                 text=command.text,
                                 examples=("Move a plate from the table into the sink.",))
-        return source_relation(target, self.agent) == ON
+        return source_relation(target, self.agent.memory) == ON
 
     def _destination(self, command: Command, target: Referent) -> str:
         """A destination's relation; what ``to`` means is decided by the target (it may be
@@ -263,7 +262,8 @@ class Grounder:
         target = self.resolve(p.object)
         if is_room(target, self.agent.memory):  # "if the current location is empty"
             return nobody_in(p.object, lambda: f"#{bound.add(target)}")
-        relation = source_relation(target, self.agent) if p.subject.text in _CLEARED else p.name
+        relation = source_relation(target, self.agent.memory) if p.subject.text in _CLEARED \
+            else p.name
         return [Fact(NEGATED + relation, (ANY, f"#{bound.add(target)}"))]
 
     def materialize(self, op: Op, bound: Bound) -> Op:
@@ -362,31 +362,6 @@ class Grounder:
     def ensure_tcn(self, verb: str, op: Op) -> None:
         if op.task not in self.agent.tcns:
             self.agent.tcns[op.task] = teach.new_tcn(verb, op)
-
-
-def source_relation(target: Referent, agent: Pupil) -> str:
-    """``on`` a surface, else ``in``: how a thing taken from ``target`` is there."""
-    handle = target.handle
-    kinds = agent.memory.properties(handle) if handle and handle in agent.memory else set()
-    return ON if Affordance.SURFACE.value in kinds else IN
-
-
-def source_constraint(g: Grounder, command: Command, ground: Op, bound: Bound
-                      ) -> tuple[tuple[Fact, ...], dict[str, tuple[str, ...]]]:
-    """A step's "from X" ("Move a plate from the table into the sink."): which thing is meant
-    (on or in X when the step is chosen), no argument of the task; and the words of the
-    message's entities with X's."""
-    words = g.words(bound)
-    thing = ground.arg("arg1")
-    if command.source is None or thing is None:
-        return (), words
-    target = g.resolve(command.source.target)
-    index = bound.add(target)
-    g.create(bound)  # one seen on an earlier visit is restored, as every referent is
-    handle = bound.handles[index]
-    words.setdefault(handle, target.words)
-    return (Fact(source_relation(replace(target, handle=handle), g.agent),
-                 (thing.value, handle)),), words
 
 
 #: every clause that modifies when a task is done: no argument the task was taught with

@@ -24,13 +24,13 @@ from __future__ import annotations
 
 import difflib
 import math
-from enum import StrEnum
 
 from rosie_cli.errors import ExperimenterError
 from rosie_cli.world import liquids
 from rosie_cli.world.catalogue import PhysicalKind
 from rosie_cli.world.clock import SimClock
 from rosie_cli.world.entities import Entity, hand_layout
+from rosie_cli.world.experimenter_verbs import ROBOT_WORD, USAGE, Verb
 from rosie_cli.world.geometry import circle_hits_box, grown, overlaps
 from rosie_cli.world.handling import (
     deep_in_reach,
@@ -56,42 +56,6 @@ from rosie_cli.world.spec import RoomSpec
 from rosie_cli.world.timers import switch
 from rosie_cli.world.types import Box, Relation
 
-ROBOT_WORD = "robot"
-
-
-class Verb(StrEnum):
-    """The experimenter's verbs."""
-
-    PLACE = "place"
-    OPEN = "open"
-    CLOSE = "close"
-    ON = "on"
-    OFF = "off"
-    TELEPORT = "teleport"
-    MOVE = "move"
-    GIVE = "give"
-    SET_TIME = "set-time"
-    WAIT = "wait"
-    FILL = "fill"
-    EMPTY = "empty"
-    REMOVE = "remove"
-
-
-USAGE = {
-    Verb.PLACE: "place OBJ on|in DEST",
-    Verb.OPEN: "open OBJ",
-    Verb.CLOSE: "close OBJ",
-    Verb.ON: "on OBJ",
-    Verb.OFF: "off OBJ",
-    Verb.TELEPORT: "teleport OBJ X Y Z [ROOM]",
-    Verb.MOVE: "move OBJ ROOM",
-    Verb.GIVE: "give OBJ PERSON",
-    Verb.SET_TIME: "set-time H M",
-    Verb.WAIT: "wait SECONDS",
-    Verb.FILL: "fill OBJ SUBSTANCE",
-    Verb.EMPTY: "empty OBJ",
-    Verb.REMOVE: "remove OBJ",
-}
 _LIQUID = frozenset({Verb.FILL, Verb.EMPTY})
 _PLACEABLE = frozenset({PhysicalKind.OBJECT, PhysicalKind.OBSTACLE, PhysicalKind.ACTIVATABLE})
 _TELEPORTABLE = _PLACEABLE | {PhysicalKind.PERSON}

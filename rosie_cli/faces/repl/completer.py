@@ -20,7 +20,7 @@ from rosie_cli.grammar.lexicon import WordClass
 from rosie_cli.grammar.words import next_words
 from rosie_cli.session import Session
 from rosie_cli.views import KnownWords
-from rosie_cli.world.experimenter import ROBOT_WORD, Verb
+from rosie_cli.world.experimenter_verbs import ROBOT_WORD, Verb
 from rosie_cli.world.harness import CMD_WORD, CmdVerb
 
 EXPERIMENT_PREFIX = "!"
