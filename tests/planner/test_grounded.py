@@ -130,3 +130,45 @@ _OPS = st.builds(Op, _WORDS, st.lists(st.builds(Arg, _WORDS, _WORDS, _WORDS),
 @given(st.lists(_OPS, max_size=8, unique=True))
 def test_proposals_are_sorted_as_ops_compare(ops: list[Op]) -> None:
     assert sorted(ops, key=op_order) == sorted(ops)
+
+
+def test_conditional_effects_of_each_kind_change_states_as_the_matcher_does() -> None:
+    """Approach a thing: it is reachable unless in something closed (absence tests alone),
+    nothing else is (one pattern), and it is beside whatever it is on, where that is a
+    table (the matcher): in states with the thing in a closed box, an open one, or on a
+    table, the ground model changes what the operator space's model does."""
+    from rosie_cli.memory.facts import Fact
+    from rosie_cli.memory.matcher import Condition
+    from rosie_cli.memory.procedural import Rule, RuleStore
+    from rosie_cli.memory.schema import Effect
+    from rosie_cli.tasks.planner.operators import OperatorSpace
+
+    o = "?o"
+    approach = Op("approach1", (Arg("arg1", o),))
+    model = Rule(RuleKind.ACTION_MODEL, "m-approach", Condition((Fact("object", (o,)),)),
+                 op=approach, effects=(
+                     Effect(delete=(Fact("reachable", ("?x",)),),
+                            when=Condition((Fact("reachable", ("?x",)),))),
+                     Effect(add=(Fact("reachable", (o,)),),
+                            when=Condition((), ((Fact("in", (o, "?c")),
+                                                 Fact("closed", ("?c",))),))),
+                     Effect(add=(Fact("beside", ("?t",)),),
+                            when=Condition((Fact("on", (o, "?t")), Fact("table", ("?t",)))))))
+    rules = RuleStore()
+    rules.add(model)
+    space = OperatorSpace(rules, "t1", None)
+    op = Op("approach1", (Arg("arg1", "mug"),))
+    grounded = ground_models(space.models("approach1"), op)
+    assert grounded is not None
+    base = [Fact("object", ("mug",)), Fact("reachable", ("fork",)), Fact("reachable", ("cup",))]
+    states = [
+        State([*base, Fact("in", ("mug", "box")), Fact("closed", ("box",))]),
+        State([*base, Fact("in", ("mug", "box"))]),
+        State([*base, Fact("on", ("mug", "t1")), Fact("table", ("t1",))]),
+        State([*base, Fact("on", ("mug", "shelf"))]),
+    ]
+    changes = [ground_change(grounded, s) for s in states]
+    assert changes == [space.change(s, op) for s in states]
+    assert Fact("reachable", ("mug",)) not in changes[0][0]  # type: ignore[index]
+    assert Fact("reachable", ("mug",)) in changes[1][0]  # type: ignore[index]
+    assert Fact("beside", ("t1",)) in changes[2][0]  # type: ignore[index]

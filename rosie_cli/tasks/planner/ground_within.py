@@ -137,17 +137,23 @@ def _ground(templates: tuple[Fact, ...], bindings: dict[str, str]) -> frozenset[
     return frozenset(g for g in (f.substitute(bindings) for f in templates) if g.is_ground())
 
 
-def _done_tests(instance: Instance) -> tuple[Condition, ...]:
-    """The instance's "not done yet" tests (``-{^executed(...)}``), ground by its match: one
-    that fails in the state the look-ahead starts from always will."""
+def _done_tests(instance: Instance) -> tuple[frozenset[Fact] | Condition, ...]:
+    """The instance's "not done yet" tests (``-{^executed(...)}``), ground by its match (a
+    set of facts, or a condition where it has variables of its own): one that fails in the
+    state the look-ahead starts from always will."""
     bindings = dict(instance.bindings)
-    return tuple(Condition(tuple(f.substitute(bindings) for f in conj))
-                 for conj in instance.rule.condition.negated
-                 if all(f.name == EXECUTED for f in conj))
+    out: list[frozenset[Fact] | Condition] = []
+    for conj in instance.rule.condition.negated:
+        if all(f.name == EXECUTED for f in conj):
+            ground = tuple(f.substitute(bindings) for f in conj)
+            out.append(frozenset(ground) if all(f.is_ground() for f in ground)
+                       else Condition(ground))
+    return tuple(out)
 
 
-def _done_in(tests: tuple[Condition, ...], state: State) -> bool:
-    return any(holds(test, state) for test in tests)
+def _done_in(tests: tuple[frozenset[Fact] | Condition, ...], state: State) -> bool:
+    return any(test <= state.facts if isinstance(test, frozenset) else holds(test, state)
+               for test in tests)
 
 
 __all__ = ["GroundLookAhead"]

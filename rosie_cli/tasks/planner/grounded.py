@@ -68,7 +68,8 @@ def ground_condition(condition: Condition, bindings: Mapping[str, str],
 class Conditional:
     """An effect with a ``when`` condition, under an op's bindings: what it adds and deletes
     for each match of its condition in a state. A condition of one pattern and no other test
-    (``reachable(?x)``, ``on(e3, ?y)``) is matched by the pattern alone."""
+    (``reachable(?x)``, ``on(e3, ?y)``) is matched by the pattern alone, one of absence tests
+    alone (not in a closed container) by them."""
 
     when: Condition
     bindings: tuple[tuple[str, str], ...]
@@ -76,8 +77,14 @@ class Conditional:
     delete: tuple[Fact, ...]
     #: the condition's one pattern, ground by the op (None: the matcher matches it)
     only: Fact | None = None
+    #: a condition of absence tests alone, ground by the op: one instance when it applies
+    unless: GroundCondition | None = None
 
     def instances(self, state: State) -> Iterator[Mapping[str, str]]:
+        if self.unless is not None:
+            if self.unless.applies(state):
+                yield {}
+            return
         pattern = self.only
         if pattern is None:
             yield from match(self.when, state, dict(self.bindings))
@@ -93,11 +100,13 @@ def conditional(effect: Effect, bindings: Mapping[str, str]) -> Conditional:
     when = effect.when
     assert when is not None
     single = len(when.positive) == 1 and not when.negated and not when.distinct
+    absent = not when.positive and not when.distinct
     return Conditional(
         when, tuple(sorted(bindings.items())),
         tuple(f.substitute(bindings) for f in effect.add),
         tuple(f.substitute(bindings) for f in effect.delete),
-        when.positive[0].substitute(bindings) if single else None)
+        when.positive[0].substitute(bindings) if single else None,
+        ground_condition(when, bindings) if absent else None)
 
 
 @dataclass(frozen=True)
