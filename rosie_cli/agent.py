@@ -330,7 +330,9 @@ class Agent:
         return self.discourse.waiting is not None
 
     def checkpoint(self) -> Checkpoint:
-        return Checkpoint({h: t.copy() for h, t in self.tcns.items()}, self.rules.snapshot(),
+        """What is known now. The task networks' graphs are shared, not copied (copy on write,
+        tasks/tcn_writes.py): one changed after it is copied then, once."""
+        return Checkpoint({h: t.shared() for h, t in self.tcns.items()}, self.rules.snapshot(),
                           self.edges.snapshot(), dict(self.verbs), self.lexicon, self.parser)
 
     def restore(self, checkpoint: Checkpoint) -> None:
@@ -341,7 +343,7 @@ class Agent:
         self.discourse.clear()
         self.mind.forget_task()
         self.tcns.clear()
-        self.tcns.update({h: t.copy() for h, t in checkpoint.tcns.items()})
+        self.tcns.update({h: t.shared() for h, t in checkpoint.tcns.items()})  # frozen still
         self.rules.restore(checkpoint.rules)
         self.edges.restore(checkpoint.edges)
         self.verbs = dict(checkpoint.verbs)

@@ -100,7 +100,8 @@ def changes(before: Checkpoint, now: Checkpoint) -> str:
              for h in sorted(old.keys() - new.keys())]
     parts += [f"I no longer know {new[h].word}" for h in sorted(new.keys() - old.keys())]
     parts += [f"{old[h].word} is as it was" for h in sorted(old.keys() & new.keys())
-              if repr(old[h].to_data()) != repr(new[h].to_data())]
+              if old[h].graph is not new[h].graph
+              and repr(old[h].to_data()) != repr(new[h].to_data())]
     delta = len(now.rules.learned()) - len(before.rules.learned())
     if delta and not parts:
         parts.append(f"{count(abs(delta))} {'forgotten' if delta > 0 else 'known again'}")
@@ -122,6 +123,8 @@ def _changed_besides_rules(before: Checkpoint, agent: Pupil) -> bool:
 
 def _same(a: TaskConceptNetwork, b: TaskConceptNetwork) -> bool:
     ga, gb = a.graph, b.graph
+    if ga is gb:  # shared since the checkpoint: not written (tasks/tcn_writes.py)
+        return True
     return dict(ga.nodes(data=True)) == dict(gb.nodes(data=True)) and \
         {(u, v): d for u, v, d in ga.edges(data=True)} == \
         {(u, v): d for u, v, d in gb.edges(data=True)}

@@ -113,7 +113,7 @@ class GoalCorrections:
             for tcn, goal, node in found:
                 steps = tuple(s for s in tcn.steps(goal) if s != node)
                 if steps or len(tcn.successors(goal)) != 1:
-                    tcn.graph.nodes[goal]["steps"] = list(steps)
+                    tcn.set_steps(goal, steps)
                 else:
                     tcn.remove_goal(goal)
                 self._changed(tcn)

@@ -48,7 +48,9 @@ if TYPE_CHECKING:
 @dataclass(frozen=True)
 class Checkpoint:
     """What the agent knows (tasks, rules, long-term edges, verbs taught), taken before an
-    instruction so that a bug met while doing it leaves the knowledge as it was."""
+    instruction so that a bug met while doing it leaves the knowledge as it was. Its task
+    networks share their graphs with the agent's, frozen (copy on write: tasks/tcn_writes.py),
+    so it is never written and can be restored again."""
 
     tcns: dict[str, TaskConceptNetwork]
     rules: RuleStore

@@ -37,7 +37,7 @@ def join(tcn: TaskConceptNetwork, decision: str, branch: str) -> str:
     node = join_at(tcn, decision)
     if node is None:
         node = tcn.add_goal(decision)
-        tcn.graph.nodes[node][JOIN_OF] = decision
+        tcn.set_join(node, decision)
     tcn.add_next(branch, node)
     return node
 
@@ -71,7 +71,7 @@ def otherwise(tcn: TaskConceptNetwork, rules: RuleStore, decision: str, node: st
     forgotten."""
     target = join_at(tcn, decision)
     if target is not None:
-        tcn.graph.remove_edge(decision, target)
+        tcn.remove_next(decision, target)
         forget_edge(tcn, rules, decision, target)
         if merge and node != TERMINAL:
             tcn.add_next(node, target)
@@ -124,7 +124,7 @@ def close(tcn: TaskConceptNetwork, block: Block, last: str) -> str:
     block had no else branch."""
     ends = [e for e in (*block.ends, last) if e != TERMINAL]
     node = tcn.add_goal(ends[0])
-    tcn.graph.nodes[node][JOIN_OF] = block.decision
+    tcn.set_join(node, block.decision)
     for end in ends[1:]:
         tcn.add_next(end, node)
     if not block.otherwise:

@@ -98,16 +98,16 @@ def add_loop(tcn: TaskConceptNetwork, after: str, loop: LoopKind, count: int = 0
     else:
         leave = None
     exit_ = tcn.add_goal(repeat, condition=leave)
-    data = tcn.graph.nodes[repeat]
-    data.update(loop=LoopRole.REPEAT.value, loop_kind=loop.value, exit=exit_, open=True,
-                begun=len(open_loops(tcn)))
+    data: dict[str, object] = dict(loop=LoopRole.REPEAT.value, loop_kind=loop.value,
+                                   exit=exit_, open=True, begun=len(open_loops(tcn)))
     if loop is LoopKind.COUNT:
         data["count"] = count
     if loop is LoopKind.WHILE:
         data["body"] = terms  # the condition of the edge into the first body node
     if loop is LoopKind.EACH:
         data.update(each=terms, thing=thing, phrase=phrase)
-    tcn.graph.nodes[exit_].update(loop=LoopRole.EXIT.value, repeat=repeat)
+    tcn.set_node(repeat, **data)
+    tcn.set_node(exit_, loop=LoopRole.EXIT.value, repeat=repeat)
     return repeat, exit_
 
 
@@ -163,9 +163,9 @@ def add_step(tcn: TaskConceptNetwork, after: str, template: Op, where: Iterable[
     """A procedural goal after ``after`` doing ``template`` (over slots); ``where``: which
     things it is about when chosen (``^each(goal2,$3)``). Returns (goal, subtask)."""
     node = tcn.add_goal(after)
-    constraint = list(where)
+    constraint = tuple(where)
     if constraint:
-        tcn.graph.nodes[node]["where"] = constraint
+        tcn.set_where(node, constraint)
     subtask = tcn.add_subtask(node, template)
     tcn.add_steps(node, (subtask,))
     return node, subtask
@@ -180,9 +180,7 @@ def starts(tcn: TaskConceptNetwork, loops: dict[str, int], target: str) -> bool:
 def close(tcn: TaskConceptNetwork, last: str, repeat: str) -> None:
     """"Repeat.": the last body node leads back to the repeat node."""
     tcn.add_next(last, repeat)
-    data = tcn.graph.nodes[repeat]
-    data.pop("open", None)
-    data.pop("begun", None)
+    tcn.drop_node_data(repeat, "open", "begun")
 
 
 def context(loops: dict[str, int], items: dict[str, list[str]]) -> Iterator[Fact]:

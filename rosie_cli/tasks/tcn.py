@@ -28,6 +28,7 @@ import networkx as nx
 from rosie_cli.memory.facts import Fact, parse_fact
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.tasks import loops
+from rosie_cli.tasks.tcn_writes import share, writes
 
 #: The quantified term of an AVOID goal ("no objects are on the table": ``on(?any, $1)``
 #: and ``object(?any)``): any entity. A variable to the matcher, and one that no variablizer
@@ -88,6 +89,9 @@ class Slot:
 
 
 class TaskConceptNetwork:
+    """One task's network: its graph is read freely, changed only by methods marked
+    :func:`writes` (copy on write: a checkpoint shares it, frozen, until it changes)."""
+
     def __init__(self, handle: str, word: str, innate: bool = False,
                  graph: nx.DiGraph | None = None) -> None:
         self.handle = handle
@@ -104,6 +108,7 @@ class TaskConceptNetwork:
         return bool(self.graph.nodes[TASK].get("innate", False))
 
     # ---- slots --------------------------------------------------------------------------
+    @writes
     def add_slot(self, slot_type: SlotType, role: str | None,
                  default: tuple[str, ...] = ()) -> Slot:
         number = 1 + sum(1 for _ in self.slots())
@@ -165,6 +170,7 @@ class TaskConceptNetwork:
         return out
 
     # ---- goal graph ---------------------------------------------------------------------
+    @writes
     def add_goal(self, after: str, predicates: tuple[Fact, ...] = (),
                  steps: tuple[str, ...] = (), condition: Any = None,
                  mode: GoalMode = GoalMode.ACHIEVE, composite: bool = False) -> str:
@@ -183,6 +189,7 @@ class TaskConceptNetwork:
         self.add_next(after, node, condition)
         return node
 
+    @writes
     def insert_before(self, goal: str, steps: tuple[str, ...]) -> tuple[str, list[str]]:
         """A procedural goal doing ``steps`` just before ``goal`` (ch. 8.4.2): every way into
         ``goal`` leads to it now, and it leads to ``goal``. Returns it and the nodes whose way
@@ -198,6 +205,7 @@ class TaskConceptNetwork:
         self.graph.add_edge(node, goal, kind="next", condition=None)
         return node, [source for source, _ in before]
 
+    @writes
     def insert_after(self, node: str, new: str) -> list[str]:
         """Put goal ``new`` (already reached by a ``next`` edge from ``node``) between
         ``node`` and what followed it (ch. 9.4.5): the edges that left ``node`` leave ``new``
@@ -211,7 +219,7 @@ class TaskConceptNetwork:
         branch = self.conditioned(node, new)
         if branch and any(d.get("condition") for _, d in after):
             join = self.add_goal(node)
-            self.graph.nodes[join][JOIN_OF] = node
+            self.set_join(join, node)
             self.add_next(new, join)
             branch, new = False, join  # what followed follows the join now
         for target, data in after:
@@ -226,6 +234,7 @@ class TaskConceptNetwork:
         been removed, so not their count)."""
         return 1 + max((_node_key(n)[2] for n in self.nodes_of(kind)), default=0)
 
+    @writes
     def remove_goal(self, goal: str) -> None:
         """Take a goal node out of the graph (a correction, "Do not close the fridge."): what
         led to it leads to what followed it, with the same conditions; its subtasks that no
@@ -245,6 +254,7 @@ class TaskConceptNetwork:
                        self.graph.in_edges(node, data=True)):
                 self.graph.remove_node(node)
 
+    @writes
     def set_predicates(self, goal: str, predicates: tuple[Fact, ...],
                        mode: GoalMode = GoalMode.ACHIEVE) -> None:
         """What a goal node asks, replaced (a correction of the goal)."""
@@ -261,6 +271,7 @@ class TaskConceptNetwork:
         """A to-do list ("Complete the following tasks."): its steps in any order."""
         return bool(self.graph.nodes[goal].get("composite", False))
 
+    @writes
     def add_next(self, after: str, node: str, condition: Any = None) -> None:
         if node == TERMINAL and TERMINAL not in self.graph:
             self.graph.add_node(TERMINAL, kind=NodeKind.TERMINAL.value)
@@ -268,9 +279,37 @@ class TaskConceptNetwork:
             condition = loops.body_condition(self, after, node)  # way into its body
         self.graph.add_edge(after, node, kind="next", condition=condition)
 
+    @writes
     def add_steps(self, goal: str, steps: tuple[str, ...]) -> None:
         data = self.graph.nodes[goal]
         data["steps"] = [*data.get("steps", []), *steps]
+
+    @writes
+    def set_steps(self, goal: str, steps: tuple[str, ...]) -> None:
+        self.graph.nodes[goal]["steps"] = list(steps)
+
+    @writes
+    def set_where(self, goal: str, where: tuple[str, ...]) -> None:
+        self.graph.nodes[goal]["where"] = list(where)
+
+    @writes
+    def set_join(self, node: str, decision: str) -> None:
+        self.graph.nodes[node][JOIN_OF] = decision
+
+    @writes
+    def set_node(self, node: str, **values: Any) -> None:
+        """Attributes set (a value stored is replaced, never changed in place: a checkpoint's
+        graph may share it)."""
+        self.graph.nodes[node].update(values)
+
+    @writes
+    def drop_node_data(self, node: str, *names: str) -> None:
+        for name in names:
+            self.graph.nodes[node].pop(name, None)
+
+    @writes
+    def remove_next(self, source: str, target: str) -> None:
+        self.graph.remove_edge(source, target)
 
     def predicates(self, goal: str) -> tuple[Fact, ...]:
         data = self.graph.nodes[goal]
@@ -309,6 +348,7 @@ class TaskConceptNetwork:
         return f"{self.handle}{node}"
 
     # ---- subtasks -----------------------------------------------------------------------
+    @writes
     def add_subtask(self, owner: str, template: Op, condition: tuple[Fact, ...] = ()) -> str:
         """A subtask description under ``owner`` (``task`` or a goal); args use slot ids.
         ``condition``: when to do it ("If the answer is yes, then ..."), over slot ids; a fact
@@ -341,6 +381,11 @@ class TaskConceptNetwork:
     # ---- whole-graph views --------------------------------------------------------------
     def copy(self) -> TaskConceptNetwork:
         return TaskConceptNetwork(self.handle, self.word, graph=self.graph.copy())
+
+    def shared(self) -> TaskConceptNetwork:
+        """This network as it is now, for a checkpoint, in O(1): the same graph, frozen (once),
+        so that the first write to it through either network copies it first."""
+        return TaskConceptNetwork(self.handle, self.word, graph=share(self.graph))
 
     def to_data(self) -> dict[str, Any]:
         data: dict[str, Any] = nx.node_link_data(self.graph, edges="edges")

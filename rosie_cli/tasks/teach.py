@@ -97,7 +97,7 @@ def learn_procedural_goal(tcn: TaskConceptNetwork, after: str, op: Op, sub: Op,
     mapper = SlotMapper(tcn, op, words)
     node = tcn.add_goal(after, condition=_edge_condition(mapper, condition))
     if where:
-        tcn.graph.nodes[node]["where"] = [str(mapper.fact(f, relation=False)) for f in where]
+        tcn.set_where(node, tuple(str(mapper.fact(f, relation=False)) for f in where))
     subtask = tcn.add_subtask(node, mapper.op(sub))
     tcn.add_steps(node, (subtask,))
     return node, subtask
