@@ -19,8 +19,6 @@ Edges: ``arg`` (task -> slot), ``next`` (goal -> goal, optional ``condition``), 
 from __future__ import annotations
 
 from collections.abc import Iterator
-from dataclasses import dataclass
-from enum import StrEnum
 from typing import Any
 
 import networkx as nx
@@ -28,65 +26,23 @@ import networkx as nx
 from rosie_cli.memory.facts import Fact, parse_fact
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.tasks import loops
+from rosie_cli.tasks.tcn_kinds import (
+    ANY,
+    JOIN_OF,
+    NEGATED,
+    START,
+    TASK,
+    TERMINAL,
+    GoalMode,
+    NodeKind,
+    Slot,
+    SlotType,
+    is_slot,
+)
 from rosie_cli.tasks.tcn_writes import share, writes
 
-#: The quantified term of an AVOID goal ("no objects are on the table": ``on(?any, $1)``
-#: and ``object(?any)``): any entity. A variable to the matcher, and one that no variablizer
-#: ever names, so a learned rule that tests the goal keeps it apart from the things it binds.
-#: node attribute of a join node: the decision point whose branches merge there (9.4.3)
-JOIN_OF = "join_of"
-ANY = "?any"
-
-#: A subtask condition fact named ``not <name>`` must not hold ("if there is a preferred drink":
-#: one that is more than a description, ``not imagined``).
-NEGATED = "not "
-
-
-class NodeKind(StrEnum):
-    TASK = "task"
-    SLOT = "slot"
-    START = "start"
-    GOAL = "goal"
-    TERMINAL = "terminal"
-    SUBTASK = "subtask"
-
-
-class GoalMode(StrEnum):
-    """How a goal node's predicates are to hold (ch. 8.1). Stored on the node as ``mode``
-    unless it is the default, ACHIEVE."""
-
-    #: satisfied when every predicate holds; then the next goal
-    ACHIEVE = "achieve"
-    #: "always" (8.1.2): kept; while it holds the agent waits, and acts when it stops
-    #: holding; the task ends on "You are done.", an until clause or a duration
-    MAINTAIN = "maintain"
-    #: "no objects are on the table" (8.1.3): satisfied when none of its predicates hold
-    AVOID = "avoid"
-
-
-class SlotType(StrEnum):
-    OBJECT = "object"
-    RELATION = "relation"
-
-
-START, TERMINAL, TASK = "start", "terminal", "task"
-
-
-def is_slot(term: str) -> bool:
-    return term.startswith("$")
-
-
-@dataclass(frozen=True)
-class Slot:
-    id: str
-    slot_type: SlotType
-    role: str | None
-    default: tuple[str, ...] = ()
-
-    @property
-    def implicit(self) -> bool:
-        return self.role is None
-
+__all__ = ["ANY", "JOIN_OF", "NEGATED", "START", "TASK", "TERMINAL", "GoalMode", "NodeKind",
+           "Slot", "SlotType", "TaskConceptNetwork", "is_slot"]
 
 class TaskConceptNetwork:
     """One task's network: its graph is read freely, changed only by methods marked
