@@ -108,6 +108,37 @@ def test_the_relaxed_look_ahead_counts_the_steps_a_plan_needs_at_least() -> None
     assert relaxed_within(space, start, holds, 3, lambda t: 0)  # every task in every round
 
 
+def test_a_step_that_only_adds_what_it_needs_changes_nothing() -> None:
+    """Recalling what is preferred, proposed only where it is known already, adds it again
+    (and that something was recalled, which nothing tests): in no shortest plan. Forgetting
+    it, which needs it as well, takes it away: relevant."""
+    p = "?p"
+    rules = RuleStore()
+    for rule in (
+        _rule(RuleKind.SUBTASK_PROPOSAL, "p-recall", Op("recall1", (Arg("arg1", p),)),
+              Condition((fact("preferred", p),))),
+        _rule(RuleKind.ACTION_MODEL, "m-recall", Op("recall1", (Arg("arg1", p),)), Condition(),
+              Effect(add=(fact("preferred", p), fact("recalled", p)))),
+        _rule(RuleKind.SUBTASK_PROPOSAL, "p-forget", Op("forget1", (Arg("arg1", p),)),
+              Condition((fact("preferred", p),))),
+        _rule(RuleKind.ACTION_MODEL, "m-forget", Op("forget1", (Arg("arg1", p),)), Condition(),
+              Effect(delete=(fact("preferred", p),))),
+        _rule(RuleKind.SUBTASK_PROPOSAL, "p-serve", Op("serve1", (Arg("arg1", p),)),
+              Condition((fact("drink", p),), ((fact("preferred", p),),))),
+        _rule(RuleKind.ACTION_MODEL, "m-serve", Op("serve1", (Arg("arg1", p),)), Condition(),
+              Effect(add=(fact("served", p),))),
+    ):
+        rules.add(rule)
+    space = OperatorSpace(rules, "t1", None)
+    start = State([fact("drink", "tea"), fact("preferred", "tea")])
+    reached = relaxed_look_ahead(space, start, lambda s: False, 10)
+    relevant = ground_relevance(space, (fact("served", "tea"),),
+                                ground_proposals(space, start, reached))
+    assert relevant.after(op("serve1", "tea")) == 0
+    assert relevant.after(op("forget1", "tea")) == 1
+    assert relevant.after(op("recall1", "tea")) is None
+
+
 @pytest.mark.parametrize("script", ["move.script", "store.script", "office/deliver.script",
                                     "modifiers-kitchen/move-variations.script"])
 def test_every_step_of_a_plan_found_is_as_relevant_as_its_place_says(script: str) -> None:

@@ -7,7 +7,8 @@ such a plan makes true is in it), with every match of its proposals (``ground_pr
 and models there. Each
 op *tests* the facts its proposal, models and conditional effects match (patterns, where a
 negated or conditional test has variables of its own) and *changes* what its models add and
-delete, and that it was done (``^executed``). The goal's patterns matter; an op that changes
+delete (but what it adds that every proposal of it needs: that holds already wherever it is
+proposed), and that it was done (``^executed``). The goal's patterns matter; an op that changes
 what matters is relevant, and what it tests matters too, layer by layer
 (``Relevance.after``). A step of any other op changes nothing that matters, so it is in no
 shortest plan, and two states alike in what matters have the same shortest plans.
@@ -39,6 +40,8 @@ class GroundOp:
     op: Op
     tests: set[Fact] = field(default_factory=set)
     changes: set[Fact] = field(default_factory=set)
+    #: the facts every proposal of it needs
+    needs: frozenset[Fact] = frozenset()
 
 
 class Patterns:
@@ -106,8 +109,9 @@ def _ground_ops(space: OperatorSpace, proposals: GroundProposals) -> dict[Op, Gr
     """Every op proposed in the look-ahead's state that some model of it applies to there."""
     ops: dict[Op, GroundOp] = {}
     for instance in proposals.instances:
-        ops.setdefault(instance.op, GroundOp(instance.op)).tests.update(
-            _tested(instance.rule.condition, dict(instance.bindings)))
+        g = ops.setdefault(instance.op, GroundOp(instance.op, needs=instance.condition.needs))
+        g.tests.update(_tested(instance.rule.condition, dict(instance.bindings)))
+        g.needs = g.needs & instance.condition.needs
     for g in list(ops.values()):
         if not _modelled(space, g, proposals.reached):
             del ops[g.op]
@@ -117,6 +121,8 @@ def _ground_ops(space: OperatorSpace, proposals: GroundProposals) -> dict[Op, Gr
 def _modelled(space: OperatorSpace, g: GroundOp, final: State) -> bool:
     """Adds what ``g``'s models test and change in ``final``; whether any applies."""
     applies = False
+    adds: set[Fact] = set()
+    deletes: set[Fact] = set()
     for model in space.models(g.op.task):
         assert model.op is not None
         first = unify_op(model.op, plain(g.op))
@@ -128,13 +134,17 @@ def _modelled(space: OperatorSpace, g: GroundOp, final: State) -> bool:
             for effect in model.effects:
                 if effect.when is not None:
                     g.tests.update(_tested(effect.when, bindings))
-                g.changes.update(f.substitute(bindings) for f in (*effect.add, *effect.delete))
+                adds.update(f.substitute(bindings) for f in effect.add)
+                deletes.update(f.substitute(bindings) for f in effect.delete)
     clause = clause_model(g.op)  # an until predicate is a model of its subtask too
     if clause is not None:
         applies = True
         rule, bindings = clause
-        g.changes.update(f.substitute(bindings) for e in rule.effects
-                         for f in (*e.add, *e.delete))
+        adds.update(f.substitute(bindings) for e in rule.effects for f in e.add)
+        deletes.update(f.substitute(bindings) for e in rule.effects for f in e.delete)
+    # what it adds that every proposal of it needs holds already wherever it is proposed:
+    # no change (recalling what is preferred, where it is known already)
+    g.changes.update(deletes, (f for f in adds if f not in g.needs or f in deletes))
     if applies:
         g.changes.add(executed_fact(g.op))
     return applies
