@@ -296,11 +296,43 @@ def history_tested(rules: Iterable[Rule], goal: Iterable[Fact]) -> tuple[Fact, .
     """The history patterns some rule or goal fact tests, each once, in order (None: one tests
     the history of any task, or a fact of any name)."""
     out: dict[Fact, None] = {}
-    for p in (*goal, *(p for r in rules for p in _patterns(r))):
+    own = _history_in(goal)
+    if own is None:
+        return None
+    out.update(dict.fromkeys(own))
+    for rule in rules:
+        tested = _history_of(rule)
+        if tested is None:
+            return None
+        out.update(dict.fromkeys(tested))
+    return tuple(out)
+
+
+#: each rule's history patterns, by identity (the entry keeps the rule, so its identity is not
+#: reused while it is here), across searches
+_HISTORY: dict[int, tuple[Rule, tuple[Fact, ...] | None]] = {}
+_MOST_RULES = 20_000
+
+
+def _history_of(rule: Rule) -> tuple[Fact, ...] | None:
+    """``_history_in`` of the rule's patterns, found once per rule."""
+    found = _HISTORY.get(id(rule))
+    if found is None or found[0] is not rule:
+        if len(_HISTORY) > _MOST_RULES:
+            _HISTORY.clear()
+        found = _HISTORY[id(rule)] = (rule, _history_in(_patterns(rule)))
+    return found[1]
+
+
+def _history_in(patterns: Iterable[Fact]) -> tuple[Fact, ...] | None:
+    """The history patterns among ``patterns``, in order (None: one of any task's history,
+    or a pattern of any name)."""
+    out: list[Fact] = []
+    for p in patterns:
         if is_var(p.name) or (p.name == EXECUTED and (not p.args or is_var(p.args[0]))):
             return None
         if p.name == EXECUTED:
-            out[p] = None
+            out.append(p)
     return tuple(out)
 
 

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 from rosie_cli.memory.facts import Fact, is_var
 from rosie_cli.memory.matcher import Condition
-from rosie_cli.memory.procedural import Rule
+from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Op
 from rosie_cli.tasks.ends import UNTIL
 from rosie_cli.tasks.innate.base import EXECUTED
@@ -46,24 +46,47 @@ def relevance(space: OperatorSpace, goal: Iterable[Fact],
               history: frozenset[str] | None = None) -> Relevance | None:
     """By predicate name, over the action models as written (None: anything may matter);
     ``history``: the tasks whose history facts are tested (None: every task's)."""
-    found = _analysis(space, goal, history)
+    found = _remembered(space, frozenset(f.name for f in goal), history)
     if found is None:
         return None
     layers, names = found
     return Relevance(lambda f: f.name in names, lambda op: layers.get(op.task), layers.get)
 
 
-def _analysis(space: OperatorSpace, goal: Iterable[Fact], history: frozenset[str] | None
-              ) -> tuple[dict[str, int], frozenset[str]] | None:
-    """The relevant tasks by layer (steps after), and the relevant predicates; layer by
-    layer: a layer's tasks change what the goal or an earlier layer tests."""
+_Analysis = tuple[dict[str, int], frozenset[str]] | None
+#: analyses by the rules they were made of (their identities: the entry keeps the rules, so
+#: an identity is not reused while it is here), the goal's names and the tested history
+_CACHE: dict[tuple[tuple[int, ...], frozenset[str], frozenset[str] | None],
+             tuple[list[Rule], _Analysis]] = {}
+_MOST = 2_000
+
+
+def _remembered(space: OperatorSpace, names: frozenset[str],
+                history: frozenset[str] | None) -> _Analysis:
+    """``_analysis``, remembered while the space's proposal rules and models are the same
+    (a context's searches ask it again and again, with rules unchanged)."""
+    rules = [*space.proposal_rules(), *space.rules.of_kind(RuleKind.ACTION_MODEL)]
+    key = (tuple(map(id, rules)), names, history)
+    found = _CACHE.get(key)
+    if found is None:
+        if len(_CACHE) > _MOST:
+            _CACHE.clear()
+        found = _CACHE[key] = (rules, _analysis(space, names, history))
+    return found[1]
+
+
+def _analysis(space: OperatorSpace, goal: frozenset[str], history: frozenset[str] | None
+              ) -> _Analysis:
+    """The relevant tasks by layer (steps after), and the relevant predicates (from the
+    goal's names); layer by layer: a layer's tasks change what the goal or an earlier layer
+    tests."""
     proposing: dict[str, list[Rule]] = {}
     for rule in space.proposal_rules():
         assert rule.op is not None
         if any(a.role == UNTIL for a in rule.op.args):
             return None
         proposing.setdefault(rule.op.task, []).append(rule)
-    names = {f.name for f in goal}
+    names = set(goal)
     layers: dict[str, int] = {}
     while True:
         added: dict[str, set[str]] = {}

@@ -42,8 +42,7 @@ class Rounds:
 
     def __init__(self, space: OperatorSpace, start: State) -> None:
         self.space, self.start, self.changed = space, start, space.changes
-        self.rules = [(r, relaxed(r.condition, self.changed), names_of(r.condition))
-                      for r in space.proposal_rules()]
+        self.rules = [(r, *_prepared(r, self.changed)[:2]) for r in space.proposal_rules()]
         #: every match so far of each proposal rule (as relaxed), each once, in order
         self.matches: list[Matches] = [{} for _ in self.rules]
         self.ops: dict[Op, _OpEffects] = {}
@@ -112,18 +111,14 @@ class _OpEffects:
         #: its effects without a condition, and those with one (relaxed)
         self.models: list[_Model] = []
         names: set[str] | None = set()
+        target = plain(op)
         for model in space.models(op.task):
             assert model.op is not None
-            start = unify_op(model.op, plain(op))
-            if start is None:
-                continue
-            self.models.append((
-                relaxed(model.condition, changed), start,
-                [e for e in model.effects if e.when is None],
-                [(e, relaxed(e.when, changed)) for e in model.effects if e.when is not None]))
-            for c in (model.condition, *(e.when for e in model.effects if e.when)):
-                more = names_of(c)
-                names = None if names is None or more is None else names | more
+            condition, tested, plain_effects, whens = _prepared(model, changed)
+            names = None if names is None or tested is None else names | tested
+            start = unify_op(model.op, target)
+            if start is not None:
+                self.models.append((condition, start, plain_effects, whens))
         self.names = names
         self.matched: list[tuple[int, dict[str, str]]] = []
         self._seen: set[tuple[int, frozenset[tuple[str, str]]]] = set()
@@ -174,6 +169,33 @@ class _OpEffects:
         self.adds.update(g for g in (f.substitute(bindings) for f in effect.add) if g.is_ground())
         self.deletes.update(g for g in (f.substitute(bindings) for f in effect.delete)
                             if g.is_ground())
+
+
+#: What the look-ahead makes of a rule: its condition relaxed, the names its conditions
+#: test (None: one by a variable), its effects without a condition and those with one
+#: (relaxed)
+_Prepared = tuple[Condition, set[str] | None, list[Effect], list[tuple[Effect, Condition]]]
+#: by the identities of the rule and the changes (the entry keeps both, so an identity is not
+#: reused while it is here), across look-aheads
+_PREPARED: dict[tuple[int, int], tuple[Rule, Changes | None, _Prepared]] = {}
+_MOST = 20_000
+
+
+def _prepared(rule: Rule, changed: Changes | None) -> _Prepared:
+    key = (id(rule), id(changed))
+    found = _PREPARED.get(key)
+    if found is None or found[0] is not rule or found[1] is not changed:
+        if len(_PREPARED) > _MOST:
+            _PREPARED.clear()
+        names: set[str] | None = set()
+        for c in (rule.condition, *(e.when for e in rule.effects if e.when)):
+            more = names_of(c)
+            names = None if names is None or more is None else names | more
+        found = _PREPARED[key] = (rule, changed, (
+            relaxed(rule.condition, changed), names,
+            [e for e in rule.effects if e.when is None],
+            [(e, relaxed(e.when, changed)) for e in rule.effects if e.when is not None]))
+    return found[2]
 
 
 @lru_cache(maxsize=8192)
