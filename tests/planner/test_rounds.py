@@ -1,10 +1,11 @@
 """The relaxed look-ahead's semi-naive rounds (``tasks/planner/rounds.py``) are the naive
 ones: from the start of every search the agent makes in golden transcripts, each round has
 the same facts (and, when a goal is reached by deleting, the same facts deleted) as when
-every op's proposals and models are matched again in every round; and what the look-ahead
-keeps of the proposals' matches is every match in its last state, so the ground proposals
-made of them are those matched afresh; and the look-ahead from a search's state over what was
-ground for the search (``ground_within.py``) decides as the matched one does."""
+every op's proposals and models are matched again in every round; what the look-ahead keeps
+of the proposals' and the models' matches is every match in its last state, so the ground
+proposals and the relevance analysis made of them are those of matching afresh; and the
+look-ahead from a search's state over what was ground for the search (``ground_within.py``)
+decides as the matched one does."""
 
 from __future__ import annotations
 
@@ -20,6 +21,7 @@ from rosie_cli.memory.schema import Arg, Effect, Op
 from rosie_cli.tasks.innate.base import EXECUTED
 from rosie_cli.tasks.planner.expansion import Expansion
 from rosie_cli.tasks.planner.ground_proposals import ground_proposals
+from rosie_cli.tasks.planner.ground_relevance import _model_matches
 from rosie_cli.tasks.planner.ground_within import GroundLookAhead
 from rosie_cli.tasks.planner.operators import OperatorSpace
 from rosie_cli.tasks.planner.reachable import (
@@ -85,6 +87,11 @@ def test_the_look_ahead_keeps_every_match_of_the_proposals(script: str) -> None:
             matched = ground_proposals(space, start, ahead.state).instances
             assert {(i.op, i.rule.name, frozenset(i.bindings.items())) for i in made} == \
                 {(i.op, i.rule.name, frozenset(i.bindings.items())) for i in matched}
+            assert ahead.models.keys() == {i.op for i in made}
+            for op, kept_models in ahead.models.items():
+                afresh_models = _model_matches(space, op, ahead.state)
+                assert {(m.name, frozenset(b.items())) for m, b in kept_models} == \
+                    {(m.name, frozenset(b.items())) for m, b in afresh_models}
     assert checked > 20
 
 

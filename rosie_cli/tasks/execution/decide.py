@@ -239,7 +239,7 @@ def _problem(segment: TaskSegment, space: OperatorSpace, states: tuple[State, Lo
     history = history_tested(context_rules(space), goal)
     by_name = relevance(space, goal, tasks_of(history))
     ground = ground_proposals(space, start, reached)
-    relevant = ground_relevance(space, _goal_patterns(goal, test), ground)
+    relevant = ground_relevance(space, _goal_patterns(goal, test), ground, reached.models)
     expansion = Expansion(space, start, failed, circle, history, relevant.matters, ground,
                           None if circle else (lambda op: relevant.after(op) is None))
     return Problem(

@@ -19,11 +19,12 @@ variable on either side): more matters than an exact unification would say, neve
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
 
 from rosie_cli.memory.facts import Fact, State, is_var
 from rosie_cli.memory.matcher import Condition, match
+from rosie_cli.memory.procedural import Rule
 from rosie_cli.memory.schema import Op, unify_op
 from rosie_cli.tasks.ends import clause_model, plain
 from rosie_cli.tasks.innate.base import executed_fact
@@ -55,8 +56,9 @@ class Patterns:
     def add(self, pattern: Fact) -> None:
         where = self._any.setdefault(len(pattern.args), set()) if is_var(pattern.name) \
             else self._named.setdefault(pattern.name, set())
-        where.add(pattern)
-        self._memo.clear()
+        if pattern not in where:
+            where.add(pattern)
+            self._memo.clear()
 
     def overlaps(self, fact: Fact) -> bool:
         """Whether some pattern could be the same fact as ``fact`` (itself a pattern)."""
@@ -81,11 +83,13 @@ def _overlap(a: Fact, b: Fact) -> bool:
     return all(x == y or is_var(x) or is_var(y) for x, y in zip(a.args, b.args, strict=True))
 
 
-def ground_relevance(space: OperatorSpace, goal: Iterable[Fact],
-                     proposals: GroundProposals) -> Relevance:
+def ground_relevance(space: OperatorSpace, goal: Iterable[Fact], proposals: GroundProposals,
+                     models: Mapping[Op, list[tuple[Rule, dict[str, str]]]] | None = None
+                     ) -> Relevance:
     """What can matter to reaching ``goal`` (patterns) in at most as many steps as the
-    relaxed look-ahead took to the state ``proposals`` are ground in."""
-    ops = _ground_ops(space, proposals)
+    relaxed look-ahead took to the state ``proposals`` are ground in (``models``: every
+    match there of each op's models, as the look-ahead found them; None: matched here)."""
+    ops = _ground_ops(space, proposals, models)
     patterns = Patterns()
     for pattern in goal:
         patterns.add(pattern)
@@ -105,37 +109,49 @@ def ground_relevance(space: OperatorSpace, goal: Iterable[Fact],
     return Relevance(patterns.overlaps, lambda op: layers.get(op, 0 if op not in ops else None))
 
 
-def _ground_ops(space: OperatorSpace, proposals: GroundProposals) -> dict[Op, GroundOp]:
+def _ground_ops(space: OperatorSpace, proposals: GroundProposals,
+               models: Mapping[Op, list[tuple[Rule, dict[str, str]]]] | None
+               ) -> dict[Op, GroundOp]:
     """Every op proposed in the look-ahead's state that some model of it applies to there."""
     ops: dict[Op, GroundOp] = {}
     for instance in proposals.instances:
         g = ops.setdefault(instance.op, GroundOp(instance.op, needs=instance.condition.needs))
         g.tests.update(_tested(instance.rule.condition, dict(instance.bindings)))
         g.needs = g.needs & instance.condition.needs
+    reached = proposals.reached
     for g in list(ops.values()):
-        if not _modelled(space, g, proposals.reached):
+        matched = _model_matches(space, g.op, reached) if models is None else models[g.op]
+        if not _modelled(g, matched):
             del ops[g.op]
     return ops
 
 
-def _modelled(space: OperatorSpace, g: GroundOp, final: State) -> bool:
-    """Adds what ``g``'s models test and change in ``final``; whether any applies."""
-    applies = False
+def _model_matches(space: OperatorSpace, op: Op, final: State
+                   ) -> list[tuple[Rule, dict[str, str]]]:
+    """Every match of ``op``'s models in ``final`` (as relaxed)."""
+    out = []
+    for model in space.models(op.task):
+        assert model.op is not None
+        first = unify_op(model.op, plain(op))
+        if first is not None:
+            out += [(model, b) for b in match(relaxed_condition(space, model.condition), final,
+                                              first)]
+    return out
+
+
+def _modelled(g: GroundOp, matched: list[tuple[Rule, dict[str, str]]]) -> bool:
+    """Adds what ``g``'s models test and change by their matches ``matched``; whether any
+    applies."""
+    applies = bool(matched)
     adds: set[Fact] = set()
     deletes: set[Fact] = set()
-    for model in space.models(g.op.task):
-        assert model.op is not None
-        first = unify_op(model.op, plain(g.op))
-        if first is None:
-            continue
-        for bindings in match(relaxed_condition(space, model.condition), final, first):
-            applies = True
-            g.tests.update(_tested(model.condition, bindings))
-            for effect in model.effects:
-                if effect.when is not None:
-                    g.tests.update(_tested(effect.when, bindings))
-                adds.update(f.substitute(bindings) for f in effect.add)
-                deletes.update(f.substitute(bindings) for f in effect.delete)
+    for model, bindings in matched:
+        g.tests.update(_tested(model.condition, bindings))
+        for effect in model.effects:
+            if effect.when is not None:
+                g.tests.update(_tested(effect.when, bindings))
+            adds.update(f.substitute(bindings) for f in effect.add)
+            deletes.update(f.substitute(bindings) for f in effect.delete)
     clause = clause_model(g.op)  # an until predicate is a model of its subtask too
     if clause is not None:
         applies = True

@@ -107,11 +107,13 @@ def _layers(space: OperatorSpace, start: State, deleting: bool,
 @dataclass(frozen=True)
 class LookAhead:
     """What the relaxed look-ahead found: the rounds before the goal could hold (None: it
-    cannot), its last state, and every match of each proposal rule there (relaxed)."""
+    cannot), its last state, every match of each proposal rule there, and of the models of
+    each op they propose (as relaxed)."""
 
     steps: int | None
     state: State
     proposals: list[tuple[Rule, list[dict[str, str]]]]
+    models: dict[Op, list[tuple[Rule, dict[str, str]]]]
 
 
 def relaxed_look_ahead(space: OperatorSpace, start: State, holds: Callable[[State], bool],
@@ -128,10 +130,10 @@ def relaxed_look_ahead(space: OperatorSpace, start: State, holds: Callable[[Stat
                 holds(state) or (deleting and holds(State(state.facts - deleted)))):
             steps = done
         if done == rounds:
-            semi_naive.match(state, new)  # what the last round's facts make match
+            semi_naive.next(state, new)  # what the last round's facts make match
             return LookAhead(rounds if steps is None else steps, state,
-                             semi_naive.proposal_matches())
-    return LookAhead(steps, state, semi_naive.proposal_matches())
+                             semi_naive.proposal_matches(), semi_naive.model_matches())
+    return LookAhead(steps, state, semi_naive.proposal_matches(), semi_naive.model_matches())
 
 
 def relaxed_condition(space: OperatorSpace, condition: Condition) -> Condition:

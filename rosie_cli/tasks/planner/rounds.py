@@ -86,6 +86,11 @@ class Rounds:
                     matches[key] = bindings
                     self._propose(rule, bindings)
 
+    def model_matches(self) -> dict[Op, list[tuple[Rule, dict[str, str]]]]:
+        """Each op proposed so far with the matches of its models so far (as relaxed)."""
+        return {op: [(effects.rules[i], bindings) for i, bindings in effects.matched]
+                for op, effects in self.ops.items()}
+
     def proposal_matches(self) -> list[tuple[Rule, list[dict[str, str]]]]:
         """Each proposal rule with its matches so far."""
         return [(rule, list(matches.values()))
@@ -110,6 +115,8 @@ class _OpEffects:
         #: each model that can apply to it: its condition (relaxed), its bindings by the op,
         #: its effects without a condition, and those with one (relaxed)
         self.models: list[_Model] = []
+        #: the model rule of each
+        self.rules: list[Rule] = []
         names: set[str] | None = set()
         target = plain(op)
         for model in space.models(op.task):
@@ -119,6 +126,7 @@ class _OpEffects:
             start = unify_op(model.op, target)
             if start is not None:
                 self.models.append((condition, start, plain_effects, whens))
+                self.rules.append(model)
         self.names = names
         self.matched: list[tuple[int, dict[str, str]]] = []
         self._seen: set[tuple[int, frozenset[tuple[str, str]]]] = set()
