@@ -11,7 +11,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from rosie_cli.faces.scale_planner import ROOT, Searched, searched_in
-from rosie_cli.memory.facts import State
+from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.procedural import RuleKind
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.tasks.ends import clause_model
@@ -137,7 +137,6 @@ def test_conditional_effects_of_each_kind_change_states_as_the_matcher_does() ->
     nothing else is (one pattern), and it is beside whatever it is on, where that is a
     table (the matcher): in states with the thing in a closed box, an open one, or on a
     table, the ground model changes what the operator space's model does."""
-    from rosie_cli.memory.facts import Fact
     from rosie_cli.memory.matcher import Condition
     from rosie_cli.memory.procedural import Rule, RuleStore
     from rosie_cli.memory.schema import Effect
@@ -172,3 +171,21 @@ def test_conditional_effects_of_each_kind_change_states_as_the_matcher_does() ->
     assert Fact("reachable", ("mug",)) not in changes[0][0]  # type: ignore[index]
     assert Fact("reachable", ("mug",)) in changes[1][0]  # type: ignore[index]
     assert Fact("beside", ("t1",)) in changes[2][0]  # type: ignore[index]
+
+
+_NAMES = st.sampled_from(["blocks", "open", "in"])
+_TERMS = st.sampled_from(["a", "b", "c"])
+_FACTS = st.builds(lambda n, x, y: Fact(n, (x, y) if n != "open" else (x,)), _NAMES, _TERMS,
+                   _TERMS)
+_PATTERNS = st.builds(lambda n, x, y: Fact(n, (x, y) if n != "open" else (x,)), _NAMES,
+                      st.sampled_from(["a", "b", "?x", "?y"]), st.sampled_from(["a", "?x"]))
+
+
+@given(st.lists(_FACTS, max_size=8), st.lists(_PATTERNS, min_size=1, max_size=3))
+def test_an_absence_test_with_variables_of_its_own_holds_as_the_matcher_says(
+        facts: list[Fact], conj: list[Fact]) -> None:
+    from rosie_cli.memory.matcher import Condition, holds
+    from rosie_cli.tasks.planner.grounded import exists
+
+    state = State(facts)
+    assert exists(tuple(conj)).holds(state) == holds(Condition(tuple(conj)), state)

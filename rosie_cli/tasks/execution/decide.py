@@ -242,6 +242,7 @@ def _problem(segment: TaskSegment, space: OperatorSpace, states: tuple[State, Lo
     relevant = ground_relevance(space, _goal_patterns(goal, test), ground, reached.models)
     expansion = Expansion(space, start, failed, circle, history, relevant.matters, ground,
                           None if circle else (lambda op: relevant.after(op) is None))
+    expansion.prepare()
     return Problem(
         start, segment.desired, expansion.successors, expansion.prefer, holds, _think_first,
         interrupted, grounding=Grounding(expansion.steps, test.mode, test.pattern, depth),

@@ -151,6 +151,17 @@ class Expansion:
             self._ground_policies[op] = found
         return found
 
+    def prepare(self) -> None:
+        """Ground, before the search, the models of every op the ground proposals can propose
+        (but useless ones), as a classical planner grounds its operators before it searches:
+        the search then tests and applies them."""
+        if self.ground is None:
+            return
+        useless = self.useless
+        for op in {i.op for i in self.ground.instances}:
+            if (useless is None or not useless(op)) and clause_model(op) is None:
+                self._ground_models(op)
+
     def steps(self, s: State) -> list[Step]:
         """The successors with what each matched, their dependency records (for export)."""
         out = []

@@ -30,13 +30,52 @@ _EMPTY = State()
 
 
 @dataclass(frozen=True)
+class Exists:
+    """A conjunction with variables of its own: whether it matches in a state. With one
+    variable, not in a predicate's place ("something open blocks it": ``blocks(?x, e6)``,
+    ``open(?x)``), by the facts of its first pattern and the others' membership; otherwise
+    by the matcher."""
+
+    positive: tuple[Fact, ...]
+    #: its one variable (None: the matcher matches it)
+    variable: str | None = None
+
+    def holds(self, state: State) -> bool:
+        var = self.variable
+        if var is None:
+            return holds(Condition(self.positive), state)
+        first, rest = self.positive[0], self.positive[1:]
+        facts = state.facts
+        for fact in candidates(first, state):
+            found = unify(first, fact, {})
+            if found is None:
+                continue
+            value = found[var]
+            if all(Fact(p.name, tuple(value if a == var else a for a in p.args)) in facts
+                   for p in rest):
+                return True
+        return False
+
+
+def exists(conj: tuple[Fact, ...]) -> Exists:
+    """``conj`` (with variables of its own) as an :class:`Exists`, its patterns in the order
+    it is tested in: first one with the variable, by its first argument where that is not."""
+    variables = {v for f in conj for v in f.variables()}
+    if len(variables) != 1 or any(is_var(f.name) for f in conj):
+        return Exists(conj)
+    var = next(iter(variables))
+    with_var = sorted((f for f in conj if var in f.args), key=lambda f: f.args[0] == var)
+    return Exists((with_var[0], *(f for f in conj if f is not with_var[0])), var)
+
+
+@dataclass(frozen=True)
 class GroundCondition:
     """A condition ground as far as a match goes: the facts it needs, and its absence tests
     (those of ground facts by membership, those with variables of their own by matching)."""
 
     needs: frozenset[Fact] = frozenset()
     ground_absent: tuple[frozenset[Fact], ...] = ()
-    open_absent: tuple[Condition, ...] = ()
+    open_absent: tuple[Exists, ...] = ()
 
     def applies(self, state: State) -> bool:
         facts = state.facts
@@ -44,7 +83,7 @@ class GroundCondition:
             return False
         if any(conj <= facts for conj in self.ground_absent):
             return False
-        return not any(holds(conj, state) for conj in self.open_absent)
+        return not any(conj.holds(state) for conj in self.open_absent)
 
     def absent_names(self) -> set[str]:
         """The names its absence tests read."""
@@ -61,7 +100,7 @@ def ground_condition(condition: Condition, bindings: Mapping[str, str],
     return GroundCondition(
         frozenset(p.substitute(bindings) for p in condition.positive),
         tuple(frozenset(c) for c in absent if all(f.is_ground() for f in c)),
-        tuple(Condition(c) for c in absent if not all(f.is_ground() for f in c)))
+        tuple(exists(c) for c in absent if not all(f.is_ground() for f in c)))
 
 
 @dataclass(frozen=True)
