@@ -21,8 +21,9 @@ from rosie_cli.session import Session, SessionConfig
 from rosie_cli.tasks.execution.runtime import AgentConfig
 from rosie_cli.tasks.innate.base import EXECUTED
 from rosie_cli.tasks.planner import SEARCHES, Limits, Outcome, Problem
-from rosie_cli.tasks.planner.expansion import Expansion, history_tested
+from rosie_cli.tasks.planner.expansion import Expansion
 from rosie_cli.tasks.planner.ground_proposals import ground_proposals
+from rosie_cli.tasks.planner.history import history_tested
 from rosie_cli.tasks.planner.operators import OperatorSpace
 
 SCRIPTS = ("move.script", "store.script", "office/deliver.script",

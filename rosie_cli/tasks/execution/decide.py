@@ -31,10 +31,11 @@ from rosie_cli.tasks.goaltest import (
 from rosie_cli.tasks.innate import BY_HANDLE
 from rosie_cli.tasks.innate.base import EXECUTED, Family, executed_fact
 from rosie_cli.tasks.planner import Grounding, Outcome, Problem, run_search
-from rosie_cli.tasks.planner.expansion import Expansion, context_rules, history_tested, tasks_of
+from rosie_cli.tasks.planner.expansion import Expansion
 from rosie_cli.tasks.planner.ground_proposals import GroundProposals, ground_proposals
 from rosie_cli.tasks.planner.ground_relevance import ground_relevance
 from rosie_cli.tasks.planner.ground_within import GroundLookAhead
+from rosie_cli.tasks.planner.history import context_rules, history_tested, tasks_of
 from rosie_cli.tasks.planner.operators import OperatorSpace, Proposed, project, relevant_entities
 from rosie_cli.tasks.planner.reachable import (
     LookAhead,
