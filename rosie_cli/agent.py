@@ -67,14 +67,7 @@ class Agent:
         #: the instruction each learned rule was learned in (this session's rules)
         self.learned_in: dict[str, str] = {}
         self.undid = False
-        self.memory = WorkingMemory(ontology)
-        self.episodic = EpisodicMemory()
-        self.building = Building(known_map) if known_map is not None else None
-        self.rooms = RoomContext(self.memory, self.episodic, self.task_entities)
-        constants = NOISY if sensors.noisy else EXACT
-        self.body = Body(robot, sensors, self.memory,
-                         Anchoring(self.memory, ontology, self.rooms, config.anchoring,
-                                   constants, sensors))
+        self._make_memories(robot, sensors, known_map)
         self.rules = RuleStore()
         self.tcns: dict[str, TaskConceptNetwork] = {}
         self._know_innate_tasks()
@@ -83,8 +76,25 @@ class Agent:
         self.words = Words(self.describer, english_verbs(lexicon.classes[WordClass.VERB],
                                                          lexicon.phrasal_verbs), self.tcns,
                            frozenset(lexicon.classes[WordClass.NOUN].values()))
-        runtime = Runtime(self.memory, self.rules, self.tcns, self.body, events,
-                          self.describer.op, config, rng, self.building, voice=self.words,
+        self._make_runtime(rng, interrupted)
+        self._wire_body()
+
+    def _make_memories(self, robot: Robot, sensors: Sensors, known_map: KnownMap | None
+                       ) -> None:
+        """Working and episodic memory, the building known, the rooms, and the body."""
+        self.memory = WorkingMemory(self.ontology)
+        self.episodic = EpisodicMemory()
+        self.building = Building(known_map) if known_map is not None else None
+        self.rooms = RoomContext(self.memory, self.episodic, self.task_entities)
+        constants = NOISY if sensors.noisy else EXACT
+        self.body = Body(robot, sensors, self.memory,
+                         Anchoring(self.memory, self.ontology, self.rooms, self.config.anchoring,
+                                   constants, sensors))
+
+    def _make_runtime(self, rng: random.Random, interrupted: Callable[[], bool]) -> None:
+        """The runtime and executor, the dialogue's stores and interpretation, and the mind."""
+        runtime = Runtime(self.memory, self.rules, self.tcns, self.body, self.events,
+                          self.describer.op, self.config, rng, self.building, voice=self.words,
                           interrupted=interrupted)
         self.runtime = runtime
         self.executor = Executor(runtime, interrupted)
@@ -94,14 +104,18 @@ class Agent:
                                  self.episodic)
         self.interpreter = Interpreter(self)
         self.edges = SemanticEdges()
-        modifiers = frozenset(lexicon.classes[WordClass.MODIFIER].values())
-        self.mind = Mind(self.memory, ontology, self.edges, self.episodic, self.rooms, modifiers,
-                         self._renamed, self.body.anchoring.recompute_spatial)
+        modifiers = frozenset(self.lexicon.classes[WordClass.MODIFIER].values())
+        self.mind = Mind(self.memory, self.ontology, self.edges, self.episodic, self.rooms,
+                         modifiers, self._renamed, self.body.anchoring.recompute_spatial)
         runtime.mind = self.mind
         runtime.modifiers = modifiers
+
+    def _wire_body(self) -> None:
+        """What the body tells when it perceives, and how it says what it sees."""
         self.body.perceived = self._record_moment
         self.body.describe = self.describer.sentence
         self.body.describe_short = self.describer.entity
+        events = self.events
         self.body.on_repair = lambda r: events.emit(Anchored(r.kind.value, r.text()))
 
     @property

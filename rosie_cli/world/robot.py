@@ -85,22 +85,11 @@ class RobotController:
     def state(self) -> RobotState:
         return robot_state(self._scene)
 
-    def execute(
-        self,
-        command: MotorCommand,
-        target: str | None = None,
-        *,
-        relation: Relation | None = None,
-        destination: str | None = None,
-        degrees: float | None = None,
-        x: float | None = None,
-        y: float | None = None,
-        distance: float | None = None,
-        box: Box | None = None,
-        elsewhere: bool = False,
-        text: str | None = None,
-        seconds: float | None = None,
-    ) -> CommandResult:
+    def execute(self, command: MotorCommand, target: str | None = None, *,
+                relation: Relation | None = None, destination: str | None = None,
+                degrees: float | None = None, x: float | None = None, y: float | None = None,
+                distance: float | None = None, box: Box | None = None, elsewhere: bool = False,
+                text: str | None = None, seconds: float | None = None) -> CommandResult:
         """Run one motor command; the clock advances by its duration.
 
         ``TURN`` needs ``degrees``, ``GO_TO_XY`` needs ``x`` and ``y``, ``DRIVE`` needs

@@ -137,16 +137,7 @@ class Executor(Clauses):
                 self.finish(segment, failed=True)
                 return None
         if self._satisfied(segment):
-            check = unseen_evidence(segment, self.rt.state_with(segment.context()),
-                                    self.decider.space(segment).proposals)
-            if check is None and self.goals.kept(segment):
-                return Pause(PauseKind.KEEPING, segment)
-            if check is None and segment.listing is not None:
-                return Pause(PauseKind.ASK_LIST_ITEM, segment)
-            if check is None:
-                return self._advance(segment)
-            self.perform(segment, Choice(check, How.INNATE))
-            return None
+            return self._goal_holds(segment)
         step = self.procedures.step(segment)
         if step is Step.FINISHED:
             segment.done.add(finished_fact(segment.task))
@@ -165,6 +156,20 @@ class Executor(Clauses):
             self._completed(segment, choice.op)
             return Pause(PauseKind.ASK_FIND_HELP, segment, choice.op.args[0].value)
         return self.perform(segment, choice)
+
+    def _goal_holds(self, segment: TaskSegment) -> Pause | None:
+        """The goal holds as far as is known: look at what it depends on and is not seen
+        yet; else keep it (a goal kept), ask for the next item of a list, or go on."""
+        check = unseen_evidence(segment, self.rt.state_with(segment.context()),
+                                self.decider.space(segment).proposals)
+        if check is not None:
+            self.perform(segment, Choice(check, How.INNATE))
+            return None
+        if self.goals.kept(segment):
+            return Pause(PauseKind.KEEPING, segment)
+        if segment.listing is not None:
+            return Pause(PauseKind.ASK_LIST_ITEM, segment)
+        return self._advance(segment)
 
     def opportunity(self) -> bool:
         """Start an opportunistic task whose conditions hold now (ch. 9.4.4), once for each

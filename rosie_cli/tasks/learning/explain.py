@@ -105,13 +105,7 @@ def backtrace(start: State, steps: list[Step], goal: Sequence[Fact],
         if g in goal_context:
             pending.append((goal_context[g], end))
     done_steps: set[int] = set()
-    for f in deleted:
-        origin = next((i for i, s in enumerate(steps) if f in s.modelled.application.deleted),
-                      None)
-        pending.append((f, 0))
-        if origin is not None:
-            why = steps[origin].modelled.application.deleted[f]
-            _through(steps, origin, why, explanation, done_steps, pending)
+    _deletions(steps, deleted, explanation, done_steps, pending)
     seen: set[tuple[Fact, int]] = set()
     while pending:
         item = pending.pop()
@@ -129,6 +123,19 @@ def backtrace(start: State, steps: list[Step], goal: Sequence[Fact],
         _through(steps, origin, why, explanation, done_steps, pending)
     explanation.support.sort()
     return explanation
+
+
+def _deletions(steps: list[Step], deleted: Sequence[Fact], explanation: Explanation,
+               done_steps: set[int], pending: list[tuple[Fact, int]]) -> None:
+    """Each start fact the goal needed gone is support, and so is what the step that deleted
+    it depended on (a negative goal)."""
+    for f in deleted:
+        origin = next((i for i, s in enumerate(steps) if f in s.modelled.application.deleted),
+                      None)
+        pending.append((f, 0))
+        if origin is not None:
+            why = steps[origin].modelled.application.deleted[f]
+            _through(steps, origin, why, explanation, done_steps, pending)
 
 
 def _through(steps: list[Step], origin: int, why: Why, explanation: Explanation,
