@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import cached_property
 
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.matcher import Condition, holds, match
@@ -45,9 +46,15 @@ class GroundLookAhead:
 
     def __init__(self, space: OperatorSpace, ground: GroundProposals) -> None:
         self.space = space
+        self.ground = ground
         self.reached = ground.reached.facts
-        self.proposals = [(i, _done_tests(i)) for i in ground.instances]
         self._modelled: dict[Op, _Modelled] = {}
+
+    @cached_property
+    def proposals(self) -> list[tuple[Instance, tuple[frozenset[Fact] | Condition, ...]]]:
+        """Each proposal instance with its "not done yet" tests (made at the first look: most
+        searches never look ahead from a state)."""
+        return [(i, _done_tests(i)) for i in self.ground.instances]
 
     def within(self, start: State, holds_goal: Callable[[State], bool], steps: int,
                after: Callable[[str], int | None], deleting: bool = False) -> bool | None:
