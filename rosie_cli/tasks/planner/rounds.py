@@ -5,9 +5,9 @@ matches in every later one. A round matches only what a fact new in it takes par
 of each op proposed so far, and the new instances of the conditional effects of the model
 matches found before; each op's effects only grow.
 
-What every proposal rule matches in the look-ahead's last state is kept, every match once:
-the ground proposals of a search are made of them (``ground_proposals``), with no matching
-of their own.
+What every proposal rule and every op's models match in the look-ahead's last state is kept,
+every match once: the ground proposals of a search (``ground_proposals``) and its relevance
+analysis (``ground_relevance``) are made of them, with no matching of their own.
 """
 
 from __future__ import annotations
