@@ -218,12 +218,7 @@ def ground_in(rules: list[Rule], op: Op, reached: State) -> list[GroundCondition
     applies: a match there is a match in ``reached``, and absence tests are made in each
     state."""
     out: list[GroundCondition] = []
-    for rule in rules:
-        if rule.op is None:
-            continue
-        bindings = unify_op(rule.op, op)
-        if bindings is None:
-            continue
+    for rule, bindings in _unified(rules, op):
         condition = rule.condition
         positive = Condition(condition.positive, (), condition.distinct)
         out.extend(ground_condition(condition, found)
@@ -231,17 +226,21 @@ def ground_in(rules: list[Rule], op: Op, reached: State) -> list[GroundCondition
     return out
 
 
+def _unified(rules: list[Rule], target: Op) -> Iterator[tuple[Rule, dict[str, str]]]:
+    """Each rule (in order) whose op unifies with ``target``, with the bindings."""
+    for rule in rules:
+        if rule.op is not None:
+            bindings = unify_op(rule.op, target)
+            if bindings is not None:
+                yield rule, bindings
+
+
 def grounded(rules: list[Rule], op: Op, target: Op) -> list[GroundModel] | None:
     """The rules (``rules``: in order) ground by unifying their op with ``target``, leaving
     out those that can never apply to it; None if one cannot be ground exactly. What each
     changes is what the model does for ``op`` (with its history fact)."""
     out: list[GroundModel] = []
-    for rule in rules:
-        if rule.op is None:
-            continue
-        bindings = unify_op(rule.op, target)
-        if bindings is None:
-            continue
+    for rule, bindings in _unified(rules, target):
         condition = rule.condition
         if any(is_var(t) and t not in bindings
                for p in condition.positive for t in (p.name, *p.args)):
