@@ -20,7 +20,7 @@ from rosie_cli.memory.schema import Op
 from rosie_cli.session import Session, SessionConfig
 from rosie_cli.tasks.execution.runtime import AgentConfig
 from rosie_cli.tasks.innate.base import EXECUTED
-from rosie_cli.tasks.planner import SEARCHES, Limits, Outcome, Problem
+from rosie_cli.tasks.planner import SEARCHES, Limits, Outcome, Problem, Result
 from rosie_cli.tasks.planner.expansion import Expansion
 from rosie_cli.tasks.planner.ground_proposals import ground_proposals
 from rosie_cli.tasks.planner.history import history_tested
@@ -169,3 +169,35 @@ def test_history_is_kept_where_a_condition_tests_it() -> None:
     other = start.changed(add=[Fact(EXECUTED, ("t1", "arg1", "", "e1", "arg2", "on", "e2")),
                                Fact(EXECUTED, ("t3", "arg1", "", "e1"))])
     assert expansion.key(kept) != expansion.key(start) == expansion.key(other)
+
+
+def test_a_search_pauses_the_cyclic_collector_and_always_gives_it_back(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    """While a search runs the collector is off; after it, it is on again, whether the
+    search ended or raised (Ctrl-C); and one turned off by its caller stays off."""
+    import gc
+
+    from rosie_cli.tasks.planner import run_search
+
+    seen: list[bool] = []
+
+    def observing(problem: Problem, limits: Limits) -> Result:
+        seen.append(gc.isenabled())
+        if problem.goal:
+            raise KeyboardInterrupt
+        return SEARCHES["iddfs"](problem, limits)
+
+    monkeypatch.setitem(SEARCHES, "observing", observing)
+    start = State([Fact("here", ("a",))])
+    problem = Problem(start, (), lambda s: [])
+    assert gc.isenabled()
+    run_search("observing", problem, Limits())
+    with pytest.raises(KeyboardInterrupt):
+        run_search("observing", replace(problem, goal=(Fact("there", ("a",)),)), Limits())
+    assert seen == [False, False] and gc.isenabled()
+    gc.disable()
+    try:
+        run_search("observing", problem, Limits())
+        assert not gc.isenabled()
+    finally:
+        gc.enable()
