@@ -70,3 +70,17 @@ def test_after_a_bug_the_same_task_is_taught_and_runs_again_without_help(
     assert not session.waiting and session.knowledge().rules
     session.say("Store the ketchup.")
     assert not session.waiting and session.stack() == []
+
+
+def test_a_session_keeps_what_it_has_for_good_out_of_the_collectors_way() -> None:
+    """What a new session holds (world, lexicon, innate knowledge) is frozen for the cyclic
+    collector, so a full collection does not go through it again and again; closing the
+    session gives it back, to be collected like anything else."""
+    import gc
+
+    made = Session(SessionConfig(seed=0))
+    try:
+        assert gc.get_freeze_count() > 0
+    finally:
+        made.close()
+    assert gc.get_freeze_count() == 0
