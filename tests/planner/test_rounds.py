@@ -103,6 +103,7 @@ def test_the_look_ahead_over_what_was_ground_is_the_matched_one(script: str) -> 
     for found in _searched(script):
         used = _used(found)
         space = used.space
+        assert used.ground is not None
         ground = ground_proposals(space, used.start, used.ground.reached)
         ahead = GroundLookAhead(space, ground)
         holds = found.problem.satisfied

@@ -185,8 +185,9 @@ def _writes_in(scope: ast.AST) -> set[int]:
                 or node.func.attr in _NX_WRITERS
                 and any(_in_graph(a, names) for a in node.args)):
             lines.add(node.lineno)
-        targets = node.targets if isinstance(node, (ast.Assign, ast.Delete)) else \
-            [node.target] if isinstance(node, ast.AugAssign) else []
+        if not isinstance(node, (ast.Assign, ast.Delete, ast.AugAssign)):
+            continue
+        targets = [node.target] if isinstance(node, ast.AugAssign) else node.targets
         if any(isinstance(t, ast.Subscript) and _in_graph(t.value, names) for t in targets):
             lines.add(node.lineno)
     return lines
