@@ -21,7 +21,6 @@ from rosie_cli.memory.schema import Arg, Effect, Op
 from rosie_cli.tasks.innate.base import EXECUTED
 from rosie_cli.tasks.planner.expansion import Expansion
 from rosie_cli.tasks.planner.ground_proposals import ground_proposals
-from rosie_cli.tasks.planner.ground_relevance import _model_matches
 from rosie_cli.tasks.planner.ground_within import GroundLookAhead
 from rosie_cli.tasks.planner.operators import OperatorSpace
 from rosie_cli.tasks.planner.reachable import (
@@ -31,6 +30,7 @@ from rosie_cli.tasks.planner.reachable import (
     relaxed_within,
 )
 from rosie_cli.tasks.planner.relevance import relevance
+from rosie_cli.tasks.planner.rounds import model_matches
 
 SCRIPTS = ("move.script", "store.script", "office/deliver.script", "office/serve.script",
            "fill-kitchen/fill.script", "modifiers-kitchen/clear-plates.script")
@@ -89,7 +89,7 @@ def test_the_look_ahead_keeps_every_match_of_the_proposals(script: str) -> None:
                 {(i.op, i.rule.name, frozenset(i.bindings.items())) for i in matched}
             assert ahead.models.keys() == {i.op for i in made}
             for op, kept_models in ahead.models.items():
-                afresh_models = _model_matches(space, op, ahead.state)
+                afresh_models = model_matches(space, op, ahead.state)
                 assert {(m.name, frozenset(b.items())) for m, b in kept_models} == \
                     {(m.name, frozenset(b.items())) for m, b in afresh_models}
     assert checked > 20

@@ -32,7 +32,7 @@ from rosie_cli.tasks.innate import BY_HANDLE
 from rosie_cli.tasks.innate.base import EXECUTED, Family, executed_fact
 from rosie_cli.tasks.planner import Grounding, Outcome, Problem, run_search
 from rosie_cli.tasks.planner.expansion import Expansion
-from rosie_cli.tasks.planner.ground_proposals import GroundProposals, ground_proposals
+from rosie_cli.tasks.planner.ground_proposals import ground_proposals
 from rosie_cli.tasks.planner.ground_relevance import ground_relevance
 from rosie_cli.tasks.planner.ground_within import GroundLookAhead
 from rosie_cli.tasks.planner.history import context_rules, history_tested, tasks_of
@@ -210,13 +210,12 @@ def _deciding(segment: TaskSegment, space: OperatorSpace) -> frozenset[str]:
     return frozenset(tasks)
 
 
-def _within(space: OperatorSpace, ground: GroundProposals, holds: Callable[[State], bool],
+def _within(space: OperatorSpace, ahead: GroundLookAhead, holds: Callable[[State], bool],
             deleting: bool, task_after: Callable[[str], int | None]
             ) -> Callable[[State, int], bool]:
     """``Problem.within``: by the relaxed look-ahead from the state, each round with only the
     tasks a shortest plan can have there (``task_after``, as ``Relevance.task_after``); over
-    the search's ground proposals and models where it is exact."""
-    ahead = GroundLookAhead(space, ground)
+    the search's ground proposals and models (``ahead``) where it is exact."""
 
     def within(state: State, steps: int) -> bool:
         found = ahead.within(state, holds, steps, task_after, deleting)
@@ -251,7 +250,8 @@ def _problem(segment: TaskSegment, space: OperatorSpace, states: tuple[State, Lo
         estimate=lambda s: relaxed_steps(space, s, holds, depth, deleting=deleting),
         # with an op barred where the search starts, a step that changes nothing may be
         # what lifts the bar: every op is tried
-        within=_within(space, ground, holds, deleting, (lambda task: 0)
+        within=_within(space, GroundLookAhead(space, ground, reached.models), holds, deleting,
+                       (lambda task: 0)
                        if by_name is None or circle else by_name.task_after),
         after=(lambda op: 0) if circle else relevant.after)
 

@@ -22,16 +22,16 @@ from __future__ import annotations
 from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
 
-from rosie_cli.memory.facts import Fact, State, is_var
-from rosie_cli.memory.matcher import Condition, match
+from rosie_cli.memory.facts import Fact, is_var
+from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.procedural import Rule
-from rosie_cli.memory.schema import Op, unify_op
-from rosie_cli.tasks.ends import clause_model, plain
+from rosie_cli.memory.schema import Op
+from rosie_cli.tasks.ends import clause_model
 from rosie_cli.tasks.innate.base import executed_fact
 from rosie_cli.tasks.planner.ground_proposals import GroundProposals
 from rosie_cli.tasks.planner.operators import OperatorSpace
-from rosie_cli.tasks.planner.reachable import relaxed_condition
 from rosie_cli.tasks.planner.relevance import Relevance
+from rosie_cli.tasks.planner.rounds import model_matches
 
 
 @dataclass
@@ -120,23 +120,10 @@ def _ground_ops(space: OperatorSpace, proposals: GroundProposals,
         g.needs = g.needs & instance.condition.needs
     reached = proposals.reached
     for g in list(ops.values()):
-        matched = _model_matches(space, g.op, reached) if models is None else models[g.op]
+        matched = model_matches(space, g.op, reached) if models is None else models[g.op]
         if not _modelled(g, matched):
             del ops[g.op]
     return ops
-
-
-def _model_matches(space: OperatorSpace, op: Op, final: State
-                   ) -> list[tuple[Rule, dict[str, str]]]:
-    """Every match of ``op``'s models in ``final`` (as relaxed)."""
-    out = []
-    for model in space.models(op.task):
-        assert model.op is not None
-        first = unify_op(model.op, plain(op))
-        if first is not None:
-            out += [(model, b) for b in match(relaxed_condition(space, model.condition), final,
-                                              first)]
-    return out
 
 
 def _modelled(g: GroundOp, matched: list[tuple[Rule, dict[str, str]]]) -> bool:

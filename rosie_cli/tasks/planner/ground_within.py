@@ -14,18 +14,19 @@ its states are within the look-ahead's depth) is not decided here.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from functools import cached_property
 
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.matcher import Condition, holds, match
-from rosie_cli.memory.schema import Op, unify_op
-from rosie_cli.tasks.ends import plain, until_fact
+from rosie_cli.memory.procedural import Rule
+from rosie_cli.memory.schema import Op
+from rosie_cli.tasks.ends import until_fact
 from rosie_cli.tasks.innate.base import EXECUTED, executed_fact
 from rosie_cli.tasks.planner.ground_proposals import GroundProposals, Instance
 from rosie_cli.tasks.planner.operators import OperatorSpace
-from rosie_cli.tasks.planner.rounds import relaxed
+from rosie_cli.tasks.planner.rounds import model_matches, relaxed
 
 #: what a match adds and deletes when the facts it needs hold
 _Part = tuple[frozenset[Fact], frozenset[Fact], frozenset[Fact]]
@@ -44,10 +45,14 @@ class _Modelled:
 class GroundLookAhead:
     """The relaxed look-ahead of one search, over its ground proposals."""
 
-    def __init__(self, space: OperatorSpace, ground: GroundProposals) -> None:
+    def __init__(self, space: OperatorSpace, ground: GroundProposals,
+                 models: Mapping[Op, list[tuple[Rule, dict[str, str]]]] | None = None) -> None:
+        """``models``: every match of each op's models in the last state, as the look-ahead
+        found them (None: matched here, when first needed)."""
         self.space = space
         self.ground = ground
         self.reached = ground.reached.facts
+        self.models = models
         self._modelled: dict[Op, _Modelled] = {}
 
     @cached_property
@@ -109,30 +114,30 @@ class GroundLookAhead:
     def _modelled_of(self, op: Op) -> _Modelled:
         found = self._modelled.get(op)
         if found is None:
-            found = self._modelled[op] = _model_matches(self.space, op, State(self.reached))
+            reached = self.ground.reached
+            matched = self.models[op] if self.models is not None and op in self.models \
+                else model_matches(self.space, op, reached)
+            found = self._modelled[op] = _modelled(self.space, op, matched, reached)
         return found
 
 
-def _model_matches(space: OperatorSpace, op: Op, reached: State) -> _Modelled:
-    """Every match of the op's models (as relaxed) in ``reached``, with its effects."""
+def _modelled(space: OperatorSpace, op: Op, matched: list[tuple[Rule, dict[str, str]]],
+              reached: State) -> _Modelled:
+    """What each match of the op's models (``matched``, in ``reached``) needs, adds and
+    deletes, with the instances of its conditional effects there."""
     changed = space.changes
     out = []
-    for model in space.models(op.task):
-        assert model.op is not None
-        start = unify_op(model.op, plain(op))
-        if start is None:
-            continue
-        for bindings in match(relaxed(model.condition, changed), reached, start):
-            fixed = [e for e in model.effects if e.when is None]
-            whens = tuple(
-                (_needs(effect.when, found), _ground(effect.add, found),
-                 _ground(effect.delete, found))
-                for effect in model.effects if effect.when is not None
-                for found in match(relaxed(effect.when, changed), reached, bindings))
-            part = (_needs(model.condition, bindings),
-                    frozenset().union(*(_ground(e.add, bindings) for e in fixed)),
-                    frozenset().union(*(_ground(e.delete, bindings) for e in fixed)))
-            out.append((part, whens))
+    for model, bindings in matched:
+        fixed = [e for e in model.effects if e.when is None]
+        whens = tuple(
+            (_needs(effect.when, found), _ground(effect.add, found),
+             _ground(effect.delete, found))
+            for effect in model.effects if effect.when is not None
+            for found in match(relaxed(effect.when, changed), reached, bindings))
+        part = (_needs(model.condition, bindings),
+                frozenset().union(*(_ground(e.add, bindings) for e in fixed)),
+                frozenset().union(*(_ground(e.delete, bindings) for e in fixed)))
+        out.append((part, whens))
     return _Modelled(tuple(out), until_fact(op), executed_fact(op))
 
 

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
+from functools import cached_property
 
 from rosie_cli.memory.facts import Fact, State, is_var
 from rosie_cli.memory.matcher import Condition, candidates, holds, match, unify
@@ -40,10 +41,14 @@ class Exists:
     #: its one variable (None: the matcher matches it)
     variable: str | None = None
 
+    @cached_property
+    def _condition(self) -> Condition:
+        return Condition(self.positive)
+
     def holds(self, state: State) -> bool:
         var = self.variable
         if var is None:
-            return holds(Condition(self.positive), state)
+            return holds(self._condition, state)
         first, rest = self.positive[0], self.positive[1:]
         facts = state.facts
         for fact in candidates(first, state):

@@ -179,6 +179,20 @@ class _OpEffects:
                             if g.is_ground())
 
 
+def model_matches(space: OperatorSpace, op: Op, state: State
+                  ) -> list[tuple[Rule, dict[str, str]]]:
+    """Every match of ``op``'s models in ``state`` (as relaxed), each with its model, in
+    model and match order."""
+    out = []
+    for model in space.models(op.task):
+        assert model.op is not None
+        first = unify_op(model.op, plain(op))
+        if first is not None:
+            out += [(model, b) for b in match(relaxed(model.condition, space.changes), state,
+                                              first)]
+    return out
+
+
 #: What the look-ahead makes of a rule: its condition relaxed, the names its conditions
 #: test (None: one by a variable), its effects without a condition and those with one
 #: (relaxed)
