@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 
 from rosie_cli.memory.facts import Fact, State, is_var
 from rosie_cli.memory.matcher import Condition
-from rosie_cli.memory.procedural import RuleKind
+from rosie_cli.memory.procedural import Rule, RuleKind
 from rosie_cli.memory.schema import Op
 from rosie_cli.tasks.ends import clause_model
 from rosie_cli.tasks.innate.base import EXECUTED
@@ -80,10 +80,8 @@ class Expansion:
     _history_tested: dict[Fact, bool] = field(default_factory=dict)
     #: each op's models ground by it (None: not exactly, the matcher decides)
     _grounded: dict[Op, list[GroundModel] | None] = field(default_factory=dict)
-    #: each op's policies ground in the look-ahead's state
+    #: each op's policies ground (in the look-ahead's state, with variables of their own)
     _ground_policies: dict[Op, list[GroundCondition]] = field(default_factory=dict)
-    #: the ops whose policies have variables of their own, asked about once
-    _asked: set[Op] = field(default_factory=set)
     _covers: dict[State, bool] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
@@ -130,37 +128,36 @@ class Expansion:
     def _prefers(self, s: State, op: Op) -> bool:
         """Whether some policy prefers ``op`` in ``s`` (as ``space.preferred`` says), by the
         policies ground for the op where the ground proposals are exact."""
-        conditions = self._policies_for(op) if self._covered(s) else None
-        if conditions is None:
+        if not self._covered(s):
             return self.space.preferring(s, op) is not None
-        return any(c.applies(s) for c in conditions)
+        return any(c.applies(s) for c in self._policies_for(op))
 
-    def _policies_for(self, op: Op) -> list[GroundCondition] | None:
-        """The policies ground for ``op``; one with variables of its own is ground in the
-        look-ahead's state only once the op is asked about a second time (None: ask the
-        matcher: grounding every match costs more than one test)."""
+    def _policies_for(self, op: Op) -> list[GroundCondition]:
+        """The policies ground for ``op``: by the op alone (remembered across searches), or,
+        with variables of their own, by their every match in the look-ahead's state."""
         found = self._ground_policies.get(op)
         if found is None:
             found = ground_policies(self._policies, op)
-            if found is None and op in self._asked:
+            if found is None:
                 assert self.ground is not None
                 found = ground_in(self._policies, op, self.ground.reached)
-            if found is None:
-                self._asked.add(op)
-                return None
             self._ground_policies[op] = found
         return found
 
     def prepare(self) -> None:
-        """Ground, before the search, the models of every op the ground proposals can propose
-        (but useless ones), as a classical planner grounds its operators before it searches:
-        the search then tests and applies them."""
+        """Ground, before the search, the models and policies of every op the ground
+        proposals can propose (but useless ones), as a classical planner grounds its
+        operators before it searches: the search then tests and applies them."""
         if self.ground is None:
             return
         useless = self.useless
         for op in {i.op for i in self.ground.instances}:
-            if (useless is None or not useless(op)) and clause_model(op) is None:
+            if useless is not None and useless(op):
+                continue
+            if clause_model(op) is None:
                 self._ground_models(op)
+            if op.task in self._preferring:
+                self._policies_for(op)
 
     def steps(self, s: State) -> list[Step]:
         """The successors with what each matched, their dependency records (for export)."""
@@ -283,9 +280,7 @@ class Expansion:
 
     def _models_of(self, task: str) -> Dependencies:
         if task not in self._model_deps:
-            self._model_deps[task] = _union([
-                _dependencies(c) for m in self.space.models(task)
-                for c in (m.condition, *(e.when for e in m.effects if e.when is not None))])
+            self._model_deps[task] = _models_dependencies(self.space.models(task))
         return self._model_deps[task]
 
     def _changes_from(self, parent: State, s: State) -> tuple[set[str], set[tuple[str, str]]]:
@@ -301,6 +296,25 @@ class Expansion:
 
     def _skipped(self, s: State, op: Op) -> bool:
         return op in self.failed or (s is self.start and op in self.circle)
+
+
+#: what each list of models tests, by the identity of the rules (immutable; the entry keeps
+#: them, so an identity is not reused while it is here), across searches
+_MODEL_DEPS: dict[tuple[int, ...], tuple[list[Rule], Dependencies]] = {}
+_MOST = 5_000
+
+
+def _models_dependencies(models: list[Rule]) -> Dependencies:
+    """What the conditions of ``models`` (and of their effects) test."""
+    key = tuple(map(id, models))
+    found = _MODEL_DEPS.get(key)
+    if found is None:
+        if len(_MODEL_DEPS) > _MOST:
+            _MODEL_DEPS.clear()
+        found = _MODEL_DEPS[key] = (list(models), _union([
+            _dependencies(c) for m in models
+            for c in (m.condition, *(e.when for e in m.effects if e.when is not None))]))
+    return found[1]
 
 
 def _fits(pattern: Fact, fact: Fact) -> bool:

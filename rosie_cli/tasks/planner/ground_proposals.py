@@ -44,8 +44,10 @@ def proposal_instances(space: OperatorSpace, start: State, reached: State,
     """Every match of the space's proposal rules in ``reached`` (``matches``: those the
     look-ahead found, each rule with its matches as relaxed; None: matched here) that
     proposes an op (ground, not excluded, not done already in ``start``), in rule and
-    match order."""
+    match order. An op proposed by several instances is one object in all of them, so the
+    search's tables, keyed by op, find it by identity."""
     out: list[Instance] = []
+    same: dict[Op, Op] = {}
     changed = space.changes
 
     def changing(conj: tuple[Fact, ...]) -> bool:
@@ -62,6 +64,7 @@ def proposal_instances(space: OperatorSpace, start: State, reached: State,
             if op.variables() or op in space.exclude or \
                     done_already(condition, bindings, start):
                 continue
+            op = same.setdefault(op, op)
             out.append(Instance(op, rule, bindings,
                                 ground_condition(condition, bindings, changing)))
     return out
@@ -86,8 +89,10 @@ class GroundProposals:
                 self._always.append(i)
             for name in names:
                 self._testing.setdefault(name, []).append(i)
-        ops = sorted({instance.op for instance in instances}, key=op_order)
-        self._rank = {op: n for n, op in enumerate(ops)}
+        #: the ops in op order, and the place of each instance's op there
+        self._ops = sorted({instance.op for instance in instances}, key=op_order)
+        rank = {op: n for n, op in enumerate(self._ops)}
+        self._rank = [rank[instance.op] for instance in instances]
 
     def covers(self, state: State) -> bool:
         """Whether the instances are exact in ``state``: its facts are all reachable."""
@@ -124,8 +129,8 @@ class GroundProposals:
     def ops(self, applicable: Iterable[int]) -> list[Op]:
         """The ops the instances ``applicable`` propose, each once, in op order (as
         ``OperatorSpace.proposals`` lists them)."""
-        instances = self.instances
-        return sorted({instances[i].op for i in applicable}, key=self._rank.__getitem__)
+        rank, ops = self._rank, self._ops
+        return [ops[n] for n in sorted({rank[i] for i in applicable})]
 
 
 def ground_proposals(space: OperatorSpace, start: State, reached: State | LookAhead

@@ -106,7 +106,16 @@ def ground_relevance(space: OperatorSpace, goal: Iterable[Fact], proposals: Grou
                 patterns.add(t)
         pending = [g for g in pending if g.op not in layers]
         layer += 1
-    return Relevance(patterns.overlaps, lambda op: layers.get(op, 0 if op not in ops else None))
+    after = _Layers({op: layers.get(op) for op in ops})
+    return Relevance(patterns.overlaps, after.__getitem__)
+
+
+class _Layers(dict[Op, int | None]):
+    """Each op's layer (None: it changes nothing that matters); 0 for an op not among them
+    (no analysis of it was made), looked up by the search for every step."""
+
+    def __missing__(self, op: Op) -> int | None:
+        return 0
 
 
 def _ground_ops(space: OperatorSpace, proposals: GroundProposals,

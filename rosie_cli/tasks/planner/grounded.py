@@ -86,9 +86,13 @@ class GroundCondition:
         facts = state.facts
         if not self.needs <= facts:
             return False
-        if any(conj <= facts for conj in self.ground_absent):
-            return False
-        return not any(conj.holds(state) for conj in self.open_absent)
+        for ground in self.ground_absent:  # loops, not any(): most conditions have none
+            if ground <= facts:
+                return False
+        for conj in self.open_absent:
+            if conj.holds(state):
+                return False
+        return True
 
     def absent_names(self) -> set[str]:
         """The names its absence tests read."""
@@ -111,9 +115,9 @@ def ground_condition(condition: Condition, bindings: Mapping[str, str],
 @dataclass(frozen=True)
 class Conditional:
     """An effect with a ``when`` condition, under an op's bindings: what it adds and deletes
-    for each match of its condition in a state. A condition of one pattern and no other test
-    (``reachable(?x)``, ``on(e3, ?y)``) is matched by the pattern alone, one of absence tests
-    alone (not in a closed container) by them."""
+    for each match of its condition in a state. A condition of one pattern and no absence
+    test (``on(e3, ?y)``; ``reachable(?x)``, ``?x`` not ``e3``) is matched by the pattern
+    alone, one of absence tests alone (not in a closed container) by them."""
 
     when: Condition
     bindings: tuple[tuple[str, str], ...]
@@ -123,6 +127,8 @@ class Conditional:
     only: Fact | None = None
     #: a condition of absence tests alone, ground by the op: one instance when it applies
     unless: GroundCondition | None = None
+    #: the condition's pairs of distinct terms, ground by the op (with ``only``)
+    distinct: tuple[tuple[str, str], ...] = ()
 
     def instances(self, state: State) -> Iterator[Mapping[str, str]]:
         if self.unless is not None:
@@ -133,9 +139,11 @@ class Conditional:
         if pattern is None:
             yield from match(self.when, state, dict(self.bindings))
             return
+        distinct = self.distinct
         for fact in candidates(pattern, state):
             found = unify(pattern, fact, {})
-            if found is not None:
+            if found is not None and (not distinct or all(
+                    found.get(a, a) != found.get(b, b) for a, b in distinct)):
                 yield found
 
 
@@ -143,14 +151,18 @@ def conditional(effect: Effect, bindings: Mapping[str, str]) -> Conditional:
     """``effect`` (with a ``when``) under an op's ``bindings``."""
     when = effect.when
     assert when is not None
-    single = len(when.positive) == 1 and not when.negated and not when.distinct
+    distinct = tuple((bindings.get(a, a), bindings.get(b, b)) for a, b in when.distinct)
+    single = len(when.positive) == 1 and not when.negated
+    only = when.positive[0].substitute(bindings) if single else None
+    if only is not None and not all(t in only.args for pair in distinct for t in pair
+                                    if is_var(t)):
+        only = None  # a distinct term neither the op nor the pattern binds
     absent = not when.positive and not when.distinct
     return Conditional(
         when, tuple(sorted(bindings.items())),
         tuple(f.substitute(bindings) for f in effect.add),
         tuple(f.substitute(bindings) for f in effect.delete),
-        when.positive[0].substitute(bindings) if single else None,
-        ground_condition(when, bindings) if absent else None)
+        only, ground_condition(when, bindings) if absent else None, distinct)
 
 
 @dataclass(frozen=True)
