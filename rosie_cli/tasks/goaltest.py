@@ -72,6 +72,8 @@ class GoalTest:
         """What a search from ``start`` is to reach: the goal; for AVOID, one match of the
         pattern fewer than in ``start``: things are cleared away one at a time, so that each
         search is short (the whole table at once is a search over every order)."""
+        if self.mode is GoalMode.ACHIEVE and self.pattern is None:
+            return _all_of(self.facts)
         if self.mode is not GoalMode.AVOID or self.pattern is not None:
             return self.holds
         pattern = Condition(self.facts)
@@ -90,6 +92,16 @@ class GoalTest:
         if found is None:
             return self.facts
         return tuple(f.substitute(found) for f in self.pattern.positive)
+
+
+def _all_of(facts: Sequence[Fact]) -> Callable[[State], bool]:
+    """Whether every one of ``facts`` holds (one set inclusion: a search asks it of every
+    state it reaches)."""
+    needed = frozenset(facts)
+
+    def holds(state: State) -> bool:
+        return needed <= state.facts
+    return holds
 
 
 def goal_test(desired: Sequence[Fact], state: State,

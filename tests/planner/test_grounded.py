@@ -189,3 +189,54 @@ def test_an_absence_test_with_variables_of_its_own_holds_as_the_matcher_says(
 
     state = State(facts)
     assert exists(tuple(conj)).holds(state) == holds(Condition(tuple(conj)), state)
+
+
+_OP_TERMS = st.sampled_from(["a", "b", "?o", "?x", "?y"])
+
+
+@given(st.lists(_FACTS, max_size=8), _PATTERNS,
+       st.lists(st.tuples(_OP_TERMS, _OP_TERMS), max_size=2),
+       st.lists(st.builds(lambda n, x: Fact(n, (x,)), st.sampled_from(["open", "shut"]),
+                          _OP_TERMS), min_size=1, max_size=3),
+       st.sampled_from(["a", "b", "c"]))
+def test_a_one_pattern_conditional_effect_is_compiled_to_what_the_matcher_gives(
+        facts: list[Fact], pattern: Fact, distinct: list[tuple[str, str]],
+        made: list[Fact], bound: str) -> None:
+    """One pattern, compiled (its constants, a repeated variable, distinct terms, and facts
+    made from a match), changes a state as matching its condition does; where a term is one
+    neither the op (``?o``) nor the pattern binds, the matcher matches it."""
+    from dataclasses import replace
+
+    from rosie_cli.memory.matcher import Condition
+    from rosie_cli.memory.schema import Effect
+    from rosie_cli.tasks.planner.grounded import conditional
+
+    when = Condition((Fact(pattern.name, tuple(a if a != "b" else "?o" for a in pattern.args)),),
+                     distinct=tuple(distinct))
+    effect = Effect(add=tuple(made[:2]), delete=tuple(made[2:]), when=when)
+    compiled = conditional(effect, {"?o": bound})
+    by_matcher = replace(compiled, only=None)
+    state = State(facts)
+    got: tuple[set[Fact], set[Fact]] = (set(), set())
+    want: tuple[set[Fact], set[Fact]] = (set(), set())
+    compiled.apply(state, *got)
+    by_matcher.apply(state, *want)
+    assert got == want
+    free = {t for pair in distinct for t in pair} | {a for f in made for a in f.args}
+    if free <= {"a", "b", "?o", *pattern.args}:
+        assert compiled.only is not None
+
+
+def test_a_conditional_effect_of_two_patterns_is_left_to_the_matcher() -> None:
+    from rosie_cli.memory.matcher import Condition
+    from rosie_cli.memory.schema import Effect
+    from rosie_cli.tasks.planner.grounded import conditional
+
+    when = Condition((Fact("in", ("?x", "?o")), Fact("open", ("?x",))))
+    effect = Effect(add=(Fact("visible", ("?x",)),), when=when)
+    c = conditional(effect, {"?o": "box"})
+    assert c.only is None
+    adds: set[Fact] = set()
+    c.apply(State([Fact("in", ("m", "box")), Fact("open", ("m",)), Fact("in", ("n", "box"))]),
+            adds, set())
+    assert adds == {Fact("visible", ("m",))}

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Hashable
 from dataclasses import dataclass, field
+from enum import Enum
 
 from rosie_cli.memory.facts import Fact, State, is_var
 from rosie_cli.memory.matcher import Condition
@@ -47,6 +48,17 @@ Dependencies = tuple[frozenset[str], frozenset[tuple[str, str]]] | None
 Change = tuple[frozenset[Fact], frozenset[Fact]] | None
 
 
+class _Kind(Enum):
+    """How a step of an op is predicted."""
+
+    #: not at all: the op failed too often, or its steps change nothing that matters
+    SKIPPED = "skipped"
+    #: by its models, ground for the search
+    GROUND = "ground"
+    #: by its until clause (``space.predict``)
+    CLAUSE = "clause"
+
+
 @dataclass
 class Expansion:
     """The expansion of one search from ``start``: not the ops that failed too often, nor at
@@ -70,6 +82,8 @@ class Expansion:
     _applicable: dict[State, frozenset[int]] = field(default_factory=dict)
     _origin: dict[State, State] = field(default_factory=dict)
     _keys: dict[State, Hashable] = field(default_factory=dict)
+    #: each state's history facts that no pattern tests (left out of its key)
+    _untested: dict[State, frozenset[Fact]] = field(default_factory=dict)
     _changes: dict[State, dict[Op, Change]] = field(default_factory=dict)
     _changed: dict[State, tuple[set[str], set[tuple[str, str]]]] = field(default_factory=dict)
     _model_deps: dict[str, Dependencies] = field(default_factory=dict)
@@ -83,6 +97,8 @@ class Expansion:
     #: each op's policies ground (in the look-ahead's state, with variables of their own)
     _ground_policies: dict[Op, list[GroundCondition]] = field(default_factory=dict)
     _covers: dict[State, bool] = field(default_factory=dict)
+    #: how each op's steps are predicted
+    _kinds: dict[Op, _Kind] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         space = self.space
@@ -97,17 +113,34 @@ class Expansion:
         those ``useless``: the state one leads to is alike ``s`` in every fact that matters,
         so a search would prune it anyway."""
         out = []
-        useless = self.useless
+        origin, kinds = self._origin, self._kinds
+        own = self._changes.setdefault(s, {})
+        start = s is self.start
         for op in self.ops(s):
-            if self._skipped(s, op) or (useless is not None and useless(op)):
+            kind = kinds.get(op)
+            if kind is None:
+                kind = kinds[op] = self._kind(op)
+            if kind is _Kind.SKIPPED or (start and op in self.circle):
                 continue
-            child = self._predict(s, op)
+            change = None
+            if kind is _Kind.CLAUSE:
+                child = self.space.predict(s, op)
+            else:
+                change = own[op] if op in own else own.setdefault(op, self._change(s, op))
+                child = None if change is None else s.changed(add=change[0], delete=change[1])
             if child is not None:
                 out.append((op, child))
-                if child not in self._origin:
-                    self._origin[child] = s
-                    self._delta[child] = _delta(s, child, self._changes.get(s, {}).get(op))
+                if child not in origin:
+                    origin[child] = s
+                    self._delta[child] = _delta(s, child, change)
         return out
+
+    def _kind(self, op: Op) -> _Kind:
+        """How a step of ``op`` is predicted (if at all: not an op that failed, nor a useless
+        one)."""
+        if op in self.failed or (self.useless is not None and self.useless(op)):
+            return _Kind.SKIPPED
+        return _Kind.GROUND if clause_model(op) is None else _Kind.CLAUSE
 
     def prefer(self, s: State, ops: list[Op]) -> set[Op]:
         """The ops some policy prefers in ``s`` (as in the state it came from, for an op
@@ -146,17 +179,15 @@ class Expansion:
 
     def prepare(self) -> None:
         """Ground, before the search, the models and policies of every op the ground
-        proposals can propose (but useless ones), as a classical planner grounds its
-        operators before it searches: the search then tests and applies them."""
+        proposals can propose (but those skipped: failed, or useless), as a classical planner
+        grounds its operators before it searches: the search then tests and applies them."""
         if self.ground is None:
             return
-        useless = self.useless
         for op in {i.op for i in self.ground.instances}:
-            if useless is not None and useless(op):
-                continue
-            if clause_model(op) is None:
+            kind = self._kinds[op] = self._kind(op)
+            if kind is _Kind.GROUND:
                 self._ground_models(op)
-            if op.task in self._preferring:
+            if kind is not _Kind.SKIPPED and op.task in self._preferring:
                 self._policies_for(op)
 
     def steps(self, s: State) -> list[Step]:
@@ -187,8 +218,22 @@ class Expansion:
             return (s.facts,)
         if self.history is None:
             return s.facts
-        untested = [f for f in s.facts if f.name == EXECUTED and not self._tested(f)]
-        return s.facts.difference(untested) if untested else s.facts
+        untested = self._untested_in(s)
+        return s.facts - untested if untested else s.facts
+
+    def _untested_in(self, s: State) -> frozenset[Fact]:
+        """The history facts of ``s`` no pattern tests: those of the state it came from (but
+        those gone), and the new ones untested."""
+        parent = self._origin.get(s)
+        before = self._untested.get(parent) if parent is not None else None
+        if before is None:
+            found = frozenset(f for f in s.facts if f.name == EXECUTED and not self._tested(f))
+        else:
+            gone, new = self._delta[s]
+            found = (before - gone).union(
+                f for f in new if f.name == EXECUTED and not self._tested(f))
+        self._untested[s] = found
+        return found
 
     def _tested(self, done: Fact) -> bool:
         """Whether some history pattern could match the history fact ``done``."""
@@ -244,18 +289,9 @@ class Expansion:
         self._applicable[s] = applicable
         return ground.ops(applicable)
 
-    def _predict(self, s: State, op: Op) -> State | None:
-        """``space.predict(s, op)``; what the op changes is taken from the state ``s`` came
-        from when no model of the op tests what changed between them."""
-        if clause_model(op) is not None:
-            return self.space.predict(s, op)
-        own = self._changes.setdefault(s, {})
-        if op not in own:
-            own[op] = self._change(s, op)
-        change = own[op]
-        return None if change is None else s.changed(add=change[0], delete=change[1])
-
     def _change(self, s: State, op: Op) -> Change:
+        """What ``op`` changes in ``s`` (as ``space.change``): as in the state ``s`` came
+        from when no model of the op tests what changed between them."""
         parent = self._origin.get(s)
         before = self._changes.get(parent, {}) if parent is not None else {}
         if op in before:

@@ -15,15 +15,23 @@ states whose facts are all in it.
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import cached_property
 
 from rosie_cli.memory.facts import Fact, State, is_var
-from rosie_cli.memory.matcher import Condition, candidates, holds, match, unify
+from rosie_cli.memory.matcher import Condition, holds, match
 from rosie_cli.memory.procedural import Rule
 from rosie_cli.memory.schema import Effect, Op, changes, unify_op
 from rosie_cli.tasks.ends import plain
 from rosie_cli.tasks.innate.base import executed_fact
+from rosie_cli.tasks.planner.compiled import (
+    OnePattern,
+    Template,
+    Term,
+    distinct_ok,
+    one_pattern,
+    places,
+)
 
 #: What a step adds and deletes
 Change = tuple[frozenset[Fact], frozenset[Fact]]
@@ -34,30 +42,29 @@ _EMPTY = State()
 class Exists:
     """A conjunction with variables of its own: whether it matches in a state. With one
     variable, not in a predicate's place ("something open blocks it": ``blocks(?x, e6)``,
-    ``open(?x)``), by the facts of its first pattern and the others' membership; otherwise
-    by the matcher."""
+    ``open(?x)``), by the facts its first pattern matches (compiled) and the others'
+    membership; otherwise by the matcher."""
 
     positive: tuple[Fact, ...]
-    #: its one variable (None: the matcher matches it)
-    variable: str | None = None
+    #: its first pattern, compiled, and the others made from a match of it (None: the
+    #: matcher matches it)
+    first: OnePattern | None = None
+    rest: tuple[Template, ...] = ()
 
     @cached_property
     def _condition(self) -> Condition:
         return Condition(self.positive)
 
     def holds(self, state: State) -> bool:
-        var = self.variable
-        if var is None:
+        first = self.first
+        if first is None:
             return holds(self._condition, state)
-        first, rest = self.positive[0], self.positive[1:]
-        facts = state.facts
-        for fact in candidates(first, state):
-            found = unify(first, fact, {})
-            if found is None:
-                continue
-            value = found[var]
-            if all(Fact(p.name, tuple(value if a == var else a for a in p.args)) in facts
-                   for p in rest):
+        facts, rest = state.facts, self.rest
+        for args in first.matched(state):
+            for t in rest:
+                if t.made(args) not in facts:
+                    break
+            else:
                 return True
         return False
 
@@ -70,7 +77,12 @@ def exists(conj: tuple[Fact, ...]) -> Exists:
         return Exists(conj)
     var = next(iter(variables))
     with_var = sorted((f for f in conj if var in f.args), key=lambda f: f.args[0] == var)
-    return Exists((with_var[0], *(f for f in conj if f is not with_var[0])), var)
+    ordered = (with_var[0], *(f for f in conj if f is not with_var[0]))
+    first = one_pattern(ordered[0])
+    assert first is not None  # no name is a variable
+    rest = tuple(first.template(f) for f in ordered[1:])
+    assert all(t is not None for t in rest)  # the one variable is the first pattern's
+    return Exists(ordered, first, rest)  # type: ignore[arg-type]
 
 
 @dataclass(frozen=True)
@@ -117,52 +129,75 @@ class Conditional:
     """An effect with a ``when`` condition, under an op's bindings: what it adds and deletes
     for each match of its condition in a state. A condition of one pattern and no absence
     test (``on(e3, ?y)``; ``reachable(?x)``, ``?x`` not ``e3``) is matched by the pattern
-    alone, one of absence tests alone (not in a closed container) by them."""
+    alone, compiled (``compiled.OnePattern``), one of absence tests alone (not in a closed
+    container) by them."""
 
     when: Condition
     bindings: tuple[tuple[str, str], ...]
     add: tuple[Fact, ...]
     delete: tuple[Fact, ...]
-    #: the condition's one pattern, ground by the op (None: the matcher matches it)
-    only: Fact | None = None
+    #: the condition's one pattern, ground by the op and compiled, with its distinct pairs
+    #: and what the effect adds and deletes, as places of a match (None: the matcher)
+    only: OnePattern | None = None
+    distinct: tuple[tuple[Term, Term], ...] = ()
+    made: tuple[tuple[Template, ...], tuple[Template, ...]] = ((), ())
     #: a condition of absence tests alone, ground by the op: one instance when it applies
     unless: GroundCondition | None = None
-    #: the condition's pairs of distinct terms, ground by the op (with ``only``)
-    distinct: tuple[tuple[str, str], ...] = ()
+
+    def apply(self, state: State, adds: set[Fact], deletes: set[Fact]) -> None:
+        """Put in ``adds`` every ground fact an instance in ``state`` adds, in ``deletes``
+        every fact one deletes."""
+        only = self.only
+        if only is None:
+            for found in self.instances(state):
+                for f in self.add:
+                    g = f.substitute(found)
+                    if g.is_ground():
+                        adds.add(g)
+                deletes.update(f.substitute(found) for f in self.delete)
+            return
+        distinct, (add, delete) = self.distinct, self.made
+        for args in only.matched(state):
+            if distinct and not distinct_ok(distinct, args):
+                continue
+            for t in add:
+                adds.add(t.made(args))
+            for t in delete:
+                deletes.add(t.made(args))
 
     def instances(self, state: State) -> Iterator[Mapping[str, str]]:
+        """The bindings of each instance in ``state`` (of the matcher's; none with
+        ``only``)."""
         if self.unless is not None:
             if self.unless.applies(state):
                 yield {}
             return
-        pattern = self.only
-        if pattern is None:
-            yield from match(self.when, state, dict(self.bindings))
-            return
-        distinct = self.distinct
-        for fact in candidates(pattern, state):
-            found = unify(pattern, fact, {})
-            if found is not None and (not distinct or all(
-                    found.get(a, a) != found.get(b, b) for a, b in distinct)):
-                yield found
+        yield from match(self.when, state, dict(self.bindings))
 
 
 def conditional(effect: Effect, bindings: Mapping[str, str]) -> Conditional:
     """``effect`` (with a ``when``) under an op's ``bindings``."""
     when = effect.when
     assert when is not None
-    distinct = tuple((bindings.get(a, a), bindings.get(b, b)) for a, b in when.distinct)
-    single = len(when.positive) == 1 and not when.negated
-    only = when.positive[0].substitute(bindings) if single else None
-    if only is not None and not all(t in only.args for pair in distinct for t in pair
-                                    if is_var(t)):
-        only = None  # a distinct term neither the op nor the pattern binds
+    add = tuple(f.substitute(bindings) for f in effect.add)
+    delete = tuple(f.substitute(bindings) for f in effect.delete)
     absent = not when.positive and not when.distinct
-    return Conditional(
-        when, tuple(sorted(bindings.items())),
-        tuple(f.substitute(bindings) for f in effect.add),
-        tuple(f.substitute(bindings) for f in effect.delete),
-        only, ground_condition(when, bindings) if absent else None, distinct)
+    unless = ground_condition(when, bindings) if absent else None
+    by_matcher = Conditional(when, tuple(sorted(bindings.items())), add, delete,
+                             unless=unless)
+    if len(when.positive) != 1 or when.negated:
+        return by_matcher
+    only = one_pattern(when.positive[0].substitute(bindings))
+    if only is None:
+        return by_matcher
+    distinct = places(only, tuple((bindings.get(a, a), bindings.get(b, b))
+                                  for a, b in when.distinct))
+    made_add = [only.template(f) for f in add]
+    made_delete = [only.template(f) for f in delete]
+    if distinct is None or None in made_add or None in made_delete:
+        return by_matcher  # a term neither the op nor the pattern binds
+    return replace(by_matcher, only=only, distinct=distinct,
+                   made=(tuple(made_add), tuple(made_delete)))  # type: ignore[arg-type]
 
 
 @dataclass(frozen=True)
@@ -183,12 +218,7 @@ class GroundModel:
         adds: set[Fact] = set()
         deletes: set[Fact] = set()
         for effect in self.dynamic:
-            for found in effect.instances(state):
-                for f in effect.add:
-                    g = f.substitute(found)
-                    if g.is_ground():
-                        adds.add(g)
-                deletes.update(f.substitute(found) for f in effect.delete)
+            effect.apply(state, adds, deletes)
         added = self.fixed[0] | adds
         return added, (self.fixed[1] | deletes) - added
 

@@ -23,7 +23,7 @@ from __future__ import annotations
 
 from collections.abc import Hashable
 
-from rosie_cli.memory.facts import State
+from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.schema import Op
 from rosie_cli.tasks.planner.budget import Budget, Stop
 from rosie_cli.tasks.planner.problem import Limits, Outcome, Problem, Result
@@ -46,6 +46,11 @@ class _Search:
         #: the least depth each state (by what it is alike others in) was reached at, in any
         #: iteration
         self._least: dict[Hashable, int] = {}
+        #: the goal's facts, as a set where none is twice (a child's count of them is then
+        #: one intersection)
+        goal = problem.goal
+        self._goal: frozenset[Fact] | tuple[Fact, ...] = \
+            frozenset(goal) if len(set(goal)) == len(goal) else goal
 
     def run(self) -> Result:
         if self.problem.satisfied(self.problem.start):
@@ -117,12 +122,12 @@ class _Search:
         self.budget.tick()
         children = [(op, child) for op, child in self.problem.successors(state) if child != state]
         preferred = self.problem.prefer(state, [op for op, _ in children])
-        goal = self.problem.goal
+        goal, rank = self._goal, self.problem.rank
 
         def order(item: tuple[Op, State]) -> tuple[int, int, int]:
             op, child = item
-            return (-sum(1 for g in goal if g in child), 0 if op in preferred else 1,
-                    self.problem.rank(op))
+            return (-len(goal & child.facts) if isinstance(goal, frozenset) else
+                    -sum(1 for g in goal if g in child), 0 if op in preferred else 1, rank(op))
 
         ordered = sorted(children, key=order)
         self._children[key] = ordered
