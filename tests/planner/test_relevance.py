@@ -6,6 +6,8 @@ search registry)."""
 from __future__ import annotations
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from rosie_cli.faces.scale_planner import ROOT, searched_in
 from rosie_cli.memory.facts import Fact, State
@@ -187,3 +189,29 @@ def test_what_relevance_prunes_leaves_the_first_plan_found_as_it_was(
         assert again.outcome is found.outcome and again.plan == found.plan
         assert again.expanded >= found.expanded
     assert any(again.expanded > found.expanded for found, again in pairs)
+
+
+_REL_TERMS = ["a", "b", "?x", "?y"]
+_REL_FACTS = st.builds(lambda n, args: Fact(n, tuple(args)),
+                       st.sampled_from(["on", "open", "?r"]),
+                       st.lists(st.sampled_from(_REL_TERMS), min_size=1, max_size=2))
+
+
+@given(st.lists(_REL_FACTS, max_size=6), st.lists(_REL_FACTS, min_size=1, max_size=6))
+def test_patterns_overlap_a_fact_as_any_one_of_them_does(
+        patterns: list[Fact], facts: list[Fact]) -> None:
+    """The summary of a name's patterns (one of variables only, the ground ones, the rest)
+    says what comparing the fact with each pattern says, of ground facts and patterns, asked
+    before and after more patterns are added."""
+    from rosie_cli.tasks.planner.ground_relevance import Patterns, _overlap
+
+    found = Patterns()
+    half = len(patterns) // 2
+    for p in patterns[:half]:
+        found.add(p)
+    for f in facts:
+        assert found.overlaps(f) == any(_overlap(f, p) for p in patterns[:half])
+    for p in patterns[half:]:
+        found.add(p)
+    for f in facts:
+        assert found.overlaps(f) == any(_overlap(f, p) for p in patterns)

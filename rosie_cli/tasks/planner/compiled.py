@@ -14,7 +14,6 @@ from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 
 from rosie_cli.memory.facts import Fact, State, is_var
-from rosie_cli.memory.matcher import candidates
 
 #: A place of a fact made from a match: the index of an argument of the fact matched, or a
 #: constant
@@ -47,8 +46,11 @@ class OnePattern:
 
     def matched(self, state: State) -> Iterator[tuple[str, ...]]:
         """The arguments of each fact of ``state`` the pattern matches."""
-        arity, constants, repeats = len(self.pattern.args), self.constants, self.repeats
-        for fact in candidates(self.pattern, state):
+        pattern = self.pattern
+        arity, constants, repeats = len(pattern.args), self.constants, self.repeats
+        facts = state.named_first(pattern.name, pattern.args[0]) if constants and \
+            constants[0][0] == 0 else state.named(pattern.name)
+        for fact in facts:
             args = fact.args
             if len(args) != arity:
                 continue

@@ -35,10 +35,11 @@ from rosie_cli.tasks.planner.ground_proposals import GroundProposals
 from rosie_cli.tasks.planner.grounded import (
     GroundCondition,
     GroundModel,
+    PolicyIndex,
     ground_change,
-    ground_in,
     ground_models,
     ground_policies,
+    policy_index,
 )
 from rosie_cli.tasks.planner.operators import OperatorSpace
 
@@ -107,6 +108,8 @@ class Expansion:
         self._policy_deps = _union([_dependencies(r.condition) for r in policies])
         #: the tasks some policy can prefer an op of (no other op is preferred)
         self._preferring = space.policy_tasks()
+        #: the policies ground in the look-ahead's state by op, once one is asked for
+        self._policy_index: PolicyIndex | None = None
 
     def successors(self, s: State) -> list[tuple[Op, State]]:
         """The ops proposed in ``s`` that a model predicts, with the state each leads to; not
@@ -167,13 +170,16 @@ class Expansion:
 
     def _policies_for(self, op: Op) -> list[GroundCondition]:
         """The policies ground for ``op``: by the op alone (remembered across searches), or,
-        with variables of their own, by their every match in the look-ahead's state."""
+        with variables of their own, by their every match in the look-ahead's state (each
+        policy matched there once for the search, :class:`grounded.PolicyIndex`)."""
         found = self._ground_policies.get(op)
         if found is None:
             found = ground_policies(self._policies, op)
             if found is None:
-                assert self.ground is not None
-                found = ground_in(self._policies, op, self.ground.reached)
+                if self._policy_index is None:
+                    assert self.ground is not None
+                    self._policy_index = policy_index(self._policies, self.ground.reached)
+                found = self._policy_index.conditions(op)
             self._ground_policies[op] = found
         return found
 
@@ -227,7 +233,7 @@ class Expansion:
         parent = self._origin.get(s)
         before = self._untested.get(parent) if parent is not None else None
         if before is None:
-            found = frozenset(f for f in s.facts if f.name == EXECUTED and not self._tested(f))
+            found = frozenset(f for f in s.named(EXECUTED) if not self._tested(f))
         else:
             gone, new = self._delta[s]
             found = (before - gone).union(
@@ -252,7 +258,7 @@ class Expansion:
         found = self._alike.get(s)
         if found is None:
             found = self._alike[s] = self._alike_from_origin(s, key) or frozenset(
-                f for f in key if self.relevant(f))
+                filter(self.relevant, key))
         return found
 
     def _alike_from_origin(self, s: State, key: frozenset[Fact]) -> frozenset[Fact] | None:

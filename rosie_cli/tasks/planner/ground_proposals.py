@@ -89,6 +89,9 @@ class GroundProposals:
                 self._always.append(i)
             for name in names:
                 self._testing.setdefault(name, []).append(i)
+        #: each instance's facts needed, and its condition where it has absence tests
+        self._tests = [(i.condition.needs, i.condition if i.condition.ground_absent or
+                        i.condition.open_absent else None) for i in instances]
         #: the ops in op order, and the place of each instance's op there
         self._ops = sorted({instance.op for instance in instances}, key=op_order)
         rank = {op: n for n, op in enumerate(self._ops)}
@@ -100,8 +103,9 @@ class GroundProposals:
 
     def applicable(self, state: State) -> frozenset[int]:
         """The instances that apply in ``state`` (by index)."""
-        return frozenset(i for i, instance in enumerate(self.instances)
-                         if instance.condition.applies(state))
+        facts = state.facts
+        return frozenset(i for i, (needs, absent) in enumerate(self._tests)
+                         if needs <= facts and (absent is None or absent.applies(state)))
 
     def applicable_after(self, before: frozenset[int], state: State,
                          gone: Iterable[Fact], new: Iterable[Fact]) -> frozenset[int]:
@@ -118,9 +122,10 @@ class GroundProposals:
             names.add(f.name)
         for name in names:
             maybe.update(self._testing.get(name, ()))
-        instances = self.instances
+        tests, facts = self._tests, state.facts
         for i in maybe:
-            if instances[i].condition.applies(state):
+            needs, absent = tests[i]
+            if needs <= facts and (absent is None or absent.applies(state)):
                 out.add(i)
             else:
                 out.discard(i)

@@ -46,33 +46,79 @@ class GroundOp:
 
 
 class Patterns:
-    """Patterns that matter, indexed by name (those named by a variable, by arity)."""
+    """Patterns that matter, by name and arity (those named by a variable, by arity), each
+    kept as a :class:`_Shape`: a ground fact is asked of one or two of them."""
 
     def __init__(self) -> None:
-        self._named: dict[str, set[Fact]] = {}
-        self._any: dict[int, set[Fact]] = {}
+        self._named: dict[tuple[str, int], _Shape] = {}
+        self._any: dict[int, _Shape] = {}
         self._memo: dict[Fact, bool] = {}
+        self._added: set[Fact] = set()
 
     def add(self, pattern: Fact) -> None:
-        where = self._any.setdefault(len(pattern.args), set()) if is_var(pattern.name) \
-            else self._named.setdefault(pattern.name, set())
-        if pattern not in where:
-            where.add(pattern)
+        if pattern in self._added:  # most tests are many ops' tests
+            return
+        self._added.add(pattern)
+        arity = len(pattern.args)
+        if is_var(pattern.name):
+            shape = self._any.get(arity) or self._any.setdefault(arity, _Shape())
+        else:
+            shape = self._named.get((pattern.name, arity)) or self._named.setdefault(
+                (pattern.name, arity), _Shape())
+        if shape.add(pattern):
             self._memo.clear()
 
     def overlaps(self, fact: Fact) -> bool:
         """Whether some pattern could be the same fact as ``fact`` (itself a pattern)."""
         found = self._memo.get(fact)
         if found is None:
-            found = self._memo[fact] = any(_overlap(fact, p) for p in self._candidates(fact))
+            found = self._memo[fact] = any(
+                shape.overlaps(fact) for shape in self._shapes(fact))
         return found
 
-    def _candidates(self, fact: Fact) -> Iterator[Fact]:
+    def _shapes(self, fact: Fact) -> Iterator[_Shape]:
+        arity = len(fact.args)
         if is_var(fact.name):
-            yield from (p for ps in self._named.values() for p in ps)
+            yield from (shape for (_, n), shape in self._named.items() if n == arity)
         else:
-            yield from self._named.get(fact.name, ())
-        yield from self._any.get(len(fact.args), ())
+            named = self._named.get((fact.name, arity))
+            if named is not None:
+                yield named
+        anything = self._any.get(arity)
+        if anything is not None:
+            yield anything
+
+
+class _Shape:
+    """The patterns of one name and arity: whether one has only variables for arguments
+    (then every such fact overlaps it), the ground ones, and the others."""
+
+    __slots__ = ("every", "ground", "partial")
+
+    def __init__(self) -> None:
+        self.every = False
+        self.ground: set[Fact] = set()
+        self.partial: dict[Fact, None] = {}
+
+    def add(self, pattern: Fact) -> bool:
+        """Add ``pattern``; whether it is new."""
+        if all(is_var(a) for a in pattern.args):
+            new, self.every = not self.every, True
+            return new
+        if pattern.is_ground():
+            new = pattern not in self.ground
+            self.ground.add(pattern)
+            return new
+        new = pattern not in self.partial
+        self.partial[pattern] = None
+        return new
+
+    def overlaps(self, fact: Fact) -> bool:
+        if self.every or fact in self.ground:
+            return True
+        if not fact.is_ground() and any(_overlap(fact, p) for p in self.ground):
+            return True
+        return any(_overlap(fact, p) for p in self.partial)
 
 
 def _overlap(a: Fact, b: Fact) -> bool:
@@ -125,7 +171,8 @@ def _ground_ops(space: OperatorSpace, proposals: GroundProposals,
     ops: dict[Op, GroundOp] = {}
     for instance in proposals.instances:
         g = ops.setdefault(instance.op, GroundOp(instance.op, needs=instance.condition.needs))
-        g.tests.update(_tested(instance.rule.condition, dict(instance.bindings)))
+        g.tests.update(instance.condition.needs)  # its positive patterns, ground
+        g.tests.update(_negated(instance.rule.condition, instance.bindings))
         g.needs = g.needs & instance.condition.needs
     reached = proposals.reached
     for g in list(ops.values()):
@@ -142,12 +189,10 @@ def _modelled(g: GroundOp, matched: list[tuple[Rule, dict[str, str]]]) -> bool:
     adds: set[Fact] = set()
     deletes: set[Fact] = set()
     for model, bindings in matched:
-        g.tests.update(_tested(model.condition, bindings))
-        for effect in model.effects:
-            if effect.when is not None:
-                g.tests.update(_tested(effect.when, bindings))
-            adds.update(f.substitute(bindings) for f in effect.add)
-            deletes.update(f.substitute(bindings) for f in effect.delete)
+        tests, added, deleted = _substituted(model, bindings)
+        g.tests.update(tests)
+        adds.update(added)
+        deletes.update(deleted)
     clause = clause_model(g.op)  # an until predicate is a model of its subtask too
     if clause is not None:
         applies = True
@@ -162,9 +207,37 @@ def _modelled(g: GroundOp, matched: list[tuple[Rule, dict[str, str]]]) -> bool:
     return applies
 
 
-def _tested(condition: Condition, bindings: dict[str, str]) -> Iterator[Fact]:
+#: what a model tests, adds and deletes under bindings, by the model's identity (the entry
+#: keeps the rule, so an identity is not reused while it is here), across searches
+_SUBSTITUTED: dict[tuple[int, tuple[tuple[str, str], ...]],
+                  tuple[Rule, tuple[tuple[Fact, ...], tuple[Fact, ...], tuple[Fact, ...]]]] = {}
+_MOST = 20_000
+
+
+def _substituted(model: Rule, bindings: Mapping[str, str]
+                 ) -> tuple[tuple[Fact, ...], tuple[Fact, ...], tuple[Fact, ...]]:
+    """What ``model`` tests (its condition's and its effects' patterns), adds and deletes
+    under ``bindings``."""
+    key = (id(model), tuple(sorted(bindings.items())))
+    found = _SUBSTITUTED.get(key)
+    if found is None:
+        if len(_SUBSTITUTED) > _MOST:
+            _SUBSTITUTED.clear()
+        tests = [*_tested(model.condition, bindings), *(
+            f for e in model.effects if e.when is not None for f in _tested(e.when, bindings))]
+        found = _SUBSTITUTED[key] = (model, (
+            tuple(tests), tuple(f.substitute(bindings) for e in model.effects for f in e.add),
+            tuple(f.substitute(bindings) for e in model.effects for f in e.delete)))
+    return found[1]
+
+
+def _tested(condition: Condition, bindings: Mapping[str, str]) -> Iterator[Fact]:
     yield from (f.substitute(bindings) for f in condition.positive)
-    yield from (f.substitute(bindings) for conj in condition.negated for f in conj)
+    yield from _negated(condition, bindings)
+
+
+def _negated(condition: Condition, bindings: Mapping[str, str]) -> Iterator[Fact]:
+    return (f.substitute(bindings) for conj in condition.negated for f in conj)
 
 
 __all__ = ["ground_relevance"]

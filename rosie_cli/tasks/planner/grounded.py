@@ -273,6 +273,41 @@ def ground_in(rules: list[Rule], op: Op, reached: State) -> list[GroundCondition
     return out
 
 
+@dataclass(frozen=True)
+class PolicyIndex:
+    """The conditions of policies (matched against an op itself) ground by every match of
+    their positive patterns in a state, by the op each prefers there: one match of each rule
+    for a search, not one for each op (:func:`ground_in` says the same of one op). A rule
+    whose op a match does not ground (a variable of the op no pattern binds) is ground by
+    op."""
+
+    by_op: Mapping[Op, list[GroundCondition]]
+    by_matcher: list[Rule]
+    reached: State
+
+    def conditions(self, op: Op) -> list[GroundCondition]:
+        """As ``ground_in(rules, op, reached)``, but in another order."""
+        return [*self.by_op.get(op, ()), *ground_in(self.by_matcher, op, self.reached)]
+
+
+def policy_index(rules: list[Rule], reached: State) -> PolicyIndex:
+    """The conditions of ``rules`` ground in ``reached``, by op."""
+    by_op: dict[Op, list[GroundCondition]] = {}
+    by_matcher: list[Rule] = []
+    for rule in rules:
+        if rule.op is None:
+            continue
+        condition = rule.condition
+        if not rule.op.variables() <= {v for p in condition.positive for v in p.variables()}:
+            by_matcher.append(rule)
+            continue
+        positive = Condition(condition.positive, (), condition.distinct)
+        for found in match(positive, reached):
+            by_op.setdefault(rule.op.substitute(found), []).append(
+                ground_condition(condition, found))
+    return PolicyIndex(by_op, by_matcher, reached)
+
+
 def _unified(rules: list[Rule], target: Op) -> Iterator[tuple[Rule, dict[str, str]]]:
     """Each rule (in order) whose op unifies with ``target``, with the bindings."""
     for rule in rules:
