@@ -8,7 +8,7 @@ is a variable.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Iterator, Mapping
+from collections.abc import Iterable, Iterator, Mapping
 from typing import NamedTuple
 
 Bindings = Mapping[str, str]
@@ -136,9 +136,19 @@ class State:
         parent, gone, new = self._from
         assert parent._by_name is not None and parent._by_first is not None
         self._from = None
-        self._by_name = _reindexed(parent._by_name, gone, new, lambda f: f.name)
-        self._by_first = _reindexed(parent._by_first, gone, new,
-                                    lambda f: (f.name, f.args[0]) if f.args else None)
+        by_name, by_first = parent._by_name, parent._by_first
+        if gone or new:
+            by_name, by_first = dict(by_name), dict(by_first)
+            for f in gone:
+                _without(by_name, f.name, f)
+                if f.args:
+                    _without(by_first, (f.name, f.args[0]), f)
+            for f in new:
+                by_name[f.name] = (*by_name.get(f.name, ()), f)
+                if f.args:
+                    first = (f.name, f.args[0])
+                    by_first[first] = (*by_first.get(first, ()), f)
+        self._by_name, self._by_first = by_name, by_first
 
     def sorted(self) -> list[Fact]:
         return sorted(self.facts)
@@ -157,22 +167,10 @@ class State:
         self._by_first = {k: tuple(v) for k, v in by_first.items()}
 
 
-def _reindexed(index: dict, gone: frozenset[Fact], new: frozenset[Fact],
-               key: Callable[[Fact], object]) -> dict:
-    """``index`` without the facts ``gone`` and with the facts ``new``, by ``key``."""
-    if not gone and not new:
-        return index
-    out = dict(index)
-    for f in gone:
-        k = key(f)
-        if k is not None:
-            kept = tuple(g for g in out[k] if g != f)
-            if kept:
-                out[k] = kept
-            else:
-                del out[k]
-    for f in new:
-        k = key(f)
-        if k is not None:
-            out[k] = (*out.get(k, ()), f)
-    return out
+def _without(index: dict, key: object, fact: Fact) -> None:
+    """``index`` without ``fact`` under ``key``."""
+    kept = tuple([g for g in index[key] if g != fact])
+    if kept:
+        index[key] = kept
+    else:
+        del index[key]

@@ -215,3 +215,15 @@ def test_patterns_overlap_a_fact_as_any_one_of_them_does(
         found.add(p)
     for f in facts:
         assert found.overlaps(f) == any(_overlap(f, p) for p in patterns)
+
+
+@given(st.lists(_REL_FACTS, max_size=6), st.lists(
+    st.builds(lambda n, args: Fact(n, tuple(args)), st.sampled_from(["on", "open"]),
+              st.lists(st.sampled_from(["a", "b"]), min_size=1, max_size=2)), max_size=6))
+def test_a_ground_fact_matters_as_it_overlaps(patterns: list[Fact], facts: list[Fact]) -> None:
+    from rosie_cli.tasks.planner.ground_relevance import Patterns
+
+    found = Patterns()
+    for p in patterns:
+        found.add(p)
+    assert [found.matters(f) for f in facts] == [found.overlaps(f) for f in facts]

@@ -43,6 +43,8 @@ from rosie_cli.tasks.planner.grounded import (
 )
 from rosie_cli.tasks.planner.operators import OperatorSpace
 
+#: The key of the start (how its facts differ from its own)
+_NONE: frozenset[Fact] = frozenset()
 #: A rule's dependencies: predicate names, and (name, first argument) pairs; None: any change.
 Dependencies = tuple[frozenset[str], frozenset[tuple[str, str]]] | None
 #: What a step adds and deletes (None: no model applies)
@@ -83,8 +85,6 @@ class Expansion:
     _applicable: dict[State, frozenset[int]] = field(default_factory=dict)
     _origin: dict[State, State] = field(default_factory=dict)
     _keys: dict[State, Hashable] = field(default_factory=dict)
-    #: each state's history facts that no pattern tests (left out of its key)
-    _untested: dict[State, frozenset[Fact]] = field(default_factory=dict)
     _changes: dict[State, dict[Op, Change]] = field(default_factory=dict)
     _changed: dict[State, tuple[set[str], set[tuple[str, str]]]] = field(default_factory=dict)
     _model_deps: dict[str, Dependencies] = field(default_factory=dict)
@@ -148,25 +148,38 @@ class Expansion:
     def prefer(self, s: State, ops: list[Op]) -> set[Op]:
         """The ops some policy prefers in ``s`` (as in the state it came from, for an op
         proposed there too, when no policy tests what changed between them)."""
-        wanted = set(ops)
+        own: dict[Op, bool] = {}
+        self._preferred[s] = own
+        preferring = self._preferring
+        if not preferring:
+            return set()
         parent = self._origin.get(s)
         before = self._preferred.get(parent, {}) if parent is not None else {}
-        kept = parent is not None and bool(before) and _untouched(
-            self._policy_deps, *self._changes_from(parent, s))
-        own = self._preferred[s] = {}
-        preferring = self._preferring
-        for op in self.ops(s):
-            if op in wanted:
-                own[op] = op.task in preferring and (
-                    before[op] if kept and op in before else self._prefers(s, op))
-        return {op for op, yes in own.items() if yes}
+        kept = before if parent is not None and before and _untouched(
+            self._policy_deps, *self._changes_from(parent, s)) else {}
+        covered = self._covered(s)
+        out = set()
+        for op in ops:
+            if op.task not in preferring:
+                own[op] = False
+                continue
+            yes = kept.get(op)
+            if yes is None:
+                yes = self._prefers(s, op, covered)
+            own[op] = yes
+            if yes:
+                out.add(op)
+        return out
 
-    def _prefers(self, s: State, op: Op) -> bool:
+    def _prefers(self, s: State, op: Op, covered: bool) -> bool:
         """Whether some policy prefers ``op`` in ``s`` (as ``space.preferred`` says), by the
-        policies ground for the op where the ground proposals are exact."""
-        if not self._covered(s):
+        policies ground for the op where the ground proposals are exact (``covered``)."""
+        if not covered:
             return self.space.preferring(s, op) is not None
-        return any(c.applies(s) for c in self._policies_for(op))
+        for condition in self._policies_for(op):
+            if condition.applies(s):
+                return True
+        return False
 
     def _policies_for(self, op: Op) -> list[GroundCondition]:
         """The policies ground for ``op``: by the op alone (remembered across searches), or,
@@ -211,8 +224,11 @@ class Expansion:
         return out
 
     def key(self, s: State) -> Hashable:
-        """What ``s`` is known by: its facts without the history no condition tests. When an
-        op is barred at the start, the start (and a state of the same facts, which shares its
+        """What ``s`` is known by: its facts without the history no condition tests, as how
+        they differ from the start's (a state's facts, and those of every other state of the
+        search, are the start's with a few changes: two states have one key exactly when
+        their facts but that history are the same, and the key is small). When an op is
+        barred at the start, the start (and a state of the same facts, which shares its
         successors) is like no other state: the others' successors differ."""
         found = self._keys.get(s)
         if found is None:
@@ -222,24 +238,24 @@ class Expansion:
     def _key(self, s: State) -> Hashable:
         if self.circle and s.facts == self.start.facts:
             return (s.facts,)
-        if self.history is None:
-            return s.facts
-        untested = self._untested_in(s)
-        return s.facts - untested if untested else s.facts
-
-    def _untested_in(self, s: State) -> frozenset[Fact]:
-        """The history facts of ``s`` no pattern tests: those of the state it came from (but
-        those gone), and the new ones untested."""
+        if s == self.start:
+            return _NONE
         parent = self._origin.get(s)
-        before = self._untested.get(parent) if parent is not None else None
-        if before is None:
-            found = frozenset(f for f in s.named(EXECUTED) if not self._tested(f))
-        else:
+        before = self._keys.get(parent) if parent is not None else None
+        if isinstance(before, frozenset):  # the parent's, and the change of the step
             gone, new = self._delta[s]
-            found = (before - gone).union(
-                f for f in new if f.name == EXECUTED and not self._tested(f))
-        self._untested[s] = found
-        return found
+            changed = gone | new
+            return before ^ (changed if self.history is None else
+                             frozenset(filter(self._counts, changed)))
+        return self._own(s) ^ self._own(self.start)
+
+    def _own(self, s: State) -> frozenset[Fact]:
+        """The facts of ``s`` a key is made of: not the history no condition tests."""
+        return s.facts if self.history is None else frozenset(filter(self._counts, s.facts))
+
+    def _counts(self, f: Fact) -> bool:
+        """Whether a key has ``f`` (but history no condition tests)."""
+        return f.name != EXECUTED or self._tested(f)
 
     def _tested(self, done: Fact) -> bool:
         """Whether some history pattern could match the history fact ``done``."""
@@ -251,26 +267,15 @@ class Expansion:
 
     def alike(self, s: State) -> Hashable:
         """What ``s`` is alike other states in (the same shortest plan to the goal): its
-        relevant facts; the start is alike no other when an op is barred there."""
+        relevant facts, as how they differ from the start's (the relevant facts of its key);
+        the start is alike no other when an op is barred there."""
         key = self.key(s)
         if self.relevant is None or not isinstance(key, frozenset):
             return key
         found = self._alike.get(s)
         if found is None:
-            found = self._alike[s] = self._alike_from_origin(s, key) or frozenset(
-                filter(self.relevant, key))
+            found = self._alike[s] = frozenset(filter(self.relevant, key))
         return found
-
-    def _alike_from_origin(self, s: State, key: frozenset[Fact]) -> frozenset[Fact] | None:
-        """What ``s`` is alike others in, from its origin's by the step's change: the facts
-        gone are gone, and the new ones that matter and are in its key are in."""
-        parent = self._origin.get(s)
-        before = self._alike.get(parent) if parent is not None else None
-        if not isinstance(before, frozenset) or self.relevant is None:
-            return None
-        gone, new = self._delta[s]
-        relevant = self.relevant
-        return (before - gone) | {f for f in new if f in key and relevant(f)}
 
     def ops(self, s: State) -> list[Op]:
         """The ops of ``space.proposals(s)``, in the same order: by the ground proposals

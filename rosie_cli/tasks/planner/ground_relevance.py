@@ -76,6 +76,15 @@ class Patterns:
                 shape.overlaps(fact) for shape in self._shapes(fact))
         return found
 
+    def matters(self, fact: Fact) -> bool:
+        """``overlaps`` of a ground fact (a state's, as a search asks of each it reaches)."""
+        arity = len(fact.args)
+        shape = self._named.get((fact.name, arity))
+        if shape is not None and shape.holds(fact):
+            return True
+        anything = self._any.get(arity)
+        return anything is not None and anything.holds(fact)
+
     def _shapes(self, fact: Fact) -> Iterator[_Shape]:
         arity = len(fact.args)
         if is_var(fact.name):
@@ -112,6 +121,12 @@ class _Shape:
         new = pattern not in self.partial
         self.partial[pattern] = None
         return new
+
+    def holds(self, fact: Fact) -> bool:
+        """``overlaps`` of a ground fact."""
+        if self.every or fact in self.ground:
+            return True
+        return bool(self.partial) and any(_overlap(fact, p) for p in self.partial)
 
     def overlaps(self, fact: Fact) -> bool:
         if self.every or fact in self.ground:
@@ -153,7 +168,7 @@ def ground_relevance(space: OperatorSpace, goal: Iterable[Fact], proposals: Grou
         pending = [g for g in pending if g.op not in layers]
         layer += 1
     after = _Layers({op: layers.get(op) for op in ops})
-    return Relevance(patterns.overlaps, after.__getitem__)
+    return Relevance(patterns.matters, after.__getitem__)
 
 
 class _Layers(dict[Op, int | None]):
