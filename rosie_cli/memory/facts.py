@@ -93,14 +93,20 @@ class State:
         """A new state: this one minus ``delete`` plus ``add`` (indexed from this one's index,
         if it has one, when its index is first asked for: search makes many states that differ
         from their parent in a few facts, and looks into few of them)."""
-        gone = frozenset(delete) & self.facts
-        new = frozenset(add) - self.facts
-        child = State((self.facts - gone) | new)
+        return self.change(add, delete)[0]
+
+    def change(self, add: Iterable[Fact] = (), delete: Iterable[Fact] = ()
+               ) -> tuple[State, frozenset[Fact], frozenset[Fact]]:
+        """:meth:`changed`, with the facts gone and the new ones."""
+        facts = self.facts
+        gone = frozenset(delete) & facts
+        new = frozenset(add) - facts
+        child = State(facts ^ (gone | new) if gone or new else facts)  # gone ⊆ facts, not new
         if self._from is not None:  # one change at most waits for its parent's index
             self._index()
         if self._by_name is not None:
             child._from = (self, gone, new)
-        return child
+        return child, gone, new
 
     def is_indexed(self) -> bool:
         """Whether it has an index, or will have one from the state it was changed from."""

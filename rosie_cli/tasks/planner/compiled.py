@@ -10,7 +10,7 @@ made is a tuple of the matched fact's arguments and constants.
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Mapping
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 from rosie_cli.memory.facts import Fact, State, is_var
@@ -44,25 +44,28 @@ class OnePattern:
     #: the place of each variable's first occurrence
     slots: tuple[tuple[str, int], ...]
 
-    def matched(self, state: State) -> Iterator[tuple[str, ...]]:
-        """The arguments of each fact of ``state`` the pattern matches."""
-        pattern = self.pattern
-        arity, constants, repeats = len(pattern.args), self.constants, self.repeats
-        facts = state.named_first(pattern.name, pattern.args[0]) if constants and \
-            constants[0][0] == 0 else state.named(pattern.name)
-        for fact in facts:
-            args = fact.args
-            if len(args) != arity:
-                continue
-            for i, value in constants:
-                if args[i] != value:
-                    break
-            else:
-                for i, j in repeats:
-                    if args[i] != args[j]:
-                        break
-                else:
-                    yield args
+    def matched(self, state: State) -> list[tuple[str, ...]]:
+        """The arguments of each fact of ``state`` the pattern matches (a list: there are
+        few, and a search asks in every state it expands)."""
+        pattern, constants = self.pattern, self.constants
+        by_first = bool(constants) and constants[0][0] == 0
+        facts = state.named_first(pattern.name, pattern.args[0]) if by_first else \
+            state.named(pattern.name)
+        if not facts:
+            return []
+        arity = len(pattern.args)
+        if not self.repeats and len(constants) == by_first:  # the lookup was the test
+            return [f.args for f in facts if len(f.args) == arity]
+        return [f.args for f in facts if len(f.args) == arity and self._fits(f.args)]
+
+    def _fits(self, args: tuple[str, ...]) -> bool:
+        for i, value in self.constants:
+            if args[i] != value:
+                return False
+        for i, j in self.repeats:
+            if args[i] != args[j]:
+                return False
+        return True
 
     def term(self, term: str) -> Term | None:
         """Where ``term`` is in a match: a variable's place (None: not the pattern's), a

@@ -125,17 +125,21 @@ class Expansion:
                 kind = kinds[op] = self._kind(op)
             if kind is _Kind.SKIPPED or (start and op in self.circle):
                 continue
-            change = None
             if kind is _Kind.CLAUSE:
                 child = self.space.predict(s, op)
+                delta = None if child is None else \
+                    (s.facts - child.facts, child.facts - s.facts)
             else:
                 change = own[op] if op in own else own.setdefault(op, self._change(s, op))
-                child = None if change is None else s.changed(add=change[0], delete=change[1])
-            if child is not None:
+                if change is None:
+                    continue
+                child, gone, new = s.change(add=change[0], delete=change[1])
+                delta = gone, new
+            if child is not None and delta is not None:
                 out.append((op, child))
                 if child not in origin:
                     origin[child] = s
-                    self._delta[child] = _delta(s, child, change)
+                    self._delta[child] = delta
         return out
 
     def _kind(self, op: Op) -> _Kind:
@@ -245,8 +249,10 @@ class Expansion:
         if isinstance(before, frozenset):  # the parent's, and the change of the step
             gone, new = self._delta[s]
             changed = gone | new
-            return before ^ (changed if self.history is None else
-                             frozenset(filter(self._counts, changed)))
+            if self.history is None:
+                return before ^ changed
+            untested = [f for f in changed if f.name == EXECUTED and not self._tested(f)]
+            return before ^ changed.difference(untested) if untested else before ^ changed
         return self._own(s) ^ self._own(self.start)
 
     def _own(self, s: State) -> frozenset[Fact]:
@@ -392,14 +398,6 @@ def _union(every: list[Dependencies]) -> Dependencies:
         names |= deps[0]
         pairs |= deps[1]
     return frozenset(names), frozenset(pairs)
-
-
-def _delta(parent: State, child: State, change: Change) -> tuple[frozenset[Fact], frozenset[Fact]]:
-    """The facts gone from ``parent`` in ``child`` and the new ones: by the step's ``change``
-    (what its model adds and deletes) where it is known."""
-    if change is None:
-        return parent.facts - child.facts, child.facts - parent.facts
-    return change[1] & parent.facts, change[0] - parent.facts
 
 
 def _untouched(deps: Dependencies, names: set[str], pairs: set[tuple[str, str]]) -> bool:
