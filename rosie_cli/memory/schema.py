@@ -48,11 +48,12 @@ class Op:
     def __hash__(self) -> int:
         """The hash of its fields, computed once: ops are keys of the planner's tables,
         looked up many times for each state of a search."""
-        found: int | None = self.__dict__.get("_hash")
-        if found is None:
+        try:
+            return self._hash  # type: ignore[attr-defined]
+        except AttributeError:
             found = hash((self.task, self.args))
             object.__setattr__(self, "_hash", found)
-        return found
+            return found
 
     def substitute(self, bindings: Bindings) -> Op:
         return Op(self.task, tuple(a.substitute(bindings) for a in self.args))

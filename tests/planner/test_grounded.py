@@ -83,7 +83,7 @@ def test_ground_proposals_are_the_matchers_in_every_state_a_search_reaches(scrip
         for state in _reached(expansion, 3):
             assert expansion.ground.covers(state)
             assert expansion.ops(state) == [p.op for p in expansion.space.proposals(state)]
-            assert expansion.ground.applicable(state) == expansion._applicable[state]
+            assert expansion.ground.applicable(state) == expansion.applicable(state)
             states += 1
     assert states > 20
 
