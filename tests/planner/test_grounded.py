@@ -240,3 +240,70 @@ def test_a_conditional_effect_of_two_patterns_is_left_to_the_matcher() -> None:
     c.apply(State([Fact("in", ("m", "box")), Fact("open", ("m",)), Fact("in", ("n", "box"))]),
             adds, set())
     assert adds == {Fact("visible", ("m",))}
+
+
+_JOIN_FACTS = st.builds(lambda n, x, y: Fact(n, (x, y) if n != "open" else (x,)),
+                        st.sampled_from(["in", "on", "open"]), _TERMS, _TERMS)
+_JOIN_PATTERNS = st.builds(lambda n, x, y: Fact(n, (x, y) if n != "open" else (x,)),
+                           st.sampled_from(["in", "on", "open"]),
+                           st.sampled_from(["a", "?o", "?x", "?y"]),
+                           st.sampled_from(["b", "?o", "?x", "?y"]))
+
+
+@given(st.lists(_JOIN_FACTS, max_size=10), st.lists(_JOIN_PATTERNS, min_size=2, max_size=3),
+       st.lists(st.lists(_JOIN_PATTERNS, min_size=1, max_size=2), max_size=1),
+       st.lists(st.tuples(_OP_TERMS, _OP_TERMS), max_size=1),
+       st.lists(st.builds(lambda n, x: Fact(n, (x,)), st.sampled_from(["seen", "near"]),
+                          st.sampled_from(["a", "?o", "?x", "?y"])), min_size=1, max_size=3),
+       st.sampled_from(["a", "b", "c"]))
+def test_a_conditional_effect_of_more_patterns_is_compiled_to_what_the_matcher_gives(
+        facts: list[Fact], positive: list[Fact], negated: list[list[Fact]],
+        distinct: list[tuple[str, str]], made: list[Fact], bound: str) -> None:
+    """A condition of several patterns (shared and repeated variables, constants, the op's
+    argument), absence tests and distinct terms, compiled to a join, changes a state as
+    matching it does; with a variable no pattern binds, the matcher matches it."""
+    from dataclasses import replace
+
+    from rosie_cli.memory.matcher import Condition
+    from rosie_cli.memory.schema import Effect
+    from rosie_cli.tasks.planner.grounded import conditional
+
+    when = Condition(tuple(positive), tuple(tuple(c) for c in negated), tuple(distinct))
+    effect = Effect(add=tuple(made[:2]), delete=tuple(made[2:]), when=when)
+    compiled = conditional(effect, {"?o": bound})
+    by_matcher = replace(compiled, only=None, joined=None)
+    state = State(facts)
+    got: tuple[set[Fact], set[Fact]] = (set(), set())
+    want: tuple[set[Fact], set[Fact]] = (set(), set())
+    compiled.apply(state, *got)
+    by_matcher.apply(state, *want)
+    assert got == want
+    bound_vars = {a for p in positive for a in p.args} | {"?o"}
+    used = {t for c in negated for f in c for t in f.args} | {
+        t for pair in distinct for t in pair} | {a for f in made for a in f.args}
+    if {t for t in used if t.startswith("?")} <= bound_vars:
+        assert compiled.joined is not None
+
+
+def test_a_compiled_join_keeps_its_absence_tests_and_distinct_terms() -> None:
+    """Things in the box, open, not on the shelf, other than the box's lid: what the
+    matcher finds, and the join (compiled) finds the same."""
+    from dataclasses import replace
+
+    from rosie_cli.memory.matcher import Condition
+    from rosie_cli.memory.schema import Effect
+    from rosie_cli.tasks.planner.grounded import conditional
+
+    when = Condition((Fact("in", ("?x", "?o")), Fact("open", ("?x",))),
+                     ((Fact("on", ("?x", "shelf")),),), (("?x", "lid"),))
+    effect = Effect(add=(Fact("seen", ("?x",)),), delete=(Fact("near", ("?x",)),), when=when)
+    compiled = conditional(effect, {"?o": "box"})
+    assert compiled.joined is not None
+    state = State([Fact("in", (x, "box")) for x in ("a", "b", "c", "lid")] +
+                  [Fact("open", (x,)) for x in ("a", "b", "lid")] +
+                  [Fact("on", ("b", "shelf"))])
+    for c in (compiled, replace(compiled, joined=None)):
+        adds: set[Fact] = set()
+        deletes: set[Fact] = set()
+        c.apply(state, adds, deletes)
+        assert adds == {Fact("seen", ("a",))} and deletes == {Fact("near", ("a",))}

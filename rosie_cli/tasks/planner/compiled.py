@@ -118,4 +118,121 @@ def places(pattern: OnePattern, pairs: Mapping[str, str] | tuple[tuple[str, str]
     return out  # type: ignore[return-value]
 
 
-__all__ = ["OnePattern", "Template", "distinct_ok", "one_pattern", "places"]
+@dataclass(frozen=True)
+class Step:
+    """One pattern of a :class:`Join`: the facts of its name (and first argument, from a
+    constant or a variable bound before), of its arity, whose arguments bind new variables
+    (``binds``: place, slot) and equal constants or bound variables (``equal``)."""
+
+    name: str
+    arity: int
+    first: Term | None
+    binds: tuple[tuple[int, int], ...]
+    equal: tuple[tuple[int, Term], ...]
+
+
+@dataclass(frozen=True)
+class Join:
+    """A conjunction of patterns compiled into steps over variable slots, with absence tests
+    of facts its variables make ground and pairs of terms that must differ."""
+
+    steps: tuple[Step, ...]
+    slots: tuple[str, ...]
+    absent: tuple[tuple[Template, ...], ...] = ()
+    distinct: tuple[tuple[Term, Term], ...] = ()
+
+    def matches(self, state: State) -> list[tuple[str, ...]]:
+        """The value of every slot, for each match in ``state``."""
+        out: list[tuple[str, ...]] = []
+        self._from(0, state, [""] * len(self.slots), out)
+        return out
+
+    def _from(self, i: int, state: State, values: list[str],
+              out: list[tuple[str, ...]]) -> None:
+        if i == len(self.steps):
+            if self._holds(state, values):
+                out.append(tuple(values))
+            return
+        step = self.steps[i]
+        first = step.first
+        facts = state.named(step.name) if first is None else state.named_first(
+            step.name, values[first] if first.__class__ is int else first)  # type: ignore
+        for fact in facts:
+            args = fact.args
+            if len(args) != step.arity:
+                continue
+            for place, slot in step.binds:
+                values[slot] = args[place]
+            for place, term in step.equal:
+                if args[place] != (values[term] if term.__class__ is int else term):
+                    break
+            else:
+                self._from(i + 1, state, values, out)
+
+    def _holds(self, state: State, values: list[str]) -> bool:
+        facts = state.facts
+        for conj in self.absent:
+            if all(t.made(values) in facts for t in conj):  # type: ignore[arg-type]
+                return False
+        return distinct_ok(self.distinct, values)  # type: ignore[arg-type]
+
+    def template(self, fact: Fact) -> Template | None:
+        """``fact`` made from a match's slots (None: a variable no pattern binds)."""
+        slot = {v: n for n, v in enumerate(self.slots)}
+        terms = tuple(slot.get(a) if is_var(a) else a for a in fact.args)
+        if is_var(fact.name) or any(t is None for t in terms):
+            return None
+        return Template(fact.name, terms)  # type: ignore[arg-type]
+
+
+def join(positive: tuple[Fact, ...], negated: tuple[tuple[Fact, ...], ...] = (),
+         distinct: tuple[tuple[str, str], ...] = ()) -> Join | None:
+    """The conjunction compiled, its patterns in the order they bind most (None: a pattern
+    named by a variable, or an absence test or distinct pair with a variable no pattern
+    binds)."""
+    if any(is_var(p.name) for p in positive):
+        return None
+    slots: dict[str, int] = {}
+    steps: list[Step] = []
+    pending = list(positive)
+    while pending:
+        pattern = max(pending, key=lambda p: _bound(p, slots))
+        pending.remove(pattern)
+        steps.append(_step(pattern, slots))
+    made = Join(tuple(steps), tuple(slots))
+    absent = [tuple(made.template(f) for f in conj) for conj in negated]
+    pairs = tuple((slots.get(a) if is_var(a) else a, slots.get(b) if is_var(b) else b)
+                  for a, b in distinct)
+    if any(t is None for conj in absent for t in conj) or \
+            any(t is None for pair in pairs for t in pair):
+        return None
+    return Join(made.steps, made.slots, tuple(absent), pairs)  # type: ignore[arg-type]
+
+
+def _bound(pattern: Fact, slots: Mapping[str, int]) -> tuple[bool, int]:
+    """How much of ``pattern`` is known with ``slots`` bound: its first argument, and how
+    many arguments."""
+    known = [not is_var(a) or a in slots for a in pattern.args]
+    return (bool(known) and known[0], sum(known))
+
+
+def _step(pattern: Fact, slots: dict[str, int]) -> Step:
+    """``pattern`` as a step, binding its new variables in ``slots``."""
+    binds: list[tuple[int, int]] = []
+    equal: list[tuple[int, Term]] = []
+    first: Term | None = None
+    for place, a in enumerate(pattern.args):
+        if not is_var(a):
+            equal.append((place, a))
+        elif a in slots:
+            equal.append((place, slots[a]))
+        else:
+            slots[a] = len(slots)
+            binds.append((place, slots[a]))
+    if equal and equal[0][0] == 0:
+        first = equal.pop(0)[1]
+    return Step(pattern.name, len(pattern.args), first, tuple(binds), tuple(equal))
+
+
+__all__ = ["Join", "OnePattern", "Step", "Template", "distinct_ok", "join", "one_pattern",
+           "places"]

@@ -367,11 +367,18 @@ class Expansion:
         return found
 
     def _covered(self, node: Node) -> bool:
-        """Whether the ground proposals (and policies) are exact in the node's state."""
+        """Whether the ground proposals (and policies) are exact in the node's state: its
+        facts are all reachable (those of its origin, if they are, but the new ones)."""
         found = node.covered
         if found is None:
-            found = node.covered = self.ground is not None and \
-                self.ground.covers(node.state)
+            ground, parent = self.ground, node.origin
+            if ground is None:
+                found = False
+            elif parent is not None and parent.covered:
+                found = node.delta[1] <= ground.reached.facts
+            else:
+                found = ground.covers(node.state)
+            node.covered = found
         return found
 
     def _models_of(self, task: str) -> Dependencies:

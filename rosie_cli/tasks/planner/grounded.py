@@ -25,10 +25,12 @@ from rosie_cli.memory.schema import Effect, Op, changes, unify_op
 from rosie_cli.tasks.ends import plain
 from rosie_cli.tasks.innate.base import executed_fact
 from rosie_cli.tasks.planner.compiled import (
+    Join,
     OnePattern,
     Template,
     Term,
     distinct_ok,
+    join,
     one_pattern,
     places,
 )
@@ -143,11 +145,22 @@ class Conditional:
     made: tuple[tuple[Template, ...], tuple[Template, ...]] = ((), ())
     #: a condition of absence tests alone, ground by the op: one instance when it applies
     unless: GroundCondition | None = None
+    #: a condition of more patterns, ground by the op and compiled (with ``made``, as
+    #: places of its slots)
+    joined: Join | None = None
 
     def apply(self, state: State, adds: set[Fact], deletes: set[Fact]) -> None:
         """Put in ``adds`` every ground fact an instance in ``state`` adds, in ``deletes``
         every fact one deletes."""
         only = self.only
+        if only is None and self.joined is not None:
+            add, delete = self.made
+            for values in self.joined.matches(state):
+                for t in add:
+                    adds.add(t.made(values))
+                for t in delete:
+                    deletes.add(t.made(values))
+            return
         if only is None:
             for found in self.instances(state):
                 for f in self.add:
@@ -185,7 +198,9 @@ def conditional(effect: Effect, bindings: Mapping[str, str]) -> Conditional:
     unless = ground_condition(when, bindings) if absent else None
     by_matcher = Conditional(when, tuple(sorted(bindings.items())), add, delete,
                              unless=unless)
-    if len(when.positive) != 1 or when.negated:
+    if when.positive and (len(when.positive) > 1 or when.negated):
+        return _joined(by_matcher, bindings)
+    if len(when.positive) != 1:
         return by_matcher
     only = one_pattern(when.positive[0].substitute(bindings))
     if only is None:
@@ -198,6 +213,22 @@ def conditional(effect: Effect, bindings: Mapping[str, str]) -> Conditional:
         return by_matcher  # a term neither the op nor the pattern binds
     return replace(by_matcher, only=only, distinct=distinct,
                    made=(tuple(made_add), tuple(made_delete)))  # type: ignore[arg-type]
+
+
+def _joined(by_matcher: Conditional, bindings: Mapping[str, str]) -> Conditional:
+    """The conditional effect with its condition compiled to a join, where it can be."""
+    when = by_matcher.when
+    compiled = join(tuple(f.substitute(bindings) for f in when.positive),
+                    tuple(tuple(f.substitute(bindings) for f in conj) for conj in when.negated),
+                    tuple((bindings.get(a, a), bindings.get(b, b)) for a, b in when.distinct))
+    if compiled is None:
+        return by_matcher
+    add = [compiled.template(f) for f in by_matcher.add]
+    delete = [compiled.template(f) for f in by_matcher.delete]
+    if None in add or None in delete:
+        return by_matcher
+    return replace(by_matcher, joined=compiled,
+                   made=(tuple(add), tuple(delete)))  # type: ignore[arg-type]
 
 
 @dataclass(frozen=True)
