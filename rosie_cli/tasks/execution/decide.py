@@ -8,6 +8,7 @@ fails too, there is no choice and the agent must ask.
 
 from __future__ import annotations
 
+import functools
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, replace
@@ -286,7 +287,12 @@ def _thoughts(state: State) -> set[str]:
 def _think_first(op: Op) -> int:
     """Thinking and asking before acting: of equally good plans, the one that settles what
     to do (recall, ask, remember) before doing it."""
-    innate = BY_HANDLE.get(op.task)
+    return _thinking(op.task)
+
+
+@functools.cache
+def _thinking(task: str) -> int:
+    innate = BY_HANDLE.get(task)
     return 0 if innate is not None and innate.family in (Family.MENTAL, Family.COMMUNICATION) \
         else 1
 

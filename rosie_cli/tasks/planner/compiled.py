@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 from rosie_cli.memory.facts import Fact, State, is_var
 
+_FACT = tuple.__new__
 #: A place of a fact made from a match: the index of an argument of the fact matched, or a
 #: constant
 Term = int | str
@@ -28,8 +29,9 @@ class Template:
     terms: tuple[Term, ...]
 
     def made(self, args: tuple[str, ...]) -> Fact:
-        return Fact(self.name, tuple([args[t] if t.__class__ is int else t  # type: ignore
-                                      for t in self.terms]))
+        # tuple.__new__: a NamedTuple's own constructor is a Python function
+        terms = [args[t] if t.__class__ is int else t for t in self.terms]
+        return _FACT(Fact, (self.name, tuple(terms)))
 
 
 @dataclass(frozen=True)

@@ -343,6 +343,8 @@ class Expansion:
             gone, new = node.delta
             applicable = ground.applicable_after(before, s, gone, new)
         node.applicable = applicable
+        if parent is not None and applicable == before and parent.ops is not None:
+            return parent.ops  # the same instances: the same ops
         return ground.ops(applicable)
 
     def applicable(self, s: State) -> frozenset[int] | None:
