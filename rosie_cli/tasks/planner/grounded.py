@@ -250,6 +250,8 @@ class GroundModel:
         deletes: set[Fact] = set()
         for effect in self.dynamic:
             effect.apply(state, adds, deletes)
+        if not adds and not deletes:
+            return self.fixed
         added = self.fixed[0] | adds
         return added, (self.fixed[1] | deletes) - added
 
@@ -371,6 +373,6 @@ def grounded(rules: list[Rule], op: Op, target: Op) -> list[GroundModel] | None:
 def ground_change(models: list[GroundModel], state: State) -> Change | None:
     """What the first model that applies in ``state`` changes (None: none applies)."""
     for model in models:
-        if model.applies(state):
+        if model.condition.applies(state):
             return model.change(state)
     return None

@@ -95,10 +95,26 @@ class _Search:
         for op, child in self._ordered(state, key):
             if self._skipped(op, child, reached + 1, depth):
                 continue
+            if depth == 1:  # a leaf: reached, and its goal tested
+                if self._leaf(child, reached + 1):
+                    return [op]
+                continue
             rest = self._dls(child, reached + 1, depth - 1, seen)
             if rest is not None:
                 return [op, *rest]
         return None
+
+    def _leaf(self, state: State, reached: int) -> bool:
+        """:meth:`_dls` of a state with no steps left: whether the goal holds there (else
+        the depth cut a search off, and the least depth it was reached at is kept)."""
+        if self._satisfied(state, self.problem.key(state)):
+            return True
+        self.cut_off = True
+        alike = self.problem.alike(state)
+        least = self._least.get(alike)
+        if least is None or least >= reached:
+            self._least[alike] = reached
+        return False
 
     def _skipped(self, op: Op, child: State, reached: int, depth: int) -> bool:
         """Whether ``op`` is in no shortest plan with ``depth`` steps left. The state it
