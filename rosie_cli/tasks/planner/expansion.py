@@ -243,6 +243,7 @@ class Expansion:
             kind = self._kinds[op] = self._kind(op)
             if kind is _Kind.GROUND:
                 self._ground_models(op)
+                self._models_of(op.task)
             if kind is not _Kind.SKIPPED and op.task in self._preferring:
                 self._policies_for(op)
 
