@@ -89,9 +89,9 @@ class GroundProposals:
                 self._always.append(i)
             for name in names:
                 self._testing.setdefault(name, []).append(i)
-        #: each instance's facts needed, and its condition where it has absence tests
-        self._tests = [(i.condition.needs, i.condition if i.condition.ground_absent or
-                        i.condition.open_absent else None) for i in instances]
+        #: each instance's facts needed, and its absence tests where it has any
+        self._tests = [(i.condition.needs, i.condition.none_absent if i.condition.ground_absent
+                        or i.condition.open_absent else None) for i in instances]
         #: the ops in op order, and the place of each instance's op there
         self._ops = sorted({instance.op for instance in instances}, key=op_order)
         rank = {op: n for n, op in enumerate(self._ops)}
@@ -105,7 +105,7 @@ class GroundProposals:
         """The instances that apply in ``state`` (by index)."""
         facts = state.facts
         return frozenset(i for i, (needs, absent) in enumerate(self._tests)
-                         if needs <= facts and (absent is None or absent.applies(state)))
+                         if needs <= facts and (absent is None or absent(state)))
 
     def applicable_after(self, before: frozenset[int], state: State,
                          gone: Iterable[Fact], new: Iterable[Fact]) -> frozenset[int]:
@@ -125,7 +125,7 @@ class GroundProposals:
         tests, facts = self._tests, state.facts
         for i in maybe:
             needs, absent = tests[i]
-            if needs <= facts and (absent is None or absent.applies(state)):
+            if needs <= facts and (absent is None or absent(state)):
                 out.add(i)
             else:
                 out.discard(i)

@@ -97,9 +97,11 @@ class GroundCondition:
     open_absent: tuple[Exists, ...] = ()
 
     def applies(self, state: State) -> bool:
+        return self.needs <= state.facts and self.none_absent(state)
+
+    def none_absent(self, state: State) -> bool:
+        """Whether none of its absence tests holds in ``state``."""
         facts = state.facts
-        if not self.needs <= facts:
-            return False
         for ground in self.ground_absent:  # loops, not any(): most conditions have none
             if ground <= facts:
                 return False
@@ -152,7 +154,12 @@ class Conditional:
     def apply(self, state: State, adds: set[Fact], deletes: set[Fact]) -> None:
         """Put in ``adds`` every ground fact an instance in ``state`` adds, in ``deletes``
         every fact one deletes."""
-        only = self.only
+        only, unless = self.only, self.unless
+        if unless is not None:  # one instance, of no bindings of its own
+            if unless.applies(state):
+                adds.update(f for f in self.add if f.is_ground())
+                deletes.update(self.delete)
+            return
         if only is None and self.joined is not None:
             add, delete = self.made
             for values in self.joined.matches(state):
