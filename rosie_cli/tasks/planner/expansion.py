@@ -23,7 +23,6 @@ from __future__ import annotations
 
 from collections.abc import Callable, Hashable
 from dataclasses import dataclass, field
-from enum import Enum
 
 from rosie_cli.memory.facts import Fact, State
 from rosie_cli.memory.procedural import RuleKind
@@ -51,50 +50,11 @@ from rosie_cli.tasks.planner.grounded import (
     ground_policies,
     policy_index,
 )
+from rosie_cli.tasks.planner.nodes import NONE, Change, Kind, Node
 from rosie_cli.tasks.planner.operators import OperatorSpace
 
-#: What a step adds and deletes (None: no model applies)
-Change = tuple[frozenset[Fact], frozenset[Fact]] | None
 #: An op's models not ground yet
 _UNGROUNDED: list[GroundModel] = []
-#: The key of the start (how its facts differ from its own)
-_NONE: frozenset[Fact] = frozenset()
-
-
-class _Kind(Enum):
-    """How a step of an op is predicted."""
-
-    #: not at all: the op failed too often, or its steps change nothing that matters
-    SKIPPED = "skipped"
-    #: by its models, ground for the search
-    GROUND = "ground"
-    #: by its until clause (``space.predict``)
-    CLAUSE = "clause"
-
-
-class Node:
-    """What a search found of one state (each part once it is asked for)."""
-
-    __slots__ = ("state", "origin", "delta", "key", "alike", "ops", "applicable", "changes",
-                 "changed", "preferred", "covered")
-
-    def __init__(self, state: State) -> None:
-        self.state = state
-        #: the state's record it was first reached from, and the facts gone from that one's
-        #: and new in it
-        self.origin: Node | None = None
-        self.delta: tuple[frozenset[Fact], frozenset[Fact]] = (_NONE, _NONE)
-        self.key: Hashable | None = None
-        self.alike: Hashable | None = None
-        self.ops: list[Op] | None = None
-        #: the ground proposal instances that apply in it
-        self.applicable: frozenset[int] | None = None
-        #: what each op proposed in it changes
-        self.changes: dict[Op, Change] = {}
-        self.changed: Changed | None = None
-        self.preferred: dict[Op, bool] = {}
-        #: whether the ground proposals (and policies) are exact in it
-        self.covered: bool | None = None
 
 
 @dataclass
@@ -124,7 +84,7 @@ class Expansion:
     #: each op's policies ground (in the look-ahead's state, with variables of their own)
     _ground_policies: dict[Op, list[GroundCondition]] = field(default_factory=dict)
     #: how each op's steps are predicted
-    _kinds: dict[Op, _Kind] = field(default_factory=dict)
+    _kinds: dict[Op, Kind] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         space = self.space
@@ -156,9 +116,9 @@ class Expansion:
             kind = kinds.get(op)
             if kind is None:
                 kind = kinds[op] = self._kind(op)
-            if kind is _Kind.SKIPPED or (start and op in self.circle):
+            if kind is Kind.SKIPPED or (start and op in self.circle):
                 continue
-            if kind is _Kind.CLAUSE:
+            if kind is Kind.CLAUSE:
                 child = self.space.predict(s, op)
                 if child is None:
                     continue
@@ -175,12 +135,12 @@ class Expansion:
                 made.origin, made.delta = node, delta
         return out
 
-    def _kind(self, op: Op) -> _Kind:
+    def _kind(self, op: Op) -> Kind:
         """How a step of ``op`` is predicted (if at all: not an op that failed, nor a useless
         one)."""
         if op in self.failed or (self.useless is not None and self.useless(op)):
-            return _Kind.SKIPPED
-        return _Kind.GROUND if clause_model(op) is None else _Kind.CLAUSE
+            return Kind.SKIPPED
+        return Kind.GROUND if clause_model(op) is None else Kind.CLAUSE
 
     def prefer(self, s: State, ops: list[Op]) -> set[Op]:
         """The ops some policy prefers in ``s`` (as in the state it came from, for an op
@@ -241,10 +201,10 @@ class Expansion:
             return
         for op in {i.op for i in self.ground.instances}:
             kind = self._kinds[op] = self._kind(op)
-            if kind is _Kind.GROUND:
+            if kind is Kind.GROUND:
                 self._ground_models(op)
                 self._models_of(op.task)
-            if kind is not _Kind.SKIPPED and op.task in self._preferring:
+            if kind is not Kind.SKIPPED and op.task in self._preferring:
                 self._policies_for(op)
 
     def steps(self, s: State) -> list[Step]:
@@ -281,7 +241,7 @@ class Expansion:
         if self.circle and s.facts == self.start.facts:
             return (s.facts,)
         if s == self.start:
-            return _NONE
+            return NONE
         parent = node.origin
         before = parent.key if parent is not None else None
         if isinstance(before, frozenset):  # the parent's, and the change of the step
