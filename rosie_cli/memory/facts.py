@@ -101,7 +101,7 @@ class State:
         facts = self.facts
         gone = frozenset(delete) & facts
         new = frozenset(add) - facts
-        child = State(facts ^ (gone | new) if gone or new else facts)  # gone ⊆ facts, not new
+        child = State((facts - gone) | new if gone or new else facts)
         if self._from is not None:  # one change at most waits for its parent's index
             self._index()
         if self._by_name is not None:

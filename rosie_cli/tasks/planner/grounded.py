@@ -145,8 +145,10 @@ class Conditional:
     only: OnePattern | None = None
     distinct: tuple[tuple[Term, Term], ...] = ()
     made: tuple[tuple[Template, ...], tuple[Template, ...]] = ((), ())
-    #: a condition of absence tests alone, ground by the op: one instance when it applies
+    #: a condition of absence tests alone, ground by the op: one instance when it applies,
+    #: adding the ground facts of ``add``
     unless: GroundCondition | None = None
+    ground_add: tuple[Fact, ...] = ()
     #: a condition of more patterns, ground by the op and compiled (with ``made``, as
     #: places of its slots)
     joined: Join | None = None
@@ -157,7 +159,7 @@ class Conditional:
         only, unless = self.only, self.unless
         if unless is not None:  # one instance, of no bindings of its own
             if unless.applies(state):
-                adds.update(f for f in self.add if f.is_ground())
+                adds.update(self.ground_add)
                 deletes.update(self.delete)
             return
         if only is None and self.joined is not None:
@@ -205,6 +207,8 @@ def conditional(effect: Effect, bindings: Mapping[str, str]) -> Conditional:
     unless = ground_condition(when, bindings) if absent else None
     by_matcher = Conditional(when, tuple(sorted(bindings.items())), add, delete,
                              unless=unless)
+    if unless is not None:  # what it adds: its ground facts (made from no match)
+        return replace(by_matcher, ground_add=tuple(f for f in add if f.is_ground()))
     if when.positive and (len(when.positive) > 1 or when.negated):
         return _joined(by_matcher, bindings)
     if len(when.positive) != 1:
