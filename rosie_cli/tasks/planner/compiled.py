@@ -28,8 +28,16 @@ class Template:
     name: str
     terms: tuple[Term, ...]
 
+    def __post_init__(self) -> None:
+        # a fact of one argument from the match (the usual one) is made without a loop
+        one = self.terms[0] if len(self.terms) == 1 and self.terms[0].__class__ is int else None
+        object.__setattr__(self, "_one", one)
+
     def made(self, args: tuple[str, ...]) -> Fact:
         # tuple.__new__: a NamedTuple's own constructor is a Python function
+        one: int | None = self._one  # type: ignore[attr-defined]
+        if one is not None:
+            return _FACT(Fact, (self.name, (args[one],)))
         terms = [args[t] if t.__class__ is int else t for t in self.terms]
         return _FACT(Fact, (self.name, tuple(terms)))
 
