@@ -49,6 +49,8 @@ class _Search:
         #: the goal's facts, as a set where none is twice (a child's count of them is then
         #: one intersection)
         goal = problem.goal
+        #: the problem's callbacks, asked of every state and step
+        self._key, self._alike, self._after = problem.key, problem.alike, problem.after
         self._goal: frozenset[Fact] | tuple[Fact, ...] = \
             frozenset(goal) if len(set(goal)) == len(goal) else goal
 
@@ -75,12 +77,12 @@ class _Search:
 
     def _dls(self, state: State, reached: int, depth: int,
              seen: dict[Hashable, int]) -> list[Op] | None:
-        key = self.problem.key(state)
+        key = self._key(state)
         if self._satisfied(state, key):
             return []
         if depth == 0:
             self.cut_off = True
-        alike = self.problem.alike(state)
+        alike = self._alike(state)
         least = self._least.get(alike)
         if least is not None and least < reached:
             return None
@@ -107,10 +109,10 @@ class _Search:
     def _leaf(self, state: State, reached: int) -> bool:
         """:meth:`_dls` of a state with no steps left: whether the goal holds there (else
         the depth cut a search off, and the least depth it was reached at is kept)."""
-        if self._satisfied(state, self.problem.key(state)):
+        if self._satisfied(state, self._key(state)):
             return True
         self.cut_off = True
-        alike = self.problem.alike(state)
+        alike = self._alike(state)
         least = self._least.get(alike)
         if least is None or least >= reached:
             self._least[alike] = reached
@@ -120,13 +122,13 @@ class _Search:
         """Whether ``op`` is in no shortest plan with ``depth`` steps left. The state it
         leads to is still reached there: its least depth is kept, as if it were visited (so
         no state is expanded that would have been pruned without the cut)."""
-        after = self.problem.after(op)
+        after = self._after(op)
         if after is not None and after < depth:
             return False
         if after is not None:
             self.cut_off = True  # in one only with more steps left
-        if not self._satisfied(child, self.problem.key(child)):
-            alike = self.problem.alike(child)
+        if not self._satisfied(child, self._key(child)):
+            alike = self._alike(child)
             least = self._least.get(alike)
             self._least[alike] = reached if least is None else min(least, reached)
         return True
@@ -136,7 +138,9 @@ class _Search:
         if cached is not None:
             return cached
         self.budget.tick()
-        children = [(op, child) for op, child in self.problem.successors(state) if child != state]
+        facts = state.facts
+        children = [(op, child) for op, child in self.problem.successors(state)
+                    if child.facts != facts]
         preferred = self.problem.prefer(state, [op for op, _ in children])
         goal, rank = self._goal, self.problem.rank
 
