@@ -12,12 +12,18 @@ from hypothesis import strategies as st
 
 from rosie_cli.faces.scale_planner import ROOT, Searched, searched_in
 from rosie_cli.memory.facts import Fact, State
+from rosie_cli.memory.matcher import Condition
 from rosie_cli.memory.procedural import RuleKind
 from rosie_cli.memory.schema import Arg, Op
 from rosie_cli.tasks.ends import clause_model
 from rosie_cli.tasks.planner.expansion import Expansion
 from rosie_cli.tasks.planner.ground_proposals import ground_proposals
-from rosie_cli.tasks.planner.grounded import ground_change, ground_in, ground_models
+from rosie_cli.tasks.planner.grounded import (
+    Conditional,
+    ground_change,
+    ground_in,
+    ground_models,
+)
 from rosie_cli.tasks.planner.operators import op_order
 
 SCRIPTS = ("store.script", "office/deliver.script", "modifiers-kitchen/clear-plates.script")
@@ -137,7 +143,6 @@ def test_conditional_effects_of_each_kind_change_states_as_the_matcher_does() ->
     nothing else is (one pattern), and it is beside whatever it is on, where that is a
     table (the matcher): in states with the thing in a closed box, an open one, or on a
     table, the ground model changes what the operator space's model does."""
-    from rosie_cli.memory.matcher import Condition
     from rosie_cli.memory.procedural import Rule, RuleStore
     from rosie_cli.memory.schema import Effect
     from rosie_cli.tasks.planner.operators import OperatorSpace
@@ -184,7 +189,7 @@ _PATTERNS = st.builds(lambda n, x, y: Fact(n, (x, y) if n != "open" else (x,)), 
 @given(st.lists(_FACTS, max_size=8), st.lists(_PATTERNS, min_size=1, max_size=3))
 def test_an_absence_test_with_variables_of_its_own_holds_as_the_matcher_says(
         facts: list[Fact], conj: list[Fact]) -> None:
-    from rosie_cli.memory.matcher import Condition, holds
+    from rosie_cli.memory.matcher import holds
     from rosie_cli.tasks.planner.grounded import exists
 
     state = State(facts)
@@ -192,6 +197,26 @@ def test_an_absence_test_with_variables_of_its_own_holds_as_the_matcher_says(
 
 
 _OP_TERMS = st.sampled_from(["a", "b", "?o", "?x", "?y"])
+
+
+def _compiled_as_matched(when: Condition, made: list[Fact], bound: str, state: State
+                         ) -> Conditional:
+    """The effect of ``when`` adding ``made[:2]`` and deleting the rest, for an op binding
+    ``?o`` to ``bound``, compiled; it changes ``state`` as the matcher's does."""
+    from dataclasses import replace
+
+    from rosie_cli.memory.schema import Effect
+    from rosie_cli.tasks.planner.grounded import conditional
+
+    effect = Effect(add=tuple(made[:2]), delete=tuple(made[2:]), when=when)
+    compiled = conditional(effect, {"?o": bound})
+    by_matcher = replace(compiled, only=None, joined=None)
+    got: tuple[set[Fact], set[Fact]] = (set(), set())
+    want: tuple[set[Fact], set[Fact]] = (set(), set())
+    compiled.apply(state, *got)
+    by_matcher.apply(state, *want)
+    assert got == want
+    return compiled
 
 
 @given(st.lists(_FACTS, max_size=8), _PATTERNS,
@@ -205,30 +230,16 @@ def test_a_one_pattern_conditional_effect_is_compiled_to_what_the_matcher_gives(
     """One pattern, compiled (its constants, a repeated variable, distinct terms, and facts
     made from a match), changes a state as matching its condition does; where a term is one
     neither the op (``?o``) nor the pattern binds, the matcher matches it."""
-    from dataclasses import replace
-
-    from rosie_cli.memory.matcher import Condition
-    from rosie_cli.memory.schema import Effect
-    from rosie_cli.tasks.planner.grounded import conditional
 
     when = Condition((Fact(pattern.name, tuple(a if a != "b" else "?o" for a in pattern.args)),),
                      distinct=tuple(distinct))
-    effect = Effect(add=tuple(made[:2]), delete=tuple(made[2:]), when=when)
-    compiled = conditional(effect, {"?o": bound})
-    by_matcher = replace(compiled, only=None)
-    state = State(facts)
-    got: tuple[set[Fact], set[Fact]] = (set(), set())
-    want: tuple[set[Fact], set[Fact]] = (set(), set())
-    compiled.apply(state, *got)
-    by_matcher.apply(state, *want)
-    assert got == want
+    compiled = _compiled_as_matched(when, made, bound, State(facts))
     free = {t for pair in distinct for t in pair} | {a for f in made for a in f.args}
     if free <= {"a", "b", "?o", *pattern.args}:
         assert compiled.only is not None
 
 
 def test_a_conditional_effect_of_two_patterns_is_left_to_the_matcher() -> None:
-    from rosie_cli.memory.matcher import Condition
     from rosie_cli.memory.schema import Effect
     from rosie_cli.tasks.planner.grounded import conditional
 
@@ -262,22 +273,9 @@ def test_a_conditional_effect_of_more_patterns_is_compiled_to_what_the_matcher_g
     """A condition of several patterns (shared and repeated variables, constants, the op's
     argument), absence tests and distinct terms, compiled to a join, changes a state as
     matching it does; with a variable no pattern binds, the matcher matches it."""
-    from dataclasses import replace
-
-    from rosie_cli.memory.matcher import Condition
-    from rosie_cli.memory.schema import Effect
-    from rosie_cli.tasks.planner.grounded import conditional
 
     when = Condition(tuple(positive), tuple(tuple(c) for c in negated), tuple(distinct))
-    effect = Effect(add=tuple(made[:2]), delete=tuple(made[2:]), when=when)
-    compiled = conditional(effect, {"?o": bound})
-    by_matcher = replace(compiled, only=None, joined=None)
-    state = State(facts)
-    got: tuple[set[Fact], set[Fact]] = (set(), set())
-    want: tuple[set[Fact], set[Fact]] = (set(), set())
-    compiled.apply(state, *got)
-    by_matcher.apply(state, *want)
-    assert got == want
+    compiled = _compiled_as_matched(when, made, bound, State(facts))
     bound_vars = {a for p in positive for a in p.args} | {"?o"}
     used = {t for c in negated for f in c for t in f.args} | {
         t for pair in distinct for t in pair} | {a for f in made for a in f.args}
@@ -290,7 +288,6 @@ def test_a_compiled_join_keeps_its_absence_tests_and_distinct_terms() -> None:
     matcher finds, and the join (compiled) finds the same."""
     from dataclasses import replace
 
-    from rosie_cli.memory.matcher import Condition
     from rosie_cli.memory.schema import Effect
     from rosie_cli.tasks.planner.grounded import conditional
 
