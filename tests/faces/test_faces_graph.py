@@ -185,7 +185,7 @@ def test_any_graph_is_drawn_once_and_fits(shape: tuple[int, list[tuple[int, int,
             tcn.add_next(names[source], names[target], [f"c{source}_{target}"] * conditioned)
     recorder = Recorder()
     lines = drawn(recorder, tcn)
-    for goal in goals:
-        assert sum(f"╭─ {goal} ·" in line for line in lines) == 1, goal
+    for goal in goals:  # its box's title: the name, then its kind where there is room
+        assert sum(f"╭─ {goal} " in line for line in lines) == 1, goal
     assert sum("║ start ║" in line for line in lines) == 1
     assert sum("║ terminal ║" in line for line in lines) == (TERMINAL in tcn.graph)
