@@ -210,7 +210,7 @@ def _compiled_as_matched(when: Condition, made: list[Fact], bound: str, state: S
 
     effect = Effect(add=tuple(made[:2]), delete=tuple(made[2:]), when=when)
     compiled = conditional(effect, {"?o": bound})
-    by_matcher = replace(compiled, only=None, joined=None)
+    by_matcher = replace(compiled, joined=None)
     got: tuple[set[Fact], set[Fact]] = (set(), set())
     want: tuple[set[Fact], set[Fact]] = (set(), set())
     compiled.apply(state, *got)
@@ -236,17 +236,17 @@ def test_a_one_pattern_conditional_effect_is_compiled_to_what_the_matcher_gives(
     compiled = _compiled_as_matched(when, made, bound, State(facts))
     free = {t for pair in distinct for t in pair} | {a for f in made for a in f.args}
     if free <= {"a", "b", "?o", *pattern.args}:
-        assert compiled.only is not None
+        assert compiled.joined is not None
 
 
-def test_a_conditional_effect_of_two_patterns_is_left_to_the_matcher() -> None:
+def test_a_conditional_effect_of_two_patterns_is_compiled_to_a_join() -> None:
     from rosie_cli.memory.schema import Effect
     from rosie_cli.tasks.planner.grounded import conditional
 
     when = Condition((Fact("in", ("?x", "?o")), Fact("open", ("?x",))))
     effect = Effect(add=(Fact("visible", ("?x",)),), when=when)
     c = conditional(effect, {"?o": "box"})
-    assert c.only is None
+    assert c.joined is not None
     adds: set[Fact] = set()
     c.apply(State([Fact("in", ("m", "box")), Fact("open", ("m",)), Fact("in", ("n", "box"))]),
             adds, set())

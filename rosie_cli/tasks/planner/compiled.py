@@ -1,11 +1,11 @@
-"""Patterns compiled for the search's innermost loops: one pattern matched against one fact
-at a time, and facts made from what it matched.
+"""Conjunctions compiled for the search's innermost loops: patterns matched against one fact
+at a time over variable slots (:class:`Join`), and facts made from what they matched.
 
 A search tests the same few conditional effects and absence tests in every state it
 expands (``grounded.Conditional``, ``grounded.Exists``). Matched by unification, each fact
 costs a new bindings dict and a substitution of every fact made; compiled once, a match is a
-comparison of argument places (the pattern's constants, its repeated variables) and a fact
-made is a tuple of the matched fact's arguments and constants.
+comparison of argument places (constants, variables bound before, a repeated variable) and
+a fact made is a tuple of the slots' values and constants.
 """
 
 from __future__ import annotations
@@ -42,73 +42,6 @@ class Template:
         return _FACT(Fact, (self.name, tuple(terms)))
 
 
-@dataclass(frozen=True)
-class OnePattern:
-    """A pattern without a variable for its name, compiled: the facts of a state it matches
-    are those of its name (and first argument, where that is a constant) of its arity whose
-    arguments have its constants, and one value wherever one variable repeats."""
-
-    pattern: Fact
-    constants: tuple[tuple[int, str], ...]
-    repeats: tuple[tuple[int, int], ...]
-    #: the place of each variable's first occurrence
-    slots: tuple[tuple[str, int], ...]
-
-    def matched(self, state: State) -> list[tuple[str, ...]]:
-        """The arguments of each fact of ``state`` the pattern matches (a list: there are
-        few, and a search asks in every state it expands)."""
-        pattern, constants = self.pattern, self.constants
-        by_first = bool(constants) and constants[0][0] == 0
-        facts = state.named_first(pattern.name, pattern.args[0]) if by_first else \
-            state.named(pattern.name)
-        if not facts:
-            return []
-        arity = len(pattern.args)
-        if not self.repeats and len(constants) == by_first:  # the lookup was the test
-            return [f.args for f in facts if len(f.args) == arity]
-        return [f.args for f in facts if len(f.args) == arity and self._fits(f.args)]
-
-    def _fits(self, args: tuple[str, ...]) -> bool:
-        for i, value in self.constants:
-            if args[i] != value:
-                return False
-        for i, j in self.repeats:
-            if args[i] != args[j]:
-                return False
-        return True
-
-    def term(self, term: str) -> Term | None:
-        """Where ``term`` is in a match: a variable's place (None: not the pattern's), a
-        constant itself."""
-        if not is_var(term):
-            return term
-        return dict(self.slots).get(term)
-
-    def template(self, fact: Fact) -> Template | None:
-        """``fact`` made from a match (None: it has a variable the pattern does not bind)."""
-        terms = tuple(self.term(a) for a in fact.args)
-        if is_var(fact.name) or any(t is None for t in terms):
-            return None
-        return Template(fact.name, terms)  # type: ignore[arg-type]
-
-
-def one_pattern(pattern: Fact) -> OnePattern | None:
-    """``pattern`` compiled (None: its name is a variable)."""
-    if is_var(pattern.name):
-        return None
-    constants: list[tuple[int, str]] = []
-    repeats: list[tuple[int, int]] = []
-    slots: dict[str, int] = {}
-    for i, a in enumerate(pattern.args):
-        if not is_var(a):
-            constants.append((i, a))
-        elif a in slots:
-            repeats.append((slots[a], i))
-        else:
-            slots[a] = i
-    return OnePattern(pattern, tuple(constants), tuple(repeats), tuple(slots.items()))
-
-
 def distinct_ok(pairs: tuple[tuple[Term, Term], ...], args: tuple[str, ...]) -> bool:
     """Whether the terms of each pair differ in a match of arguments ``args``."""
     for a, b in pairs:
@@ -116,16 +49,6 @@ def distinct_ok(pairs: tuple[tuple[Term, Term], ...], args: tuple[str, ...]) -> 
                 args[b] if b.__class__ is int else b):
             return False
     return True
-
-
-def places(pattern: OnePattern, pairs: Mapping[str, str] | tuple[tuple[str, str], ...]
-           ) -> tuple[tuple[Term, Term], ...] | None:
-    """The pairs of terms compiled to places of ``pattern`` (None: one it does not bind)."""
-    items = pairs.items() if isinstance(pairs, Mapping) else pairs
-    out = tuple((pattern.term(a), pattern.term(b)) for a, b in items)
-    if any(t is None for pair in out for t in pair):
-        return None
-    return out  # type: ignore[return-value]
 
 
 @dataclass(frozen=True)
@@ -157,12 +80,21 @@ class Join:
         self._from(0, state, [""] * len(self.slots), out)
         return out
 
+    def holds(self, state: State) -> bool:
+        """Whether it has a match in ``state`` (the first one found ends the search)."""
+        return self._from(0, state, [""] * len(self.slots), None)
+
     def _from(self, i: int, state: State, values: list[str],
-              out: list[tuple[str, ...]]) -> None:
+              out: list[tuple[str, ...]] | None) -> bool:
+        """Extend the match ``values`` from step ``i`` on: into ``out``, or (None) until
+        one is found; whether one was, then."""
         if i == len(self.steps):
-            if self._holds(state, values):
-                out.append(tuple(values))
-            return
+            if not self._holds(state, values):
+                return False
+            if out is None:
+                return True
+            out.append(tuple(values))
+            return False
         step = self.steps[i]
         first = step.first
         facts = state.named(step.name) if first is None else state.named_first(
@@ -177,7 +109,9 @@ class Join:
                 if args[place] != (values[term] if term.__class__ is int else term):
                     break
             else:
-                self._from(i + 1, state, values, out)
+                if self._from(i + 1, state, values, out):
+                    return True
+        return False
 
     def _holds(self, state: State, values: list[str]) -> bool:
         facts = state.facts
@@ -244,5 +178,4 @@ def _step(pattern: Fact, slots: dict[str, int]) -> Step:
     return Step(pattern.name, len(pattern.args), first, tuple(binds), tuple(equal))
 
 
-__all__ = ["Join", "OnePattern", "Step", "Template", "distinct_ok", "join", "one_pattern",
-           "places"]
+__all__ = ["Join", "Step", "Template", "Term", "distinct_ok", "join"]

@@ -24,16 +24,7 @@ from rosie_cli.memory.procedural import Rule
 from rosie_cli.memory.schema import Effect, Op, changes, unify_op
 from rosie_cli.tasks.ends import plain
 from rosie_cli.tasks.innate.base import executed_fact
-from rosie_cli.tasks.planner.compiled import (
-    Join,
-    OnePattern,
-    Template,
-    Term,
-    distinct_ok,
-    join,
-    one_pattern,
-    places,
-)
+from rosie_cli.tasks.planner.compiled import Join, Template, join
 
 #: What a step adds and deletes
 Change = tuple[frozenset[Fact], frozenset[Fact]]
@@ -42,49 +33,26 @@ _EMPTY = State()
 
 @dataclass(frozen=True)
 class Exists:
-    """A conjunction with variables of its own: whether it matches in a state. With one
-    variable, not in a predicate's place ("something open blocks it": ``blocks(?x, e6)``,
-    ``open(?x)``), by the facts its first pattern matches (compiled) and the others'
-    membership; otherwise by the matcher."""
+    """A conjunction with variables of its own ("something open blocks it": ``blocks(?x,
+    e6)``, ``open(?x)``): whether it matches in a state, by its join (compiled) until a first
+    match; by the matcher where a pattern's name is a variable."""
 
     positive: tuple[Fact, ...]
-    #: its first pattern, compiled, and the others made from a match of it (None: the
-    #: matcher matches it)
-    first: OnePattern | None = None
-    rest: tuple[Template, ...] = ()
+    joined: Join | None = None
 
     @cached_property
     def _condition(self) -> Condition:
         return Condition(self.positive)
 
     def holds(self, state: State) -> bool:
-        first = self.first
-        if first is None:
+        if self.joined is None:
             return holds(self._condition, state)
-        facts, rest = state.facts, self.rest
-        for args in first.matched(state):
-            for t in rest:
-                if t.made(args) not in facts:
-                    break
-            else:
-                return True
-        return False
+        return self.joined.holds(state)
 
 
 def exists(conj: tuple[Fact, ...]) -> Exists:
-    """``conj`` (with variables of its own) as an :class:`Exists`, its patterns in the order
-    it is tested in: first one with the variable, by its first argument where that is not."""
-    variables = {v for f in conj for v in f.variables()}
-    if len(variables) != 1 or any(is_var(f.name) for f in conj):
-        return Exists(conj)
-    var = next(iter(variables))
-    with_var = sorted((f for f in conj if var in f.args), key=lambda f: f.args[0] == var)
-    ordered = (with_var[0], *(f for f in conj if f is not with_var[0]))
-    first = one_pattern(ordered[0])
-    assert first is not None  # no name is a variable
-    rest = tuple(first.template(f) for f in ordered[1:])
-    assert all(t is not None for t in rest)  # the one variable is the first pattern's
-    return Exists(ordered, first, rest)  # type: ignore[arg-type]
+    """``conj`` (with variables of its own) as an :class:`Exists`."""
+    return Exists(conj, join(conj))
 
 
 @dataclass(frozen=True)
@@ -131,38 +99,33 @@ def ground_condition(condition: Condition, bindings: Mapping[str, str],
 @dataclass(frozen=True)
 class Conditional:
     """An effect with a ``when`` condition, under an op's bindings: what it adds and deletes
-    for each match of its condition in a state. A condition of one pattern and no absence
-    test (``on(e3, ?y)``; ``reachable(?x)``, ``?x`` not ``e3``) is matched by the pattern
-    alone, compiled (``compiled.OnePattern``), one of absence tests alone (not in a closed
-    container) by them."""
+    for each match of its condition in a state. A condition of patterns (with absence tests
+    and distinct terms its variables make ground: ``reachable(?x)``, ``?x`` not ``e3``) is
+    compiled to a join (``compiled.Join``), one of absence tests alone (not in a closed
+    container) is tested as they are; any other is matched."""
 
     when: Condition
     bindings: tuple[tuple[str, str], ...]
     add: tuple[Fact, ...]
     delete: tuple[Fact, ...]
-    #: the condition's one pattern, ground by the op and compiled, with its distinct pairs
-    #: and what the effect adds and deletes, as places of a match (None: the matcher)
-    only: OnePattern | None = None
-    distinct: tuple[tuple[Term, Term], ...] = ()
+    #: the condition ground by the op and compiled, with what the effect adds and deletes
+    #: as places of its slots (None: not compiled)
+    joined: Join | None = None
     made: tuple[tuple[Template, ...], tuple[Template, ...]] = ((), ())
     #: a condition of absence tests alone, ground by the op: one instance when it applies,
     #: adding the ground facts of ``add``
     unless: GroundCondition | None = None
     ground_add: tuple[Fact, ...] = ()
-    #: a condition of more patterns, ground by the op and compiled (with ``made``, as
-    #: places of its slots)
-    joined: Join | None = None
 
     def apply(self, state: State, adds: set[Fact], deletes: set[Fact]) -> None:
         """Put in ``adds`` every ground fact an instance in ``state`` adds, in ``deletes``
         every fact one deletes."""
-        only, unless = self.only, self.unless
-        if unless is not None:  # one instance, of no bindings of its own
-            if unless.applies(state):
+        if self.unless is not None:  # one instance, of no bindings of its own
+            if self.unless.applies(state):
                 adds.update(self.ground_add)
                 deletes.update(self.delete)
             return
-        if only is None and self.joined is not None:
+        if self.joined is not None:
             add, delete = self.made
             for values in self.joined.matches(state):
                 for t in add:
@@ -170,31 +133,12 @@ class Conditional:
                 for t in delete:
                     deletes.add(t.made(values))
             return
-        if only is None:
-            for found in self.instances(state):
-                for f in self.add:
-                    g = f.substitute(found)
-                    if g.is_ground():
-                        adds.add(g)
-                deletes.update(f.substitute(found) for f in self.delete)
-            return
-        distinct, (add, delete) = self.distinct, self.made
-        for args in only.matched(state):
-            if distinct and not distinct_ok(distinct, args):
-                continue
-            for t in add:
-                adds.add(t.made(args))
-            for t in delete:
-                deletes.add(t.made(args))
-
-    def instances(self, state: State) -> Iterator[Mapping[str, str]]:
-        """The bindings of each instance in ``state`` (of the matcher's; none with
-        ``only``)."""
-        if self.unless is not None:
-            if self.unless.applies(state):
-                yield {}
-            return
-        yield from match(self.when, state, dict(self.bindings))
+        for found in match(self.when, state, dict(self.bindings)):
+            for f in self.add:
+                g = f.substitute(found)
+                if g.is_ground():
+                    adds.add(g)
+            deletes.update(f.substitute(found) for f in self.delete)
 
 
 def conditional(effect: Effect, bindings: Mapping[str, str]) -> Conditional:
@@ -203,43 +147,23 @@ def conditional(effect: Effect, bindings: Mapping[str, str]) -> Conditional:
     assert when is not None
     add = tuple(f.substitute(bindings) for f in effect.add)
     delete = tuple(f.substitute(bindings) for f in effect.delete)
-    absent = not when.positive and not when.distinct
-    unless = ground_condition(when, bindings) if absent else None
-    by_matcher = Conditional(when, tuple(sorted(bindings.items())), add, delete,
-                             unless=unless)
-    if unless is not None:  # what it adds: its ground facts (made from no match)
-        return replace(by_matcher, ground_add=tuple(f for f in add if f.is_ground()))
-    if when.positive and (len(when.positive) > 1 or when.negated):
-        return _joined(by_matcher, bindings)
-    if len(when.positive) != 1:
+    by_matcher = Conditional(when, tuple(sorted(bindings.items())), add, delete)
+    if not when.positive and not when.distinct:  # its ground facts, made from no match
+        return replace(by_matcher, unless=ground_condition(when, bindings),
+                       ground_add=tuple(f for f in add if f.is_ground()))
+    if not when.positive:
         return by_matcher
-    only = one_pattern(when.positive[0].substitute(bindings))
-    if only is None:
-        return by_matcher
-    distinct = places(only, tuple((bindings.get(a, a), bindings.get(b, b))
-                                  for a, b in when.distinct))
-    made_add = [only.template(f) for f in add]
-    made_delete = [only.template(f) for f in delete]
-    if distinct is None or None in made_add or None in made_delete:
-        return by_matcher  # a term neither the op nor the pattern binds
-    return replace(by_matcher, only=only, distinct=distinct,
-                   made=(tuple(made_add), tuple(made_delete)))  # type: ignore[arg-type]
-
-
-def _joined(by_matcher: Conditional, bindings: Mapping[str, str]) -> Conditional:
-    """The conditional effect with its condition compiled to a join, where it can be."""
-    when = by_matcher.when
     compiled = join(tuple(f.substitute(bindings) for f in when.positive),
                     tuple(tuple(f.substitute(bindings) for f in conj) for conj in when.negated),
                     tuple((bindings.get(a, a), bindings.get(b, b)) for a, b in when.distinct))
     if compiled is None:
         return by_matcher
-    add = [compiled.template(f) for f in by_matcher.add]
-    delete = [compiled.template(f) for f in by_matcher.delete]
-    if None in add or None in delete:
-        return by_matcher
+    made_add = [compiled.template(f) for f in add]
+    made_delete = [compiled.template(f) for f in delete]
+    if None in made_add or None in made_delete:
+        return by_matcher  # a term neither the op nor a pattern binds
     return replace(by_matcher, joined=compiled,
-                   made=(tuple(add), tuple(delete)))  # type: ignore[arg-type]
+                   made=(tuple(made_add), tuple(made_delete)))  # type: ignore[arg-type]
 
 
 @dataclass(frozen=True)
