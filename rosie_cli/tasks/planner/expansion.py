@@ -124,7 +124,9 @@ class Expansion:
                     continue
                 delta = (s.facts - child.facts, child.facts - s.facts)
             else:
-                change = own[op] if op in own else own.setdefault(op, self._change(node, op))
+                if op not in own:
+                    own[op] = self._change(node, op)
+                change = own[op]
                 if change is None:
                     continue
                 child, gone, new = s.change(add=change[0], delete=change[1])
@@ -153,7 +155,7 @@ class Expansion:
         parent = node.origin
         before = parent.preferred if parent is not None else {}
         kept = before if parent is not None and before and untouched(
-            self._policy_deps, *self._changes_from(parent, node)) else {}
+            self._policy_deps, *self._changed(node)) else {}
         covered = self._covered(node)
         out = set()
         for op in ops:
@@ -317,7 +319,7 @@ class Expansion:
         came from when no model of the op tests what changed between them."""
         parent = node.origin
         if parent is not None and op in parent.changes and untouched(
-                self._models_of(op.task), *self._changes_from(parent, node)):
+                self._models_of(op.task), *self._changed(node)):
             return parent.changes[op]
         grounded = self._ground_models(op)
         s = node.state
@@ -349,15 +351,12 @@ class Expansion:
             self._model_deps[task] = models_dependencies(self.space.models(task))
         return self._model_deps[task]
 
-    def _changes_from(self, parent: Node, node: Node) -> Changed:
+    def _changed(self, node: Node) -> Changed:
+        """What the step from the node's origin changed."""
         found = node.changed
         if found is None:
-            if node.origin is parent:
-                gone, new = node.delta
-                diff = gone | new
-            else:
-                diff = parent.state.facts ^ node.state.facts
-            found = node.changed = changed(diff)
+            gone, new = node.delta
+            found = node.changed = changed(gone | new)
         return found
 
     def _skipped(self, s: State, op: Op) -> bool:
