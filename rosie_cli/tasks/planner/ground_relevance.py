@@ -107,20 +107,18 @@ class _Shape:
     def __init__(self) -> None:
         self.every = False
         self.ground: set[Fact] = set()
-        self.partial: dict[Fact, None] = {}
+        self.partial: list[Fact] = []
 
     def add(self, pattern: Fact) -> bool:
-        """Add ``pattern``; whether it is new."""
+        """Add ``pattern`` (one not added before); whether that changes what overlaps it."""
         if all(is_var(a) for a in pattern.args):
             new, self.every = not self.every, True
             return new
         if pattern.is_ground():
-            new = pattern not in self.ground
             self.ground.add(pattern)
-            return new
-        new = pattern not in self.partial
-        self.partial[pattern] = None
-        return new
+        else:
+            self.partial.append(pattern)
+        return True
 
     def holds(self, fact: Fact) -> bool:
         """``overlaps`` of a ground fact."""
@@ -129,11 +127,9 @@ class _Shape:
         return bool(self.partial) and any(_overlap(fact, p) for p in self.partial)
 
     def overlaps(self, fact: Fact) -> bool:
-        if self.every or fact in self.ground:
-            return True
-        if not fact.is_ground() and any(_overlap(fact, p) for p in self.ground):
-            return True
-        return any(_overlap(fact, p) for p in self.partial)
+        """Whether one of its patterns could be ``fact`` (itself a pattern)."""
+        return self.holds(fact) or (
+            not fact.is_ground() and any(_overlap(fact, p) for p in self.ground))
 
 
 def _overlap(a: Fact, b: Fact) -> bool:
