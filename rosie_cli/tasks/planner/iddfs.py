@@ -77,17 +77,17 @@ class _Search:
 
     def _dls(self, state: State, reached: int, depth: int,
              seen: dict[Hashable, int]) -> list[Op] | None:
+        """A plan from ``state`` of at most ``depth`` steps (at least one; a state with none
+        left is a leaf, :meth:`_leaf`), or None."""
         key = self._key(state)
         if self._satisfied(state, key):
             return []
-        if depth == 0:
-            self.cut_off = True
         alike = self._alike(state)
         least = self._least.get(alike)
         if least is not None and least < reached:
             return None
         self._least[alike] = reached
-        if depth == 0 or seen.get(alike, -1) >= depth:
+        if seen.get(alike, -1) >= depth:
             return None
         seen[alike] = depth
         if depth <= LOOK_AHEAD and self.budget.expanded >= LOOK_AHEAD_PAST and \
@@ -112,11 +112,15 @@ class _Search:
         if self._satisfied(state, self._key(state)):
             return True
         self.cut_off = True
+        self._reach(state, reached)
+        return False
+
+    def _reach(self, state: State, reached: int) -> None:
+        """Keep the least depth ``state`` (by what it is alike others in) was reached at."""
         alike = self._alike(state)
         least = self._least.get(alike)
-        if least is None or least >= reached:
+        if least is None or least > reached:
             self._least[alike] = reached
-        return False
 
     def _skipped(self, op: Op, child: State, reached: int, depth: int) -> bool:
         """Whether ``op`` is in no shortest plan with ``depth`` steps left. The state it
@@ -128,9 +132,7 @@ class _Search:
         if after is not None:
             self.cut_off = True  # in one only with more steps left
         if not self._satisfied(child, self._key(child)):
-            alike = self._alike(child)
-            least = self._least.get(alike)
-            self._least[alike] = reached if least is None else min(least, reached)
+            self._reach(child, reached)
         return True
 
     def _ordered(self, state: State, key: Hashable) -> list[tuple[Op, State]]:
