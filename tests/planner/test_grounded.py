@@ -94,6 +94,29 @@ def test_ground_proposals_are_the_matchers_in_every_state_a_search_reaches(scrip
     assert states > 20
 
 
+@pytest.mark.parametrize("script", SCRIPTS)
+def test_a_prepared_expansion_proposes_the_matchers_ops_but_those_it_skips(script: str
+                                                                           ) -> None:
+    """Prepared, an expansion tests only the instances of ops it tries (not those that
+    failed, nor useless ones): the matcher's ops, in the same order, less those."""
+    skipped = states = 0
+    for searched in _caught(script):
+        used = searched.problem.successors.__self__  # type: ignore[attr-defined]
+        assert used.ground is not None and used.useless is not None
+        ground = ground_proposals(used.space, used.start, used.ground.reached)
+        expansion = Expansion(used.space, used.start, used.failed, used.circle, used.history,
+                              used.relevant, ground, used.useless)
+        expansion.prepare()
+        for state in _reached(expansion, 3):
+            proposed = [p.op for p in expansion.space.proposals(state)]
+            tried = [op for op in proposed
+                     if op not in used.failed and not used.useless(op)]
+            assert expansion.ops(state) == tried
+            skipped += len(proposed) - len(tried)
+            states += 1
+    assert states > 10 and skipped > 0
+
+
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.data())
 def test_ground_models_change_states_as_the_matcher_does(data: st.DataObject) -> None:

@@ -64,15 +64,39 @@ class Step:
     equal: tuple[tuple[int, Term], ...]
 
 
+#: The tests a :class:`Join` makes once its steps so far have bound their slots: absence
+#: tests, and pairs of terms that must differ
+Tests = tuple[tuple[tuple[Template, ...], ...], tuple[tuple[Term, Term], ...]]
+
+
 @dataclass(frozen=True)
 class Join:
     """A conjunction of patterns compiled into steps over variable slots, with absence tests
-    of facts its variables make ground and pairs of terms that must differ."""
+    of facts its variables make ground and pairs of terms that must differ. Each test is made
+    as soon as the steps before have bound its slots (a room the robot is in fails "not in
+    the current room" before the objects confirmed there are gone through)."""
 
     steps: tuple[Step, ...]
     slots: tuple[str, ...]
     absent: tuple[tuple[Template, ...], ...] = ()
     distinct: tuple[tuple[Term, Term], ...] = ()
+
+    def __post_init__(self) -> None:
+        # the step after which each slot is bound (steps bind slots in order)
+        bound_by = [n for n, step in enumerate(self.steps) for _ in step.binds]
+
+        def level(terms: list[Term]) -> int:
+            return max((bound_by[t] + 1 for t in terms if t.__class__ is int), default=0)
+
+        absent: list[list[tuple[Template, ...]]] = [[] for _ in range(len(self.steps) + 1)]
+        distinct: list[list[tuple[Term, Term]]] = [[] for _ in range(len(self.steps) + 1)]
+        for conj in self.absent:
+            absent[level([t for made in conj for t in made.terms])].append(conj)
+        for pair in self.distinct:
+            distinct[level(list(pair))].append(pair)
+        tests: list[Tests | None] = [
+            (tuple(a), tuple(d)) if a or d else None for a, d in zip(absent, distinct)]
+        object.__setattr__(self, "_tests", tuple(tests))
 
     def matches(self, state: State) -> list[tuple[str, ...]]:
         """The value of every slot, for each match in ``state``."""
@@ -88,9 +112,10 @@ class Join:
               out: list[tuple[str, ...]] | None) -> bool:
         """Extend the match ``values`` from step ``i`` on: into ``out``, or (None) until
         one is found; whether one was, then."""
+        tests: Tests | None = self._tests[i]  # type: ignore[attr-defined]
+        if tests is not None and not _passes(tests, state, values):
+            return False
         if i == len(self.steps):
-            if not self._holds(state, values):
-                return False
             if out is None:
                 return True
             out.append(tuple(values))
@@ -113,13 +138,6 @@ class Join:
                     return True
         return False
 
-    def _holds(self, state: State, values: list[str]) -> bool:
-        facts = state.facts
-        for conj in self.absent:
-            if all(t.made(values) in facts for t in conj):  # type: ignore[arg-type]
-                return False
-        return distinct_ok(self.distinct, values)  # type: ignore[arg-type]
-
     def template(self, fact: Fact) -> Template | None:
         """``fact`` made from a match's slots (None: a variable no pattern binds)."""
         slot = {v: n for n, v in enumerate(self.slots)}
@@ -127,6 +145,17 @@ class Join:
         if is_var(fact.name) or any(t is None for t in terms):
             return None
         return Template(fact.name, terms)  # type: ignore[arg-type]
+
+
+def _passes(tests: Tests, state: State, values: list[str]) -> bool:
+    """Whether none of the absence tests ``tests`` holds in ``state`` with the slots'
+    ``values``, and its pairs of terms differ."""
+    absent, distinct = tests
+    facts = state.facts
+    for conj in absent:
+        if all(t.made(values) in facts for t in conj):  # type: ignore[arg-type]
+            return False
+    return distinct_ok(distinct, values)  # type: ignore[arg-type]
 
 
 def join(positive: tuple[Fact, ...], negated: tuple[tuple[Fact, ...], ...] = (),

@@ -95,6 +95,9 @@ class Expansion:
         self._preferring = space.policy_tasks()
         #: the policies ground in the look-ahead's state by op, once one is asked for
         self._policy_index: PolicyIndex | None = None
+        #: the ground proposals of the ops a search tries (:meth:`prepare`: not those
+        #: skipped)
+        self._proposing = self.ground
 
     def node(self, s: State) -> Node:
         """The record of ``s`` (of every state of its facts)."""
@@ -115,7 +118,7 @@ class Expansion:
         for op in self._ops(node):
             kind = kinds.get(op)
             if kind is None:
-                kind = kinds[op] = self._kind(op)
+                kind = self._kind_of(op)
             if kind is Kind.SKIPPED or (start and op in self.circle):
                 continue
             if kind is Kind.CLAUSE:
@@ -136,6 +139,16 @@ class Expansion:
                 made = nodes[child.facts] = Node(child)
                 made.origin, made.delta = node, delta
         return out
+
+    def _kind_of(self, op: Op) -> Kind:
+        found = self._kinds.get(op)
+        if found is None:
+            found = self._kinds[op] = self._kind(op)
+        return found
+
+    def _tried(self, op: Op) -> bool:
+        """Whether a search tries steps of ``op`` (its kind is not ``SKIPPED``)."""
+        return self._kind_of(op) is not Kind.SKIPPED
 
     def _kind(self, op: Op) -> Kind:
         """How a step of ``op`` is predicted (if at all: not an op that failed, nor a useless
@@ -201,13 +214,16 @@ class Expansion:
         grounds its operators before it searches: the search then tests and applies them."""
         if self.ground is None:
             return
+        kinds = self._kinds
         for op in {i.op for i in self.ground.instances}:
-            kind = self._kinds[op] = self._kind(op)
+            kind = kinds[op] = self._kind(op)
             if kind is Kind.GROUND:
                 self._ground_models(op)
                 self._models_of(op.task)
             if kind is not Kind.SKIPPED and op.task in self._preferring:
                 self._policies_for(op)
+        self._proposing = self.ground.restricted(
+            lambda op: kinds[op] is not Kind.SKIPPED).indexed()
 
     def steps(self, s: State) -> list[Step]:
         """The successors with what each matched, their dependency records (for export)."""
@@ -283,9 +299,10 @@ class Expansion:
         return found
 
     def ops(self, s: State) -> list[Op]:
-        """The ops of ``space.proposals(s)``, in the same order: by the ground proposals
-        (tested again after a step only where the facts it changed concern them) wherever
-        they are exact."""
+        """The ops of ``space.proposals(s)`` a search tries (not those skipped: failed, or
+        useless), in the same order: by the ground proposals of those ops (tested again
+        after a step only where the facts it changed concern them) wherever they are
+        exact."""
         return self._ops(self.node(s))
 
     def _ops(self, node: Node) -> list[Op]:
@@ -295,9 +312,9 @@ class Expansion:
         return found
 
     def _proposed_ops(self, node: Node) -> list[Op]:
-        ground, s = self.ground, node.state
+        ground, s = self._proposing, node.state
         if ground is None or not self._covered(node):
-            return [p.op for p in self.space.proposals(s)]
+            return [p.op for p in self.space.proposals(s) if self._tried(p.op)]
         parent = node.origin
         before = parent.applicable if parent is not None else None
         if before is None:

@@ -15,8 +15,9 @@ by steps from the start) is matched by the operator space, as before.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
+from functools import cached_property
 
 from rosie_cli.memory.facts import Fact, State, is_var
 from rosie_cli.memory.matcher import match
@@ -72,30 +73,25 @@ def proposal_instances(space: OperatorSpace, start: State, reached: State,
 
 class GroundProposals:
     """The proposal instances of one search, indexed by the facts they need and the names
-    their absence tests read."""
+    their absence tests read (once a state's instances are first asked for: a search tries
+    the instances of the ops it does not skip, :meth:`restricted`)."""
 
     def __init__(self, reached: State, instances: list[Instance]) -> None:
         self.reached = reached
         self.instances = instances
-        self._needing: dict[Fact, list[int]] = {}
-        self._testing: dict[str, list[int]] = {}
-        #: instances an absence test of which names a predicate by a variable
-        self._always: list[int] = []
-        for i, instance in enumerate(instances):
-            for f in instance.condition.needs:
-                self._needing.setdefault(f, []).append(i)
-            names = instance.condition.absent_names()
-            if any(is_var(n) for n in names):
-                self._always.append(i)
-            for name in names:
-                self._testing.setdefault(name, []).append(i)
-        #: each instance's facts needed, and its absence tests where it has any
-        self._tests = [(i.condition.needs, i.condition.none_absent if i.condition.ground_absent
-                        or i.condition.open_absent else None) for i in instances]
-        #: the ops in op order, and the place of each instance's op there
-        self._ops = sorted({instance.op for instance in instances}, key=op_order)
-        rank = {op: n for n, op in enumerate(self._ops)}
-        self._rank = [rank[instance.op] for instance in instances]
+
+    @cached_property
+    def _index(self) -> _Index:
+        return _Index(self.instances)
+
+    def restricted(self, keep: Callable[[Op], bool]) -> GroundProposals:
+        """The instances of the ops ``keep`` says, over the same look-ahead."""
+        return GroundProposals(self.reached, [i for i in self.instances if keep(i.op)])
+
+    def indexed(self) -> GroundProposals:
+        """These proposals, their tables made (before the search that asks them)."""
+        self._index  # noqa: B018 (made once asked for)
+        return self
 
     def covers(self, state: State) -> bool:
         """Whether the instances are exact in ``state``: its facts are all reachable."""
@@ -104,25 +100,27 @@ class GroundProposals:
     def applicable(self, state: State) -> frozenset[int]:
         """The instances that apply in ``state`` (by index)."""
         facts = state.facts
-        return frozenset(i for i, (needs, absent) in enumerate(self._tests)
+        return frozenset(i for i, (needs, absent) in enumerate(self._index.tests)
                          if needs <= facts and (absent is None or absent(state)))
 
     def applicable_after(self, before: frozenset[int], state: State,
                          gone: Iterable[Fact], new: Iterable[Fact]) -> frozenset[int]:
         """The instances that apply in ``state``, made from a state where ``before`` apply
         by taking away the facts ``gone`` and adding the facts ``new``."""
+        index = self._index
+        needing, testing = index.needing, index.testing
         out = set(before)
-        maybe: set[int] = set(self._always)
+        maybe: set[int] = set(index.always)
         names: set[str] = set()
         for f in gone:
-            out.difference_update(self._needing.get(f, ()))
+            out.difference_update(needing.get(f, ()))
             names.add(f.name)
         for f in new:
-            maybe.update(self._needing.get(f, ()))
+            maybe.update(needing.get(f, ()))
             names.add(f.name)
         for name in names:
-            maybe.update(self._testing.get(name, ()))
-        tests, facts = self._tests, state.facts
+            maybe.update(testing.get(name, ()))
+        tests, facts = index.tests, state.facts
         for i in maybe:
             needs, absent = tests[i]
             if needs <= facts and (absent is None or absent(state)):
@@ -134,8 +132,33 @@ class GroundProposals:
     def ops(self, applicable: Iterable[int]) -> list[Op]:
         """The ops the instances ``applicable`` propose, each once, in op order (as
         ``OperatorSpace.proposals`` lists them)."""
-        rank, ops = self._rank, self._ops
+        rank, ops = self._index.rank, self._index.ops
         return [ops[n] for n in sorted({rank[i] for i in applicable})]
+
+
+class _Index:
+    """The tables of :class:`GroundProposals`."""
+
+    def __init__(self, instances: list[Instance]) -> None:
+        self.needing: dict[Fact, list[int]] = {}
+        self.testing: dict[str, list[int]] = {}
+        #: instances an absence test of which names a predicate by a variable
+        self.always: list[int] = []
+        for i, instance in enumerate(instances):
+            for f in instance.condition.needs:
+                self.needing.setdefault(f, []).append(i)
+            names = instance.condition.absent_names()
+            if any(is_var(n) for n in names):
+                self.always.append(i)
+            for name in names:
+                self.testing.setdefault(name, []).append(i)
+        #: each instance's facts needed, and its absence tests where it has any
+        self.tests = [(i.condition.needs, i.condition.none_absent if i.condition.ground_absent
+                       or i.condition.open_absent else None) for i in instances]
+        #: the ops in op order, and the place of each instance's op there
+        self.ops = sorted({instance.op for instance in instances}, key=op_order)
+        rank = {op: n for n, op in enumerate(self.ops)}
+        self.rank = [rank[instance.op] for instance in instances]
 
 
 def ground_proposals(space: OperatorSpace, start: State, reached: State | LookAhead
