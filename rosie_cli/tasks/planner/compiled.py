@@ -5,19 +5,19 @@ A search tests the same few conditional effects and absence tests in every state
 expands (``grounded.Conditional``, ``grounded.Exists``). Matched by unification, each fact
 costs a new bindings dict and a substitution of every fact made; compiled once, a match is a
 comparison of argument places (constants, variables bound before, a repeated variable) and
-a fact made is a tuple of the slots' values and constants.
+a fact made is a tuple of the slots' values and constants. A join runs as Python code made
+from it (``tasks/planner/codegen.py``).
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
-from rosie_cli.memory.facts import Fact, State, is_var
+from rosie_cli.memory.facts import Fact, is_var
 
-_FACT = tuple.__new__
-#: A place of a fact made from a match: the index of an argument of the fact matched, or a
-#: constant
+#: A term of a fact made from a match, or of a step's pattern: a slot (the variable it
+#: binds), or a constant
 Term = int | str
 
 
@@ -27,28 +27,6 @@ class Template:
 
     name: str
     terms: tuple[Term, ...]
-
-    def __post_init__(self) -> None:
-        # a fact of one argument from the match (the usual one) is made without a loop
-        one = self.terms[0] if len(self.terms) == 1 and self.terms[0].__class__ is int else None
-        object.__setattr__(self, "_one", one)
-
-    def made(self, args: tuple[str, ...]) -> Fact:
-        # tuple.__new__: a NamedTuple's own constructor is a Python function
-        one: int | None = self._one  # type: ignore[attr-defined]
-        if one is not None:
-            return _FACT(Fact, (self.name, (args[one],)))
-        terms = [args[t] if t.__class__ is int else t for t in self.terms]
-        return _FACT(Fact, (self.name, tuple(terms)))
-
-
-def distinct_ok(pairs: tuple[tuple[Term, Term], ...], args: tuple[str, ...]) -> bool:
-    """Whether the terms of each pair differ in a match of arguments ``args``."""
-    for a, b in pairs:
-        if (args[a] if a.__class__ is int else a) == (
-                args[b] if b.__class__ is int else b):
-            return False
-    return True
 
 
 @dataclass(frozen=True)
@@ -80,6 +58,8 @@ class Join:
     slots: tuple[str, ...]
     absent: tuple[tuple[Template, ...], ...] = ()
     distinct: tuple[tuple[Term, Term], ...] = ()
+    #: the tests made after each step (the first: before any), None where there are none
+    levels: tuple[Tests | None, ...] = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         # the step after which each slot is bound (steps bind slots in order)
@@ -96,66 +76,18 @@ class Join:
             distinct[level(list(pair))].append(pair)
         tests: list[Tests | None] = [
             (tuple(a), tuple(d)) if a or d else None for a, d in zip(absent, distinct)]
-        object.__setattr__(self, "_tests", tuple(tests))
-
-    def matches(self, state: State) -> list[tuple[str, ...]]:
-        """The value of every slot, for each match in ``state``."""
-        out: list[tuple[str, ...]] = []
-        self._from(0, state, [""] * len(self.slots), out)
-        return out
-
-    def holds(self, state: State) -> bool:
-        """Whether it has a match in ``state`` (the first one found ends the search)."""
-        return self._from(0, state, [""] * len(self.slots), None)
-
-    def _from(self, i: int, state: State, values: list[str],
-              out: list[tuple[str, ...]] | None) -> bool:
-        """Extend the match ``values`` from step ``i`` on: into ``out``, or (None) until
-        one is found; whether one was, then."""
-        tests: Tests | None = self._tests[i]  # type: ignore[attr-defined]
-        if tests is not None and not _passes(tests, state, values):
-            return False
-        if i == len(self.steps):
-            if out is None:
-                return True
-            out.append(tuple(values))
-            return False
-        step = self.steps[i]
-        first = step.first
-        facts = state.named(step.name) if first is None else state.named_first(
-            step.name, values[first] if first.__class__ is int else first)  # type: ignore
-        for fact in facts:
-            args = fact.args
-            if len(args) != step.arity:
-                continue
-            for place, slot in step.binds:
-                values[slot] = args[place]
-            for place, term in step.equal:
-                if args[place] != (values[term] if term.__class__ is int else term):
-                    break
-            else:
-                if self._from(i + 1, state, values, out):
-                    return True
-        return False
+        object.__setattr__(self, "levels", tuple(tests))
 
     def template(self, fact: Fact) -> Template | None:
         """``fact`` made from a match's slots (None: a variable no pattern binds)."""
-        slot = {v: n for n, v in enumerate(self.slots)}
-        terms = tuple(slot.get(a) if is_var(a) else a for a in fact.args)
-        if is_var(fact.name) or any(t is None for t in terms):
-            return None
-        return Template(fact.name, terms)  # type: ignore[arg-type]
+        return _template(fact, {v: n for n, v in enumerate(self.slots)})
 
 
-def _passes(tests: Tests, state: State, values: list[str]) -> bool:
-    """Whether none of the absence tests ``tests`` holds in ``state`` with the slots'
-    ``values``, and its pairs of terms differ."""
-    absent, distinct = tests
-    facts = state.facts
-    for conj in absent:
-        if all(t.made(values) in facts for t in conj):  # type: ignore[arg-type]
-            return False
-    return distinct_ok(distinct, values)  # type: ignore[arg-type]
+def _template(fact: Fact, slots: Mapping[str, int]) -> Template | None:
+    terms = tuple(slots.get(a) if is_var(a) else a for a in fact.args)
+    if is_var(fact.name) or any(t is None for t in terms):
+        return None
+    return Template(fact.name, terms)  # type: ignore[arg-type]
 
 
 def join(positive: tuple[Fact, ...], negated: tuple[tuple[Fact, ...], ...] = (),
@@ -172,14 +104,13 @@ def join(positive: tuple[Fact, ...], negated: tuple[tuple[Fact, ...], ...] = (),
         pattern = max(pending, key=lambda p: _bound(p, slots))
         pending.remove(pattern)
         steps.append(_step(pattern, slots))
-    made = Join(tuple(steps), tuple(slots))
-    absent = [tuple(made.template(f) for f in conj) for conj in negated]
+    absent = [tuple(_template(f, slots) for f in conj) for conj in negated]
     pairs = tuple((slots.get(a) if is_var(a) else a, slots.get(b) if is_var(b) else b)
                   for a, b in distinct)
     if any(t is None for conj in absent for t in conj) or \
             any(t is None for pair in pairs for t in pair):
         return None
-    return Join(made.steps, made.slots, tuple(absent), pairs)  # type: ignore[arg-type]
+    return Join(tuple(steps), tuple(slots), tuple(absent), pairs)  # type: ignore[arg-type]
 
 
 def _bound(pattern: Fact, slots: Mapping[str, int]) -> tuple[bool, int]:
@@ -207,4 +138,4 @@ def _step(pattern: Fact, slots: dict[str, int]) -> Step:
     return Step(pattern.name, len(pattern.args), first, tuple(binds), tuple(equal))
 
 
-__all__ = ["Join", "Step", "Template", "Term", "distinct_ok", "join"]
+__all__ = ["Join", "Step", "Template", "Term", "Tests", "join"]

@@ -15,20 +15,24 @@ states whose facts are all in it.
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator, Mapping
-from dataclasses import dataclass, replace
-from functools import cached_property
+from dataclasses import dataclass, field, replace
+from functools import partial
 
 from rosie_cli.memory.facts import Fact, State, is_var
-from rosie_cli.memory.matcher import Condition, holds, match
+from rosie_cli.memory.matcher import Condition, match
+from rosie_cli.memory.matcher import holds as matcher_holds
 from rosie_cli.memory.procedural import Rule
 from rosie_cli.memory.schema import Effect, Op, changes, unify_op
 from rosie_cli.tasks.ends import plain
 from rosie_cli.tasks.innate.base import executed_fact
+from rosie_cli.tasks.planner.codegen import Mode, generated
 from rosie_cli.tasks.planner.compiled import Join, Template, join
 
 #: What a step adds and deletes
 Change = tuple[frozenset[Fact], frozenset[Fact]]
 _EMPTY = State()
+#: entries past which a table kept across searches is emptied
+_MOST = 20_000
 
 
 @dataclass(frozen=True)
@@ -39,20 +43,28 @@ class Exists:
 
     positive: tuple[Fact, ...]
     joined: Join | None = None
+    #: whether it matches in a state
+    holds: Callable[[State], bool] = field(init=False, repr=False, compare=False)
 
-    @cached_property
-    def _condition(self) -> Condition:
-        return Condition(self.positive)
+    def __post_init__(self) -> None:
+        run = partial(matcher_holds, Condition(self.positive)) if self.joined is None else \
+            generated(self.joined, Mode.HOLDS)
+        object.__setattr__(self, "holds", run)
 
-    def holds(self, state: State) -> bool:
-        if self.joined is None:
-            return holds(self._condition, state)
-        return self.joined.holds(state)
+
+#: each absence test with variables of its own, as an :class:`Exists`, across searches (the
+#: proposals are ground again in each search; a join made once is made into code once)
+_EXISTS: dict[tuple[Fact, ...], Exists] = {}
 
 
 def exists(conj: tuple[Fact, ...]) -> Exists:
     """``conj`` (with variables of its own) as an :class:`Exists`."""
-    return Exists(conj, join(conj))
+    found = _EXISTS.get(conj)
+    if found is None:
+        if len(_EXISTS) > _MOST:
+            _EXISTS.clear()
+        found = _EXISTS[conj] = Exists(conj, join(conj))
+    return found
 
 
 @dataclass(frozen=True)
@@ -116,6 +128,13 @@ class Conditional:
     #: adding the ground facts of ``add``
     unless: GroundCondition | None = None
     ground_add: tuple[Fact, ...] = ()
+    #: the compiled condition's code (``codegen``), adding and deleting what it does
+    _applied: Callable[[State, set[Fact], set[Fact]], None] = field(
+        init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        if self.joined is not None:
+            object.__setattr__(self, "_applied", generated(self.joined, Mode.APPLY, self.made))
 
     def apply(self, state: State, adds: set[Fact], deletes: set[Fact]) -> None:
         """Put in ``adds`` every ground fact an instance in ``state`` adds, in ``deletes``
@@ -126,12 +145,7 @@ class Conditional:
                 deletes.update(self.delete)
             return
         if self.joined is not None:
-            add, delete = self.made
-            for values in self.joined.matches(state):
-                for t in add:
-                    adds.add(t.made(values))
-                for t in delete:
-                    deletes.add(t.made(values))
+            self._applied(state, adds, deletes)
             return
         for found in match(self.when, state, dict(self.bindings)):
             for f in self.add:
@@ -198,7 +212,6 @@ class GroundModel:
 #: immutable; the entry keeps them, so an identity is not reused while it is here), across
 #: searches
 _CACHE: dict[tuple[Op, bool, tuple[int, ...]], tuple[list[Rule], list[GroundModel] | None]] = {}
-_MOST = 20_000
 
 
 def ground_models(models: list[Rule], op: Op) -> list[GroundModel] | None:
