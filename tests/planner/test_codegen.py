@@ -1,7 +1,8 @@
-"""A compiled join runs as Python code made from its shape (``tasks/planner/codegen.py``):
-joins that differ only in their constants share one code, constants are values (never code),
-and the code does what the matcher does (the property tests of ``test_grounded.py`` run it
-through conditional effects and absence tests)."""
+"""Compiled joins and an op's ground models run as Python code made from their shape
+(``tasks/planner/codegen.py``): joins that differ only in their constants share one code,
+constants are values (never code), and the code does what the matcher does (the property
+tests of ``test_grounded.py`` run it through conditional effects, absence tests and the
+models of the ops golden transcripts search)."""
 
 from __future__ import annotations
 
@@ -73,3 +74,39 @@ def test_an_absence_test_of_several_facts_fails_a_match_only_when_all_hold() -> 
         adds: set[Fact] = set()
         c.apply(State(near + extra), adds, set())
         assert (Fact("seen", ("m",)) in adds) is seen, extra
+
+
+def _facts(*names: str) -> frozenset[Fact]:
+    return frozenset(Fact(n, ("o",)) for n in names)
+
+
+def test_an_ops_models_change_what_the_first_that_applies_changes() -> None:
+    """A model barred by a ground absence test (locked) or one with variables of its own
+    (something blocks it) gives way to the next; none applying, None."""
+    from rosie_cli.tasks.planner.grounded import GroundCondition, GroundModel, GroundModels
+
+    barred = GroundModel(GroundCondition(_facts("closed"), (_facts("locked"),),
+                                         (exists((Fact("blocks", ("?x", "o")),)),)),
+                         (_facts("open"), _facts("closed")), ())
+    forced = GroundModel(GroundCondition(_facts("closed", "locked")),
+                         (_facts("broken", "open"), _facts("closed")), ())
+    models = GroundModels((barred, forced))
+    assert models.change(State(_facts("closed"))) == barred.fixed
+    assert models.change(State(_facts("closed", "locked"))) == forced.fixed
+    blocked = State([*_facts("closed", "locked"), Fact("blocks", ("door", "o"))])
+    assert models.change(blocked) == forced.fixed
+    assert models.change(State([*_facts("closed"), Fact("blocks", ("door", "o"))])) is None
+
+
+def test_a_fact_a_model_deletes_stays_when_a_conditional_effect_adds_it() -> None:
+    """Every fact an instance deletes is deleted, unless some instance adds it."""
+    from rosie_cli.tasks.planner.grounded import GroundCondition, GroundModel, GroundModels
+
+    keeps = Effect(add=(Fact("busy", ("?o",)),), when=Condition((Fact("helper", ("?x",)),)))
+    frees = Effect(delete=(Fact("held", ("?x",)),), when=Condition((Fact("held", ("?x",)),)))
+    model = GroundModel(GroundCondition(), (frozenset(), _facts("busy")),
+                        (conditional(keeps, {"?o": "o"}), conditional(frees, {"?o": "o"})))
+    change = GroundModels((model,)).change
+    assert change(State(_facts("busy"))) == (frozenset(), _facts("busy"))
+    helped = State([*_facts("busy", "held"), Fact("helper", ("h",))])
+    assert change(helped) == (_facts("busy"), _facts("held"))

@@ -43,9 +43,8 @@ from rosie_cli.tasks.planner.dependencies import (
 from rosie_cli.tasks.planner.ground_proposals import GroundProposals
 from rosie_cli.tasks.planner.grounded import (
     GroundCondition,
-    GroundModel,
+    GroundModels,
     PolicyIndex,
-    ground_change,
     ground_models,
     ground_policies,
     policy_index,
@@ -54,7 +53,9 @@ from rosie_cli.tasks.planner.nodes import NONE, Change, Kind, Node
 from rosie_cli.tasks.planner.operators import OperatorSpace
 
 #: An op's models not ground yet
-_UNGROUNDED: list[GroundModel] = []
+_UNGROUNDED = GroundModels(())
+#: What an op changes in a state, not found yet
+_UNKNOWN: Change = (NONE, NONE)
 
 
 @dataclass
@@ -80,7 +81,7 @@ class Expansion:
     _model_deps: dict[str, Dependencies] = field(default_factory=dict)
     _history_tested: dict[Fact, bool] = field(default_factory=dict)
     #: each op's models ground by it (None: not exactly, the matcher decides)
-    _grounded: dict[Op, list[GroundModel] | None] = field(default_factory=dict)
+    _grounded: dict[Op, GroundModels | None] = field(default_factory=dict)
     #: each op's policies ground (in the look-ahead's state, with variables of their own)
     _ground_policies: dict[Op, list[GroundCondition]] = field(default_factory=dict)
     #: how each op's steps are predicted
@@ -114,12 +115,12 @@ class Expansion:
         nodes, kinds = self._nodes, self._kinds
         node = self.node(s)
         own = node.changes
-        start = s is self.start
+        circle = self.circle if s is self.start else None
         for op in self._ops(node):
             kind = kinds.get(op)
             if kind is None:
                 kind = self._kind_of(op)
-            if kind is Kind.SKIPPED or (start and op in self.circle):
+            if kind is Kind.SKIPPED or (circle and op in circle):
                 continue
             if kind is Kind.CLAUSE:
                 child = self.space.predict(s, op)
@@ -127,9 +128,9 @@ class Expansion:
                     continue
                 delta = (s.facts - child.facts, child.facts - s.facts)
             else:
-                if op not in own:
-                    own[op] = self._change(node, op)
-                change = own[op]
+                change = own.get(op, _UNKNOWN)
+                if change is _UNKNOWN:
+                    change = own[op] = self._change(node, op)
                 if change is None:
                     continue
                 child, gone, new = s.change(add=change[0], delete=change[1])
@@ -246,7 +247,10 @@ class Expansion:
         their facts but that history are the same, and the key is small). When an op is
         barred at the start, the start (and a state of the same facts, which shares its
         successors) is like no other state: the others' successors differ."""
-        return self._key(self.node(s))
+        node = self._nodes.get(s.facts)
+        if node is None or node.key is None:  # not asked of this state before
+            return self._key(self.node(s))
+        return node.key
 
     def _key(self, node: Node) -> Hashable:
         found = node.key
@@ -258,7 +262,7 @@ class Expansion:
         s = node.state
         if self.circle and s.facts == self.start.facts:
             return (s.facts,)
-        if s == self.start:
+        if s is self.start or s == self.start:
             return NONE
         parent = node.origin
         before = parent.key if parent is not None else None
@@ -289,6 +293,9 @@ class Expansion:
         """What ``s`` is alike other states in (the same shortest plan to the goal): its
         relevant facts, as how they differ from the start's (the relevant facts of its key);
         the start is alike no other when an op is barred there."""
+        node = self._nodes.get(s.facts)
+        if node is not None and node.alike is not None:  # asked of this state before
+            return node.alike
         node = self.node(s)
         key = self._key(node)
         if self.relevant is None or not isinstance(key, frozenset):
@@ -340,9 +347,9 @@ class Expansion:
             return parent.changes[op]
         grounded = self._ground_models(op)
         s = node.state
-        return self.space.change(s, op) if grounded is None else ground_change(grounded, s)
+        return self.space.change(s, op) if grounded is None else grounded.change(s)
 
-    def _ground_models(self, op: Op) -> list[GroundModel] | None:
+    def _ground_models(self, op: Op) -> GroundModels | None:
         found = self._grounded.get(op, _UNGROUNDED)
         if found is _UNGROUNDED:
             found = self._grounded[op] = ground_models(self.space.models(op.task), op)

@@ -17,6 +17,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field, replace
 from functools import partial
+from typing import TypeVar
 
 from rosie_cli.memory.facts import Fact, State, is_var
 from rosie_cli.memory.matcher import Condition, match
@@ -25,7 +26,7 @@ from rosie_cli.memory.procedural import Rule
 from rosie_cli.memory.schema import Effect, Op, changes, unify_op
 from rosie_cli.tasks.ends import plain
 from rosie_cli.tasks.innate.base import executed_fact
-from rosie_cli.tasks.planner.codegen import Mode, generated
+from rosie_cli.tasks.planner.codegen import Mode, changer, generated
 from rosie_cli.tasks.planner.compiled import Join, Template, join
 
 #: What a step adds and deletes
@@ -190,34 +191,32 @@ class GroundModel:
     #: the effects with a ``when`` condition, matched in each state
     dynamic: tuple[Conditional, ...]
 
-    def change(self, state: State) -> Change:
-        """What the model changes in ``state``: as ``schema.changes`` says (every ground
-        fact an instance adds; every fact one deletes, unless some instance adds it)."""
-        if not self.dynamic:
-            return self.fixed
-        adds: set[Fact] = set()
-        deletes: set[Fact] = set()
-        for effect in self.dynamic:
-            effect.apply(state, adds, deletes)
-        if not adds and not deletes:
-            return self.fixed
-        added = self.fixed[0] | adds
-        return added, (self.fixed[1] | deletes) - added
 
-    def applies(self, state: State) -> bool:
-        return self.condition.applies(state)
+
+@dataclass(frozen=True)
+class GroundModels:
+    """An op's models ground by it, in order; and what the first that applies in a state
+    changes there (None: none applies), as code made from them (``codegen.changer``)."""
+
+    models: tuple[GroundModel, ...]
+    change: Callable[[State], Change | None] = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "change", changer(self.models))
 
 
 #: ground rules by op, whether they are models, and the identity of the rules (rules are
 #: immutable; the entry keeps them, so an identity is not reused while it is here), across
 #: searches
-_CACHE: dict[tuple[Op, bool, tuple[int, ...]], tuple[list[Rule], list[GroundModel] | None]] = {}
+_CACHE: dict[tuple[Op, bool, tuple[int, ...]], tuple[list[Rule], object]] = {}
+_T = TypeVar("_T")
 
 
-def ground_models(models: list[Rule], op: Op) -> list[GroundModel] | None:
+def ground_models(models: list[Rule], op: Op) -> GroundModels | None:
     """:func:`grounded` (the models of ``op``'s task, for the op without its end or start
     clause), remembered across searches while the models are the same rules."""
-    return _remembered(models, op, True)
+    return _remembered(models, op, True,
+                       lambda found: None if found is None else GroundModels(tuple(found)))
 
 
 def ground_policies(policies: list[Rule], op: Op) -> list[GroundCondition] | None:
@@ -225,18 +224,20 @@ def ground_policies(policies: list[Rule], op: Op) -> list[GroundCondition] | Non
     them against the op itself), remembered across searches: some policy prefers it in a
     state when one of these applies there; None if one has variables of its own (then
     :func:`ground_in`)."""
-    found = _remembered(policies, op, False)
-    return None if found is None else [g.condition for g in found]
+    return _remembered(policies, op, False,
+                       lambda found: None if found is None else [g.condition for g in found])
 
 
-def _remembered(rules: list[Rule], op: Op, modelled: bool) -> list[GroundModel] | None:
+def _remembered(rules: list[Rule], op: Op, modelled: bool,
+                made: Callable[[list[GroundModel] | None], _T]) -> _T:
     key = (op, modelled, tuple(map(id, rules)))
     found = _CACHE.get(key)
     if found is None:
         if len(_CACHE) > _MOST:
             _CACHE.clear()
-        found = _CACHE[key] = (list(rules), grounded(rules, op, plain(op) if modelled else op))
-    return found[1]
+        found = _CACHE[key] = (list(rules), made(
+            grounded(rules, op, plain(op) if modelled else op)))
+    return found[1]  # type: ignore[return-value]
 
 
 def ground_in(rules: list[Rule], op: Op, reached: State) -> list[GroundCondition]:
@@ -318,9 +319,6 @@ def grounded(rules: list[Rule], op: Op, target: Op) -> list[GroundModel] | None:
     return out
 
 
-def ground_change(models: list[GroundModel], state: State) -> Change | None:
+def ground_change(models: GroundModels, state: State) -> Change | None:
     """What the first model that applies in ``state`` changes (None: none applies)."""
-    for model in models:
-        if model.condition.applies(state):
-            return model.change(state)
-    return None
+    return models.change(state)

@@ -55,7 +55,8 @@ class _Search:
             frozenset(goal) if len(set(goal)) == len(goal) else goal
 
     def run(self) -> Result:
-        if self.problem.satisfied(self.problem.start):
+        start = self.problem.start
+        if self._satisfied(start, self._key(start)):
             return self.budget.result(Outcome.FOUND)
         try:
             for depth in range(1, self.limits.max_depth + 1):
@@ -146,10 +147,15 @@ class _Search:
         preferred = self.problem.prefer(state, [op for op, _ in children])
         goal, rank = self._goal, self.problem.rank
 
-        def order(item: tuple[Op, State]) -> tuple[int, int, int]:
-            op, child = item
-            return (-len(goal & child.facts) if isinstance(goal, frozenset) else
-                    -sum(1 for g in goal if g in child), 0 if op in preferred else 1, rank(op))
+        if isinstance(goal, frozenset):
+            def order(item: tuple[Op, State]) -> tuple[int, int, int]:
+                op, child = item
+                return -len(goal & child.facts), 0 if op in preferred else 1, rank(op)
+        else:
+            def order(item: tuple[Op, State]) -> tuple[int, int, int]:
+                op, child = item
+                return -sum(1 for g in goal if g in child), 0 if op in preferred else 1, \
+                    rank(op)
 
         ordered = sorted(children, key=order)
         self._children[key] = ordered
