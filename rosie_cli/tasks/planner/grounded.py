@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field, replace
-from functools import partial
+from functools import cached_property, partial
 from typing import TypeVar
 
 from rosie_cli.memory.facts import Fact, State, is_var
@@ -129,13 +129,14 @@ class Conditional:
     #: adding the ground facts of ``add``
     unless: GroundCondition | None = None
     ground_add: tuple[Fact, ...] = ()
-    #: the compiled condition's code (``codegen``), adding and deleting what it does
-    _applied: Callable[[State, set[Fact], set[Fact]], None] = field(
-        init=False, repr=False, compare=False)
 
-    def __post_init__(self) -> None:
-        if self.joined is not None:
-            object.__setattr__(self, "_applied", generated(self.joined, Mode.APPLY, self.made))
+    @cached_property
+    def _applied(self) -> Callable[[State, set[Fact], set[Fact]], None]:
+        """The compiled condition's code (``codegen``), adding and deleting what it does,
+        made once asked for (a search runs an op's effects in its models' code,
+        ``codegen.changer``)."""
+        assert self.joined is not None
+        return generated(self.joined, Mode.APPLY, self.made)
 
     def apply(self, state: State, adds: set[Fact], deletes: set[Fact]) -> None:
         """Put in ``adds`` every ground fact an instance in ``state`` adds, in ``deletes``
