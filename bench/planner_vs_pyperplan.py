@@ -6,7 +6,7 @@ Prints, per problem, the agent's expanded states and µs per state, pyperplan's,
 lengths; then the medians. ``--report FILE.json`` writes the rows (the ``planner`` part of the
 ``rosie bench scale`` report).
 
-    python bench/planner_vs_pyperplan.py [SCRIPT...] [--all] [--report FILE.json]
+    python bench/planner_vs_pyperplan.py [SCRIPT...] [--all] [--repeat N] [--report FILE.json]
 """
 
 from __future__ import annotations
@@ -29,11 +29,13 @@ def main() -> None:
     parser.add_argument("scripts", nargs="*", help="transcripts under transcripts/")
     parser.add_argument("--all", action="store_true", help="every golden transcript")
     parser.add_argument("--report", type=Path)
+    parser.add_argument("--repeat", type=int, default=1, help="runs; each time is the least "
+                        "of them, on both sides")
     ns = parser.parse_args()
     scripts = tuple(ns.scripts) or SCRIPTS
     if ns.all:
         scripts = tuple(str(p.relative_to(ROOT)) for p in sorted(ROOT.rglob("*.script")))
-    rows = compare(scripts)
+    rows = compare(scripts, max(ns.repeat, 1))
     print(f"{'problem':44} {'agent':>6} {'us/st':>8} {'plan':>4} | {'pyper':>6} {'us/st':>7}"
           f" {'plan':>4}")
     for r in rows:

@@ -81,6 +81,8 @@ def _later_chapters(experiments: Experiments) -> None:
     _seed_and_report(scale)
     scale.add_argument("--quick", action="store_true", help="fewer sizes (rules 250 and "
                        "1,000; objects 10, 50, 100)")
+    scale.add_argument("--repeat", type=_at_least_one, default=1, help="runs of the planner "
+                       "comparison; each time is the least of them, on both sides")
 
 
 def _seed_and_report(experiment: argparse.ArgumentParser) -> None:
@@ -97,7 +99,8 @@ def bench(argv: list[str]) -> int:
 
     if ns.experiment == "scale":
         from rosie_cli.faces.scale_report import bench_scale
-        bench_scale(ns.seed, ns.report, out=make_console(sys.stdout), quick=ns.quick)
+        bench_scale(ns.seed, ns.report, out=make_console(sys.stdout), quick=ns.quick,
+                    repeat=ns.repeat)
         return 0
     if ns.experiment == "anchoring":
         from rosie_cli.faces.anchoring_report import bench_anchoring

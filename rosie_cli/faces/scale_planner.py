@@ -123,12 +123,35 @@ def searched_in(script: Path) -> list[Searched]:
     return caught
 
 
-def compare(scripts: tuple[str, ...] = SCRIPTS) -> list[dict[str, object]]:
+#: the figures of a row that are times (the least of repeated runs is kept)
+TIMES = ("per_state_us", "prepared_us", "pyperplan_per_state_us", "pyperplan_grounding_us")
+
+
+def compare(scripts: tuple[str, ...] = SCRIPTS, repeat: int = 1) -> list[dict[str, object]]:
     """For each problem the agent searched in ``scripts``: its states and µs per state, and
-    pyperplan's on the exported problem, with both plan lengths (None: no plan)."""
+    pyperplan's on the exported problem, with both plan lengths (None: no plan). With
+    ``repeat`` runs (each transcript run again in a new session, each problem solved again
+    by pyperplan), each time is the least of the runs, on both sides: a search of a few
+    hundred µs, timed once, is as long as the machine happened to let it be."""
     if not ROOT.is_dir():
         raise UsageError(f"the golden transcripts are not at {ROOT}", hint="run it from a "
                          "source checkout of rosie_cli")
+    rows = _run(scripts)
+    for _ in range(repeat - 1):
+        again = {str(r["problem"]): r for r in _run(scripts)}
+        for row in rows:
+            _least(row, again.get(str(row["problem"]), {}))
+    return rows
+
+
+def _least(row: dict[str, object], other: dict[str, object]) -> None:
+    """Each time of ``row``, the least of its own and ``other``'s."""
+    for key in TIMES:
+        if row.get(key) is not None and other.get(key) is not None:
+            row[key] = min(float(str(row[key])), float(str(other[key])))
+
+
+def _run(scripts: tuple[str, ...]) -> list[dict[str, object]]:
     rows: list[dict[str, object]] = []
     for script in scripts:
         stem = script.removesuffix(".script")

@@ -42,9 +42,10 @@ PLANNER_KEYS = ("problem", "states", "per_state_us", "pyperplan_states",
 
 def bench_scale(seed: int, report_path: Path | None, out: Console, quick: bool = False,
                 sizes: tuple[Sequence[int], Sequence[int]] | None = None,
-                planner: bool = True) -> dict[str, list[dict[str, object]]]:
+                planner: bool = True, repeat: int = 1) -> dict[str, list[dict[str, object]]]:
     """Run it, print the tables (and write the report); the figures. ``sizes``: the rule
-    counts and object counts instead of the default (or ``quick``) ones."""
+    counts and object counts instead of the default (or ``quick``) ones; ``repeat``: runs
+    of the planner comparison, the least time of each kept (``scale_planner.compare``)."""
     rules, objects = sizes or ((QUICK_RULES, QUICK_OBJECTS) if quick else (RULES, OBJECTS))
     figures: dict[str, list[dict[str, object]]] = {"rules": [], "objects": [], "planner": []}
     note = "planner comparison not asked for"
@@ -55,7 +56,7 @@ def bench_scale(seed: int, report_path: Path | None, out: Console, quick: bool =
                                    "objects")
         progress.update(step, description="planner vs pyperplan")
         if planner:
-            figures["planner"], note = _planner()
+            figures["planner"], note = _planner(repeat)
         progress.advance(step)
     out.print(_table("Learned rules (kitchen)", ("rules", "decision ms"), figures["rules"],
                      ("n", "decision_ms")))
@@ -102,11 +103,11 @@ def _objects_row(n: int, seed: int) -> dict[str, object]:
     return dict(perception_scale((n,), seed)[0])
 
 
-def _planner() -> tuple[list[dict[str, object]], str]:
+def _planner(repeat: int) -> tuple[list[dict[str, object]], str]:
     from rosie_cli.faces.scale_planner import compare
 
     try:
-        rows = compare()
+        rows = compare(repeat=repeat)
     except UsageError as error:
         return [], f"planner comparison skipped: {error.message}"
     except ImportError:

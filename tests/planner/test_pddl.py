@@ -114,6 +114,21 @@ def test_compare_gives_the_figures_rosie_bench_scale_reports() -> None:
     assert all(float(str(r["prepared_us"])) > 0 and float(str(r["pyperplan_grounding_us"])) > 0
                for r in rows)
     assert all(r["plan_length"] == r["pyperplan_plan_length"] for r in rows)
+    again = compare(("store.script",), repeat=2)
+    fixed = ("problem", "states", "pyperplan_states", "plan_length", "pyperplan_plan_length")
+    assert [[r[k] for k in fixed] for r in again] == [[r[k] for k in fixed] for r in rows]
+
+
+def test_repeated_runs_keep_the_least_time_of_each_side() -> None:
+    from rosie_cli.faces.scale_planner import _least
+
+    row: dict[str, object] = {"per_state_us": 80.0, "pyperplan_per_state_us": 8.0,
+                              "prepared_us": 500.0, "pyperplan_grounding_us": None,
+                              "states": 2}
+    _least(row, {"per_state_us": 70.0, "pyperplan_per_state_us": 9.0, "prepared_us": None,
+                 "pyperplan_grounding_us": 60.0, "states": 3})
+    assert row == {"per_state_us": 70.0, "pyperplan_per_state_us": 8.0, "prepared_us": 500.0,
+                   "pyperplan_grounding_us": None, "states": 2}
 
 
 def _fact(text: str) -> Fact:
