@@ -283,9 +283,11 @@ class Expansion:
 
     def _tested(self, done: Fact) -> bool:
         """Whether some history pattern could match the history fact ``done``."""
+        history = self.history
+        if not history:  # (None: every history fact counts, and none is asked about)
+            return False
         found = self._history_tested.get(done)
         if found is None:
-            history = self.history or ()
             found = self._history_tested[done] = any(fits(p, done) for p in history)
         return found
 
