@@ -5,11 +5,12 @@ holds), and it changes the state by a fixed add and delete set.
 This is exact where the op binds every variable of a model's positive conditions: then
 :meth:`OperatorSpace.change` finds the same first model, with the same single match, and the
 same change. What an effect with a ``when`` condition does depends on the state, so those
-effects are matched in each state (under the op's bindings), the others ground once. For an
-op whose model has variables of its own, :func:`ground_models` says None and the search asks
-the matcher, as before. Policies are ground for an op alike; one with variables of its own is
-ground in the relaxed look-ahead's state, by every match there (:func:`ground_in`), for the
-states whose facts are all in it.
+effects are matched in each state (under the op's bindings), the others ground once; an
+op's models, with their conditional effects, run as one function of Python code made from
+them (``codegen.changer``). For an op whose model has variables of its own,
+:func:`ground_models` says None and the search asks the matcher, as before. Policies are
+ground for an op alike; one with variables of its own is ground in the relaxed look-ahead's
+state, by every match there (:func:`ground_in`), for the states whose facts are all in it.
 """
 
 from __future__ import annotations
@@ -191,7 +192,6 @@ class GroundModel:
     fixed: Change
     #: the effects with a ``when`` condition, matched in each state
     dynamic: tuple[Conditional, ...]
-
 
 
 @dataclass(frozen=True)
