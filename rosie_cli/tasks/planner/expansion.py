@@ -344,9 +344,9 @@ class Expansion:
         """What ``op`` changes in the node's state (as ``space.change``): as in the state it
         came from when no model of the op tests what changed between them."""
         parent = node.origin
-        if parent is not None and op in parent.changes and untouched(
-                self._models_of(op.task), *self._changed(node)):
-            return parent.changes[op]
+        before = parent.changes.get(op, _UNKNOWN) if parent is not None else _UNKNOWN
+        if before is not _UNKNOWN and untouched(self._models_of(op.task), *self._changed(node)):
+            return before
         grounded = self._ground_models(op)
         s = node.state
         return self.space.change(s, op) if grounded is None else grounded.change(s)

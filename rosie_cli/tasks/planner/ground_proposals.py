@@ -129,11 +129,16 @@ class GroundProposals:
                 out.discard(i)
         return frozenset(out)
 
-    def ops(self, applicable: Iterable[int]) -> list[Op]:
+    def ops(self, applicable: frozenset[int]) -> list[Op]:
         """The ops the instances ``applicable`` propose, each once, in op order (as
         ``OperatorSpace.proposals`` lists them)."""
-        rank, ops = self._index.rank, self._index.ops
-        return [ops[n] for n in sorted({rank[i] for i in applicable})]
+        index = self._index
+        found = index.listed.get(applicable)  # states of a search share sets of instances
+        if found is None:
+            rank, ops = index.rank, index.ops
+            found = index.listed[applicable] = [ops[n] for n in sorted({rank[i]
+                                                                        for i in applicable})]
+        return found
 
 
 class _Index:
@@ -159,6 +164,8 @@ class _Index:
         self.ops = sorted({instance.op for instance in instances}, key=op_order)
         rank = {op: n for n, op in enumerate(self.ops)}
         self.rank = [rank[instance.op] for instance in instances]
+        #: the ops of each set of instances asked for (a list not to be changed)
+        self.listed: dict[frozenset[int], list[Op]] = {}
 
 
 def ground_proposals(space: OperatorSpace, start: State, reached: State | LookAhead
