@@ -262,7 +262,7 @@ class Expansion:
         s = node.state
         if self.circle and s.facts == self.start.facts:
             return (s.facts,)
-        if s is self.start or s == self.start:
+        if s.facts == self.start.facts:
             return NONE
         parent = node.origin
         before = parent.key if parent is not None else None
@@ -271,7 +271,8 @@ class Expansion:
             diff = gone | new
             if self.history is None:
                 return before ^ diff
-            untested = [f for f in diff if f.name == EXECUTED and not self._tested(f)]
+            untested = [f for f in diff if f.name == EXECUTED] if not self.history else \
+                [f for f in diff if f.name == EXECUTED and not self._tested(f)]
             return before ^ diff.difference(untested) if untested else before ^ diff
         return self._own(s) ^ self._own(self.start)
 
