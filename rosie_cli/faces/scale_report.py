@@ -49,12 +49,14 @@ def bench_scale(seed: int, report_path: Path | None, out: Console, quick: bool =
     rules, objects = sizes or ((QUICK_RULES, QUICK_OBJECTS) if quick else (RULES, OBJECTS))
     figures: dict[str, list[dict[str, object]]] = {"rules": [], "objects": [], "planner": []}
     note = "planner comparison not asked for"
-    with Progress(console=out, transient=True) as progress:
+    # drawn between the measurements only: a drawing thread would take the interpreter from
+    # what is being timed (a search of 100 µs, a perceptual update of a few ms)
+    with Progress(console=out, transient=True, auto_refresh=False) as progress:
         step = progress.add_task("scale", total=len(rules) + len(objects) + 1)
         figures["rules"] = _each(rules, _rules_row, progress, step, "rules")
         figures["objects"] = _each(objects, lambda n: _objects_row(n, seed), progress, step,
                                    "objects")
-        progress.update(step, description="planner vs pyperplan")
+        progress.update(step, description="planner vs pyperplan", refresh=True)
         if planner:
             figures["planner"], note = _planner(repeat)
         progress.advance(step)
@@ -85,7 +87,7 @@ def _each(sizes: Sequence[int], row: Callable[[int], dict[str, object]], progres
           step: TaskID, what: str) -> list[dict[str, object]]:
     rows = []
     for n in sizes:
-        progress.update(step, description=f"{what}: {n}")
+        progress.update(step, description=f"{what}: {n}", refresh=True)
         rows.append(row(n))
         progress.advance(step)
     return rows
