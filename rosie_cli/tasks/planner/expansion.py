@@ -117,9 +117,7 @@ class Expansion:
         own = node.changes
         circle = self.circle if s is self.start else None
         for op in self._ops(node):
-            kind = kinds.get(op)
-            if kind is None:
-                kind = self._kind_of(op)
+            kind = kinds.get(op) or self._kind_of(op)
             if kind is Kind.SKIPPED or (circle and op in circle):
                 continue
             if kind is Kind.CLAUSE:
@@ -271,8 +269,7 @@ class Expansion:
             diff = gone | new
             if self.history is None:
                 return before ^ diff
-            untested = [f for f in diff if f.name == EXECUTED] if not self.history else \
-                [f for f in diff if f.name == EXECUTED and not self._tested(f)]
+            untested = [f for f in diff if f.name == EXECUTED and not self._tested(f)]
             return before ^ diff.difference(untested) if untested else before ^ diff
         return self._own(s) ^ self._own(self.start)
 

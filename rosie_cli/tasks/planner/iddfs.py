@@ -46,11 +46,11 @@ class _Search:
         #: the least depth each state (by what it is alike others in) was reached at, in any
         #: iteration
         self._least: dict[Hashable, int] = {}
+        #: the problem's callbacks, asked of every state and step
+        self._key, self._alike, self._after = problem.key, problem.alike, problem.after
         #: the goal's facts, as a set where none is twice (a child's count of them is then
         #: one intersection)
         goal = problem.goal
-        #: the problem's callbacks, asked of every state and step
-        self._key, self._alike, self._after = problem.key, problem.alike, problem.after
         self._goal: frozenset[Fact] | tuple[Fact, ...] = \
             frozenset(goal) if len(set(goal)) == len(goal) else goal
 
@@ -147,15 +147,10 @@ class _Search:
         preferred = self.problem.prefer(state, [op for op, _ in children])
         goal, rank = self._goal, self.problem.rank
 
-        if isinstance(goal, frozenset):
-            def order(item: tuple[Op, State]) -> tuple[int, int, int]:
-                op, child = item
-                return -len(goal & child.facts), 0 if op in preferred else 1, rank(op)
-        else:
-            def order(item: tuple[Op, State]) -> tuple[int, int, int]:
-                op, child = item
-                return -sum(1 for g in goal if g in child), 0 if op in preferred else 1, \
-                    rank(op)
+        def order(item: tuple[Op, State]) -> tuple[int, int, int]:
+            op, child = item
+            return (-len(goal & child.facts) if isinstance(goal, frozenset) else
+                    -sum(1 for g in goal if g in child), 0 if op in preferred else 1, rank(op))
 
         ordered = sorted(children, key=order)
         self._children[key] = ordered
